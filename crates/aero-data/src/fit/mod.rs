@@ -1,0 +1,211 @@
+//! Smooth fits of tabulated curves, with analytic first and second derivatives.
+//!
+//! The paper fits the wind-tunnel curves of its Fig. 3 "to express the coefficients as functions of
+//! the attack angle alpha and then to obtain the derivatives of different orders". The linear
+//! model needs C(alpha) and C'(alpha) at the equilibrium angle; the nonlinear model needs C(alpha)
+//! along a trajectory. Three families are offered, all evaluated with exact derivatives:
+//!
+//! * [`Polynomial`]: least squares in the scaled variable s = (x - c)/h on [-1, 1];
+//! * [`FourierSeries`]: least squares in a0 + sum_k (a_k cos k x + b_k sin k x), natural for angles;
+//! * [`CubicSpline`]: the natural cubic smoothing spline minimising
+//!   sum_i (y_i - g(x_i))^2 + lambda * integral g''(x)^2 dx, which interpolates for lambda = 0.
+//!
+//! Every fit reports its residual at the data points ([`FitReport`]).
+
+mod fourier;
+mod polynomial;
+mod spline;
+
+pub use fourier::FourierSeries;
+pub use polynomial::Polynomial;
+pub use spline::CubicSpline;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{AeroError, Result};
+
+/// A value with its first and second derivatives with respect to the abscissa.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Derivatives {
+    /// f(x).
+    pub value: f64,
+    /// f'(x).
+    pub first: f64,
+    /// f''(x).
+    pub second: f64,
+}
+
+/// How to fit a tabulated curve.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "method", rename_all = "snake_case")]
+pub enum FitMethod {
+    /// Least-squares polynomial of this order (degree).
+    Polynomial {
+        /// The degree.
+        order: usize,
+    },
+    /// Least-squares Fourier series with harmonics 1..=order (period 2 pi in the abscissa).
+    Fourier {
+        /// The highest harmonic.
+        order: usize,
+    },
+    /// Natural cubic smoothing spline; `smoothing = 0` interpolates.
+    CubicSpline {
+        /// The weight lambda of the roughness penalty, in (units of y)^2 (units of x)^3.
+        smoothing: f64,
+    },
+}
+
+impl Default for FitMethod {
+    /// The interpolating cubic spline: it reproduces the data exactly and assumes nothing.
+    fn default() -> Self {
+        Self::CubicSpline { smoothing: 0.0 }
+    }
+}
+
+/// How well a fit reproduces its data.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FitReport {
+    /// Number of data points.
+    pub points: usize,
+    /// Root-mean-square residual y_i - f(x_i).
+    pub rms_residual: f64,
+    /// Largest absolute residual.
+    pub max_abs_residual: f64,
+}
+
+/// A fitted curve of any family, defined on the interval of its data.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FittedCurve {
+    /// The curve itself.
+    pub curve: Curve,
+    /// The data interval: queries outside it are errors.
+    pub domain: (f64, f64),
+    /// The residual at the data points.
+    pub report: FitReport,
+}
+
+/// The curve families.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "family", rename_all = "snake_case")]
+pub enum Curve {
+    /// See [`Polynomial`].
+    Polynomial(Polynomial),
+    /// See [`FourierSeries`].
+    Fourier(FourierSeries),
+    /// See [`CubicSpline`].
+    Spline(CubicSpline),
+}
+
+impl Curve {
+    /// Value and derivatives at `x`, with no range check.
+    pub fn eval(&self, x: f64) -> Derivatives {
+        match self {
+            Self::Polynomial(p) => p.eval(x),
+            Self::Fourier(f) => f.eval(x),
+            Self::Spline(s) => s.eval(x),
+        }
+    }
+}
+
+impl FittedCurve {
+    /// Fit `y(x)`; `x` must be strictly increasing and finite (the table types guarantee it).
+    ///
+    /// # Errors
+    /// [`AeroError::FitOrderTooHigh`] when the fit has more parameters than points,
+    /// [`AeroError::InvalidParameter`] for a negative smoothing weight,
+    /// [`AeroError::SingularFit`] when the least-squares system is singular.
+    pub fn fit(x: &[f64], y: &[f64], method: FitMethod) -> Result<Self> {
+        let curve = match method {
+            FitMethod::Polynomial { order } => Curve::Polynomial(Polynomial::fit(x, y, order)?),
+            FitMethod::Fourier { order } => Curve::Fourier(FourierSeries::fit(x, y, order)?),
+            FitMethod::CubicSpline { smoothing } => {
+                Curve::Spline(CubicSpline::fit(x, y, smoothing)?)
+            }
+        };
+        let report = residual_report(x, y, |xi| curve.eval(xi).value);
+        let domain = (x[0], x[x.len() - 1]);
+        Ok(Self {
+            curve,
+            domain,
+            report,
+        })
+    }
+
+    /// Value and derivatives at `x`.
+    ///
+    /// # Errors
+    /// [`AeroError::OutOfRange`] when `x` lies outside the data interval; `quantity` names it.
+    pub fn eval(&self, x: f64, quantity: &'static str) -> Result<Derivatives> {
+        let (min, max) = self.domain;
+        // A relative slack of a few ulps lets the end points themselves through after unit
+        // conversions (degrees to radians) without admitting any real extrapolation.
+        let slack = 4.0 * f64::EPSILON * min.abs().max(max.abs()).max(1.0);
+        if x.is_nan() || x < min - slack || x > max + slack {
+            return Err(AeroError::OutOfRange {
+                quantity,
+                value: x,
+                min,
+                max,
+            });
+        }
+        Ok(self.curve.eval(x.clamp(min, max)))
+    }
+}
+
+/// Residual statistics of `f` at the data points.
+pub(crate) fn residual_report(x: &[f64], y: &[f64], f: impl Fn(f64) -> f64) -> FitReport {
+    let mut sum_sq = 0.0;
+    let mut max_abs: f64 = 0.0;
+    for (&xi, &yi) in x.iter().zip(y) {
+        let r = yi - f(xi);
+        sum_sq += r * r;
+        max_abs = max_abs.max(r.abs());
+    }
+    FitReport {
+        points: x.len(),
+        rms_residual: (sum_sq / x.len().max(1) as f64).sqrt(),
+        max_abs_residual: max_abs,
+    }
+}
+
+/// Solve the least-squares problem `min |A c - y|` by SVD; used by the polynomial and Fourier fits.
+pub(crate) fn least_squares(
+    method: &'static str,
+    rows: usize,
+    cols: usize,
+    basis: impl Fn(usize, usize) -> f64,
+    y: &[f64],
+) -> Result<Vec<f64>> {
+    let a = nalgebra::DMatrix::from_fn(rows, cols, basis);
+    let b = nalgebra::DVector::from_column_slice(y);
+    let svd = a.svd(true, true);
+    let largest = svd.singular_values.max();
+    let smallest = svd.singular_values.min();
+    if largest.is_nan() || largest <= 0.0 || smallest <= largest * 1e-13 {
+        return Err(AeroError::SingularFit { method });
+    }
+    let solution = svd
+        .solve(&b, largest * 1e-14)
+        .map_err(|_| AeroError::SingularFit { method })?;
+    Ok(solution.iter().copied().collect())
+}
+
+/// Check a fit has no more parameters than points.
+pub(crate) fn check_order(
+    method: &'static str,
+    order: usize,
+    parameters: usize,
+    points: usize,
+) -> Result<()> {
+    if parameters > points {
+        Err(AeroError::FitOrderTooHigh {
+            method,
+            order,
+            parameters,
+            points,
+        })
+    } else {
+        Ok(())
+    }
+}

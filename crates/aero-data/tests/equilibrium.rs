@@ -1,0 +1,79 @@
+//! The frictionless equilibrium m_r g cos(phi0) + rho_a D U^2 C_m(phi0) = 0.
+
+use aero_data::fit::FourierSeries;
+use aero_data::{
+    AeroError, AnalyticCoefficients, EquilibriumAngle, FrictionlessEquilibrium, Provenance,
+    RivuletBalance,
+};
+
+/// C_m = c sin(alpha): the balance m_r g cos(phi) + rho D U^2 c sin(phi) = 0 has the closed-form
+/// root tan(phi0) = -m_r g / (rho D U^2 c).
+fn sine_moment(c: f64) -> AnalyticCoefficients {
+    AnalyticCoefficients {
+        provenance: Provenance::new("test: C_m = c sin(alpha)"),
+        lift: FourierSeries::new(0.0, &[], &[]),
+        drag: FourierSeries::new(1.0, &[], &[]),
+        moment: FourierSeries::new(0.0, &[], &[c]),
+        range: (-10.0, 10.0),
+    }
+}
+
+#[test]
+fn root_matches_the_closed_form() {
+    let balance = RivuletBalance::default();
+    let c = -0.2;
+    let solver = FrictionlessEquilibrium::new(sine_moment(c), balance, (0.0, 3.0)).unwrap();
+    for u in [8.0, 10.5, 14.0] {
+        let exact = (-balance.rivulet_mass * balance.gravity
+            / (balance.air_density * balance.diameter * u * u * c))
+            .atan();
+        let phi0 = solver.phi0(u).unwrap();
+        assert!((phi0 - exact).abs() < 1e-10, "U = {u}: {phi0} vs {exact}");
+        assert!(solver.torque_balance(u, phi0).unwrap().abs() < 1e-9);
+    }
+}
+
+#[test]
+fn no_root_and_several_roots_are_errors() {
+    let balance = RivuletBalance::default();
+    // positive c: the root lies in the second quadrant, none in (0.1, 1.5)
+    let solver = FrictionlessEquilibrium::new(sine_moment(0.2), balance, (0.1, 1.5)).unwrap();
+    assert!(matches!(solver.phi0(10.0), Err(AeroError::NoRoot { .. })));
+    // over a full turn the balance changes sign twice
+    let solver = FrictionlessEquilibrium::new(sine_moment(0.2), balance, (-3.0, 3.0)).unwrap();
+    match solver.phi0(10.0) {
+        Err(AeroError::MultipleRoots { roots, .. }) => assert_eq!(roots.len(), 2),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn bad_constants_are_rejected() {
+    let bad = RivuletBalance {
+        rivulet_mass: -1.0,
+        ..RivuletBalance::default()
+    };
+    assert!(matches!(
+        FrictionlessEquilibrium::new(sine_moment(0.2), bad, (0.0, 1.0)),
+        Err(AeroError::InvalidParameter {
+            name: "rivulet_mass",
+            ..
+        })
+    ));
+    assert!(
+        FrictionlessEquilibrium::new(sine_moment(0.2), RivuletBalance::default(), (1.0, 0.0))
+            .is_err()
+    );
+}
+
+#[test]
+fn test_set_has_an_equilibrium_near_fifty_degrees_at_ten_and_a_half_metres_per_second() {
+    let solver = FrictionlessEquilibrium::new(
+        AnalyticCoefficients::test_set(),
+        RivuletBalance::default(),
+        (20f64.to_radians(), 90f64.to_radians()),
+    )
+    .unwrap();
+    let phi0 = solver.phi0(10.5).unwrap().to_degrees();
+    assert!((40.0..60.0).contains(&phi0), "{phi0}");
+}
