@@ -186,7 +186,7 @@ fn queries_outside_the_data_are_errors_not_extrapolations() {
     assert!(fitted.sample(alpha[0]).is_ok() && fitted.sample(alpha[5]).is_ok());
     match fitted.sample(75f64.to_radians()) {
         Err(AeroError::OutOfRange { value, max, .. }) => {
-            assert!((value - 75f64.to_radians()).abs() < 1e-15 && (max - alpha[5]).abs() < 1e-15)
+            assert!((value - 75f64.to_radians()).abs() < 1e-15 && (max - alpha[5]).abs() < 1e-15);
         }
         other => panic!("{other:?}"),
     }
