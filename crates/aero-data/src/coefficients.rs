@@ -67,12 +67,13 @@ impl AnalyticCoefficients {
     /// The analytic test set of this project, defined on all angles:
     ///
     ///   C_d = 1.0 + 0.2 cos(2 alpha),   C_l = 0.3 sin(2 alpha) - 0.1 sin(alpha),
-    ///   C_m = -0.06 + 0.25 sin(alpha - 50 deg).
+    ///   C_m = -0.06 + 0.55 sin(2 (alpha - 50 deg)).
     ///
     /// It has the shape of a cylinder with a small protuberance (drag near 1, lift changing sign
-    /// with the rivulet side, a restoring torque slope C_m' = 0.25 at 50 degrees where the
-    /// frictionless rivulet of the paper's cable rests near U = 10.5 m/s) but is **not data**: use
-    /// it for tests and examples only.
+    /// with the rivulet side) and was chosen so that the paper's cable meets both outcomes with it:
+    /// at 50 degrees C_m = -0.06 (the frictionless rivulet rests near 50 degrees at 10.5 m/s) and
+    /// the torque slope C_m' = 1.1 per radian is large enough for the rivulet's aerodynamic
+    /// damping to turn negative as R_c grows. It is **not data**: use it for tests and examples.
     pub fn test_set() -> Self {
         let mut provenance = Provenance::new("aero-data AnalyticCoefficients::test_set");
         provenance.method = "closed-form functions chosen for testing; not measured data".into();
@@ -85,8 +86,8 @@ impl AnalyticCoefficients {
             drag: FourierSeries::new(1.0, &[0.0, 0.2], &[]),
             moment: FourierSeries::new(
                 -0.06,
-                &[-0.25 * 50f64.to_radians().sin()],
-                &[0.25 * 50f64.to_radians().cos()],
+                &[0.0, -0.55 * 100f64.to_radians().sin()],
+                &[0.0, 0.55 * 100f64.to_radians().cos()],
             ),
             range: (f64::NEG_INFINITY, f64::INFINITY),
         }

@@ -1,4 +1,5 @@
 //! The frictionless equilibrium m_r g cos(phi0) + rho_a D U^2 C_m(phi0) = 0.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use aero_data::fit::FourierSeries;
 use aero_data::{

@@ -1,5 +1,6 @@
 //! Fits: analytic derivatives against finite differences, reproduction of known functions,
 //! residual reports and range checks.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use aero_data::fit::{CubicSpline, FourierSeries, Polynomial};
 use aero_data::{

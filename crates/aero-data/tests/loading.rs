@@ -1,4 +1,5 @@
 //! Loading and validation: every bad input gives the typed error naming source, line and value.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use aero_data::{AeroError, AngleUnit, CoefficientTable, Phi0Table, Provenance};
 

@@ -1,0 +1,142 @@
+//! Sweeps of the stability index Lambda and mode character delta over parameter grids
+//! (Figs 5-7 and 14-15 of the paper), computed in parallel over grid points with rayon.
+//!
+//! * [`sweep_speed_radius`]: over (U, R_c) with phi0 = phi0(U) from an [`EquilibriumAngle`];
+//! * [`sweep_speed_angle`]: over (U, phi0) at fixed R_c, which needs no phi0(U) at all, so any
+//!   measured equilibrium curve can be overlaid on it afterwards.
+
+use aero_data::EquilibriumAngle;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::analysis::StabilityProblem;
+use crate::error::{LinearError, Result};
+use crate::params::OperatingPoint;
+
+/// One point of a sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SweepPoint {
+    /// U, R_c, phi0 of the point.
+    pub operating_point: OperatingPoint,
+    /// Lambda, dimensionless time.
+    pub stability_index: f64,
+    /// delta.
+    pub mode_character: f64,
+}
+
+/// A sweep over a rectangular grid, row-major: `points[i * second.len() + j]` is at
+/// (`speeds[i]`, `second[j]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StabilityMap {
+    /// The wind speeds U, m/s.
+    pub speeds: Vec<f64>,
+    /// The second axis: R_c in m, or phi0 in radians.
+    pub second: Vec<f64>,
+    /// The grid points.
+    pub points: Vec<SweepPoint>,
+}
+
+impl StabilityMap {
+    /// The point at (`speeds[i]`, `second[j]`).
+    pub fn at(&self, i: usize, j: usize) -> &SweepPoint {
+        &self.points[i * self.second.len() + j]
+    }
+}
+
+fn check_axis(axis: &'static str, values: &[f64]) -> Result<()> {
+    if values.is_empty() {
+        return Err(LinearError::InvalidGrid {
+            axis,
+            problem: "no values",
+        });
+    }
+    if values.iter().any(|v| !v.is_finite()) {
+        return Err(LinearError::InvalidGrid {
+            axis,
+            problem: "non-finite value",
+        });
+    }
+    Ok(())
+}
+
+fn sweep(
+    speeds: &[f64],
+    second: &[f64],
+    point: impl Fn(usize, usize) -> Result<SweepPoint> + Sync,
+) -> Result<StabilityMap> {
+    let n = second.len();
+    let points = (0..speeds.len() * n)
+        .into_par_iter()
+        .map(|k| point(k / n, k % n))
+        .collect::<Result<Vec<_>>>()?;
+    Ok(StabilityMap {
+        speeds: speeds.to_vec(),
+        second: second.to_vec(),
+        points,
+    })
+}
+
+/// Lambda and delta over (U, R_c), phi0 = `rule`(U) (Figs 5-7, 14-15).
+///
+/// # Errors
+/// [`LinearError::InvalidGrid`] for empty or non-finite axes; otherwise the first error of any
+/// point (invalid R_c, phi0 outside the data, no equilibrium).
+pub fn sweep_speed_radius(
+    problem: &StabilityProblem<'_>,
+    rule: &dyn EquilibriumAngle,
+    speeds: &[f64],
+    radii: &[f64],
+) -> Result<StabilityMap> {
+    check_axis("U", speeds)?;
+    check_axis("R_c", radii)?;
+    let phi0: Vec<f64> = speeds
+        .iter()
+        .map(|&u| rule.phi0(u))
+        .collect::<Result<_, _>>()?;
+    sweep(speeds, radii, |i, j| {
+        let (wind_speed, characteristic_radius) = (speeds[i], radii[j]);
+        point(
+            problem,
+            OperatingPoint {
+                wind_speed,
+                characteristic_radius,
+                phi0: phi0[i],
+            },
+        )
+    })
+}
+
+/// Lambda and delta over (U, phi0) at fixed R_c.
+///
+/// # Errors
+/// [`LinearError::InvalidGrid`] for empty or non-finite axes; otherwise the first error of any
+/// point (phi0 outside the coefficient set, invalid R_c).
+pub fn sweep_speed_angle(
+    problem: &StabilityProblem<'_>,
+    characteristic_radius: f64,
+    speeds: &[f64],
+    angles: &[f64],
+) -> Result<StabilityMap> {
+    check_axis("U", speeds)?;
+    check_axis("phi0", angles)?;
+    sweep(speeds, angles, |i, j| {
+        let (wind_speed, phi0) = (speeds[i], angles[j]);
+        point(
+            problem,
+            OperatingPoint {
+                wind_speed,
+                characteristic_radius,
+                phi0,
+            },
+        )
+    })
+}
+
+fn point(problem: &StabilityProblem<'_>, operating_point: OperatingPoint) -> Result<SweepPoint> {
+    let analysis = problem.analyse(operating_point)?;
+    Ok(SweepPoint {
+        operating_point,
+        stability_index: analysis.stability_index(),
+        mode_character: analysis.mode_character(),
+    })
+}
