@@ -49,13 +49,16 @@ pub fn stability_boundaries(
     edges.extend(&boundaries);
     edges.push(u_max);
     let mut stable: Vec<(f64, f64)> = Vec::new();
+    let mut previous_stable = false;
     for w in edges.windows(2) {
-        if w[1] > w[0] && lambda(0.5 * (w[0] + w[1]))? < 0.0 {
-            match stable.last_mut() {
-                Some(last) if last.1 == w[0] => last.1 = w[1],
-                _ => stable.push((w[0], w[1])),
-            }
+        let is_stable = w[1] > w[0] && lambda(0.5 * (w[0] + w[1]))? < 0.0;
+        match stable.last_mut() {
+            // a boundary where Lambda touches zero without changing sign joins two intervals
+            Some(last) if is_stable && previous_stable => last.1 = w[1],
+            _ if is_stable => stable.push((w[0], w[1])),
+            _ => {}
         }
+        previous_stable = is_stable;
     }
     Ok(StabilityIntervals { boundaries, stable })
 }

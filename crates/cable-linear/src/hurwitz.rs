@@ -31,7 +31,7 @@ pub fn routh_first_column(c: &[f64]) -> Vec<f64> {
     let mut table = DMatrix::<f64>::zeros(rows, width);
     for j in 0..width {
         table[(0, j)] = c[degree - 2 * j];
-        if degree >= 2 * j + 1 {
+        if degree > 2 * j {
             table[(1, j)] = c[degree - 2 * j - 1];
         }
     }
