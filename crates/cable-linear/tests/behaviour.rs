@@ -3,7 +3,7 @@
 
 use aero_data::roots::RootScanParams;
 use aero_data::{
-    AnalyticCoefficients, ConstantPhi0, EquilibriumAngle, FrictionlessEquilibrium, RivuletBalance,
+    AnalyticCoefficients, ConstantPhi0, FrictionlessEquilibrium, RivuletBalance,
 };
 use cable_linear::{
     CableParams, Deviation, LinearError, OperatingPoint, StabilityProblem, linear_history,
