@@ -154,3 +154,15 @@ impl AeroCoefficients for FittedCoefficients {
         &self.provenance
     }
 }
+
+impl<T: AeroCoefficients + ?Sized> AeroCoefficients for &T {
+    fn sample(&self, alpha: f64) -> Result<CoefficientSample> {
+        (**self).sample(alpha)
+    }
+    fn alpha_range(&self) -> (f64, f64) {
+        (**self).alpha_range()
+    }
+    fn provenance(&self) -> &Provenance {
+        (**self).provenance()
+    }
+}

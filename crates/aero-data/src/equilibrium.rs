@@ -11,7 +11,10 @@
 //!
 //!   h(phi0) = m_r g cos(phi0) + rho_a D U^2 C_m(phi0) = 0,
 //!
-//!   solved in a given bracket; no root or several roots there are typed errors.
+//!   solved in a given bracket; no root or several roots there are typed errors. Optionally only
+//!   the statically stable roots count ([`RootChoice::StaticallyStable`]): those with
+//!   dh/dphi0 = -m_r g sin(phi0) + rho_a D U^2 C_m'(phi0) > 0, which is exactly a positive
+//!   rivulet stiffness G_k[3,3] = (dh/dphi0) / (m_r R omega^2) of the linear model (eq. 34).
 
 use serde::{Deserialize, Serialize};
 
@@ -90,6 +93,16 @@ impl Default for RivuletBalance {
     }
 }
 
+/// Which roots of h(phi0) count as the equilibrium.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum RootChoice {
+    /// Every root counts; exactly one may lie in the bracket.
+    #[default]
+    Unique,
+    /// Only roots with dh/dphi0 > 0 (positive rivulet stiffness) count; exactly one may remain.
+    StaticallyStable,
+}
+
 /// The frictionless equilibrium: the unique root of h(phi0) in a bracket.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrictionlessEquilibrium<C> {
@@ -101,6 +114,8 @@ pub struct FrictionlessEquilibrium<C> {
     pub bracket: (f64, f64),
     /// How the bracket is scanned.
     pub scan: RootScanParams,
+    /// Which roots count.
+    pub choice: RootChoice,
 }
 
 impl<C: AeroCoefficients> FrictionlessEquilibrium<C> {
@@ -125,7 +140,24 @@ impl<C: AeroCoefficients> FrictionlessEquilibrium<C> {
             balance,
             bracket,
             scan: RootScanParams::default(),
+            choice: RootChoice::Unique,
         })
+    }
+
+    /// The same solver counting only the roots chosen by `choice`.
+    pub fn with_choice(self, choice: RootChoice) -> Self {
+        Self { choice, ..self }
+    }
+
+    /// dh/dphi0 = -m_r g sin(phi0) + rho_a D U^2 C_m'(phi0), in N/m per radian.
+    ///
+    /// # Errors
+    /// [`AeroError::OutOfRange`] when `phi0` is outside the coefficient set.
+    pub fn torque_balance_slope(&self, wind_speed: f64, phi0: f64) -> Result<f64> {
+        let b = &self.balance;
+        let dc_m = self.coefficients.sample(phi0)?.moment.first;
+        Ok(-b.rivulet_mass * b.gravity * phi0.sin()
+            + b.air_density * b.diameter * wind_speed * wind_speed * dc_m)
     }
 
     /// h(phi0) = m_r g cos(phi0) + rho_a D U^2 C_m(phi0), in N/m.
@@ -143,12 +175,21 @@ impl<C: AeroCoefficients> FrictionlessEquilibrium<C> {
 impl<C: AeroCoefficients> EquilibriumAngle for FrictionlessEquilibrium<C> {
     fn phi0(&self, wind_speed: f64) -> Result<f64> {
         let (lo, hi) = self.bracket;
-        let roots = find_roots(
+        let mut roots = find_roots(
             |phi| self.torque_balance(wind_speed, phi),
             lo,
             hi,
             self.scan,
         )?;
+        if self.choice == RootChoice::StaticallyStable {
+            let mut kept = Vec::with_capacity(roots.len());
+            for root in roots {
+                if self.torque_balance_slope(wind_speed, root)? > 0.0 {
+                    kept.push(root);
+                }
+            }
+            roots = kept;
+        }
         const FUNCTION: &str = "m_r g cos(phi0) + rho_a D U^2 C_m(phi0)";
         match roots.as_slice() {
             [] => Err(AeroError::NoRoot {
@@ -167,9 +208,13 @@ impl<C: AeroCoefficients> EquilibriumAngle for FrictionlessEquilibrium<C> {
     }
     fn describe(&self) -> String {
         format!(
-            "frictionless equilibrium m_r g cos(phi0) + rho_a D U^2 C_m(phi0) = 0 in [{:.1}, {:.1}] deg, C_m from {}",
+            "frictionless equilibrium m_r g cos(phi0) + rho_a D U^2 C_m(phi0) = 0 in [{:.1}, {:.1}] deg{}, C_m from {}",
             self.bracket.0.to_degrees(),
             self.bracket.1.to_degrees(),
+            match self.choice {
+                RootChoice::Unique => "",
+                RootChoice::StaticallyStable => " (statically stable root)",
+            },
             self.coefficients.provenance().source
         )
     }

@@ -44,7 +44,7 @@ pub use coefficients::{
     AeroCoefficients, AnalyticCoefficients, CoefficientSample, FittedCoefficients,
 };
 pub use equilibrium::{
-    ConstantPhi0, EquilibriumAngle, FittedPhi0, FrictionlessEquilibrium, RivuletBalance,
+    ConstantPhi0, EquilibriumAngle, FittedPhi0, FrictionlessEquilibrium, RivuletBalance, RootChoice,
 };
 pub use error::{AeroError, Result};
 pub use fit::{Derivatives, FitMethod, FitReport, FittedCurve};

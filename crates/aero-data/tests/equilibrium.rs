@@ -4,7 +4,7 @@
 use aero_data::fit::FourierSeries;
 use aero_data::{
     AeroError, AnalyticCoefficients, EquilibriumAngle, FrictionlessEquilibrium, Provenance,
-    RivuletBalance,
+    RivuletBalance, RootChoice,
 };
 
 /// C_m = c sin(alpha): the balance m_r g cos(phi) + rho D U^2 c sin(phi) = 0 has the closed-form
@@ -42,9 +42,38 @@ fn no_root_and_several_roots_are_errors() {
     assert!(matches!(solver.phi0(10.0), Err(AeroError::NoRoot { .. })));
     // over a full turn the balance changes sign twice
     let solver = FrictionlessEquilibrium::new(sine_moment(0.2), balance, (-3.0, 3.0)).unwrap();
-    match solver.phi0(10.0) {
-        Err(AeroError::MultipleRoots { roots, .. }) => assert_eq!(roots.len(), 2),
+    let roots = match solver.phi0(10.0) {
+        Err(AeroError::MultipleRoots { roots, .. }) => roots,
         other => panic!("{other:?}"),
+    };
+    assert_eq!(roots.len(), 2);
+    // exactly one of them has a positive stiffness dh/dphi0 > 0, and that one is chosen
+    let stable = solver.with_choice(RootChoice::StaticallyStable);
+    let chosen = stable.phi0(10.0).unwrap();
+    assert!(roots.iter().any(|r| (r - chosen).abs() < 1e-12));
+    assert!(stable.torque_balance_slope(10.0, chosen).unwrap() > 0.0);
+    let other = roots.iter().find(|r| (*r - chosen).abs() > 1e-6).unwrap();
+    assert!(stable.torque_balance_slope(10.0, *other).unwrap() < 0.0);
+}
+
+#[test]
+fn slope_of_the_balance_matches_finite_differences() {
+    let solver = FrictionlessEquilibrium::new(
+        AnalyticCoefficients::test_set(),
+        RivuletBalance::default(),
+        (0.0, 3.0),
+    )
+    .unwrap();
+    for phi in [0.3, 0.9, 2.0] {
+        let h = 1e-6;
+        let fd = (solver.torque_balance(11.0, phi + h).unwrap()
+            - solver.torque_balance(11.0, phi - h).unwrap())
+            / (2.0 * h);
+        let slope = solver.torque_balance_slope(11.0, phi).unwrap();
+        assert!(
+            (fd - slope).abs() < 1e-6 * (1.0 + slope.abs()),
+            "{fd} vs {slope}"
+        );
     }
 }
 

@@ -2,9 +2,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use aero_data::roots::RootScanParams;
-use aero_data::{
-    AnalyticCoefficients, ConstantPhi0, FrictionlessEquilibrium, RivuletBalance,
-};
+use aero_data::{AnalyticCoefficients, ConstantPhi0, FrictionlessEquilibrium, RivuletBalance};
 use cable_linear::{
     CableParams, Deviation, LinearError, OperatingPoint, StabilityProblem, linear_history,
     stability_boundaries, sweep_speed_angle, sweep_speed_radius,

@@ -1,0 +1,24 @@
+//! Atomic output: every file is written to a temporary sibling and renamed into place, so an
+//! interrupted run never leaves a truncated file behind.
+
+use std::path::Path;
+
+use crate::XtaskError;
+
+/// Write `contents` to `path` atomically, creating parent folders.
+pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), XtaskError> {
+    let fail = |source| XtaskError::Write {
+        path: path.to_owned(),
+        source,
+    };
+    if let Some(parent) = path.parent() {
+        std::fs::create_dir_all(parent).map_err(fail)?;
+    }
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let temporary = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    std::fs::write(&temporary, contents).map_err(fail)?;
+    std::fs::rename(&temporary, path).map_err(fail)
+}

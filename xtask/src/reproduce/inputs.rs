@@ -1,0 +1,113 @@
+//! The inputs of a reproduction: coefficient set, equilibrium rule, grid resolution, revision.
+
+use std::path::Path;
+
+use aero_data::{
+    AeroCoefficients, CoefficientTable, EquilibriumAngle, FitMethod, FittedCoefficients,
+    FrictionlessEquilibrium, Phi0Table, RivuletBalance, RootChoice,
+};
+use cable_linear::CableParams;
+
+use crate::XtaskError;
+
+/// Where phi0(U) comes from: a user's table, fitted, or the frictionless equilibrium of the
+/// coefficient set in use.
+pub struct Phi0Rule(Box<dyn EquilibriumAngle>);
+
+impl Phi0Rule {
+    /// As a trait object.
+    pub fn rule(&self) -> &dyn EquilibriumAngle {
+        self.0.as_ref()
+    }
+}
+
+/// Everything the figures read.
+pub struct Inputs {
+    /// The coefficient set, when one is available.
+    pub coefficients: Option<FittedCoefficients>,
+    /// The table behind it.
+    pub table: Option<CoefficientTable>,
+    /// The equilibrium rule, when one is available.
+    pub phi0: Option<Phi0Rule>,
+    /// The phi0 table, when given.
+    pub phi0_table: Option<Phi0Table>,
+    /// Where the coefficients came from (for the report).
+    pub coefficient_origin: String,
+    /// Coarse grids.
+    pub quick: bool,
+    /// `git describe` of the working tree, or "unknown".
+    pub revision: String,
+}
+
+/// The fit used for coefficient tables in the reproduction.
+pub const FIT: FitMethod = FitMethod::CubicSpline { smoothing: 0.0 };
+
+impl Inputs {
+    /// Load the user's tables (if any).
+    pub fn load(aero: Option<&Path>, phi0: Option<&Path>, quick: bool) -> Result<Self, XtaskError> {
+        let table = aero.map(CoefficientTable::from_path).transpose()?;
+        let coefficients = table.as_ref().map(|t| t.fit(FIT)).transpose()?;
+        let phi0_table = phi0.map(Phi0Table::from_path).transpose()?;
+        let rule = match (&phi0_table, &coefficients) {
+            (Some(t), _) => Some(Phi0Rule(Box::new(t.fit(FitMethod::default())?))),
+            (None, Some(c)) => {
+                let (lo, hi) = c.alpha_range();
+                let bracket = (lo.max(0.0), hi.min(std::f64::consts::PI));
+                let balance = RivuletBalance {
+                    rivulet_mass: CableParams::light().rivulet_mass,
+                    air_density: CableParams::light().air_density,
+                    diameter: CableParams::light().diameter,
+                    gravity: CableParams::light().gravity,
+                };
+                Some(Phi0Rule(Box::new(
+                    FrictionlessEquilibrium::new(c.clone(), balance, bracket)?
+                        .with_choice(RootChoice::StaticallyStable),
+                )))
+            }
+            (None, None) => None,
+        };
+        let coefficient_origin = match (aero, &table) {
+            (Some(path), Some(t)) => {
+                format!(
+                    "user table {} (source: {}; method: {})",
+                    path.display(),
+                    t.provenance.source,
+                    t.provenance.method
+                )
+            }
+            _ => "none: the default set (vortex method, issue 3) does not exist yet".into(),
+        };
+        Ok(Self {
+            coefficients,
+            table,
+            phi0: rule,
+            phi0_table,
+            coefficient_origin,
+            quick,
+            revision: revision(),
+        })
+    }
+
+    /// Choose between the full and the quick resolution.
+    pub fn pick(&self, full: usize, quick: usize) -> usize {
+        if self.quick { quick } else { full }
+    }
+}
+
+fn revision() -> String {
+    let run = |args: &[&str]| {
+        std::process::Command::new("git")
+            .args(args)
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_owned())
+    };
+    match run(&["rev-parse", "--short=12", "HEAD"]) {
+        Some(head) => {
+            let dirty = run(&["status", "--porcelain"]).is_some_and(|s| !s.is_empty());
+            if dirty { format!("{head}-dirty") } else { head }
+        }
+        None => "unknown".into(),
+    }
+}

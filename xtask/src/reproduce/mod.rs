@@ -1,0 +1,106 @@
+//! `cargo xtask reproduce`: the paper's results as data (CSV + JSON sidecar) and a report.
+//!
+//! Every figure of the paper with results (3-15, 17-25) has an entry in [`figures::FIGURES`].
+//! Each entry either computes its data from the project's crates or states why it cannot yet
+//! (the wind-tunnel data of Figs 3-4 are not available, MODEL_NOTES.md section 3; the vortex and
+//! coupled results need the `vortex2d` and `cable-coupled` crates). `report.md` lists every
+//! figure and every numerical claim of the text with our number or the reason there is none.
+//!
+//! Options: `--out DIR` (default `target/reproduce`), `--fig N` (repeatable), `--list`, `--quick`
+//! (coarse grids, for CI), `--aero FILE` and `--phi0 FILE` (users' tables in the formats of
+//! `aero-data`). Outputs are written atomically; bad input exits with code 2.
+
+mod figures;
+mod inputs;
+mod report;
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use crate::XtaskError;
+use crate::case::CaseError;
+use crate::output::write_atomic;
+
+/// Arguments of `reproduce`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Output folder.
+    #[arg(long, default_value = "target/reproduce")]
+    out: PathBuf,
+    /// Only these figures (repeatable): a figure number, or `map` for the (U, phi0) map.
+    #[arg(long = "fig")]
+    figures: Vec<String>,
+    /// List the figures and exit.
+    #[arg(long)]
+    list: bool,
+    /// Coarse grids and short runs (a smoke test).
+    #[arg(long)]
+    quick: bool,
+    /// A coefficient table (CSV or JSON) replacing the default set.
+    #[arg(long)]
+    aero: Option<PathBuf>,
+    /// A phi0(U) table (CSV or JSON) replacing the frictionless equilibrium.
+    #[arg(long)]
+    phi0: Option<PathBuf>,
+}
+
+/// What one figure produced.
+#[derive(Default)]
+pub struct FigureOutcome {
+    /// The figure's id (its number in the paper, or a name for results beyond it).
+    pub id: &'static str,
+    /// Its title.
+    pub title: &'static str,
+    /// Files written, relative to the output folder.
+    pub files: Vec<String>,
+    /// One line per result, for the report.
+    pub findings: Vec<String>,
+    /// Why nothing (or only part) could be computed, if so.
+    pub missing: Option<String>,
+    /// Wall time, s.
+    pub seconds: f64,
+}
+
+/// Run the command.
+pub fn run(args: &Args) -> Result<(), XtaskError> {
+    if args.list {
+        #[allow(clippy::print_stdout)] // the command's output
+        for figure in figures::FIGURES {
+            println!("{:>4}  {}", figure.id, figure.title);
+        }
+        return Ok(());
+    }
+    for id in &args.figures {
+        if !figures::FIGURES.iter().any(|f| f.id == id) {
+            return Err(CaseError::UnknownFigure { id: id.clone() }.into());
+        }
+    }
+    let inputs = inputs::Inputs::load(args.aero.as_deref(), args.phi0.as_deref(), args.quick)?;
+    let selected: Vec<_> = figures::FIGURES
+        .iter()
+        .filter(|f| args.figures.is_empty() || args.figures.iter().any(|id| id == f.id))
+        .collect();
+    let mut outcomes = Vec::new();
+    for figure in selected {
+        let start = Instant::now();
+        eprintln!("{:>4}: {}", figure.id, figure.title);
+        let mut outcome = (figure.compute)(&inputs, &args.out)?;
+        outcome.id = figure.id;
+        outcome.title = figure.title;
+        outcome.seconds = start.elapsed().as_secs_f64();
+        outcomes.push(outcome);
+    }
+    let text = report::render(&inputs, &outcomes);
+    write_atomic(&args.out.join("report.md"), text.as_bytes())?;
+    eprintln!("\nwall time per figure:");
+    for o in &outcomes {
+        let note = if o.missing.is_some() {
+            " (not computed)"
+        } else {
+            ""
+        };
+        eprintln!("  {:>4}: {:8.3} s{note}", o.id, o.seconds);
+    }
+    eprintln!("report: {}", args.out.join("report.md").display());
+    Ok(())
+}

@@ -1,0 +1,160 @@
+//! `cargo xtask reproduce`: runs without data, runs on a user's table, is deterministic, and
+//! rejects bad input with exit code 2.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn xtask(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_xtask"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("xtask-reproduce-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The analytic test set of aero-data tabulated on a 2-degree grid: closed-form, not data.
+fn test_table(dir: &Path) -> PathBuf {
+    use aero_data::{AeroCoefficients, AnalyticCoefficients, AngleUnit, CoefficientTable};
+    let exact = AnalyticCoefficients::test_set();
+    let alpha: Vec<f64> = (0..=90).map(|i| (2.0 * i as f64).to_radians()).collect();
+    let s: Vec<_> = alpha.iter().map(|&a| exact.sample(a).unwrap()).collect();
+    let table = CoefficientTable::new(
+        exact.provenance,
+        alpha,
+        s.iter().map(|c| c.lift.value).collect(),
+        s.iter().map(|c| c.drag.value).collect(),
+        s.iter().map(|c| c.moment.value).collect(),
+    )
+    .unwrap();
+    let path = dir.join("test-set.csv");
+    std::fs::write(&path, table.to_csv_string(AngleUnit::Deg)).unwrap();
+    path
+}
+
+#[test]
+fn without_data_it_writes_a_report_saying_what_is_missing() {
+    let out = scratch("none");
+    let run = xtask(&["reproduce", "--quick", "--out", out.to_str().unwrap()]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("| 5 |") && report.contains("not computed"));
+    assert!(report.contains("MODEL_NOTES.md section 3"));
+    assert!(!out.join("fig5_map.csv").exists());
+}
+
+#[test]
+fn with_a_table_it_computes_the_linear_figures_deterministically() {
+    let out = scratch("table");
+    let table = test_table(&out);
+    let args = |dir: &str| {
+        vec![
+            "reproduce".to_owned(),
+            "--quick".into(),
+            "--aero".into(),
+            table.display().to_string(),
+            "--out".into(),
+            dir.to_owned(),
+        ]
+    };
+    let first = out.join("first");
+    let second = out.join("second");
+    for dir in [&first, &second] {
+        let a = args(dir.to_str().unwrap());
+        let run = xtask(&a.iter().map(String::as_str).collect::<Vec<_>>());
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+    }
+    for name in [
+        "fig3_fit.csv",
+        "fig4_phi0.csv",
+        "fig5_map.csv",
+        "fig7a_map.csv",
+        "fig13_history.csv",
+        "fig14_map.csv",
+        "map_rc0mm.csv",
+    ] {
+        let a = std::fs::read_to_string(first.join(name)).unwrap();
+        let b = std::fs::read_to_string(second.join(name)).unwrap();
+        assert_eq!(a, b, "{name} differs between runs");
+        let mut lines = a.lines();
+        let columns = lines.next().unwrap().split(',').count();
+        let mut rows = 0;
+        for line in lines {
+            let values: Vec<f64> = line.split(',').map(|v| v.parse().unwrap()).collect();
+            assert_eq!(values.len(), columns, "{name}");
+            rows += 1;
+        }
+        assert!(rows > 3, "{name} has {rows} rows");
+        let sidecar = first.join(format!("{}.json", name.split('_').next().unwrap()));
+        if sidecar.exists() {
+            let json: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(&sidecar).unwrap()).unwrap();
+            assert!(json["code_revision"].is_string());
+        }
+    }
+    let report = std::fs::read_to_string(first.join("report.md")).unwrap();
+    assert!(
+        report.contains("NOT data") || report.contains("not measured data"),
+        "provenance shown"
+    );
+    // no temporary files are left behind
+    assert!(
+        std::fs::read_dir(&first).unwrap().all(|e| !e
+            .unwrap()
+            .file_name()
+            .to_string_lossy()
+            .ends_with(".tmp"))
+    );
+}
+
+#[test]
+fn bad_input_exits_with_code_2() {
+    let out = scratch("bad");
+    let o = out.to_str().unwrap();
+    assert_eq!(
+        xtask(&["reproduce", "--fig", "99", "--out", o])
+            .status
+            .code(),
+        Some(2)
+    );
+    assert_eq!(
+        xtask(&["reproduce", "--aero", "/no/such/table.csv", "--out", o])
+            .status
+            .code(),
+        Some(2)
+    );
+    std::fs::write(
+        out.join("bad.csv"),
+        "# source: t\nalpha_deg,C_l,C_d,C_m\n1,0,1,0\n",
+    )
+    .unwrap();
+    let run = xtask(&[
+        "reproduce",
+        "--aero",
+        out.join("bad.csv").to_str().unwrap(),
+        "--out",
+        o,
+    ]);
+    assert_eq!(run.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&run.stderr).contains("bad.csv"));
+    assert_eq!(
+        xtask(&["reproduce", "--no-such-flag"]).status.code(),
+        Some(2)
+    );
+    let list = xtask(&["reproduce", "--list"]);
+    assert!(String::from_utf8_lossy(&list.stdout).contains("map"));
+}
