@@ -1,7 +1,7 @@
 //! `cargo xtask`: the project's commands, one module each.
 //!
 //! * `linear --case FILE.toml [--json]`: one linear stability analysis ([`linear`]);
-//! * `bench`: the criterion benchmarks, summarised as analyses per second ([`bench`]);
+//! * `bench`: the criterion benchmarks, summarised as analyses per second ([`mod@bench`]);
 //! * `reproduce`: the paper's results as data and a report ([`reproduce`]).
 //!
 //! Exit codes: 0 success, 2 bad input (unreadable or invalid files, unknown options), 1 any

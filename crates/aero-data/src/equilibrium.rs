@@ -14,7 +14,7 @@
 //!   solved in a given bracket; no root or several roots there are typed errors. Optionally only
 //!   the statically stable roots count ([`RootChoice::StaticallyStable`]): those with
 //!   dh/dphi0 = -m_r g sin(phi0) + rho_a D U^2 C_m'(phi0) > 0, which is exactly a positive
-//!   rivulet stiffness G_k[3,3] = (dh/dphi0) / (m_r R omega^2) of the linear model (eq. 34).
+//!   rivulet stiffness `G_k[3,3]` = (dh/dphi0) / (m_r R omega^2) of the linear model (eq. 34).
 
 use serde::{Deserialize, Serialize};
 
