@@ -1,0 +1,44 @@
+//! # vortex2d
+//!
+//! The sub-critical discrete-vortex model of Section 4 of Burton, Cao, Tucker and Wang, "On the
+//! stability of stay cables under light wind and rain conditions": the flow round a circular
+//! cylinder with a rivulet, represented by the conformal map of eq. (41), with point vortices and
+//! their images (eqs. 42-43), boundary-layer separation by Thwaites' method and the rivulet
+//! heuristic (46)-(47), nascent vortices of strength (44), convection by (45), sheet cutting and
+//! coalescence (Fig. 16), and the loads.
+//!
+//! * [`RivuletMap`]: the map f, its validity check and the body contour;
+//! * [`kernel`]: the velocity sums (singular on the surface, desingularised for convection);
+//! * [`separation`]: stagnation point, Thwaites, the upper-point heuristic;
+//! * [`loads`]: the impulse force, the contour integrals M_1, M_2, the Munk moment;
+//! * [`VortexSimulation::step`]: one step, separate from the [`driver`] that runs and averages.
+//!
+//! Everything is SI: R in m, velocities in m/s, time in s, loads per unit length.
+//!
+//! ```
+//! use num_complex::Complex64;
+//! use vortex2d::{RivuletMap, VortexParams, VortexSimulation, driver};
+//!
+//! let map = RivuletMap::new(0.09, 0.0, 0.0)?; // the plain cylinder, R = 0.09 m
+//! let mut sim = VortexSimulation::new(VortexParams::plain_cylinder(), map, 1.293, 10.5)?;
+//! let records = driver::run_fixed(&mut sim, Complex64::new(10.5, 0.0), 1.293, 50, |_| {})?;
+//! assert_eq!(records.len(), 50);
+//! assert!(sim.vortices().len() > 50); // two nascent vortices a step, few removed so early
+//! # Ok::<(), vortex2d::VortexError>(())
+//! ```
+
+pub mod driver;
+pub mod error;
+pub mod kernel;
+pub mod loads;
+pub mod map;
+pub mod params;
+pub mod separation;
+pub mod simulation;
+pub mod surface;
+
+pub use error::{Result, VortexError};
+pub use map::RivuletMap;
+pub use params::VortexParams;
+pub use separation::{Separation, UpperSeparation};
+pub use simulation::{Side, StepLoads, StepOutput, Vortex, VortexKind, VortexSimulation};

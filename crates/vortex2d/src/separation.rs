@@ -1,0 +1,190 @@
+//! Boundary-layer separation on the circle: the front stagnation point, Thwaites' method on each
+//! side, and the rivulet heuristic of eqs. (46)-(47) for the upper point.
+//!
+//! **Thwaites' method.** Marching from the front stagnation point along a side with edge velocity
+//! u_e(s) = |u_theta| and arc length s,
+//!
+//!   theta_m^2 = 0.45 nu u_e^-6 integral_0^s u_e^5 ds,   lambda = theta_m^2 (du_e/ds) / nu,
+//!
+//! and the boundary layer separates where lambda first falls below -0.09. nu cancels, so the point
+//! does not depend on the Reynolds number; with s = R psi, lambda = 0.45 u_e^-6 (int u_e^5 dpsi)
+//! du_e/dpsi. For u_e = 2 U sin(psi) separation is at psi = 103.1 degrees, and lambda -> 0.075 at the
+//! stagnation point. The integral is accumulated by the trapezoidal rule on steps of 2 pi / N and
+//! du_e/dpsi is the analytic derivative of the surface velocity; the crossing is interpolated
+//! linearly. If u_e falls back to zero before lambda reaches -0.09 (another stagnation point), the
+//! layer separates there.
+//!
+//! **Angles.** theta is the polar angle of the circle plane (counter-clockwise from +x). The
+//! separation angles zeta of the paper are measured from the upwind direction of the relative wind
+//! theta_up = arg(U) + pi: clockwise over the upper side (like the rivulet angle phi), counter-
+//! clockwise over the lower side. The lower point zeta_+ is Thwaites'; the upper point is
+//! Thwaites' zeta_T, or with the rivulet heuristic (46)-(47)
+//!
+//!   zeta_- = min(zeta_0, zeta_T),   zeta_0 = pi/4 + |phi* - phi|,
+//!
+//! with phi the rivulet angle measured like zeta from the upwind direction.
+//!
+//! **Front stagnation point.** The zero of u_theta where it increases through zero (the flow
+//! divides there), nearest to theta_up, located on the N-point grid and refined by Brent's method.
+
+use std::f64::consts::{FRAC_PI_4, PI, TAU};
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Result, VortexError};
+use crate::surface::SurfaceFlow;
+
+/// How the upper separation point is found.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum UpperSeparation {
+    /// Thwaites' method, ignoring the rivulet (the plain cylinder).
+    Thwaites,
+    /// The rivulet heuristic of eqs. (46)-(47) with parameter phi* (radians).
+    RivuletHeuristic {
+        /// phi*, radians (the paper: 35 degrees).
+        phi_star: f64,
+    },
+}
+
+/// Where the boundary layers separate at one instant (all zero when shedding is off).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Separation {
+    /// Polar angle of the front stagnation point, radians.
+    pub stagnation: f64,
+    /// Polar angle of the lower separation point zeta_+, radians.
+    pub lower: f64,
+    /// Polar angle of the upper separation point zeta_-, radians.
+    pub upper: f64,
+    /// zeta_+ from the upwind direction (counter-clockwise), radians.
+    pub zeta_plus: f64,
+    /// zeta_- from the upwind direction (clockwise), radians.
+    pub zeta_minus: f64,
+    /// Thwaites' upper point zeta_T from the upwind direction (clockwise), radians.
+    pub zeta_thwaites: f64,
+}
+
+/// Wrap an angle into (-pi, pi].
+pub fn wrap(angle: f64) -> f64 {
+    let a = angle.rem_euclid(TAU);
+    if a > PI { a - TAU } else { a }
+}
+
+/// The front stagnation point: the diverging zero of u_theta nearest to `upwind`.
+///
+/// # Errors
+/// [`VortexError::NoStagnationPoint`] if u_theta has no increasing zero crossing.
+pub fn stagnation_point(
+    flow: &SurfaceFlow<'_>,
+    upwind: f64,
+    points: usize,
+    time: f64,
+) -> Result<f64> {
+    let h = TAU / points as f64;
+    let u = |theta: f64| flow.tangential(theta).0;
+    let mut best: Option<(f64, f64, f64)> = None; // (distance, a, b)
+    let mut theta_a = upwind - PI;
+    let mut u_a = u(theta_a);
+    for k in 1..=points {
+        let theta_b = upwind - PI + h * k as f64;
+        let u_b = u(theta_b);
+        if u_a <= 0.0 && u_b > 0.0 {
+            let distance = wrap(0.5 * (theta_a + theta_b) - upwind).abs();
+            if best.is_none_or(|(d, _, _)| distance < d) {
+                best = Some((distance, theta_a, theta_b));
+            }
+        }
+        theta_a = theta_b;
+        u_a = u_b;
+    }
+    let (_, a, b) = best.ok_or(VortexError::NoStagnationPoint { time })?;
+    let mut convergency = roots::SimpleConvergency {
+        eps: 1e-13,
+        max_iter: 100,
+    };
+    Ok(roots::find_root_brent(a, b, u, &mut convergency).unwrap_or(0.5 * (a + b)))
+}
+
+/// Thwaites' march from `stagnation` along one side (`direction` +1: increasing theta, the lower
+/// side for wind along +x; -1: the upper side). Returns the angle psi from the stagnation point.
+pub fn thwaites_march(
+    flow: &SurfaceFlow<'_>,
+    stagnation: f64,
+    direction: f64,
+    points: usize,
+    lambda_separation: f64,
+) -> Option<f64> {
+    let h = TAU / points as f64;
+    let edge = |psi: f64| {
+        let (u, du) = flow.tangential(stagnation + direction * psi);
+        (direction * u, du)
+    };
+    let mut integral = 0.0;
+    let (mut u_prev, _) = edge(0.0);
+    let mut lambda_prev = 0.075;
+    for k in 1..=points / 2 {
+        let psi = h * k as f64;
+        let (u, du) = edge(psi);
+        if u <= 0.0 {
+            // the edge velocity falls back to zero: the layer separates at that stagnation point
+            return Some(psi - h * u / (u - u_prev));
+        }
+        integral += 0.5 * h * (u_prev.powi(5) + u.powi(5));
+        let lambda = 0.45 * integral * du / u.powi(6);
+        if lambda < lambda_separation {
+            let t = (lambda_prev - lambda_separation) / (lambda_prev - lambda);
+            return Some(psi - h + t * h);
+        }
+        u_prev = u;
+        lambda_prev = lambda;
+    }
+    None
+}
+
+/// Both separation points at one instant.
+///
+/// `rivulet_angle` is phi (clockwise from the upwind direction of the relative wind), used only
+/// by the heuristic.
+///
+/// # Errors
+/// [`VortexError::NoStagnationPoint`], [`VortexError::NoSeparation`].
+pub fn separation_points(
+    flow: &SurfaceFlow<'_>,
+    upper_rule: UpperSeparation,
+    rivulet_angle: f64,
+    points: usize,
+    lambda_separation: f64,
+    time: f64,
+) -> Result<Separation> {
+    let upwind = flow.incident.arg() + PI;
+    let stagnation = stagnation_point(flow, upwind, points, time)?;
+    let lower_psi = thwaites_march(flow, stagnation, 1.0, points, lambda_separation).ok_or(
+        VortexError::NoSeparation {
+            side: "lower",
+            time,
+        },
+    )?;
+    let upper_psi = thwaites_march(flow, stagnation, -1.0, points, lambda_separation).ok_or(
+        VortexError::NoSeparation {
+            side: "upper",
+            time,
+        },
+    )?;
+    let lower = stagnation + lower_psi;
+    let thwaites_upper = stagnation - upper_psi;
+    let zeta_thwaites = wrap(upwind - thwaites_upper);
+    let zeta_minus = match upper_rule {
+        UpperSeparation::Thwaites => zeta_thwaites,
+        UpperSeparation::RivuletHeuristic { phi_star } => {
+            let zeta_0 = FRAC_PI_4 + (phi_star - rivulet_angle).abs();
+            zeta_0.min(zeta_thwaites)
+        }
+    };
+    Ok(Separation {
+        stagnation,
+        lower,
+        upper: upwind - zeta_minus,
+        zeta_plus: wrap(lower - upwind),
+        zeta_minus,
+        zeta_thwaites,
+    })
+}

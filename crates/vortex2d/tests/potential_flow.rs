@@ -1,0 +1,164 @@
+//! Potential-flow checks: the map, d'Alembert, the Munk moment, the surface velocity, Thwaites.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use std::f64::consts::PI;
+
+use num_complex::Complex64;
+use vortex2d::kernel::VortexSet;
+use vortex2d::loads::{contour_integrals, munk_moment};
+use vortex2d::separation::{stagnation_point, thwaites_march};
+use vortex2d::surface::{Quadrature, SurfaceFlow};
+use vortex2d::{RivuletMap, VortexError};
+
+const R: f64 = 0.09;
+
+#[test]
+fn map_geometry_and_validity() {
+    let map = RivuletMap::new(R, 0.2, 40f64.to_radians()).unwrap();
+    let direction = Complex64::from_polar(1.0, PI - 40f64.to_radians());
+    // the rivulet tip stands h_r R off the circle in the direction of phi
+    let tip = map.f(direction * R);
+    assert!((tip - direction * (1.2 * R)).norm() < 1e-14);
+    for z in map.critical_points() {
+        assert!(z.norm() < R && map.df(z).norm() < 1e-12);
+    }
+    assert!(map.pole().norm() < R);
+    // f' by finite differences
+    let z = Complex64::new(0.03, 0.11);
+    let h = 1e-7;
+    let fd = (map.f(z + h) - map.f(z - h)) / (2.0 * h);
+    assert!((fd - map.df(z)).norm() < 1e-7);
+    // b + sqrt(a h_r) >= 1 puts a zero of f' on or outside the circle
+    assert!(matches!(
+        RivuletMap::new(R, 0.25, 0.5),
+        Err(VortexError::InvalidMap { .. })
+    ));
+    assert!(matches!(
+        RivuletMap::new(R, -0.1, 0.5),
+        Err(VortexError::InvalidParameter { .. })
+    ));
+    assert_eq!(RivuletMap::new(R, 0.0, 1.0).unwrap().f(z), z);
+    assert_eq!(map.contour(64).len(), 64);
+}
+
+#[test]
+fn dalembert_and_munk_without_vortices() {
+    let none = VortexSet::default();
+    // The trapezoidal rule converges like (b + sqrt(a h_r))^N: the zeros of f' approach the circle.
+    let quadrature = Quadrature::new(R, 2048);
+    let rho = 1.293;
+    for (h_r, phi_deg) in [
+        (0.0, 0.0),
+        (0.1, 45.0),
+        (0.2, 40.0),
+        (0.2, 100.0),
+        (0.22, 10.0),
+    ] {
+        let map = RivuletMap::new(R, h_r, f64::to_radians(phi_deg)).unwrap();
+        for wind in [Complex64::new(10.5, 0.0), Complex64::from_polar(8.0, 0.3)] {
+            let flow = SurfaceFlow {
+                radius: R,
+                incident: wind,
+                vortices: &none,
+            };
+            let c = contour_integrals(&map, &flow, &quadrature);
+            let scale = rho * wind.norm_sqr() * R;
+            assert!(
+                (c.blasius * rho).norm() < 1e-10 * scale,
+                "d'Alembert h_r {h_r} phi {phi_deg}: {}",
+                c.blasius
+            );
+            let munk = munk_moment(&map, wind, rho);
+            assert!(
+                (-rho * c.m1 - munk).abs() < 1e-10 * scale * R,
+                "h_r {h_r}: {} vs {munk}",
+                -rho * c.m1
+            );
+            assert!(c.bound_circulation.abs() < 1e-12 * wind.norm() * R);
+        }
+    }
+    // the plain cylinder has no moment; the rivulet at 45 degrees the largest
+    let m = |phi: f64| {
+        munk_moment(
+            &RivuletMap::new(R, 0.2, phi).unwrap(),
+            Complex64::new(10.0, 0.0),
+            rho,
+        )
+    };
+    assert!(m(0.0).abs() < 1e-12 && (m(PI / 4.0).abs() - m(PI / 8.0).abs()) > 0.0);
+}
+
+#[test]
+fn surface_velocity_of_the_plain_cylinder() {
+    let none = VortexSet::default();
+    let u = 7.0;
+    let flow = SurfaceFlow {
+        radius: R,
+        incident: Complex64::new(u, 0.0),
+        vortices: &none,
+    };
+    for k in 0..36 {
+        let theta = 2.0 * PI * k as f64 / 36.0;
+        let (ut, dut) = flow.tangential(theta);
+        assert!((ut + 2.0 * u * theta.sin()).abs() < 1e-12, "{theta}");
+        assert!((dut + 2.0 * u * theta.cos()).abs() < 1e-12);
+    }
+}
+
+/// lambda(psi) for u_e = 2 U sin(psi), in closed form: 0.45 cos(psi) I(psi) / sin^6(psi).
+fn exact_lambda(psi: f64) -> f64 {
+    let c = psi.cos();
+    let integral = -c + 2.0 / 3.0 * c.powi(3) - c.powi(5) / 5.0 + 8.0 / 15.0;
+    0.45 * c * integral / psi.sin().powi(6)
+}
+
+#[test]
+fn thwaites_separates_at_103_1_degrees_in_potential_flow() {
+    // reference: the root of the closed form, by bisection
+    let (mut lo, mut hi) = (1.6f64, 2.0f64);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if exact_lambda(mid) > -0.09 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let exact = lo.to_degrees();
+    assert!((exact - 103.1).abs() < 0.05, "closed form gives {exact}");
+    assert!(
+        (exact_lambda(0.05) - 0.075).abs() < 2e-3,
+        "{}",
+        exact_lambda(0.05)
+    );
+    let none = VortexSet::default();
+    for wind in [Complex64::new(10.0, 0.0), Complex64::from_polar(3.0, 1.0)] {
+        let flow = SurfaceFlow {
+            radius: R,
+            incident: wind,
+            vortices: &none,
+        };
+        let stagnation = stagnation_point(&flow, wind.arg() + PI, 720, 0.0).unwrap();
+        assert!((stagnation - (wind.arg() + PI)).abs() < 1e-10);
+        for direction in [1.0, -1.0] {
+            let psi = thwaites_march(&flow, stagnation, direction, 720, -0.09)
+                .unwrap()
+                .to_degrees();
+            assert!((psi - exact).abs() < 0.05, "march: {psi} vs {exact}");
+        }
+    }
+    // coarser marches converge to it
+    let flow = SurfaceFlow {
+        radius: R,
+        incident: Complex64::new(1.0, 0.0),
+        vortices: &none,
+    };
+    let error = |n| {
+        (thwaites_march(&flow, PI, 1.0, n, -0.09)
+            .unwrap()
+            .to_degrees()
+            - exact)
+            .abs()
+    };
+    assert!(error(90) > error(360) && error(360) > error(1440));
+}
