@@ -67,4 +67,15 @@ fn sweep_with_frictionless_equilibrium_from_a_fitted_table() {
     // a constant angle outside the table is an error, not an extrapolation
     let outside = ConstantPhi0(2.5);
     assert!(sweep_speed_radius(&problem, &outside, &speeds, &[0.0]).is_err());
+    // speeds where the rivulet has no equilibrium are skipped, their points NaN
+    let nowhere =
+        FrictionlessEquilibrium::new(&fitted, RivuletBalance::default(), (1.7, 1.9)).unwrap();
+    let skipped = sweep_speed_radius(&problem, &nowhere, &speeds, &[0.0]).unwrap();
+    assert_eq!(skipped.skipped.len(), 3);
+    assert!(
+        skipped.skipped[0].1.contains("no root"),
+        "{}",
+        skipped.skipped[0].1
+    );
+    assert!(skipped.points.iter().all(|p| p.stability_index.is_nan()));
 }

@@ -2,11 +2,13 @@
 //!
 //! * `linear --case FILE.toml [--json]`: one linear stability analysis ([`linear`]);
 //! * `bench`: the criterion benchmarks, summarised as analyses per second ([`mod@bench`]);
-//! * `reproduce`: the paper's results as data and a report ([`reproduce`]).
+//! * `reproduce`: the paper's results as data and a report ([`reproduce`]);
+//! * `aero-from-vortex`: the default coefficient set from the vortex method ([`aero_from_vortex`]).
 //!
 //! Exit codes: 0 success, 2 bad input (unreadable or invalid files, unknown options), 1 any
 //! other failure.
 
+mod aero_from_vortex;
 mod bench;
 mod case;
 mod linear;
@@ -32,6 +34,8 @@ enum Command {
     Bench(bench::Args),
     /// Regenerate the paper's results as data and a report.
     Reproduce(reproduce::Args),
+    /// Compute the default coefficient set with the vortex method and write it.
+    AeroFromVortex(aero_from_vortex::Args),
 }
 
 /// Errors of the commands, split by exit code.
@@ -71,6 +75,7 @@ fn main() -> ExitCode {
         Command::Linear(args) => linear::run(&args),
         Command::Bench(args) => bench::run(&args),
         Command::Reproduce(args) => reproduce::run(&args),
+        Command::AeroFromVortex(args) => aero_from_vortex::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -22,3 +22,23 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), XtaskError> {
     std::fs::write(&temporary, contents).map_err(fail)?;
     std::fs::rename(&temporary, path).map_err(fail)
 }
+
+/// The code revision: `git rev-parse --short=12 HEAD`, with `-dirty` for local changes, or
+/// "unknown" outside a git checkout.
+pub fn revision() -> String {
+    let run = |args: &[&str]| {
+        std::process::Command::new("git")
+            .args(args)
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_owned())
+    };
+    match run(&["rev-parse", "--short=12", "HEAD"]) {
+        Some(head) => {
+            let dirty = run(&["status", "--porcelain"]).is_some_and(|s| !s.is_empty());
+            if dirty { format!("{head}-dirty") } else { head }
+        }
+        None => "unknown".into(),
+    }
+}

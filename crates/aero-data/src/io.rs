@@ -262,6 +262,15 @@ fn scaled(values: &[f64], factor: f64) -> Vec<f64> {
     values.iter().map(|v| v * factor).collect()
 }
 
+/// An angle converted for writing: degrees are rounded to 1e-9 so that 30 degrees written from
+/// radians reads 30, not 29.999999999999996.
+fn angle_out(radians: f64, unit: AngleUnit) -> f64 {
+    match unit {
+        AngleUnit::Deg => (radians.to_degrees() * 1e9).round() / 1e9,
+        AngleUnit::Rad => radians,
+    }
+}
+
 fn to_json<T: Serialize>(value: &T) -> String {
     // Serialising plain structs of strings and finite numbers cannot fail.
     serde_json::to_string_pretty(value).unwrap_or_default()
@@ -326,11 +335,10 @@ impl CoefficientTable {
     pub fn to_csv_string(&self, unit: AngleUnit) -> String {
         let mut out = self.provenance.to_comment_lines();
         out.push_str(&format!("alpha_{},C_l,C_d,C_m\n", unit.suffix()));
-        let factor = 1.0 / unit.to_radians();
         for i in 0..self.alpha().len() {
             out.push_str(&format!(
                 "{},{},{},{}\n",
-                self.alpha()[i] * factor,
+                angle_out(self.alpha()[i], unit),
                 self.lift()[i],
                 self.drag()[i],
                 self.moment()[i]
@@ -400,9 +408,8 @@ impl Phi0Table {
     pub fn to_csv_string(&self, unit: AngleUnit) -> String {
         let mut out = self.provenance.to_comment_lines();
         out.push_str(&format!("U_mps,phi0_{}\n", unit.suffix()));
-        let factor = 1.0 / unit.to_radians();
         for (u, phi) in self.speed().iter().zip(self.phi0()) {
-            out.push_str(&format!("{u},{}\n", phi * factor));
+            out.push_str(&format!("{u},{}\n", angle_out(*phi, unit)));
         }
         out
     }

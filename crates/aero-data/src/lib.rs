@@ -14,6 +14,9 @@
 //! * [`EquilibriumAngle`]: phi0(U) from a table, a constant, or the frictionless equilibrium
 //!   m_r g cos(phi0) + rho_a D U^2 C_m(phi0) = 0.
 //!
+//! * [`defaults`]: the embedded default set, computed by this project's vortex method (the
+//!   paper's wind-tunnel data are not available).
+//!
 //! Queries outside the data range are errors ([`AeroError::OutOfRange`]), never extrapolations.
 //!
 //! ```
@@ -32,6 +35,7 @@
 //! ```
 
 pub mod coefficients;
+pub mod defaults;
 pub mod equilibrium;
 pub mod error;
 pub mod fit;

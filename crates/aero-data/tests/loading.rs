@@ -170,3 +170,18 @@ fn files_are_read_by_extension() {
     assert!((p.phi0()[0] - 60f64.to_radians()).abs() < 1e-15);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_embedded_default_set_loads_and_says_where_it_comes_from() {
+    let t = aero_data::defaults::vortex_default().unwrap();
+    assert!(t.provenance.source.contains("vortex2d"));
+    assert!(t.provenance.extra.contains_key("code_revision"));
+    assert!(t.provenance.extra.contains_key("command"));
+    assert!(t.alpha().len() >= 10);
+    let fitted = t.fit(aero_data::defaults::VORTEX_DEFAULT_FIT).unwrap();
+    assert!(
+        fitted.drag.report.rms_residual < 0.1,
+        "{:?}",
+        fitted.drag.report
+    );
+}

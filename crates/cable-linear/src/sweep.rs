@@ -34,6 +34,9 @@ pub struct StabilityMap {
     pub second: Vec<f64>,
     /// The grid points.
     pub points: Vec<SweepPoint>,
+    /// Speeds at which the equilibrium rule gave no angle, with its message; their points hold
+    /// NaN for phi0, Lambda and delta.
+    pub skipped: Vec<(f64, String)>,
 }
 
 impl StabilityMap {
@@ -73,14 +76,19 @@ fn sweep(
         speeds: speeds.to_vec(),
         second: second.to_vec(),
         points,
+        skipped: Vec::new(),
     })
 }
 
 /// Lambda and delta over (U, R_c), phi0 = `rule`(U) (Figs 5-7, 14-15).
 ///
+/// Speeds where `rule` has no equilibrium (no root, several roots, out of its range) are listed
+/// in [`StabilityMap::skipped`] and their points hold NaN, so a map can show where a rivulet
+/// cannot rest at all.
+///
 /// # Errors
 /// [`LinearError::InvalidGrid`] for empty or non-finite axes; otherwise the first error of any
-/// point (invalid R_c, phi0 outside the data, no equilibrium).
+/// analysed point (invalid R_c, phi0 outside the coefficient data).
 pub fn sweep_speed_radius(
     problem: &StabilityProblem<'_>,
     rule: &dyn EquilibriumAngle,
@@ -89,21 +97,41 @@ pub fn sweep_speed_radius(
 ) -> Result<StabilityMap> {
     check_axis("U", speeds)?;
     check_axis("R_c", radii)?;
-    let phi0: Vec<f64> = speeds
+    let phi0: Vec<std::result::Result<f64, String>> = speeds
         .iter()
-        .map(|&u| rule.phi0(u))
-        .collect::<Result<_, _>>()?;
-    sweep(speeds, radii, |i, j| {
+        .map(|&u| rule.phi0(u).map_err(|e| e.to_string()))
+        .collect();
+    let mut map = sweep(speeds, radii, |i, j| {
         let (wind_speed, characteristic_radius) = (speeds[i], radii[j]);
-        point(
-            problem,
-            OperatingPoint {
-                wind_speed,
-                characteristic_radius,
-                phi0: phi0[i],
-            },
-        )
-    })
+        match &phi0[i] {
+            Ok(phi0) => {
+                let phi0 = *phi0;
+                point(
+                    problem,
+                    OperatingPoint {
+                        wind_speed,
+                        characteristic_radius,
+                        phi0,
+                    },
+                )
+            }
+            Err(_) => Ok(SweepPoint {
+                operating_point: OperatingPoint {
+                    wind_speed,
+                    characteristic_radius,
+                    phi0: f64::NAN,
+                },
+                stability_index: f64::NAN,
+                mode_character: f64::NAN,
+            }),
+        }
+    })?;
+    map.skipped = speeds
+        .iter()
+        .zip(phi0)
+        .filter_map(|(&u, p)| p.err().map(|message| (u, message)))
+        .collect();
+    Ok(map)
 }
 
 /// Lambda and delta over (U, phi0) at fixed R_c.

@@ -159,3 +159,67 @@ pub fn strouhal(signal: &[f64], dt: f64, diameter: f64, speed: f64) -> Option<f6
     let frequency = (k as f64 + shift) / (n as f64 * dt);
     Some(frequency * diameter / speed)
 }
+
+/// What [`fixed_body`] measures: the records and their averages after the transient.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FixedBodyRun {
+    /// Every step.
+    pub records: Vec<LoadRecord>,
+    /// Averaging starts here, s.
+    pub average_from: f64,
+    /// C_d over the averaging interval.
+    pub drag: Average,
+    /// C_l over the averaging interval.
+    pub lift: Average,
+    /// C_m over the averaging interval.
+    pub moment: Average,
+    /// Strouhal number of the lift over the averaging interval.
+    pub strouhal: Option<f64>,
+    /// Vortices alive at the end.
+    pub final_vortex_count: usize,
+}
+
+/// Run a fixed body in a steady wind of `speed` m/s along +x for `transient + average` seconds
+/// and average over the last `average` seconds, with the spread over `windows` sub-windows.
+///
+/// # Errors
+/// The errors of [`VortexSimulation::new`] and of the steps.
+pub fn fixed_body(
+    map: crate::RivuletMap,
+    params: crate::VortexParams,
+    density: f64,
+    speed: f64,
+    transient: f64,
+    average_over: f64,
+    windows: usize,
+) -> Result<FixedBodyRun> {
+    let mut simulation = VortexSimulation::new(params, map, density, speed)?;
+    let steps = ((transient + average_over) / simulation.time_step()).ceil() as usize;
+    let records = run_fixed(
+        &mut simulation,
+        Complex64::new(speed, 0.0),
+        density,
+        steps,
+        |_| {},
+    )?;
+    let from = transient;
+    let lift_signal: Vec<f64> = records
+        .iter()
+        .filter(|r| r.time >= from)
+        .map(|r| r.c_l)
+        .collect();
+    Ok(FixedBodyRun {
+        drag: average(&records, from, windows, |r| r.c_d),
+        lift: average(&records, from, windows, |r| r.c_l),
+        moment: average(&records, from, windows, |r| r.c_m),
+        strouhal: strouhal(
+            &lift_signal,
+            simulation.time_step(),
+            2.0 * map.radius(),
+            speed,
+        ),
+        final_vortex_count: simulation.vortices().len(),
+        average_from: from,
+        records,
+    })
+}

@@ -33,20 +33,29 @@ pub struct Inputs {
     pub phi0_table: Option<Phi0Table>,
     /// Where the coefficients came from (for the report).
     pub coefficient_origin: String,
+    /// The fit applied to the coefficient table.
+    pub fit: FitMethod,
     /// Coarse grids.
     pub quick: bool,
     /// `git describe` of the working tree, or "unknown".
     pub revision: String,
 }
 
-/// The fit used for coefficient tables in the reproduction.
+/// The fit used for users' coefficient tables (the default set has its own, see aero-data).
 pub const FIT: FitMethod = FitMethod::CubicSpline { smoothing: 0.0 };
 
 impl Inputs {
     /// Load the user's tables (if any).
     pub fn load(aero: Option<&Path>, phi0: Option<&Path>, quick: bool) -> Result<Self, XtaskError> {
-        let table = aero.map(CoefficientTable::from_path).transpose()?;
-        let coefficients = table.as_ref().map(|t| t.fit(FIT)).transpose()?;
+        let (table, fit) = match aero {
+            Some(path) => (CoefficientTable::from_path(path)?, FIT),
+            None => (
+                aero_data::defaults::vortex_default()?,
+                aero_data::defaults::VORTEX_DEFAULT_FIT,
+            ),
+        };
+        let coefficients = Some(table.fit(fit)?);
+        let table = Some(table);
         let phi0_table = phi0.map(Phi0Table::from_path).transpose()?;
         let rule = match (&phi0_table, &coefficients) {
             (Some(t), _) => Some(Phi0Rule(Box::new(t.fit(FitMethod::default())?))),
@@ -83,31 +92,14 @@ impl Inputs {
             phi0: rule,
             phi0_table,
             coefficient_origin,
+            fit,
             quick,
-            revision: revision(),
+            revision: crate::output::revision(),
         })
     }
 
     /// Choose between the full and the quick resolution.
     pub fn pick(&self, full: usize, quick: usize) -> usize {
         if self.quick { quick } else { full }
-    }
-}
-
-fn revision() -> String {
-    let run = |args: &[&str]| {
-        std::process::Command::new("git")
-            .args(args)
-            .output()
-            .ok()
-            .filter(|o| o.status.success())
-            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_owned())
-    };
-    match run(&["rev-parse", "--short=12", "HEAD"]) {
-        Some(head) => {
-            let dirty = run(&["status", "--porcelain"]).is_some_and(|s| !s.is_empty());
-            if dirty { format!("{head}-dirty") } else { head }
-        }
-        None => "unknown".into(),
     }
 }

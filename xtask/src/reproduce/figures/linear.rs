@@ -84,15 +84,19 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         out,
         "3",
         &files,
-        &json!({ "fit": format!("{:?}", super::super::inputs::FIT), "residuals": residual }),
+        &json!({ "fit": format!("{:?}", inputs.fit), "residuals": residual }),
     )?);
     Ok(FigureOutcome {
         files,
         findings: vec![format!(
-            "{} points from {:.1} to {:.1} deg, fitted by an interpolating cubic spline",
+            "{} points from {:.1} to {:.1} deg, fitted by {:?}; rms residuals C_l {:.2e}, C_d {:.2e}, C_m {:.2e}",
             table.alpha().len(),
             lo.to_degrees(),
-            hi.to_degrees()
+            hi.to_degrees(),
+            inputs.fit,
+            fit.lift.report.rms_residual,
+            fit.drag.report.rms_residual,
+            fit.moment.report.rms_residual
         )],
         ..FigureOutcome::default()
     })
@@ -154,6 +158,24 @@ fn write_map(map: &StabilityMap, out: &Path, name: &str) -> Result<String, Xtask
     t.write(out, name)
 }
 
+/// The maximal runs of grid speeds where the equilibrium rule gave an angle.
+fn valid_ranges(map: &StabilityMap) -> Vec<(f64, f64)> {
+    let mut ranges: Vec<(f64, f64)> = Vec::new();
+    let mut open = false;
+    for (i, &u) in map.speeds.iter().enumerate() {
+        let valid = !map.at(i, 0).operating_point.phi0.is_nan();
+        if valid && open {
+            if let Some(last) = ranges.last_mut() {
+                last.1 = u;
+            }
+        } else if valid {
+            ranges.push((u, u));
+        }
+        open = valid;
+    }
+    ranges
+}
+
 fn intervals_text(intervals: &[(f64, f64)]) -> String {
     if intervals.is_empty() {
         return "no speed in 9-16 m/s".into();
@@ -182,42 +204,55 @@ fn speed_radius(
     let problem = StabilityProblem::new(params, coefficients);
     let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(281, 15));
     let radii = linspace(0.0, max_radius, inputs.pick(49, 4));
-    let map = match sweep_speed_radius(&problem, rule.rule(), &speeds, &radii) {
-        Ok(map) => map,
-        Err(e) => return Ok(missing(&format!("the sweep failed: {e}"))),
-    };
+    let map = sweep_speed_radius(&problem, rule.rule(), &speeds, &radii)?;
     let mut files = vec![write_map(&map, out, &format!("fig{id}_map.csv"))?];
     let scan = RootScanParams {
         samples: inputs.pick(280, 14),
         ..RootScanParams::default()
     };
     let mut findings = Vec::new();
+    let ranges = valid_ranges(&map);
+    if !map.skipped.is_empty() {
+        findings.push(format!(
+            "no rivulet equilibrium at {} of {} grid speeds; phi0 exists on {}",
+            map.skipped.len(),
+            map.speeds.len(),
+            intervals_text(&ranges)
+        ));
+    }
     let mut boundaries = Vec::new();
     for rc in [0.0, 0.5 * max_radius, max_radius] {
-        let b = stability_boundaries(&problem, rule.rule(), rc, SPEEDS, scan)?;
+        let mut stable = Vec::new();
+        for &range in ranges.iter().filter(|r| r.1 > r.0) {
+            let b = stability_boundaries(&problem, rule.rule(), rc, range, scan)?;
+            boundaries.push(json!({ "R_c_m": rc, "range_mps": range, "boundaries_mps": b.boundaries, "stable_mps": b.stable }));
+            stable.extend(b.stable);
+        }
         findings.push(format!(
             "R_c = {rc:.4} m: stable for {}",
-            intervals_text(&b.stable)
+            intervals_text(&stable)
         ));
-        boundaries
-            .push(json!({ "R_c_m": rc, "boundaries_mps": b.boundaries, "stable_mps": b.stable }));
     }
-    let unstable: Vec<_> = map
+    let analysed: Vec<_> = map
         .points
+        .iter()
+        .filter(|p| !p.stability_index.is_nan())
+        .collect();
+    let unstable: Vec<_> = analysed
         .iter()
         .filter(|p| p.stability_index > 0.0)
         .collect();
     if !unstable.is_empty() {
         let rivulet = unstable.iter().filter(|p| p.mode_character > 0.9).count();
         findings.push(format!(
-            "{} of {} grid points unstable; delta > 0.9 at {:.1} % of them",
+            "{} of {} analysed grid points unstable; delta > 0.9 at {:.1} % of them",
             unstable.len(),
-            map.points.len(),
+            analysed.len(),
             100.0 * rivulet as f64 / unstable.len() as f64
         ));
     }
     let parameters = json!({ "cable": params, "speeds_mps": [SPEEDS.0, SPEEDS.1, speeds.len()],
-        "radii_m": [0.0, max_radius, radii.len()], "boundaries": boundaries });
+        "radii_m": [0.0, max_radius, radii.len()], "boundaries": boundaries, "skipped_speeds": map.skipped });
     files.push(sidecar(inputs, out, id, &files, &parameters)?);
     Ok(FigureOutcome {
         files,
