@@ -36,7 +36,15 @@ pub fn revision() -> String {
     };
     match run(&["rev-parse", "--short=12", "HEAD"]) {
         Some(head) => {
-            let dirty = run(&["status", "--porcelain"]).is_some_and(|s| !s.is_empty());
+            // generated data files do not make the code dirty (they record this revision themselves)
+            let dirty = run(&[
+                "status",
+                "--porcelain",
+                "--",
+                ".",
+                ":!crates/aero-data/data",
+            ])
+            .is_some_and(|s| !s.is_empty());
             if dirty { format!("{head}-dirty") } else { head }
         }
         None => "unknown".into(),

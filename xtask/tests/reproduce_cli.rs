@@ -39,7 +39,7 @@ fn test_table(dir: &Path) -> PathBuf {
 }
 
 #[test]
-fn without_data_it_writes_a_report_saying_what_is_missing() {
+fn by_default_it_uses_the_embedded_vortex_set_and_says_so() {
     let out = scratch("none");
     let run = xtask(&["reproduce", "--quick", "--out", out.to_str().unwrap()]);
     assert!(
@@ -48,9 +48,14 @@ fn without_data_it_writes_a_report_saying_what_is_missing() {
         String::from_utf8_lossy(&run.stderr)
     );
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
-    assert!(report.contains("| 5 |") && report.contains("not computed"));
+    assert!(
+        report.contains("the project's default set"),
+        "origin of the coefficients stated"
+    );
     assert!(report.contains("MODEL_NOTES.md section 3"));
-    assert!(!out.join("fig5_map.csv").exists());
+    assert!(out.join("fig5_map.csv").exists());
+    // results the coupled model must give are still declared missing
+    assert!(report.contains("| 24 |") && report.contains("not computed"));
 }
 
 #[test]
