@@ -76,15 +76,22 @@ impl Inputs {
             (None, None) => None,
         };
         let coefficient_origin = match (aero, &table) {
-            (Some(path), Some(t)) => {
-                format!(
-                    "user table {} (source: {}; method: {})",
-                    path.display(),
-                    t.provenance.source,
-                    t.provenance.method
-                )
-            }
-            _ => "none: the default set (vortex method, issue 3) does not exist yet".into(),
+            (Some(path), Some(t)) => format!(
+                "user table {} (source: {}; method: {}), fitted by {fit:?}",
+                path.display(),
+                t.provenance.source,
+                t.provenance.method
+            ),
+            (_, Some(t)) => format!(
+                "the project's default set {} (source: {}; code revision {}), fitted by {fit:?}",
+                aero_data::defaults::VORTEX_DEFAULT_NAME,
+                t.provenance.source,
+                t.provenance
+                    .extra
+                    .get("code_revision")
+                    .map_or("unknown", String::as_str)
+            ),
+            (_, None) => "none".into(),
         };
         Ok(Self {
             coefficients,
