@@ -163,3 +163,36 @@ fn bad_input_exits_with_code_2() {
     let list = xtask(&["reproduce", "--list"]);
     assert!(String::from_utf8_lossy(&list.stdout).contains("map"));
 }
+
+#[test]
+fn aero_from_vortex_writes_a_loadable_table_with_provenance() {
+    let out = scratch("afv");
+    let csv = out.join("set.csv");
+    let run = xtask(&[
+        "aero-from-vortex",
+        "--from",
+        "40",
+        "--to",
+        "60",
+        "--step",
+        "10",
+        "--transient",
+        "0.02",
+        "--average",
+        "0.04",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let table = aero_data::CoefficientTable::from_path(&csv).unwrap();
+    assert_eq!(table.alpha().len(), 3);
+    assert!(table.provenance.source.contains("vortex2d"));
+    assert!(table.provenance.extra["command"].contains("--step 10"));
+    assert!(table.provenance.extra.contains_key("code_revision"));
+    assert!(table.drag().iter().all(|c| c.is_finite() && *c > 0.0));
+    assert!(out.join("set.json").exists());
+}

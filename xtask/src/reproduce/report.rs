@@ -3,47 +3,73 @@
 use super::FigureOutcome;
 use super::inputs::Inputs;
 
+/// Why a claim cannot be checked number for number.
+#[derive(Clone, Copy)]
+enum Basis {
+    /// Linear results: they depend on the coefficient set, which is not the paper's.
+    Linear,
+    /// Vortex results: the paper's figures exist only as pictures.
+    Vortex,
+}
+
 /// The claims of the text (MODEL_NOTES.md section 4) and the figure that addresses each.
-const CLAIMS: &[(&str, &str)] = &[
+const CLAIMS: &[(&str, &str, Basis)] = &[
     (
         "5",
         "Stable for 9.3 to 12.5 m/s at small R_c; unstable for R_c > 0.012 m except near 12.5 m/s.",
+        Basis::Linear,
     ),
-    ("6", "In unstable regions delta > 0.9 mostly."),
+    (
+        "6",
+        "In unstable regions delta > 0.9 mostly.",
+        Basis::Linear,
+    ),
     (
         "7",
         "delta < 0.9 with Lambda > 0 only in 9.25-9.26 and 12.60-12.64 m/s.",
+        Basis::Linear,
     ),
     (
         "8",
         "U = 9.254 m/s, R_c = 0: transverse oscillation grows from phi(0) = 0.1 rad.",
+        Basis::Linear,
     ),
     (
         "9",
         "U = 12.605 m/s, R_c = 0: transverse oscillation grows from phi(0) = 0.1 rad.",
+        Basis::Linear,
     ),
     (
         "10",
         "U = 12.68 m/s: non-oscillatory growth of the rivulet angle.",
+        Basis::Linear,
     ),
-    ("11", "U = 10.5 m/s, R_c = 0: stable."),
-    ("12", "U = 10.5 m/s, R_c = 0.005 m: stable."),
+    ("11", "U = 10.5 m/s, R_c = 0: stable.", Basis::Linear),
+    ("12", "U = 10.5 m/s, R_c = 0.005 m: stable.", Basis::Linear),
     (
         "13",
         "U = 10.5 m/s, R_c = 0.01 m: unstable with delta > 0.9; cable motion non-increasing in the first 50 s.",
+        Basis::Linear,
     ),
-    ("14", "Heavy damping still becomes unstable as R_c grows."),
+    (
+        "14",
+        "Heavy damping still becomes unstable as R_c grows.",
+        Basis::Linear,
+    ),
     (
         "18",
         "Fixed rivulet at 40 deg, h_r = 0.2: the torque term M_1 dominates M_2.",
+        Basis::Vortex,
     ),
     (
         "23",
-        "phi* = 35 deg fits the measured averages; histories insensitive to phi* +- 5 deg.",
+        "phi* = 35 deg fits the measured averages (20-70 deg); histories insensitive to phi* +- 5 deg.",
+        Basis::Vortex,
     ),
     (
         "24",
         "Coupled run at 10.5 m/s, heavy damping: the two approaches have a common overlap.",
+        Basis::Vortex,
     ),
 ];
 
@@ -89,12 +115,20 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
         ));
     }
     md.push_str("\n## Claims of the text\n\n| figure | the paper says | ours | verdict |\n|---|---|---|---|\n");
-    for (id, claim) in CLAIMS {
+    for (id, claim, basis) in CLAIMS {
         let ours = outcomes.iter().find(|o| o.id == *id);
         let (text, verdict) = match ours {
             Some(o) if o.missing.is_none() => (
                 o.findings.join("<br>"),
-                "compare by hand: our coefficient set is not the paper's (see above)".to_owned(),
+                match basis {
+                    Basis::Linear => {
+                        "qualitative only: our coefficient set is not the paper's (see above)"
+                    }
+                    Basis::Vortex => {
+                        "qualitative only: the paper's figure is not available as numbers"
+                    }
+                }
+                .to_owned(),
             ),
             Some(o) => (
                 "-".to_owned(),

@@ -1,6 +1,7 @@
 //! The figures of the paper: a registry and the shared writers.
 
 mod linear;
+mod vortex;
 
 use std::path::Path;
 
@@ -91,37 +92,37 @@ pub const FIGURES: &[Figure] = &[
     Figure {
         id: "17",
         title: "Conformal map of the cable with rivulet",
-        compute: vortex,
+        compute: vortex::fig17,
     },
     Figure {
         id: "18",
         title: "Torque components M_1, M_2, fixed rivulet at 40 deg",
-        compute: vortex,
+        compute: vortex::fig18,
     },
     Figure {
         id: "19",
         title: "Upper separation point zeta_- versus zeta_T and phi",
-        compute: vortex,
+        compute: vortex::fig19,
     },
     Figure {
         id: "20",
         title: "C_d, C_l, C_m histories, fixed rivulet at 40 deg",
-        compute: vortex,
+        compute: vortex::fig20,
     },
     Figure {
         id: "21",
         title: "C_d, C_l, C_m histories, fixed rivulet at 50 deg",
-        compute: vortex,
+        compute: vortex::fig21,
     },
     Figure {
         id: "22",
         title: "C_d, C_l, C_m histories, fixed rivulet at 60 deg",
-        compute: vortex,
+        compute: vortex::fig22,
     },
     Figure {
         id: "23",
         title: "Time-averaged C_l, C_d, C_m versus rivulet angle",
-        compute: vortex,
+        compute: vortex::fig23,
     },
     Figure {
         id: "24",
@@ -134,20 +135,21 @@ pub const FIGURES: &[Figure] = &[
         compute: coupled,
     },
     Figure {
+        id: "plain",
+        title: "Plain cylinder: C_d, C_l histories, mean C_d, rms C_l, Strouhal number",
+        compute: vortex::plain,
+    },
+    Figure {
+        id: "conv",
+        title: "Vortex method: mean C_d against time step, surface points, birth offset",
+        compute: vortex::convergence,
+    },
+    Figure {
         id: "map",
         title: "Stability over (U, phi0) with the phi0(U) curve in use",
         compute: linear::map,
     },
 ];
-
-fn vortex(_: &Inputs, _: &Path) -> Result<FigureOutcome, XtaskError> {
-    Ok(FigureOutcome {
-        missing: Some(
-            "needs the vortex method of Section 4 (crate vortex2d, issue 3), not yet built".into(),
-        ),
-        ..FigureOutcome::default()
-    })
-}
 
 fn coupled(_: &Inputs, _: &Path) -> Result<FigureOutcome, XtaskError> {
     Ok(FigureOutcome {

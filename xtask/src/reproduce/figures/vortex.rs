@@ -1,0 +1,375 @@
+//! The vortex-method figures (17-23), the plain cylinder, and the convergence study.
+
+use std::f64::consts::FRAC_PI_4;
+use std::path::Path;
+
+use rayon::prelude::*;
+use serde_json::json;
+use vortex2d::driver::{FixedBodyRun, fixed_body};
+use vortex2d::{RivuletMap, VortexParams};
+
+use super::{Table, sidecar};
+use crate::XtaskError;
+use crate::aero_from_vortex::{self as afv, DENSITY, RADIUS, RIVULET_HEIGHT, SPEED, WINDOWS};
+use crate::reproduce::FigureOutcome;
+use crate::reproduce::inputs::Inputs;
+
+/// (transient, averaging interval) in seconds.
+fn durations(inputs: &Inputs) -> (f64, f64) {
+    if inputs.quick {
+        (0.05, 0.1)
+    } else {
+        (0.5, 1.0)
+    }
+}
+
+fn failed(e: impl std::fmt::Display) -> XtaskError {
+    XtaskError::Failed(e.to_string())
+}
+
+fn history_table(run: &FixedBodyRun) -> Table {
+    let mut t = Table::new(&[
+        "time_s",
+        "C_d",
+        "C_l",
+        "C_m",
+        "M1_Nm_per_m",
+        "M2_Nm_per_m",
+        "vortices",
+    ]);
+    for r in &run.records {
+        t.row(&[
+            r.time,
+            r.c_d,
+            r.c_l,
+            r.c_m,
+            r.m1,
+            r.m2,
+            r.vortex_count as f64,
+        ]);
+    }
+    t
+}
+
+fn summary(run: &FixedBodyRun) -> String {
+    format!(
+        "after {:.2} s: C_d = {:.3} +- {:.3}, C_l = {:.3} +- {:.3} (rms {:.3}), C_m = {:.4} +- {:.4}, St = {}, {} vortices at the end",
+        run.average_from,
+        run.drag.mean,
+        run.drag.window_spread,
+        run.lift.mean,
+        run.lift.window_spread,
+        run.lift.rms,
+        run.moment.mean,
+        run.moment.window_spread,
+        run.strouhal.map_or("-".into(), |s| format!("{s:.3}")),
+        run.final_vortex_count
+    )
+}
+
+/// Fig. 17: the body contour f(C) at phi = 45 deg, h_r = 0.1, with the pole and the zeros of f'.
+pub fn fig17(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
+    let map = RivuletMap::new(RADIUS, 0.1, 45f64.to_radians()).map_err(failed)?;
+    let mut contour = Table::new(&["x_m", "y_m"]);
+    for z in map.contour(inputs.pick(720, 90)) {
+        contour.row(&[z.re, z.im]);
+    }
+    let mut marks = Table::new(&["x_m", "y_m", "kind_0pole_1zero"]);
+    marks.row(&[map.pole().re, map.pole().im, 0.0]);
+    for z in map.critical_points() {
+        marks.row(&[z.re, z.im, 1.0]);
+    }
+    let mut files = vec![
+        contour.write(out, "fig17_contour.csv")?,
+        marks.write(out, "fig17_points.csv")?,
+    ];
+    files.push(sidecar(
+        inputs,
+        out,
+        "17",
+        &files,
+        &json!({ "R_m": RADIUS, "h_r": 0.1, "phi_deg": 45, "a": 0.25, "b": 0.75 }),
+    )?);
+    let radii: Vec<String> = map
+        .critical_points()
+        .iter()
+        .map(|z| format!("{:.4}", z.norm() / RADIUS))
+        .collect();
+    Ok(FigureOutcome {
+        files,
+        findings: vec![format!(
+            "pole at |z| = {:.2} R, zeros of f' at |z| = {} R: inside the circle, as in the paper",
+            map.pole().norm() / RADIUS,
+            radii.join(", ")
+        )],
+        ..FigureOutcome::default()
+    })
+}
+
+/// Fig. 19: the heuristic (46)-(47), zeta_- = min(pi/4 + |phi* - phi|, zeta_T), phi* = 35 deg.
+pub fn fig19(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
+    let phi_star = 35f64.to_radians();
+    let mut t = Table::new(&["phi_deg", "zeta_T_deg", "zeta_minus_deg"]);
+    for phi in (0..=20).map(|k| 5.0 * k as f64) {
+        for zeta_t in (0..=10).map(|k| 60.0 + 5.0 * k as f64) {
+            let zeta_0 = FRAC_PI_4 + (phi_star - phi.to_radians()).abs();
+            t.row(&[phi, zeta_t, zeta_0.min(zeta_t.to_radians()).to_degrees()]);
+        }
+    }
+    let mut files = vec![t.write(out, "fig19_heuristic.csv")?];
+    files.push(sidecar(
+        inputs,
+        out,
+        "19",
+        &files,
+        &json!({ "phi_star_deg": 35 }),
+    )?);
+    Ok(FigureOutcome {
+        files,
+        findings: vec![
+            "the formula of eqs. (46)-(47) tabulated; zeta_- = 45 deg at phi = phi*".into(),
+        ],
+        ..FigureOutcome::default()
+    })
+}
+
+/// A fixed rivulet at `phi_deg` (h_r = 0.2, phi* = 35 deg): histories and averages.
+fn fixed_rivulet(
+    inputs: &Inputs,
+    out: &Path,
+    id: &str,
+    phi_deg: f64,
+) -> Result<FigureOutcome, XtaskError> {
+    let (transient, average) = durations(inputs);
+    let run = afv::run_at(phi_deg, 35.0, transient, average)?;
+    let mut files = vec![history_table(&run).write(out, &format!("fig{id}_history.csv"))?];
+    let m1: f64 = run
+        .records
+        .iter()
+        .filter(|r| r.time >= transient)
+        .map(|r| r.m1 * r.m1)
+        .sum::<f64>();
+    let m2: f64 = run
+        .records
+        .iter()
+        .filter(|r| r.time >= transient)
+        .map(|r| r.m2 * r.m2)
+        .sum::<f64>();
+    let mut findings = vec![format!(
+        "phi = {phi_deg} deg, h_r = {RIVULET_HEIGHT}, U = {SPEED} m/s: {}",
+        summary(&run)
+    )];
+    findings.push(format!(
+        "rms M_1 / rms M_2 = {:.2}",
+        (m1 / m2.max(f64::MIN_POSITIVE)).sqrt()
+    ));
+    let parameters = json!({ "phi_deg": phi_deg, "h_r": RIVULET_HEIGHT, "U_mps": SPEED, "R_m": RADIUS,
+        "vortex": afv::params_for(35.0), "transient_s": transient, "average_s": average,
+        "drag": run.drag, "lift": run.lift, "moment": run.moment, "strouhal": run.strouhal });
+    files.push(sidecar(inputs, out, id, &files, &parameters)?);
+    Ok(FigureOutcome {
+        files,
+        findings,
+        ..FigureOutcome::default()
+    })
+}
+
+/// Fig. 18: torque components at 40 deg.
+pub fn fig18(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
+    fixed_rivulet(i, o, "18", 40.0)
+}
+/// Fig. 20: histories at 40 deg.
+pub fn fig20(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
+    fixed_rivulet(i, o, "20", 40.0)
+}
+/// Fig. 21: histories at 50 deg.
+pub fn fig21(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
+    fixed_rivulet(i, o, "21", 50.0)
+}
+/// Fig. 22: histories at 60 deg.
+pub fn fig22(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
+    fixed_rivulet(i, o, "22", 60.0)
+}
+
+/// Fig. 23: time averages versus phi for phi* = 30, 35, 40 deg, with the window spread.
+pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
+    let (transient, average) = durations(inputs);
+    let step = if inputs.quick { 20.0 } else { 5.0 };
+    let mut t = Table::new(&[
+        "phi_star_deg",
+        "phi_deg",
+        "C_l",
+        "C_l_spread",
+        "C_d",
+        "C_d_spread",
+        "C_m",
+        "C_m_spread",
+    ]);
+    let mut findings = Vec::new();
+    for phi_star in [30.0, 35.0, 40.0] {
+        let args = afv::Args {
+            out: None,
+            phi_star,
+            from: 20.0,
+            to: 100.0,
+            step,
+            transient,
+            average,
+        };
+        let runs = afv::sweep(&args)?;
+        for (phi, r) in &runs {
+            t.row(&[
+                phi_star,
+                *phi,
+                r.lift.mean,
+                r.lift.window_spread,
+                r.drag.mean,
+                r.drag.window_spread,
+                r.moment.mean,
+                r.moment.window_spread,
+            ]);
+        }
+        let at = |deg: f64| {
+            runs.iter()
+                .find(|(p, _)| (p - deg).abs() < 1e-9)
+                .map(|(_, r)| r)
+        };
+        let parts: Vec<String> = [40.0, 50.0, 60.0]
+            .iter()
+            .filter_map(|&d| {
+                at(d).map(|r| {
+                    format!(
+                        "{d}: C_l {:.3}, C_d {:.3}, C_m {:.4}",
+                        r.lift.mean, r.drag.mean, r.moment.mean
+                    )
+                })
+            })
+            .collect();
+        findings.push(format!(
+            "phi* = {phi_star} deg: {}",
+            if parts.is_empty() {
+                "-".into()
+            } else {
+                parts.join("; ")
+            }
+        ));
+    }
+    let mut files = vec![t.write(out, "fig23_averages.csv")?];
+    files.push(sidecar(inputs, out, "23", &files, &json!({ "h_r": RIVULET_HEIGHT, "U_mps": SPEED, "transient_s": transient, "average_s": average, "windows": WINDOWS }))?);
+    Ok(FigureOutcome {
+        files,
+        findings,
+        ..FigureOutcome::default()
+    })
+}
+
+/// Beyond the paper: the plain cylinder (h_r = 0), against C_d about 1.2 and St about 0.2.
+pub fn plain(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
+    let (transient, average) = durations(inputs);
+    let map = RivuletMap::new(RADIUS, 0.0, 0.0).map_err(failed)?;
+    let run = fixed_body(
+        map,
+        VortexParams::plain_cylinder(),
+        DENSITY,
+        SPEED,
+        transient,
+        average,
+        WINDOWS,
+    )
+    .map_err(failed)?;
+    let mut files = vec![history_table(&run).write(out, "plain_history.csv")?];
+    files.push(sidecar(
+        inputs,
+        out,
+        "plain",
+        &files,
+        &json!({ "vortex": VortexParams::plain_cylinder(), "U_mps": SPEED, "R_m": RADIUS,
+        "drag": run.drag, "lift": run.lift, "strouhal": run.strouhal }),
+    )?);
+    Ok(FigureOutcome {
+        files,
+        findings: vec![format!(
+            "plain cylinder {} (experiments, sub-critical: C_d about 1.2, St about 0.2)",
+            summary(&run)
+        )],
+        ..FigureOutcome::default()
+    })
+}
+
+/// Beyond the paper: mean C_d of the plain cylinder against time step, surface points and birth
+/// offset, one parameter varied at a time from the defaults.
+pub fn convergence(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
+    let (transient, average) = durations(inputs);
+    let base = VortexParams::plain_cylinder();
+    let mut cases: Vec<(&str, f64, VortexParams)> = Vec::new();
+    for f in [0.4, 0.2, 0.1] {
+        cases.push((
+            "time_step_factor",
+            f,
+            VortexParams {
+                time_step_factor: f,
+                ..base
+            },
+        ));
+    }
+    for n in [360usize, 720, 1440] {
+        cases.push((
+            "surface_points",
+            n as f64,
+            VortexParams {
+                surface_points: n,
+                ..base
+            },
+        ));
+    }
+    for e in [0.05, 0.1, 0.2] {
+        cases.push((
+            "birth_offset_R",
+            e,
+            VortexParams {
+                birth_offset: e,
+                ..base
+            },
+        ));
+    }
+    let map = RivuletMap::new(RADIUS, 0.0, 0.0).map_err(failed)?;
+    let runs: Vec<FixedBodyRun> = cases
+        .par_iter()
+        .map(|(_, _, p)| {
+            fixed_body(map, *p, DENSITY, SPEED, transient, average, WINDOWS).map_err(failed)
+        })
+        .collect::<Result<_, _>>()?;
+    let mut t = Table::new(&[
+        "case",
+        "value",
+        "C_d_mean",
+        "C_d_spread",
+        "C_l_rms",
+        "strouhal",
+    ]);
+    let mut findings = Vec::new();
+    for (k, ((name, value, _), run)) in cases.iter().zip(&runs).enumerate() {
+        t.row(&[
+            (k / 3) as f64,
+            *value,
+            run.drag.mean,
+            run.drag.window_spread,
+            run.lift.rms,
+            run.strouhal.unwrap_or(f64::NAN),
+        ]);
+        findings.push(format!(
+            "{name} = {value}: C_d {:.3} +- {:.3}, rms C_l {:.3}, St {}",
+            run.drag.mean,
+            run.drag.window_spread,
+            run.lift.rms,
+            run.strouhal.map_or("-".into(), |s| format!("{s:.3}"))
+        ));
+    }
+    let mut files = vec![t.write(out, "convergence.csv")?];
+    files.push(sidecar(inputs, out, "conv", &files, &json!({ "case_codes": ["time_step_factor", "surface_points", "birth_offset_R"], "base": base, "transient_s": transient, "average_s": average }))?);
+    Ok(FigureOutcome {
+        files,
+        findings,
+        ..FigureOutcome::default()
+    })
+}
