@@ -46,6 +46,65 @@ pub struct RelativeWind {
     pub alpha: f64,
 }
 
+/// The relative wind at C for wind speed U (m/s), characteristic radius R_c (m), rivulet angle
+/// phi (rad) and the physical rates [dX/dT, dY/dT, dphi/dT] (m/s, m/s, rad/s): eqs. (17)-(19).
+pub fn relative_wind(
+    wind_speed: f64,
+    characteristic_radius: f64,
+    phi: f64,
+    rates: [f64; 3],
+) -> RelativeWind {
+    let (s, c) = phi.sin_cos();
+    let along = wind_speed - rates[0] - characteristic_radius * rates[2] * s;
+    let across = rates[1] + characteristic_radius * rates[2] * c;
+    let beta = across.atan2(along);
+    RelativeWind {
+        speed: along.hypot(across),
+        beta,
+        alpha: phi - beta,
+    }
+}
+
+/// The quasi-steady aerodynamic loads on the section, SI units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuasiSteadyLoads {
+    /// f_x of eq. (28), N/m.
+    pub force_x: f64,
+    /// f_y of eq. (28), N/m.
+    pub force_y: f64,
+    /// M^ = 1/2 rho_a D^2 U_r^2 C_m(alpha^) (eq. 15, counter-clockwise), N m/m.
+    pub moment: f64,
+    /// The relative wind used.
+    pub wind: RelativeWind,
+}
+
+/// Eqs. (15), (17)-(19) and (28) without linearisation: the loads for the state given by the
+/// rivulet angle `phi` (rad) and the physical rates [dX/dT, dY/dT, dphi/dT].
+///
+/// # Errors
+/// [`crate::LinearError::Aero`] when alpha^ leaves the coefficient set's range.
+pub fn quasi_steady_loads(
+    params: &CableParams,
+    coefficients: &dyn AeroCoefficients,
+    wind_speed: f64,
+    characteristic_radius: f64,
+    phi: f64,
+    rates: [f64; 3],
+) -> Result<QuasiSteadyLoads> {
+    let wind = relative_wind(wind_speed, characteristic_radius, phi, rates);
+    let sample = coefficients.sample(wind.alpha)?;
+    let (cl, cd, cm) = (sample.lift.value, sample.drag.value, sample.moment.value);
+    let (sb, cb) = wind.beta.sin_cos();
+    let q = 0.5 * params.air_density * wind.speed * wind.speed;
+    let d = params.diameter;
+    Ok(QuasiSteadyLoads {
+        force_x: q * d * (cl * sb + cd * cb),
+        force_y: q * d * (cl * cb - cd * sb),
+        moment: q * d * d * cm,
+        wind,
+    })
+}
+
 impl<'a> QuasiSteadyModel<'a> {
     /// The model; validates parameters and operating point and evaluates F_0 of (27).
     ///
@@ -85,17 +144,12 @@ impl<'a> QuasiSteadyModel<'a> {
     /// The relative wind for rivulet angle `phi` (absolute, radians) and dimensionless rates.
     pub fn relative_wind(&self, phi: f64, rates: &Vector3<f64>) -> RelativeWind {
         let (omega, d) = (self.groups.omega, self.params.diameter);
-        let rc = self.operating_point.characteristic_radius;
-        let (s, c) = phi.sin_cos();
-        let phi_dot = omega * rates[2];
-        let along = self.operating_point.wind_speed - omega * d * rates[0] - rc * phi_dot * s;
-        let across = omega * d * rates[1] + rc * phi_dot * c;
-        let beta = across.atan2(along);
-        RelativeWind {
-            speed: along.hypot(across),
-            beta,
-            alpha: phi - beta,
-        }
+        relative_wind(
+            self.operating_point.wind_speed,
+            self.operating_point.characteristic_radius,
+            phi,
+            [omega * d * rates[0], omega * d * rates[1], omega * rates[2]],
+        )
     }
 
     /// G_m(phi) of (25) at the absolute angle `phi`.
@@ -118,18 +172,16 @@ impl<'a> QuasiSteadyModel<'a> {
         let g = &self.groups;
         let phi = self.operating_point.phi0 + z[2];
         let (s, c) = phi.sin_cos();
-        let wind = self.relative_wind(phi, rates);
-        let coefficients = self.coefficients.sample(wind.alpha)?;
-        let (cl, cd, cm) = (
-            coefficients.lift.value,
-            coefficients.drag.value,
-            coefficients.moment.value,
-        );
-        let (sb, cb) = wind.beta.sin_cos();
-        let dynamic_pressure = 0.5 * p.air_density * wind.speed * wind.speed;
-        let f_x = dynamic_pressure * p.diameter * (cl * sb + cd * cb);
-        let f_y = dynamic_pressure * p.diameter * (cl * cb - cd * sb);
-        let moment = dynamic_pressure * p.diameter * p.diameter * cm;
+        let (omega, d) = (g.omega, p.diameter);
+        let loads = quasi_steady_loads(
+            p,
+            self.coefficients,
+            self.operating_point.wind_speed,
+            self.operating_point.characteristic_radius,
+            phi,
+            [omega * d * rates[0], omega * d * rates[1], omega * rates[2]],
+        )?;
+        let (f_x, f_y, moment) = (loads.force_x, loads.force_y, loads.moment);
         let friction = self.static_friction + p.damping_rivulet * g.omega * rates[2];
         let force_scale = 1.0 / (p.total_mass() * p.diameter * g.omega * g.omega);
         let r = p.radius();
