@@ -28,11 +28,12 @@ pub struct Args {
     /// phi* of the upper-separation heuristic, degrees.
     #[arg(long, default_value_t = 35.0)]
     pub phi_star: f64,
-    /// First rivulet angle, degrees.
-    #[arg(long, default_value_t = 20.0)]
+    /// First rivulet angle, degrees (the paper's Fig. 23 starts at 20; the linear and coupled
+    /// models need margin around phi0, so the default set starts at 0).
+    #[arg(long, default_value_t = 0.0)]
     pub from: f64,
-    /// Last rivulet angle, degrees.
-    #[arg(long, default_value_t = 100.0)]
+    /// Last rivulet angle, degrees (the paper's Fig. 23 ends at 100).
+    #[arg(long, default_value_t = 120.0)]
     pub to: f64,
     /// Angle step, degrees.
     #[arg(long, default_value_t = 5.0)]

@@ -1,4 +1,5 @@
-//! `cargo xtask bench`: run the criterion benchmarks and print analyses per second.
+//! `cargo xtask bench`: run the criterion benchmarks and print analyses per second and vortex
+//! interactions per second.
 //!
 //! Criterion writes its estimates to `target/criterion/<group>/<name>/new/estimates.json`; this
 //! command reads the mean time per iteration from there, so the printed rates are exactly
@@ -46,13 +47,17 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
     let root = workspace_root();
     if !args.no_run {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        let status = Command::new(cargo)
-            .current_dir(&root)
-            .args(["bench", "-p", "cable-linear", "--bench", "analysis"])
-            .status()
-            .map_err(|e| XtaskError::Failed(format!("cannot run cargo bench: {e}")))?;
-        if !status.success() {
-            return Err(XtaskError::Failed(format!("cargo bench failed: {status}")));
+        for (package, bench) in [("cable-linear", "analysis"), ("vortex2d", "kernel")] {
+            let status = Command::new(&cargo)
+                .current_dir(&root)
+                .args(["bench", "-p", package, "--bench", bench])
+                .status()
+                .map_err(|e| XtaskError::Failed(format!("cannot run cargo bench: {e}")))?;
+            if !status.success() {
+                return Err(XtaskError::Failed(format!(
+                    "cargo bench -p {package} failed: {status}"
+                )));
+            }
         }
     }
     let target =
@@ -61,8 +66,24 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
     let sweep = mean_seconds(&target, "linear", "sweep_200x200")?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let sweep_rate = 40_000.0 / sweep;
+    let kernel: Vec<(usize, f64)> = [100usize, 1000, 4000, 10_000]
+        .iter()
+        .map(|&n| mean_seconds(&target, "vortex_kernel", &n.to_string()).map(|t| (n, t)))
+        .collect::<Result<_, _>>()?;
+    let vortex_step = mean_seconds(&target, "vortex_step", "developed_wake")?;
     #[allow(clippy::print_stdout)] // the command's output
     {
+        for (n, t) in &kernel {
+            let interactions = 2.0 * (*n as f64).powi(2);
+            println!(
+                "vortex kernel, N = {n:>5} (+ images): {t:.3e} s => {:.3e} interactions/s on {threads} threads",
+                interactions / t
+            );
+        }
+        println!(
+            "one vortex step (developed wake, h_r = 0.2): {:.3} ms",
+            vortex_step * 1e3
+        );
         println!(
             "one full analysis (build G, eigen-decompose, delta): {:.3} us",
             single * 1e6

@@ -1,5 +1,6 @@
 //! The figures of the paper: a registry and the shared writers.
 
+mod coupled;
 mod linear;
 mod vortex;
 
@@ -127,12 +128,12 @@ pub const FIGURES: &[Figure] = &[
     Figure {
         id: "24",
         title: "Coupled nonlinear displacement histories, U = 10.5 m/s",
-        compute: coupled,
+        compute: coupled::fig24,
     },
     Figure {
         id: "25",
         title: "Coupled nonlinear lift, drag and torque, U = 10.5 m/s",
-        compute: coupled,
+        compute: coupled::fig25,
     },
     Figure {
         id: "plain",
@@ -145,21 +146,16 @@ pub const FIGURES: &[Figure] = &[
         compute: vortex::convergence,
     },
     Figure {
+        id: "limit",
+        title: "Quasi-steady limit-cycle amplitudes over the linearly unstable speeds",
+        compute: coupled::limit_cycles,
+    },
+    Figure {
         id: "map",
         title: "Stability over (U, phi0) with the phi0(U) curve in use",
         compute: linear::map,
     },
 ];
-
-fn coupled(_: &Inputs, _: &Path) -> Result<FigureOutcome, XtaskError> {
-    Ok(FigureOutcome {
-        missing: Some(
-            "needs the coupled nonlinear integrator (crate cable-coupled, issue 4), not yet built"
-                .into(),
-        ),
-        ..FigureOutcome::default()
-    })
-}
 
 /// A CSV table being assembled: header names carry the units.
 pub struct Table {
