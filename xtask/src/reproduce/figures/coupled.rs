@@ -93,11 +93,26 @@ fn start(s: &Setup) -> CableState {
     }
 }
 
+/// Simulated time of the Fig. 24 run: 60 s, two decay times 1/(xi_x omega) = 28 s of the heavily
+/// damped cable and about 300 periods of the rivulet mode, enough to see whether it settles.
 fn duration(inputs: &Inputs) -> f64 {
-    if inputs.quick { 0.2 } else { 20.0 }
+    if inputs.quick { 0.2 } else { 60.0 }
 }
 
+/// The vortex-driven run of Figs 24 and 25, computed once per process (both figures read it).
 fn vortex_run(inputs: &Inputs, s: &Setup) -> Result<Result<Trajectory, String>, XtaskError> {
+    static RUN: std::sync::OnceLock<Result<Trajectory, String>> = std::sync::OnceLock::new();
+    if let Some(done) = RUN.get() {
+        return Ok(done.clone());
+    }
+    let result = compute_vortex_run(inputs, s)?;
+    Ok(RUN.get_or_init(|| result).clone())
+}
+
+fn compute_vortex_run(
+    inputs: &Inputs,
+    s: &Setup,
+) -> Result<Result<Trajectory, String>, XtaskError> {
     let map = RivuletMap::new(RADIUS, RIVULET_HEIGHT, s.phi0 + INITIAL.phi).map_err(failed)?;
     let simulation =
         VortexSimulation::new(afv::params_for(35.0), map, DENSITY, SPEED).map_err(failed)?;
