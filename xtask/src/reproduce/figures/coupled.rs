@@ -188,15 +188,23 @@ fn late_peaks(t: &Trajectory, rest: &CableState) -> [f64; 3] {
     })
 }
 
-/// Fig. 24 (and the comparison beyond the paper): vortex-driven, quasi-steady and linear.
-pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
+/// The set-up and the vortex-driven run of Figs 24-25, or why there is none.
+fn fig24_run(inputs: &Inputs) -> Result<Result<(Setup, Trajectory), String>, XtaskError> {
     let s = match setup(inputs, CableParams::heavy(), SPEED)? {
         Ok(s) => s,
-        Err(reason) => return Ok(missing(reason)),
+        Err(reason) => return Ok(Err(reason)),
     };
-    let vortex = match vortex_run(inputs, &s)? {
-        Ok(t) => t,
-        Err(reason) => return Ok(missing(format!("the vortex-driven run failed: {reason}"))),
+    Ok(match vortex_run(inputs, &s)? {
+        Ok(t) => Ok((s, t)),
+        Err(reason) => Err(format!("the vortex-driven run failed: {reason}")),
+    })
+}
+
+/// Fig. 24 (and the comparison beyond the paper): vortex-driven, quasi-steady and linear.
+pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
+    let (s, vortex) = match fig24_run(inputs)? {
+        Ok(run) => run,
+        Err(reason) => return Ok(missing(reason)),
     };
     let dt = vortex.samples[1].time - vortex.samples[0].time;
     let length = vortex.samples.last().map_or(0.0, |x| x.time);
@@ -307,13 +315,9 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
 
 /// Fig. 25: the dynamic loads of the vortex-driven run.
 pub fn fig25(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let s = match setup(inputs, CableParams::heavy(), SPEED)? {
-        Ok(s) => s,
+    let (s, vortex) = match fig24_run(inputs)? {
+        Ok(run) => run,
         Err(reason) => return Ok(missing(reason)),
-    };
-    let vortex = match vortex_run(inputs, &s)? {
-        Ok(t) => t,
-        Err(reason) => return Ok(missing(format!("the vortex-driven run failed: {reason}"))),
     };
     let q = 0.5 * DENSITY * SPEED * SPEED;
     let d = 2.0 * RADIUS;
