@@ -54,6 +54,18 @@ fn by_default_it_uses_the_embedded_vortex_set_and_says_so() {
     );
     assert!(report.contains("MODEL_NOTES.md section 3"));
     assert!(out.join("fig5_map.csv").exists());
+    for plot in [
+        "fig5.png",
+        "fig5.svg",
+        "fig21.png",
+        "fig24_nonlinear.png",
+        "report.html",
+    ] {
+        assert!(
+            out.join(plot).metadata().is_ok_and(|m| m.len() > 1000),
+            "{plot}"
+        );
+    }
     // results the coupled model must give are still declared missing
     assert!(report.contains("| 24 |") && report.contains("not computed"));
 }

@@ -12,6 +12,7 @@
 
 mod figures;
 mod inputs;
+mod plot;
 mod report;
 
 use std::path::PathBuf;
@@ -87,11 +88,18 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
         let mut outcome = (figure.compute)(&inputs, &args.out)?;
         outcome.id = figure.id;
         outcome.title = figure.title;
+        if outcome.missing.is_none() {
+            outcome
+                .files
+                .extend(plot::plot_figure(&args.out, figure.id, figure.title)?);
+        }
         outcome.seconds = start.elapsed().as_secs_f64();
         outcomes.push(outcome);
     }
     let text = report::render(&inputs, &outcomes);
     write_atomic(&args.out.join("report.md"), text.as_bytes())?;
+    let html = report::render_html(&inputs, &outcomes);
+    write_atomic(&args.out.join("report.html"), html.as_bytes())?;
     eprintln!("\nwall time per figure:");
     for o in &outcomes {
         let note = if o.missing.is_some() {

@@ -114,6 +114,15 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
             o.files.join(", ")
         ));
     }
+    md.push_str("\n## Plots\n\n");
+    for o in outcomes {
+        for file in o.files.iter().filter(|f| f.ends_with(".png")) {
+            md.push_str(&format!(
+                "**{}** {}: `{file}`\n\n![{file}]({file})\n\n",
+                o.id, o.title
+            ));
+        }
+    }
     md.push_str("\n## Claims of the text\n\n| figure | the paper says | ours | verdict |\n|---|---|---|---|\n");
     for (id, claim, basis) in CLAIMS {
         let ours = outcomes.iter().find(|o| o.id == *id);
@@ -142,4 +151,54 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
         md.push_str(&format!("| {id} | {claim} | {text} | {verdict} |\n"));
     }
     md
+}
+
+/// The report as HTML, with the plots inline.
+pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
+    let escape = |t: &str| {
+        t.replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;")
+    };
+    let mut html = String::from(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>Reproduction report</title>\n\
+         <style>body{font-family:sans-serif;max-width:1000px;margin:auto} img{max-width:100%} \
+         li{margin:0.2em 0}</style></head><body>\n<h1>Reproduction report</h1>\n",
+    );
+    html.push_str(&format!(
+        "<p>Code revision <code>{}</code>{}.</p><p>Coefficients: {}.</p><p>phi0(U): {}.</p>\n",
+        escape(&inputs.revision),
+        if inputs.quick { ", quick run" } else { "" },
+        escape(&inputs.coefficient_origin),
+        escape(
+            &inputs
+                .phi0
+                .as_ref()
+                .map_or("none".into(), |r| r.rule().describe())
+        ),
+    ));
+    for o in outcomes {
+        html.push_str(&format!("<h2>{}: {}</h2>\n", escape(o.id), escape(o.title)));
+        match &o.missing {
+            Some(reason) => html.push_str(&format!(
+                "<p><em>Not computed:</em> {}</p>\n",
+                escape(reason)
+            )),
+            None => {
+                html.push_str("<ul>");
+                for finding in &o.findings {
+                    html.push_str(&format!(
+                        "<li>{}</li>",
+                        escape(finding).replace("&lt;br&gt;", "<br>")
+                    ));
+                }
+                html.push_str("</ul>\n");
+            }
+        }
+        for file in o.files.iter().filter(|f| f.ends_with(".png")) {
+            html.push_str(&format!("<img src=\"{file}\" alt=\"{file}\">\n"));
+        }
+    }
+    html.push_str("</body></html>\n");
+    html
 }
