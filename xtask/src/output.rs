@@ -24,8 +24,11 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), XtaskError> {
 }
 
 /// The code revision: `git rev-parse --short=12 HEAD`, with `-dirty` for local changes, or
-/// "unknown" outside a git checkout.
+/// "unknown" outside a git checkout; the environment variable `XTASK_REVISION` overrides it.
 pub fn revision() -> String {
+    if let Ok(forced) = std::env::var("XTASK_REVISION") {
+        return forced;
+    }
     let run = |args: &[&str]| {
         std::process::Command::new("git")
             .args(args)

@@ -208,3 +208,40 @@ fn aero_from_vortex_writes_a_loadable_table_with_provenance() {
     assert!(table.drag().iter().all(|c| c.is_finite() && *c > 0.0));
     assert!(out.join("set.json").exists());
 }
+
+#[test]
+fn an_interrupted_run_keeps_finished_figures() {
+    let out = scratch("resume");
+    let o = out.to_str().unwrap();
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "reproduce",
+            "--quick",
+            "--fig",
+            "3",
+            "--fig",
+            "5",
+            "--out",
+            o,
+        ];
+        args.extend_from_slice(extra);
+        let output = Command::new(env!("CARGO_BIN_EXE_xtask"))
+            .args(&args)
+            .env("XTASK_REVISION", "test-revision")
+            .output()
+            .unwrap();
+        assert!(output.status.success());
+        String::from_utf8_lossy(&output.stderr).into_owned()
+    };
+    assert!(!run(&[]).contains("kept"));
+    // a figure whose files are gone is redone; the other is kept
+    std::fs::remove_file(out.join("fig5_map.csv")).unwrap();
+    let second = run(&[]);
+    assert!(second.contains("3: Aerodynamic coefficients C_l, C_d, C_m versus alpha (finished by an earlier run, kept)"), "{second}");
+    assert!(
+        !second.contains("Lambda(U, R_c) < 0, light damping (finished"),
+        "{second}"
+    );
+    assert!(out.join("fig5_map.csv").exists());
+    assert!(!run(&["--fresh"]).contains("kept"));
+}

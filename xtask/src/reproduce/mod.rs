@@ -8,12 +8,15 @@
 //!
 //! Options: `--out DIR` (default `target/reproduce`), `--fig N` (repeatable), `--list`, `--quick`
 //! (coarse grids, for CI), `--aero FILE` and `--phi0 FILE` (users' tables in the formats of
-//! `aero-data`). Outputs are written atomically; bad input exits with code 2.
+//! `aero-data`), `--fresh`. Outputs are written atomically; bad input exits with code 2. A run
+//! that is interrupted and started again keeps the figures an earlier run finished with the same
+//! inputs and code revision ([`resume`]).
 
 mod figures;
 mod inputs;
 mod plot;
 mod report;
+mod resume;
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -43,14 +46,19 @@ pub struct Args {
     /// A phi0(U) table (CSV or JSON) replacing the frictionless equilibrium.
     #[arg(long)]
     phi0: Option<PathBuf>,
+    /// Recompute every figure, even those an earlier run with the same inputs finished.
+    #[arg(long)]
+    fresh: bool,
 }
 
 /// What one figure produced.
-#[derive(Default)]
+#[derive(Default, serde::Serialize, serde::Deserialize)]
 pub struct FigureOutcome {
     /// The figure's id (its number in the paper, or a name for results beyond it).
+    #[serde(skip)]
     pub id: &'static str,
     /// Its title.
+    #[serde(skip)]
     pub title: &'static str,
     /// Files written, relative to the output folder.
     pub files: Vec<String>,
@@ -82,8 +90,23 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
         .filter(|f| args.figures.is_empty() || args.figures.iter().any(|id| id == f.id))
         .collect();
     let mut outcomes = Vec::new();
+    let key = resume::key(&inputs);
     for figure in selected {
         let start = Instant::now();
+        if !args.fresh
+            && let Some(done) = resume::finished(&args.out, figure.id, &key)
+        {
+            eprintln!(
+                "{:>4}: {} (finished by an earlier run, kept)",
+                figure.id, figure.title
+            );
+            outcomes.push(FigureOutcome {
+                id: figure.id,
+                title: figure.title,
+                ..done
+            });
+            continue;
+        }
         eprintln!("{:>4}: {}", figure.id, figure.title);
         let mut outcome = (figure.compute)(&inputs, &args.out)?;
         outcome.id = figure.id;
@@ -94,6 +117,7 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
                 .extend(plot::plot_figure(&args.out, figure.id, figure.title)?);
         }
         outcome.seconds = start.elapsed().as_secs_f64();
+        resume::record(&args.out, &key, &outcome)?;
         outcomes.push(outcome);
     }
     let text = report::render(&inputs, &outcomes);

@@ -123,7 +123,18 @@ fn compute_vortex_run(
         record_every: 1,
         adhesion: f64::INFINITY,
     };
-    Ok(run(&s.model, &mut forces, start(s), settings, |_| {}).map_err(|e| e.to_string()))
+    let bar = indicatif::ProgressBar::new(1000).with_message("vortex-driven run (Figs 24-25)");
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "      {msg} [{bar:40}] {percent}% ({elapsed}, eta {eta})",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let result = run(&s.model, &mut forces, start(s), settings, |f| {
+        bar.set_position((f * 1000.0) as u64);
+    });
+    bar.finish_and_clear();
+    Ok(result.map_err(|e| e.to_string()))
 }
 
 fn quasi_steady_run(

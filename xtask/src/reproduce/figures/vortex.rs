@@ -206,7 +206,14 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         "C_m_spread",
     ]);
     let mut findings = Vec::new();
+    let bar =
+        indicatif::ProgressBar::new(3).with_message("fixed-rivulet sweeps, phi* = 30, 35, 40 deg");
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("      {msg} [{bar:40}] {pos}/{len} ({elapsed})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
     for phi_star in [30.0, 35.0, 40.0] {
+        bar.inc(1);
         let args = afv::Args {
             out: None,
             phi_star,
@@ -254,6 +261,7 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
             }
         ));
     }
+    bar.finish_and_clear();
     let mut files = vec![t.write(out, "fig23_averages.csv")?];
     files.push(sidecar(inputs, out, "23", &files, &json!({ "h_r": RIVULET_HEIGHT, "U_mps": SPEED, "transient_s": transient, "average_s": average, "windows": WINDOWS }))?);
     Ok(FigureOutcome {
