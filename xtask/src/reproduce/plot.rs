@@ -42,6 +42,16 @@ pub enum Spec {
     },
 }
 
+/// The linear histories of Figs 8-13: (figure, CSV, displacement plot, angle plot).
+const HISTORIES: [(&str, &str, &str, &str); 6] = [
+    ("8", "fig8_history.csv", "fig8_xy", "fig8_phi"),
+    ("9", "fig9_history.csv", "fig9_xy", "fig9_phi"),
+    ("10", "fig10_history.csv", "fig10_xy", "fig10_phi"),
+    ("11", "fig11_history.csv", "fig11_xy", "fig11_phi"),
+    ("12", "fig12_history.csv", "fig12_xy", "fig12_phi"),
+    ("13", "fig13_history.csv", "fig13_xy", "fig13_phi"),
+];
+
 /// The plots of figure `id`.
 pub fn specs(id: &str) -> Vec<Spec> {
     use Spec::{Lines, Map};
@@ -97,25 +107,11 @@ pub fn specs(id: &str) -> Vec<Spec> {
             map("fig15_map.csv", "Lambda", "fig15_lambda"),
             map("fig15_map.csv", "delta", "fig15_delta"),
         ],
-        "8" | "9" | "10" | "11" | "12" | "13" => {
-            let csv: &'static str = match id {
-                "8" => "fig8_history.csv",
-                "9" => "fig9_history.csv",
-                "10" => "fig10_history.csv",
-                "11" => "fig11_history.csv",
-                "12" => "fig12_history.csv",
-                _ => "fig13_history.csv",
-            };
-            let (a, b): (&'static str, &'static str) = match id {
-                "8" => ("fig8_xy", "fig8_phi"),
-                "9" => ("fig9_xy", "fig9_phi"),
-                "10" => ("fig10_xy", "fig10_phi"),
-                "11" => ("fig11_xy", "fig11_phi"),
-                "12" => ("fig12_xy", "fig12_phi"),
-                _ => ("fig13_xy", "fig13_phi"),
-            };
-            vec![history(csv, a), phi(csv, b)]
-        }
+        "8" | "9" | "10" | "11" | "12" | "13" => HISTORIES
+            .iter()
+            .filter(|(figure, ..)| *figure == id)
+            .flat_map(|&(_, csv, xy, angle)| [history(csv, xy), phi(csv, angle)])
+            .collect(),
         "17" => vec![Lines {
             csv: "fig17_contour.csv",
             x: "x_m",
