@@ -66,6 +66,9 @@ pub struct FigureOutcome {
     pub findings: Vec<String>,
     /// Why nothing (or only part) could be computed, if so.
     pub missing: Option<String>,
+    /// Key numbers for the claim verdicts of the report.
+    #[serde(default)]
+    pub metrics: std::collections::BTreeMap<String, f64>,
     /// Wall time, s.
     pub seconds: f64,
 }

@@ -2,7 +2,10 @@
 //! `xtask/assets/DejaVuSans-LICENSE.txt`, so no system fontconfig is needed).
 //!
 //! Each figure's plots are described by [`specs`]: line plots of chosen columns against one
-//! column, or a colour map of one column over two others (the stability maps). Files are written
+//! column, or a colour map of one column over two others (the stability maps). Fig. 3 shows the
+//! tabulated averages as points on the fitted curves the linear model uses; the (U, phi0) map
+//! carries the phi0(U) curve in use; Figs 3, 4 and the map say in their titles that the data are
+//! ours, not the paper's. Files are written
 //! to temporary names and renamed, like every output.
 
 use std::path::Path;
@@ -145,6 +148,16 @@ pub fn specs(id: &str) -> Vec<Spec> {
                 csv: "fig24_histories.csv",
                 x: "time_s",
                 ys: &[
+                    "vortex_Y_minus_Y0_m",
+                    "quasi_Y_minus_Y0_m",
+                    "linear_Y_minus_Y0_m",
+                ],
+                stem: "fig24_all",
+            },
+            Lines {
+                csv: "fig24_histories.csv",
+                x: "time_s",
+                ys: &[
                     "vortex_X_minus_X0_m",
                     "vortex_Y_minus_Y0_m",
                     "quasi_X_minus_X0_m",
@@ -248,6 +261,7 @@ fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     spec: &Spec,
     data: &[Vec<f64>],
+    overlay: Option<&[Vec<f64>]>,
     title: &str,
 ) -> Result<(), XtaskError>
 where
@@ -288,6 +302,18 @@ where
                         PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
                     });
             }
+            if let Some(points) = overlay {
+                // the tabulated values the curves were fitted to, same colours
+                for k in 1..points.len() {
+                    let colour = COLOURS[(k - 1) % COLOURS.len()];
+                    let marks = points[0]
+                        .iter()
+                        .zip(&points[k])
+                        .filter(|(a, b)| a.is_finite() && b.is_finite())
+                        .map(|(a, b)| Circle::new((*a, *b), 4, colour.filled()));
+                    chart.draw_series(marks).map_err(failed)?;
+                }
+            }
             chart
                 .configure_series_labels()
                 .background_style(WHITE.mix(0.8))
@@ -311,7 +337,7 @@ where
             let mut chart = ChartBuilder::on(root)
                 .caption(
                     format!("{title}: {z} in [{:.3e}, {:.3e}]", zr.0, zr.1),
-                    ("sans-serif", 18),
+                    ("sans-serif", 14),
                 )
                 .margin(12)
                 .x_label_area_size(40)
@@ -360,6 +386,18 @@ where
                 )
             });
             chart.draw_series(cells).map_err(failed)?;
+            if let Some(curve) = overlay {
+                // the equilibrium curve phi0(U) in use
+                let line: Vec<(f64, f64)> = curve[0]
+                    .iter()
+                    .zip(&curve[1])
+                    .filter(|(a, b)| a.is_finite() && b.is_finite())
+                    .map(|(a, b)| (*a, *b))
+                    .collect();
+                chart
+                    .draw_series(LineSeries::new(line, BLACK.stroke_width(3)))
+                    .map_err(failed)?;
+            }
         }
     }
     root.present().map_err(failed)
@@ -386,13 +424,27 @@ pub fn plot_figure(out: &Path, id: &str, title: &str) -> Result<Vec<String>, Xta
             continue;
         }
         let data = columns(&path, &names)?;
-        let caption = format!("Fig. {id}: {title}");
+        let overlay = match stem {
+            "fig3" => Some(("fig3_data.csv", vec!["alpha_deg", "C_l", "C_d", "C_m"])),
+            "map_rc0mm" => Some(("fig4_phi0.csv", vec!["U_mps", "phi0_deg"])),
+            _ => None,
+        }
+        .filter(|(file, _)| out.join(file).exists())
+        .map(|(file, names)| columns(&out.join(file), &names))
+        .transpose()?;
+        let caption = match id {
+            "3" | "4" | "map" => {
+                format!("Fig. {id}: {title} [our data, not the paper's]")
+            }
+            _ => format!("Fig. {id}: {title}"),
+        };
         let svg_name = format!("{stem}.svg");
         let svg_tmp = out.join(format!(".{svg_name}.tmp"));
         draw(
             &SVGBackend::new(&svg_tmp, (900, 560)).into_drawing_area(),
             &spec,
             &data,
+            overlay.as_deref(),
             &caption,
         )?;
         std::fs::rename(&svg_tmp, out.join(&svg_name)).map_err(failed)?;
@@ -402,6 +454,7 @@ pub fn plot_figure(out: &Path, id: &str, title: &str) -> Result<Vec<String>, Xta
             &BitMapBackend::new(&png_tmp, (900, 560)).into_drawing_area(),
             &spec,
             &data,
+            overlay.as_deref(),
             &caption,
         )?;
         std::fs::rename(&png_tmp, out.join(&png_name)).map_err(failed)?;

@@ -73,6 +73,103 @@ const CLAIMS: &[(&str, &str, Basis)] = &[
     ),
 ];
 
+/// Agree, differ or cannot be compared, with the reason, from the figure's metrics.
+fn verdict(id: &str, o: &FigureOutcome, basis: Basis) -> String {
+    let m = |key: &str| o.metrics.get(key).copied().unwrap_or(f64::NAN);
+    let why = match basis {
+        Basis::Linear => {
+            "our coefficients are the vortex-derived default set, not the paper's wind-tunnel data, and phi0(U) is the frictionless equilibrium, not Fig. 4"
+        }
+        Basis::Vortex => {
+            "the paper does not state the numerical choices of its vortex method (birth offset, sheet cutting, time integration, averaging) and its figures exist only as pictures; ours are in docs/vortex2d.md"
+        }
+    };
+    let verdict = |agrees: bool, ours: String| {
+        if agrees {
+            format!("**agrees** ({ours})")
+        } else {
+            format!("**differs** ({ours}; reason: {why})")
+        }
+    };
+    match id {
+        "5" => {
+            let (a, b) = (m("widest_from_rc0"), m("widest_to_rc0"));
+            verdict(
+                (a - 9.3).abs() < 0.3 && (b - 12.5).abs() < 0.3,
+                format!("widest stable interval at R_c = 0: {a:.3}-{b:.3} m/s"),
+            )
+        }
+        "6" => verdict(
+            m("rivulet_fraction") > 0.5,
+            format!(
+                "delta > 0.9 at {:.0} % of unstable points",
+                100.0 * m("rivulet_fraction")
+            ),
+        ),
+        "7" => verdict(
+            m("flagged") > 0.0,
+            format!(
+                "{} grid points with Lambda > 0 and delta < 0.9 in the two ranges",
+                m("flagged")
+            ),
+        ),
+        "8" | "9" => verdict(m("lambda") > 0.0, format!("Lambda = {:+.3e}", m("lambda"))),
+        "10" => verdict(
+            m("lambda") > 0.0 && m("oscillatory") == 0.0,
+            format!(
+                "Lambda = {:+.3e}, leading eigenvalue {}",
+                m("lambda"),
+                if m("oscillatory") == 0.0 {
+                    "real"
+                } else {
+                    "complex"
+                }
+            ),
+        ),
+        "11" | "12" => verdict(m("lambda") < 0.0, format!("Lambda = {:+.3e}", m("lambda"))),
+        "13" => verdict(
+            m("lambda") > 0.0 && m("delta") > 0.9,
+            format!("Lambda = {:+.3e}, delta = {:.3}", m("lambda"), m("delta")),
+        ),
+        "14" => verdict(
+            m("stable_length_rcmax") < m("stable_length_rc0"),
+            format!(
+                "stable length {:.3} m/s at R_c = 0, {:.3} m/s at 0.03 m",
+                m("stable_length_rc0"),
+                m("stable_length_rcmax")
+            ),
+        ),
+        "18" => verdict(
+            m("m1_over_m2") > 1.0,
+            format!("rms M_1 / rms M_2 = {:.2}", m("m1_over_m2")),
+        ),
+        "23" => format!(
+            "fit to measured averages **cannot be compared** (no data); insensitivity to phi*: {}",
+            verdict(
+                m("lift_spread_40") < 0.05,
+                format!(
+                    "C_l at 40 deg varies by {:.3} over phi* = 30-40 deg",
+                    m("lift_spread_40")
+                )
+            )
+        ),
+        "24" => verdict(
+            m("lambda_linear") < 0.0 && m("quasi_completed") > 0.5,
+            format!(
+                "linear Lambda = {:+.3e}, quasi-steady run {}, vortex-driven rivulet ends {:.2} rad from phi0",
+                m("lambda_linear"),
+                if m("quasi_completed") > 0.5 {
+                    "completed"
+                } else {
+                    "left the coefficient table"
+                },
+                m("vortex_phi_late")
+            ),
+        ),
+        _ => format!("qualitative only: {why}"),
+    }
+}
+
 /// Render the report.
 pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
     let mut md = String::from("# Reproduction report\n\n");
@@ -127,18 +224,7 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
     for (id, claim, basis) in CLAIMS {
         let ours = outcomes.iter().find(|o| o.id == *id);
         let (text, verdict) = match ours {
-            Some(o) if o.missing.is_none() => (
-                o.findings.join("<br>"),
-                match basis {
-                    Basis::Linear => {
-                        "qualitative only: our coefficient set is not the paper's (see above)"
-                    }
-                    Basis::Vortex => {
-                        "qualitative only: the paper's figure is not available as numbers"
-                    }
-                }
-                .to_owned(),
-            ),
+            Some(o) if o.missing.is_none() => (o.findings.join("<br>"), verdict(id, o, *basis)),
             Some(o) => (
                 "-".to_owned(),
                 format!(

@@ -317,9 +317,22 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         lp[0], lp[1], lp[2]
     ));
     files.push(sidecar(inputs, out, "24", &files, &json!({ "cable": s.params, "U_mps": SPEED, "initial": INITIAL, "phi0_rad": s.phi0, "step_s": dt, "duration_s": length, "vortex": afv::params_for(35.0) }))?);
+    let quasi_completed = if quasi.as_ref().is_ok_and(|q| q.stop == Stop::Completed) {
+        1.0
+    } else {
+        0.0
+    };
+    let metrics = [
+        ("lambda_linear".to_owned(), analysis.stability_index()),
+        ("quasi_completed".to_owned(), quasi_completed),
+        ("vortex_phi_late".to_owned(), vp[2]),
+    ]
+    .into_iter()
+    .collect();
     Ok(FigureOutcome {
         files,
         findings,
+        metrics,
         ..FigureOutcome::default()
     })
 }

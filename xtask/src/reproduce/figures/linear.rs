@@ -220,6 +220,7 @@ fn speed_radius(
             intervals_text(&ranges)
         ));
     }
+    let mut metrics = std::collections::BTreeMap::new();
     let mut boundaries = Vec::new();
     for rc in [0.0, 0.5 * max_radius, max_radius] {
         let mut stable = Vec::new();
@@ -227,6 +228,20 @@ fn speed_radius(
             let b = stability_boundaries(&problem, rule.rule(), rc, range, scan)?;
             boundaries.push(json!({ "R_c_m": rc, "range_mps": range, "boundaries_mps": b.boundaries, "stable_mps": b.stable }));
             stable.extend(b.stable);
+        }
+        let length: f64 = stable.iter().map(|(a, b)| b - a).sum();
+        let widest = stable
+            .iter()
+            .copied()
+            .max_by(|x, y| (x.1 - x.0).total_cmp(&(y.1 - y.0)));
+        if rc == 0.0 {
+            metrics.insert("stable_length_rc0".into(), length);
+            if let Some((a, b)) = widest {
+                metrics.insert("widest_from_rc0".into(), a);
+                metrics.insert("widest_to_rc0".into(), b);
+            }
+        } else if rc >= max_radius {
+            metrics.insert("stable_length_rcmax".into(), length);
         }
         findings.push(format!(
             "R_c = {rc:.4} m: stable for {}",
@@ -244,6 +259,10 @@ fn speed_radius(
         .collect();
     if !unstable.is_empty() {
         let rivulet = unstable.iter().filter(|p| p.mode_character > 0.9).count();
+        metrics.insert(
+            "rivulet_fraction".into(),
+            rivulet as f64 / unstable.len() as f64,
+        );
         findings.push(format!(
             "{} of {} analysed grid points unstable; delta > 0.9 at {:.1} % of them",
             unstable.len(),
@@ -257,6 +276,7 @@ fn speed_radius(
     Ok(FigureOutcome {
         files,
         findings,
+        metrics,
         ..FigureOutcome::default()
     })
 }
@@ -292,6 +312,7 @@ pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     let problem = StabilityProblem::new(CableParams::light(), coefficients);
     let mut files = Vec::new();
     let mut findings = Vec::new();
+    let mut flagged_total = 0.0;
     for (name, lo, hi) in [("a", 9.2, 9.3), ("b", 12.55, 12.70)] {
         let speeds = linspace(lo, hi, inputs.pick(201, 11));
         let radii = linspace(0.0, 0.012, inputs.pick(25, 3));
@@ -307,6 +328,7 @@ pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
             })
             .map(|i| speeds[i])
             .collect();
+        flagged_total += flagged.len() as f64;
         findings.push(match (flagged.first(), flagged.last()) {
             (Some(a), Some(b)) => format!("{lo}-{hi} m/s, R_c = 0: Lambda > 0 with delta < 0.9 for U in {a:.4}-{b:.4} m/s ({} grid points)", flagged.len()),
             _ => format!("{lo}-{hi} m/s, R_c = 0: no point with Lambda > 0 and delta < 0.9"),
@@ -319,9 +341,13 @@ pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         &files,
         &json!({ "cable": CableParams::light() }),
     )?);
+    let metrics = [("flagged".to_owned(), flagged_total)]
+        .into_iter()
+        .collect();
     Ok(FigureOutcome {
         files,
         findings,
+        metrics,
         ..FigureOutcome::default()
     })
 }
@@ -396,9 +422,19 @@ fn history(
         "duration_s": duration, "step_s": step, "eigenvalues": analysis.modes.eigenvalues,
         "delta": analysis.modes.delta });
     files.push(sidecar(inputs, out, id, &files, &parameters)?);
+    let leading = analysis.modes.eigenvalues[0];
+    let oscillatory = if leading.im.abs() > 1e-9 { 1.0 } else { 0.0 };
+    let metrics = [
+        ("lambda".to_owned(), analysis.stability_index()),
+        ("delta".to_owned(), analysis.mode_character()),
+        ("oscillatory".to_owned(), oscillatory),
+    ]
+    .into_iter()
+    .collect();
     Ok(FigureOutcome {
         files,
         findings,
+        metrics,
         ..FigureOutcome::default()
     })
 }

@@ -167,9 +167,16 @@ fn fixed_rivulet(
         "vortex": afv::params_for(35.0), "transient_s": transient, "average_s": average,
         "drag": run.drag, "lift": run.lift, "moment": run.moment, "strouhal": run.strouhal });
     files.push(sidecar(inputs, out, id, &files, &parameters)?);
+    let metrics = [(
+        "m1_over_m2".to_owned(),
+        (m1 / m2.max(f64::MIN_POSITIVE)).sqrt(),
+    )]
+    .into_iter()
+    .collect();
     Ok(FigureOutcome {
         files,
         findings,
+        metrics,
         ..FigureOutcome::default()
     })
 }
@@ -212,6 +219,7 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         indicatif::ProgressStyle::with_template("      {msg} [{bar:40}] {pos}/{len} ({elapsed})")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
+    let mut lift_at_40 = Vec::new();
     for phi_star in [30.0, 35.0, 40.0] {
         bar.inc(1);
         let args = afv::Args {
@@ -241,6 +249,9 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
                 .find(|(p, _)| (p - deg).abs() < 1e-9)
                 .map(|(_, r)| r)
         };
+        if let Some(r) = at(40.0) {
+            lift_at_40.push(r.lift.mean);
+        }
         let parts: Vec<String> = [40.0, 50.0, 60.0]
             .iter()
             .filter_map(|&d| {
@@ -264,9 +275,15 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     bar.finish_and_clear();
     let mut files = vec![t.write(out, "fig23_averages.csv")?];
     files.push(sidecar(inputs, out, "23", &files, &json!({ "h_r": RIVULET_HEIGHT, "U_mps": SPEED, "transient_s": transient, "average_s": average, "windows": WINDOWS }))?);
+    let spread = lift_at_40.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+        - lift_at_40.iter().copied().fold(f64::INFINITY, f64::min);
+    let metrics = [("lift_spread_40".to_owned(), spread)]
+        .into_iter()
+        .collect();
     Ok(FigureOutcome {
         files,
         findings,
+        metrics,
         ..FigureOutcome::default()
     })
 }
