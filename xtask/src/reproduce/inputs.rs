@@ -23,12 +23,12 @@ impl Phi0Rule {
 
 /// Everything the figures read.
 pub struct Inputs {
-    /// The coefficient set, when one is available.
-    pub coefficients: Option<FittedCoefficients>,
+    /// The coefficient set (the user's, or the default).
+    pub coefficients: FittedCoefficients,
     /// The table behind it.
-    pub table: Option<CoefficientTable>,
-    /// The equilibrium rule, when one is available.
-    pub phi0: Option<Phi0Rule>,
+    pub table: CoefficientTable,
+    /// The equilibrium rule (the user's table, or the frictionless equilibrium).
+    pub phi0: Phi0Rule,
     /// The phi0 table, when given.
     pub phi0_table: Option<Phi0Table>,
     /// Where the coefficients came from (for the report).
@@ -54,44 +54,43 @@ impl Inputs {
                 aero_data::defaults::VORTEX_DEFAULT_FIT,
             ),
         };
-        let coefficients = Some(table.fit(fit)?);
-        let table = Some(table);
+        let coefficients = table.fit(fit)?;
         let phi0_table = phi0.map(Phi0Table::from_path).transpose()?;
-        let rule = match (&phi0_table, &coefficients) {
-            (Some(t), _) => Some(Phi0Rule(Box::new(t.fit(FitMethod::default())?))),
-            (None, Some(c)) => {
-                let (lo, hi) = c.alpha_range();
+        let rule = match &phi0_table {
+            Some(t) => Phi0Rule(Box::new(t.fit(FitMethod::default())?)),
+            None => {
+                let (lo, hi) = coefficients.alpha_range();
                 let bracket = (lo.max(0.0), hi.min(std::f64::consts::PI));
+                let cable = CableParams::light();
                 let balance = RivuletBalance {
-                    rivulet_mass: CableParams::light().rivulet_mass,
-                    air_density: CableParams::light().air_density,
-                    diameter: CableParams::light().diameter,
-                    gravity: CableParams::light().gravity,
+                    rivulet_mass: cable.rivulet_mass,
+                    air_density: cable.air_density,
+                    diameter: cable.diameter,
+                    gravity: cable.gravity,
                 };
-                Some(Phi0Rule(Box::new(
-                    FrictionlessEquilibrium::new(c.clone(), balance, bracket)?
+                Phi0Rule(Box::new(
+                    FrictionlessEquilibrium::new(coefficients.clone(), balance, bracket)?
                         .with_choice(RootChoice::StaticallyStable),
-                )))
+                ))
             }
-            (None, None) => None,
         };
-        let coefficient_origin = match (aero, &table) {
-            (Some(path), Some(t)) => format!(
+        let coefficient_origin = match aero {
+            Some(path) => format!(
                 "user table {} (source: {}; method: {}), fitted by {fit:?}",
                 path.display(),
-                t.provenance.source,
-                t.provenance.method
+                table.provenance.source,
+                table.provenance.method
             ),
-            (_, Some(t)) => format!(
+            None => format!(
                 "the project's default set {} (source: {}; code revision {}), fitted by {fit:?}",
                 aero_data::defaults::VORTEX_DEFAULT_NAME,
-                t.provenance.source,
-                t.provenance
+                table.provenance.source,
+                table
+                    .provenance
                     .extra
                     .get("code_revision")
                     .map_or("unknown", String::as_str)
             ),
-            (_, None) => "none".into(),
         };
         Ok(Self {
             coefficients,

@@ -182,10 +182,7 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
             ""
         },
         inputs.coefficient_origin,
-        inputs
-            .phi0
-            .as_ref()
-            .map_or("none".into(), |r| r.rule().describe()),
+        inputs.phi0.rule().describe(),
     ));
     md.push_str(
         "The wind-tunnel data of the paper's Figs 3 and 4 are not available as numbers \
@@ -256,12 +253,7 @@ pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
         escape(&inputs.revision),
         if inputs.quick { ", quick run" } else { "" },
         escape(&inputs.coefficient_origin),
-        escape(
-            &inputs
-                .phi0
-                .as_ref()
-                .map_or("none".into(), |r| r.rule().describe())
-        ),
+        escape(&inputs.phi0.rule().describe()),
     ));
     for o in outcomes {
         html.push_str(&format!("<h2>{}: {}</h2>\n", escape(o.id), escape(o.title)));

@@ -17,10 +17,7 @@ pub fn key(inputs: &Inputs) -> String {
         "revision={}; coefficients={}; phi0={}; quick={}",
         inputs.revision,
         inputs.coefficient_origin,
-        inputs
-            .phi0
-            .as_ref()
-            .map_or("none".into(), |r| r.rule().describe()),
+        inputs.phi0.rule().describe(),
         inputs.quick
     )
 }

@@ -48,9 +48,7 @@ fn setup(
     params: CableParams,
     speed: f64,
 ) -> Result<Result<Setup, String>, XtaskError> {
-    let (Some(coefficients), Some(rule)) = (&inputs.coefficients, &inputs.phi0) else {
-        return Ok(Err("needs a coefficient set and phi0(U)".into()));
-    };
+    let (coefficients, rule) = (&inputs.coefficients, &inputs.phi0);
     let phi0 = match rule.rule().phi0(speed) {
         Ok(p) => p,
         Err(e) => {
@@ -144,9 +142,7 @@ fn quasi_steady_run(
     length: f64,
     initial: CableState,
 ) -> Result<Trajectory, String> {
-    let Some(coefficients) = &inputs.coefficients else {
-        return Err("no coefficients".into());
-    };
+    let coefficients = &inputs.coefficients;
     let mut forces = QuasiSteady {
         params: s.params,
         coefficients,
@@ -220,10 +216,7 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     let dt = vortex.samples[1].time - vortex.samples[0].time;
     let length = vortex.samples.last().map_or(0.0, |x| x.time);
     let quasi = quasi_steady_run(inputs, &s, dt, length, start(&s));
-    let coefficients = inputs
-        .coefficients
-        .as_ref()
-        .ok_or_else(|| failed("no coefficients"))?;
+    let coefficients = &inputs.coefficients;
     let op = OperatingPoint {
         wind_speed: SPEED,
         characteristic_radius: 0.0,
@@ -400,12 +393,8 @@ pub fn fig25(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
 /// Beyond the paper: quasi-steady limit-cycle amplitudes over the speeds where the linear model
 /// (light damping, R_c = 0) is unstable.
 pub fn limit_cycles(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let Some(coefficients) = &inputs.coefficients else {
-        return Ok(missing("needs a coefficient set".into()));
-    };
-    let Some(rule) = &inputs.phi0 else {
-        return Ok(missing("needs phi0(U)".into()));
-    };
+    let coefficients = &inputs.coefficients;
+    let rule = &inputs.phi0;
     let params = CableParams::light();
     let problem = StabilityProblem::new(params, coefficients);
     let speeds: Vec<f64> = (0..inputs.pick(57, 8))

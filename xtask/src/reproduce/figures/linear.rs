@@ -15,12 +15,6 @@ use crate::XtaskError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
 
-const NO_COEFFICIENTS: &str = "needs a coefficient set: the project's default comes from the \
-    vortex method (issue 3), which does not exist yet, and the paper's Fig. 3 data are not \
-    available (MODEL_NOTES.md section 3); pass --aero FILE to use your own";
-const NO_PHI0: &str = "needs phi0(U): the paper's Fig. 4 data are not available; pass --phi0 FILE, \
-    or --aero FILE for the frictionless equilibrium";
-
 /// The paper's speed range, m/s.
 const SPEEDS: (f64, f64) = (9.0, 16.0);
 
@@ -39,9 +33,7 @@ fn missing(reason: &str) -> FigureOutcome {
 
 /// Fig. 3: the coefficient table in use and its fit with derivatives.
 pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let (Some(table), Some(fit)) = (&inputs.table, &inputs.coefficients) else {
-        return Ok(missing(NO_COEFFICIENTS));
-    };
+    let (table, fit) = (&inputs.table, &inputs.coefficients);
     let mut points = Table::new(&["alpha_deg", "C_l", "C_d", "C_m"]);
     for i in 0..table.alpha().len() {
         points.row(&[
@@ -104,9 +96,7 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
 
 /// Fig. 4: phi0(U) in use.
 pub fn fig4(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let Some(rule) = &inputs.phi0 else {
-        return Ok(missing(NO_PHI0));
-    };
+    let rule = &inputs.phi0;
     let mut curve = Table::new(&["U_mps", "phi0_deg"]);
     let mut failures = 0;
     for u in linspace(SPEEDS.0, SPEEDS.1, inputs.pick(141, 15)) {
@@ -195,12 +185,8 @@ fn speed_radius(
     params: CableParams,
     max_radius: f64,
 ) -> Result<FigureOutcome, XtaskError> {
-    let Some(coefficients) = &inputs.coefficients else {
-        return Ok(missing(NO_COEFFICIENTS));
-    };
-    let Some(rule) = &inputs.phi0 else {
-        return Ok(missing(NO_PHI0));
-    };
+    let coefficients = &inputs.coefficients;
+    let rule = &inputs.phi0;
     let problem = StabilityProblem::new(params, coefficients);
     let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(281, 15));
     let radii = linspace(0.0, max_radius, inputs.pick(49, 4));
@@ -303,12 +289,8 @@ pub fn fig15(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
 
 /// Fig. 7: the two narrow speed ranges where the paper finds Lambda > 0 with delta < 0.9.
 pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let Some(coefficients) = &inputs.coefficients else {
-        return Ok(missing(NO_COEFFICIENTS));
-    };
-    let Some(rule) = &inputs.phi0 else {
-        return Ok(missing(NO_PHI0));
-    };
+    let coefficients = &inputs.coefficients;
+    let rule = &inputs.phi0;
     let problem = StabilityProblem::new(CableParams::light(), coefficients);
     let mut files = Vec::new();
     let mut findings = Vec::new();
@@ -361,12 +343,8 @@ fn history(
     rc: f64,
     initial: Deviation,
 ) -> Result<FigureOutcome, XtaskError> {
-    let Some(coefficients) = &inputs.coefficients else {
-        return Ok(missing(NO_COEFFICIENTS));
-    };
-    let Some(rule) = &inputs.phi0 else {
-        return Ok(missing(NO_PHI0));
-    };
+    let coefficients = &inputs.coefficients;
+    let rule = &inputs.phi0;
     let params = CableParams::light();
     let problem = StabilityProblem::new(params, coefficients);
     let analysis = match problem.analyse_with(rule.rule(), u, rc) {
@@ -493,9 +471,7 @@ pub fn fig13(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
 /// Beyond the paper: Lambda and delta over (U, phi0), which needs no phi0(U); the curve in use is
 /// written beside it for overlaying.
 pub fn map(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let Some(coefficients) = &inputs.coefficients else {
-        return Ok(missing(NO_COEFFICIENTS));
-    };
+    let coefficients = &inputs.coefficients;
     let problem = StabilityProblem::new(CableParams::light(), coefficients);
     let (lo, hi) = coefficients.alpha_range();
     let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(141, 8));

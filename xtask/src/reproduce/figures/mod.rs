@@ -201,7 +201,7 @@ pub fn sidecar(
         "files": files,
         "parameters": parameters,
         "coefficients": inputs.coefficient_origin,
-        "phi0": inputs.phi0.as_ref().map(|r| r.rule().describe()),
+        "phi0": inputs.phi0.rule().describe(),
         "quick": inputs.quick,
         "code_revision": inputs.revision,
         "command": std::env::args().collect::<Vec<_>>().join(" "),
