@@ -73,6 +73,32 @@ pub struct FigureOutcome {
     pub seconds: f64,
 }
 
+impl FigureOutcome {
+    /// A computed figure: its files and findings.
+    pub fn computed(files: Vec<String>, findings: Vec<String>) -> Self {
+        Self {
+            files,
+            findings,
+            ..Self::default()
+        }
+    }
+
+    /// The same with key numbers for the claim verdicts.
+    pub fn with_metrics(mut self, metrics: &[(&str, f64)]) -> Self {
+        self.metrics
+            .extend(metrics.iter().map(|(k, v)| ((*k).to_owned(), *v)));
+        self
+    }
+
+    /// A figure that could not be computed, and why.
+    pub fn not_computed(reason: impl Into<String>) -> Self {
+        Self {
+            missing: Some(reason.into()),
+            ..Self::default()
+        }
+    }
+}
+
 /// Run the command.
 pub fn run(args: &Args) -> Result<(), XtaskError> {
     if args.list {

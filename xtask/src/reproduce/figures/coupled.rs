@@ -28,13 +28,6 @@ fn failed(e: impl std::fmt::Display) -> XtaskError {
     XtaskError::Failed(e.to_string())
 }
 
-fn missing(reason: String) -> FigureOutcome {
-    FigureOutcome {
-        missing: Some(reason),
-        ..FigureOutcome::default()
-    }
-}
-
 /// The set-up shared by the coupled runs at one wind speed.
 struct Setup {
     params: CableParams,
@@ -211,7 +204,7 @@ fn fig24_run(inputs: &Inputs) -> Result<Result<(Setup, Trajectory), String>, Xta
 pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     let (s, vortex) = match fig24_run(inputs)? {
         Ok(run) => run,
-        Err(reason) => return Ok(missing(reason)),
+        Err(reason) => return Ok(FigureOutcome::not_computed(reason)),
     };
     let dt = vortex.samples[1].time - vortex.samples[0].time;
     let length = vortex.samples.last().map_or(0.0, |x| x.time);
@@ -316,25 +309,18 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         0.0
     };
     let metrics = [
-        ("lambda_linear".to_owned(), analysis.stability_index()),
-        ("quasi_completed".to_owned(), quasi_completed),
-        ("vortex_phi_late".to_owned(), vp[2]),
-    ]
-    .into_iter()
-    .collect();
-    Ok(FigureOutcome {
-        files,
-        findings,
-        metrics,
-        ..FigureOutcome::default()
-    })
+        ("lambda_linear", analysis.stability_index()),
+        ("quasi_completed", quasi_completed),
+        ("vortex_phi_late", vp[2]),
+    ];
+    Ok(FigureOutcome::computed(files, findings).with_metrics(&metrics))
 }
 
 /// Fig. 25: the dynamic loads of the vortex-driven run.
 pub fn fig25(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     let (s, vortex) = match fig24_run(inputs)? {
         Ok(run) => run,
-        Err(reason) => return Ok(missing(reason)),
+        Err(reason) => return Ok(FigureOutcome::not_computed(reason)),
     };
     let q = 0.5 * DENSITY * SPEED * SPEED;
     let d = 2.0 * RADIUS;
@@ -377,17 +363,16 @@ pub fn fig25(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         &files,
         &json!({ "cable": s.params, "U_mps": SPEED }),
     )?);
-    Ok(FigureOutcome {
+    Ok(FigureOutcome::computed(
         files,
-        findings: vec![format!(
+        vec![format!(
             "second half means: C_x {:.3}, C_y {:.3}, C_m {:.4} ({})",
             mean(|l| l.force_x) / (q * d),
             mean(|l| l.force_y) / (q * d),
             mean(|l| l.moment) / (q * d * d),
             stop_text(&vortex)
         )],
-        ..FigureOutcome::default()
-    })
+    ))
 }
 
 /// Beyond the paper: quasi-steady limit-cycle amplitudes over the speeds where the linear model
@@ -451,9 +436,5 @@ pub fn limit_cycles(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskE
     }
     let mut files = vec![t.write(out, "limit_cycles.csv")?];
     files.push(sidecar(inputs, out, "limit", &files, &json!({ "cable": params, "duration_s": length, "step_s": 5e-3, "initial_phi_deviation_rad": 1e-3 }))?);
-    Ok(FigureOutcome {
-        files,
-        findings,
-        ..FigureOutcome::default()
-    })
+    Ok(FigureOutcome::computed(files, findings))
 }

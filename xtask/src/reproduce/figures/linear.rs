@@ -24,13 +24,6 @@ fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
-fn missing(reason: &str) -> FigureOutcome {
-    FigureOutcome {
-        missing: Some(reason.to_owned()),
-        ..FigureOutcome::default()
-    }
-}
-
 /// Fig. 3: the coefficient table in use and its fit with derivatives.
 pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     let (table, fit) = (&inputs.table, &inputs.coefficients);
@@ -78,9 +71,9 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         &files,
         &json!({ "fit": format!("{:?}", inputs.fit), "residuals": residual }),
     )?);
-    Ok(FigureOutcome {
+    Ok(FigureOutcome::computed(
         files,
-        findings: vec![format!(
+        vec![format!(
             "{} points from {:.1} to {:.1} deg, fitted by {:?}; rms residuals C_l {:.2e}, C_d {:.2e}, C_m {:.2e}",
             table.alpha().len(),
             lo.to_degrees(),
@@ -90,8 +83,7 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
             fit.drag.report.rms_residual,
             fit.moment.report.rms_residual
         )],
-        ..FigureOutcome::default()
-    })
+    ))
 }
 
 /// Fig. 4: phi0(U) in use.
@@ -126,11 +118,7 @@ pub fn fig4(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
             "{failures} speeds without a unique equilibrium are left out"
         ));
     }
-    Ok(FigureOutcome {
-        files,
-        findings,
-        ..FigureOutcome::default()
-    })
+    Ok(FigureOutcome::computed(files, findings))
 }
 
 fn write_map(map: &StabilityMap, out: &Path, name: &str) -> Result<String, XtaskError> {
@@ -260,10 +248,8 @@ fn speed_radius(
         "radii_m": [0.0, max_radius, radii.len()], "boundaries": boundaries, "skipped_speeds": map.skipped });
     files.push(sidecar(inputs, out, id, &files, &parameters)?);
     Ok(FigureOutcome {
-        files,
-        findings,
         metrics,
-        ..FigureOutcome::default()
+        ..FigureOutcome::computed(files, findings)
     })
 }
 
@@ -300,7 +286,11 @@ pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         let radii = linspace(0.0, 0.012, inputs.pick(25, 3));
         let map = match sweep_speed_radius(&problem, rule.rule(), &speeds, &radii) {
             Ok(map) => map,
-            Err(e) => return Ok(missing(&format!("the sweep failed: {e}"))),
+            Err(e) => {
+                return Ok(FigureOutcome::not_computed(format!(
+                    "the sweep failed: {e}"
+                )));
+            }
         };
         files.push(write_map(&map, out, &format!("fig7{name}_map.csv"))?);
         let flagged: Vec<f64> = (0..speeds.len())
@@ -323,15 +313,8 @@ pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         &files,
         &json!({ "cable": CableParams::light() }),
     )?);
-    let metrics = [("flagged".to_owned(), flagged_total)]
-        .into_iter()
-        .collect();
-    Ok(FigureOutcome {
-        files,
-        findings,
-        metrics,
-        ..FigureOutcome::default()
-    })
+    let metrics = [("flagged", flagged_total)];
+    Ok(FigureOutcome::computed(files, findings).with_metrics(&metrics))
 }
 
 /// A linear history of Figs 8-13 (light damping).
@@ -349,7 +332,11 @@ fn history(
     let problem = StabilityProblem::new(params, coefficients);
     let analysis = match problem.analyse_with(rule.rule(), u, rc) {
         Ok(a) => a,
-        Err(e) => return Ok(missing(&format!("no analysis at U = {u} m/s: {e}"))),
+        Err(e) => {
+            return Ok(FigureOutcome::not_computed(format!(
+                "no analysis at U = {u} m/s: {e}"
+            )));
+        }
     };
     let (duration, step) = if inputs.quick {
         (20.0, 0.05)
@@ -403,18 +390,11 @@ fn history(
     let leading = analysis.modes.eigenvalues[0];
     let oscillatory = if leading.im.abs() > 1e-9 { 1.0 } else { 0.0 };
     let metrics = [
-        ("lambda".to_owned(), analysis.stability_index()),
-        ("delta".to_owned(), analysis.mode_character()),
-        ("oscillatory".to_owned(), oscillatory),
-    ]
-    .into_iter()
-    .collect();
-    Ok(FigureOutcome {
-        files,
-        findings,
-        metrics,
-        ..FigureOutcome::default()
-    })
+        ("lambda", analysis.stability_index()),
+        ("delta", analysis.mode_character()),
+        ("oscillatory", oscillatory),
+    ];
+    Ok(FigureOutcome::computed(files, findings).with_metrics(&metrics))
 }
 
 const PHI_ONLY: Deviation = Deviation {
@@ -502,9 +482,5 @@ pub fn map(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         &files,
         &json!({ "cable": CableParams::light() }),
     )?);
-    Ok(FigureOutcome {
-        files,
-        findings,
-        ..FigureOutcome::default()
-    })
+    Ok(FigureOutcome::computed(files, findings))
 }

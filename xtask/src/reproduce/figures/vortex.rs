@@ -95,15 +95,14 @@ pub fn fig17(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         .iter()
         .map(|z| format!("{:.4}", z.norm() / RADIUS))
         .collect();
-    Ok(FigureOutcome {
+    Ok(FigureOutcome::computed(
         files,
-        findings: vec![format!(
+        vec![format!(
             "pole at |z| = {:.2} R, zeros of f' at |z| = {} R: inside the circle, as in the paper",
             map.pole().norm() / RADIUS,
             radii.join(", ")
         )],
-        ..FigureOutcome::default()
-    })
+    ))
 }
 
 /// Fig. 19: the heuristic (46)-(47), zeta_- = min(pi/4 + |phi* - phi|, zeta_T), phi* = 35 deg.
@@ -124,13 +123,10 @@ pub fn fig19(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         &files,
         &json!({ "phi_star_deg": 35 }),
     )?);
-    Ok(FigureOutcome {
+    Ok(FigureOutcome::computed(
         files,
-        findings: vec![
-            "the formula of eqs. (46)-(47) tabulated; zeta_- = 45 deg at phi = phi*".into(),
-        ],
-        ..FigureOutcome::default()
-    })
+        vec!["the formula of eqs. (46)-(47) tabulated; zeta_- = 45 deg at phi = phi*".into()],
+    ))
 }
 
 /// A fixed rivulet at `phi_deg` (h_r = 0.2, phi* = 35 deg): histories and averages.
@@ -167,18 +163,8 @@ fn fixed_rivulet(
         "vortex": afv::params_for(35.0), "transient_s": transient, "average_s": average,
         "drag": run.drag, "lift": run.lift, "moment": run.moment, "strouhal": run.strouhal });
     files.push(sidecar(inputs, out, id, &files, &parameters)?);
-    let metrics = [(
-        "m1_over_m2".to_owned(),
-        (m1 / m2.max(f64::MIN_POSITIVE)).sqrt(),
-    )]
-    .into_iter()
-    .collect();
-    Ok(FigureOutcome {
-        files,
-        findings,
-        metrics,
-        ..FigureOutcome::default()
-    })
+    let metrics = [("m1_over_m2", (m1 / m2.max(f64::MIN_POSITIVE)).sqrt())];
+    Ok(FigureOutcome::computed(files, findings).with_metrics(&metrics))
 }
 
 /// Fig. 18: torque components at 40 deg.
@@ -277,15 +263,8 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     files.push(sidecar(inputs, out, "23", &files, &json!({ "h_r": RIVULET_HEIGHT, "U_mps": SPEED, "transient_s": transient, "average_s": average, "windows": WINDOWS }))?);
     let spread = lift_at_40.iter().copied().fold(f64::NEG_INFINITY, f64::max)
         - lift_at_40.iter().copied().fold(f64::INFINITY, f64::min);
-    let metrics = [("lift_spread_40".to_owned(), spread)]
-        .into_iter()
-        .collect();
-    Ok(FigureOutcome {
-        files,
-        findings,
-        metrics,
-        ..FigureOutcome::default()
-    })
+    let metrics = [("lift_spread_40", spread)];
+    Ok(FigureOutcome::computed(files, findings).with_metrics(&metrics))
 }
 
 /// Beyond the paper: the plain cylinder (h_r = 0), against C_d about 1.2 and St about 0.2.
@@ -311,14 +290,13 @@ pub fn plain(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         &json!({ "vortex": VortexParams::plain_cylinder(), "U_mps": SPEED, "R_m": RADIUS,
         "drag": run.drag, "lift": run.lift, "strouhal": run.strouhal }),
     )?);
-    Ok(FigureOutcome {
+    Ok(FigureOutcome::computed(
         files,
-        findings: vec![format!(
+        vec![format!(
             "plain cylinder {} (experiments, sub-critical: C_d about 1.2, St about 0.2)",
             summary(&run)
         )],
-        ..FigureOutcome::default()
-    })
+    ))
 }
 
 /// Beyond the paper: mean C_d of the plain cylinder against time step, surface points and birth
@@ -392,9 +370,5 @@ pub fn convergence(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskEr
     }
     let mut files = vec![t.write(out, "convergence.csv")?];
     files.push(sidecar(inputs, out, "conv", &files, &json!({ "case_codes": ["time_step_factor", "surface_points", "birth_offset_R"], "base": base, "transient_s": transient, "average_s": average }))?);
-    Ok(FigureOutcome {
-        files,
-        findings,
-        ..FigureOutcome::default()
-    })
+    Ok(FigureOutcome::computed(files, findings))
 }
