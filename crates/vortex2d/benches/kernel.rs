@@ -152,20 +152,27 @@ fn fmm_sum(cloud: &Cloud, out: &mut Vec<Complex64>) -> Complex64 {
     black_box(out[0])
 }
 
+/// One step of a developed wake (1 s of flow) at the paper's Delta T = 0.2 R/U (about 170
+/// vortices, the figure tracked since issue 6) and at the default, converged 0.05 R/U.
 fn step(c: &mut Criterion) {
     let map = RivuletMap::new(0.09, 0.2, 50f64.to_radians()).unwrap();
-    let mut sim = VortexSimulation::new(VortexParams::default(), map, 1.293, 10.5).unwrap();
-    for _ in 0..600 {
-        sim.step(Complex64::new(10.5, 0.0)).unwrap();
-    }
     let mut group = c.benchmark_group("vortex_step");
-    group.bench_function("developed_wake", |b| {
-        b.iter_batched(
-            || sim.clone(),
-            |mut s| s.step(Complex64::new(10.5, 0.0)).unwrap(),
-            criterion::BatchSize::SmallInput,
-        );
-    });
+    for (name, params) in [
+        ("developed_wake", VortexParams::paper_step()),
+        ("developed_wake_dt0.05", VortexParams::default()),
+    ] {
+        let mut sim = VortexSimulation::new(params, map, 1.293, 10.5).unwrap();
+        while sim.time() < 1.0 {
+            sim.step(Complex64::new(10.5, 0.0)).unwrap();
+        }
+        group.bench_function(name, |b| {
+            b.iter_batched(
+                || sim.clone(),
+                |mut s| s.step(Complex64::new(10.5, 0.0)).unwrap(),
+                criterion::BatchSize::SmallInput,
+            );
+        });
+    }
     group.finish();
 }
 

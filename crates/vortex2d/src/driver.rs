@@ -1,15 +1,21 @@
 //! The driver: runs a [`VortexSimulation`] at a fixed relative wind, records the loads as
-//! coefficients, and reduces them to time averages, spreads and a Strouhal number.
+//! coefficients, and reduces them to time averages with their 95 % intervals, a Strouhal number
+//! and the diagnostics of the shedding model ([`crate::statistics`], [`crate::output`]).
 //!
-//! Coefficients use the conventions of `aero-data` (MODEL_NOTES.md section 2): drag along the
-//! relative wind, lift along k x wind, torque counter-clockwise,
-//! C_d = F_drag / (1/2 rho U^2 D), C_l = F_lift / (1/2 rho U^2 D), C_m = M / (1/2 rho U^2 D^2).
+//! Coefficients use the conventions of `aero-data` (docs/model.md): drag along the relative wind,
+//! lift along k x wind, torque counter-clockwise, C_d = F_drag / (1/2 rho U^2 D),
+//! C_l = F_lift / (1/2 rho U^2 D), C_m = M / (1/2 rho U^2 D^2). Per-side arrays are
+//! [upper, lower] throughout.
 
 use num_complex::Complex64;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
-use crate::simulation::{StepOutput, VortexSimulation};
+use crate::output::{CirculationBudget, StepOutput};
+use crate::params::VortexParams;
+use crate::simulation::VortexSimulation;
+use crate::statistics::{MeanEstimate, StrouhalEstimate, mean_estimate, rms_estimate, strouhal};
 
 /// One recorded step.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -28,10 +34,14 @@ pub struct LoadRecord {
     pub m2: f64,
     /// Drag coefficient from the contour integrals (diagnostic).
     pub c_d_contour: f64,
+    /// The birth share of the drag coefficient (in `c_d`).
+    pub c_d_birth: f64,
     /// Vortices alive.
     pub vortex_count: usize,
-    /// zeta_+ and zeta_- from the upwind direction, radians.
+    /// zeta_- (upper) and zeta_+ (lower) from the upwind direction, radians.
     pub zeta: [f64; 2],
+    /// |u_theta| / U at the upper and lower separation points.
+    pub slip: [f64; 2],
 }
 
 /// Convert a step's loads into coefficients for a wind `incident` and diameter `diameter`.
@@ -40,6 +50,8 @@ pub fn record(step: &StepOutput, incident: Complex64, density: f64, diameter: f6
     let q = 0.5 * density * incident.norm_sqr();
     let f = step.loads.force * along;
     let fc = step.loads.contour_force * along;
+    let fb = step.loads.birth_force * along;
+    let speed = incident.norm();
     LoadRecord {
         time: step.time,
         c_d: f.re / (q * diameter),
@@ -48,8 +60,10 @@ pub fn record(step: &StepOutput, incident: Complex64, density: f64, diameter: f6
         m1: step.loads.m1,
         m2: step.loads.m2,
         c_d_contour: fc.re / (q * diameter),
+        c_d_birth: fb.re / (q * diameter),
         vortex_count: step.vortex_count,
-        zeta: [step.separation.zeta_plus, step.separation.zeta_minus],
+        zeta: [step.separation.zeta_minus, step.separation.zeta_plus],
+        slip: step.slip.map(|u| u.abs() / speed),
     }
 }
 
@@ -74,90 +88,52 @@ pub fn run_fixed(
     Ok(records)
 }
 
-/// Mean and spread of a recorded quantity.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Average {
-    /// Mean over the averaging interval.
-    pub mean: f64,
-    /// Root-mean-square deviation from the mean.
-    pub rms: f64,
-    /// Standard deviation of the means of consecutive sub-windows (the error bar).
-    pub window_spread: f64,
-}
-
-/// Average `value` over records with time >= `from`, with the spread over `windows` sub-windows.
+/// The mean of `value` over the records with time >= `from`, with its 95 % interval.
 pub fn average(
     records: &[LoadRecord],
     from: f64,
-    windows: usize,
     value: impl Fn(&LoadRecord) -> f64,
-) -> Average {
-    let xs: Vec<f64> = records
+) -> MeanEstimate {
+    mean_estimate(&after(records, from, value))
+}
+
+fn after(records: &[LoadRecord], from: f64, value: impl Fn(&LoadRecord) -> f64) -> Vec<f64> {
+    records
         .iter()
         .filter(|r| r.time >= from)
         .map(value)
-        .collect();
-    let n = xs.len().max(1) as f64;
-    let mean = xs.iter().sum::<f64>() / n;
-    let rms = (xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n).sqrt();
-    let windows = windows.max(1).min(xs.len().max(1));
-    let size = xs.len() / windows;
-    let means: Vec<f64> = (0..windows)
-        .filter(|_| size > 0)
-        .map(|w| xs[w * size..(w + 1) * size].iter().sum::<f64>() / size as f64)
-        .collect();
-    let m = means.iter().sum::<f64>() / means.len().max(1) as f64;
-    let window_spread = if means.len() > 1 {
-        (means.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (means.len() - 1) as f64).sqrt()
-    } else {
-        0.0
-    };
-    Average {
-        mean,
-        rms,
-        window_spread,
-    }
+        .collect()
 }
 
-/// The Strouhal number f D / U of the strongest non-zero frequency of `signal` sampled every `dt`
-/// seconds (mean removed, Hann window, rustfft), with the peak refined by a parabola through the
-/// three largest bins. None for fewer than 16 samples.
-pub fn strouhal(signal: &[f64], dt: f64, diameter: f64, speed: f64) -> Option<f64> {
-    let n = signal.len();
-    if n < 16 {
-        return None;
-    }
-    let mean = signal.iter().sum::<f64>() / n as f64;
-    let mut buffer: Vec<Complex64> = signal
-        .iter()
-        .enumerate()
-        .map(|(k, x)| {
-            let hann = 0.5 - 0.5 * (std::f64::consts::TAU * k as f64 / (n - 1) as f64).cos();
-            Complex64::new((x - mean) * hann, 0.0)
-        })
-        .collect();
-    rustfft::FftPlanner::new()
-        .plan_fft_forward(n)
-        .process(&mut buffer);
-    let power: Vec<f64> = buffer[..n / 2].iter().map(|c| c.norm_sqr()).collect();
-    let (k, _) = power
-        .iter()
-        .enumerate()
-        .skip(1)
-        .max_by(|a, b| a.1.total_cmp(b.1))?;
-    let shift = if k + 1 < power.len() {
-        let (a, b, c) = (power[k - 1], power[k], power[k + 1]);
-        let denominator = a - 2.0 * b + c;
-        if denominator.abs() > 0.0 {
-            0.5 * (a - c) / denominator
-        } else {
-            0.0
-        }
-    } else {
-        0.0
-    };
-    let frequency = (k as f64 + shift) / (n as f64 * dt);
-    Some(frequency * diameter / speed)
+/// The shedding model's diagnostics over the averaging interval. Rates are per unit time,
+/// circulations on U^2 (so a rate is in units of U^2: a flux), [upper, lower] per side.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RunDiagnostics {
+    /// Mean separation angles zeta_-, zeta_+ from the upwind direction, radians.
+    pub zeta: [MeanEstimate; 2],
+    /// Mean |u_s| / U at the separation points.
+    pub slip: [MeanEstimate; 2],
+    /// |circulation| shed per unit time / U^2, per side.
+    pub shed_rate: [f64; 2],
+    /// |circulation| absorbed by the body per unit time / U^2.
+    pub absorbed_rate: f64,
+    /// |circulation| leaving through the far field per unit time / U^2.
+    pub far_field_rate: f64,
+    /// |circulation| lost at cuts per unit time / U^2.
+    pub lost_at_cuts_rate: f64,
+    /// |circulation| merged at cuts per unit time / U^2.
+    pub merged_rate: f64,
+    /// Sheet cuts per second.
+    pub cut_frequency: f64,
+    /// The drag coefficient the impulse jumps at cuts would make if they were in the force
+    /// window: Re(i rho sum jump / T along the wind) / (q D) (they are not).
+    pub cut_jump_c_d: f64,
+    /// The birth share of the mean drag coefficient.
+    pub birth_c_d: MeanEstimate,
+    /// Steps whose separation search fell back to the full flow.
+    pub separation_fallbacks: usize,
+    /// The circulation budget at the end of the run, m^2/s.
+    pub budget: CirculationBudget,
 }
 
 /// What [`fixed_body`] measures: the records and their averages after the transient.
@@ -167,59 +143,140 @@ pub struct FixedBodyRun {
     pub records: Vec<LoadRecord>,
     /// Averaging starts here, s.
     pub average_from: f64,
+    /// The time step, s.
+    pub time_step: f64,
     /// C_d over the averaging interval.
-    pub drag: Average,
+    pub drag: MeanEstimate,
     /// C_l over the averaging interval.
-    pub lift: Average,
+    pub lift: MeanEstimate,
     /// C_m over the averaging interval.
-    pub moment: Average,
+    pub moment: MeanEstimate,
+    /// rms of C_l about its mean over the averaging interval (its `mean` is the rms).
+    pub lift_rms: MeanEstimate,
     /// Strouhal number of the lift over the averaging interval.
-    pub strouhal: Option<f64>,
+    pub strouhal: Option<StrouhalEstimate>,
+    /// The shedding diagnostics.
+    pub diagnostics: RunDiagnostics,
     /// Vortices alive at the end.
     pub final_vortex_count: usize,
 }
 
+/// Sums of the per-step budget over the averaging interval.
+#[derive(Default)]
+struct Tally {
+    shed: [f64; 2],
+    absorbed: f64,
+    far_field: f64,
+    lost: f64,
+    merged: f64,
+    cuts: usize,
+    jump: Complex64,
+    fallbacks: usize,
+}
+
 /// Run a fixed body in a steady wind of `speed` m/s along +x for `transient + average` seconds
-/// and average over the last `average` seconds, with the spread over `windows` sub-windows.
+/// and average over the last `average` seconds.
 ///
 /// # Errors
 /// The errors of [`VortexSimulation::new`] and of the steps.
 pub fn fixed_body(
     map: crate::RivuletMap,
-    params: crate::VortexParams,
+    params: VortexParams,
     density: f64,
     speed: f64,
     transient: f64,
     average_over: f64,
-    windows: usize,
 ) -> Result<FixedBodyRun> {
     let mut simulation = VortexSimulation::new(params, map, density, speed)?;
-    let steps = ((transient + average_over) / simulation.time_step()).ceil() as usize;
+    let dt = simulation.time_step();
+    let steps = ((transient + average_over) / dt).ceil() as usize;
+    let mut tally = Tally::default();
     let records = run_fixed(
         &mut simulation,
         Complex64::new(speed, 0.0),
         density,
         steps,
-        |_| {},
+        |o| {
+            if o.time >= transient {
+                let b = &o.budget;
+                tally.shed[0] += b.shed[0].abs();
+                tally.shed[1] += b.shed[1].abs();
+                tally.absorbed += b.absorbed_absolute;
+                tally.far_field += b.far_field_absolute;
+                tally.lost += b.lost_at_cuts.abs();
+                tally.merged += b.merged_absolute;
+                tally.cuts += o.cuts;
+                tally.jump += o.cut_impulse_jump;
+                tally.fallbacks += usize::from(o.separation_fallback);
+            }
+        },
     )?;
     let from = transient;
-    let lift_signal: Vec<f64> = records
-        .iter()
-        .filter(|r| r.time >= from)
-        .map(|r| r.c_l)
-        .collect();
+    let diameter = 2.0 * map.radius();
+    let span = records.iter().filter(|r| r.time >= from).count() as f64 * dt;
+    let rate = |x: f64| x / (span * speed * speed);
+    let q = 0.5 * density * speed * speed;
+    let lift_signal = after(&records, from, |r| r.c_l);
+    let diagnostics = RunDiagnostics {
+        zeta: [0, 1].map(|s| average(&records, from, |r| r.zeta[s])),
+        slip: [0, 1].map(|s| average(&records, from, |r| r.slip[s])),
+        shed_rate: tally.shed.map(rate),
+        absorbed_rate: rate(tally.absorbed),
+        far_field_rate: rate(tally.far_field),
+        lost_at_cuts_rate: rate(tally.lost),
+        merged_rate: rate(tally.merged),
+        cut_frequency: tally.cuts as f64 / span,
+        cut_jump_c_d: (Complex64::i() * density * tally.jump / span).re / (q * diameter),
+        birth_c_d: average(&records, from, |r| r.c_d_birth),
+        separation_fallbacks: tally.fallbacks,
+        budget: simulation.circulation_budget(),
+    };
     Ok(FixedBodyRun {
-        drag: average(&records, from, windows, |r| r.c_d),
-        lift: average(&records, from, windows, |r| r.c_l),
-        moment: average(&records, from, windows, |r| r.c_m),
-        strouhal: strouhal(
-            &lift_signal,
-            simulation.time_step(),
-            2.0 * map.radius(),
-            speed,
-        ),
+        drag: average(&records, from, |r| r.c_d),
+        lift: mean_estimate(&lift_signal),
+        moment: average(&records, from, |r| r.c_m),
+        lift_rms: rms_estimate(&lift_signal),
+        strouhal: strouhal(&lift_signal, dt, diameter, speed),
+        diagnostics,
         final_vortex_count: simulation.vortices().len(),
         average_from: from,
+        time_step: dt,
         records,
     })
+}
+
+/// `members` copies of `params` that differ only in the start-up perturbation: the start-up
+/// angle spread evenly over 2-8 degrees (independent start-ups of the same flow).
+pub fn startup_ensemble(params: VortexParams, members: usize) -> Vec<VortexParams> {
+    (0..members)
+        .map(|k| {
+            let fraction = if members > 1 {
+                k as f64 / (members - 1) as f64
+            } else {
+                0.5
+            };
+            VortexParams {
+                startup_angle: (2.0 + 6.0 * fraction).to_radians(),
+                ..params
+            }
+        })
+        .collect()
+}
+
+/// [`fixed_body`] for each of `members` (in parallel on the rayon pool).
+///
+/// # Errors
+/// The first error of any member.
+pub fn fixed_body_all(
+    map: crate::RivuletMap,
+    members: &[VortexParams],
+    density: f64,
+    speed: f64,
+    transient: f64,
+    average_over: f64,
+) -> Result<Vec<FixedBodyRun>> {
+    members
+        .par_iter()
+        .map(|p| fixed_body(map, *p, density, speed, transient, average_over))
+        .collect()
 }

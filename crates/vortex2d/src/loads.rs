@@ -33,7 +33,7 @@
 
 use num_complex::Complex64;
 
-use crate::kernel::VortexSet;
+use crate::kernel::{Kernel, VortexSet};
 use crate::map::RivuletMap;
 use crate::surface::{Quadrature, SurfaceFlow};
 
@@ -68,27 +68,65 @@ pub fn contour_integrals(
     flow: &SurfaceFlow<'_>,
     quadrature: &Quadrature,
 ) -> ContourIntegrals {
-    let mut out = ContourIntegrals {
+    let mut out = ContourIntegrals::ZERO;
+    for (&z, &dz) in quadrature.points.iter().zip(&quadrature.weights) {
+        out.add(map, flow, z, dz, flow.vortex_conj_velocity(z));
+    }
+    out
+}
+
+/// The contour integrals of `flow` and of `flow` with the vortices `extra` added, in one pass
+/// (the velocity sums are linear in the vortices, so the sum over `flow`'s vortices is taken
+/// once): the integrals over the survivors and over all vortices at the end of a step.
+pub fn contour_integrals_with(
+    map: &RivuletMap,
+    flow: &SurfaceFlow<'_>,
+    extra: &VortexSet,
+    quadrature: &Quadrature,
+) -> (ContourIntegrals, ContourIntegrals) {
+    let (mut without, mut with) = (ContourIntegrals::ZERO, ContourIntegrals::ZERO);
+    for (&z, &dz) in quadrature.points.iter().zip(&quadrature.weights) {
+        let vv = flow.vortex_conj_velocity(z);
+        without.add(map, flow, z, dz, vv);
+        let added = if extra.is_empty() {
+            vv
+        } else {
+            vv + extra.conj_velocity(z, None, Kernel::SINGULAR)
+        };
+        with.add(map, flow, z, dz, added);
+    }
+    (without, with)
+}
+
+impl ContourIntegrals {
+    const ZERO: Self = Self {
         blasius: Complex64::new(0.0, 0.0),
         force_potential: Complex64::new(0.0, 0.0),
         m1: 0.0,
         m2_potential: 0.0,
         bound_circulation: 0.0,
     };
-    for (&z, &dz) in quadrature.points.iter().zip(&quadrature.weights) {
-        let vv = flow.vortex_conj_velocity(z);
+
+    /// Add the trapezoidal term at `z` (weight `dz`) with vortex velocity `vv`.
+    fn add(
+        &mut self,
+        map: &RivuletMap,
+        flow: &SurfaceFlow<'_>,
+        z: Complex64,
+        dz: Complex64,
+        vv: Complex64,
+    ) {
         let r2 = flow.radius * flow.radius;
         let v = flow.incident.conj() - flow.incident * r2 / (z * z) + vv;
         let f = map.f(z);
         let df = map.df(z);
         let v2 = v * v;
-        out.blasius += Complex64::i() * v2 / (2.0 * df) * dz;
-        out.force_potential += Complex64::i() * f.conj() * vv * dz;
-        out.m1 += (f / (2.0 * df) * v2 * dz).re;
-        out.m2_potential += (0.5 * f * f.conj() * vv * dz).re;
-        out.bound_circulation += (v * dz).re;
+        self.blasius += Complex64::i() * v2 / (2.0 * df) * dz;
+        self.force_potential += Complex64::i() * f.conj() * vv * dz;
+        self.m1 += (f / (2.0 * df) * v2 * dz).re;
+        self.m2_potential += (0.5 * f * f.conj() * vv * dz).re;
+        self.bound_circulation += (v * dz).re;
     }
-    out
 }
 
 /// The closed-form Munk moment of the mapped body in uniform flow with no vortices, N/m * m:

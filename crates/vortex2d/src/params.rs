@@ -1,15 +1,52 @@
 //! Tuning of the vortex model, every choice the paper leaves open, with its default.
+//!
+//! **Refinement that only refines.** Every rule is stated in convective time (units of R/|U|) or
+//! in lengths (units of R), never in step or vortex counts, so that refining Delta T changes the
+//! discretisation and nothing else. A duration d becomes round(d / time_step_factor) steps
+//! ([`VortexParams::steps_for`]); at the paper's Delta T = 0.2 R/U the defaults give the step
+//! counts of the original model (sheets younger than 5 steps are not cut, sheets of 150 vortices
+//! are, 10 start-up steps).
+//!
+//! **The shedding rules.** Two rules decide whether the method converges in Delta T (measured
+//! in docs/vortex2d.md, section "Convergence"):
+//!
+//! * [`VortexParams::sheet_formation_time`] tau: the Thwaites search (front stagnation point and
+//!   both marches) runs on the flow without the attached-sheet vortices younger than tau. Those
+//!   vortices stand for the vorticity that the boundary layer is discharging at separation, the
+//!   forming free shear layer; held at `birth_offset` from the wall just downstream of the point,
+//!   they induce an adverse slip gradient upstream of themselves that moves the separation point
+//!   forward, more so the finer the step (more of them sit near the point). Thwaites' method
+//!   models the layer's response to the outer flow; the layer's own discharged vorticity is not
+//!   outer flow until it has left the separation region. tau is the time the young sheet needs to
+//!   do so: at the default 0.2 R/U a nascent vortex convected at about half the slip speed
+//!   (|u_s| ~ 1.3 U) has moved about 0.13 R = 1.3 birth offsets downstream, i.e. farther from the
+//!   separation point than it is from the wall. The flux (eq. 44) and the loads still use the full
+//!   flow. tau = 0 is the original model.
+//! * [`NewbornStep::Half`]: a nascent vortex is convected for Delta T / 2 in its birth step, since
+//!   it stands for the circulation released uniformly over the step, whose centroid has travelled
+//!   half a step at the step's end. [`NewbornStep::Full`] (the original model) convects it a whole
+//!   step, a first-order error in Delta T.
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, VortexError, positive};
-use crate::kernel::{CoreModel, Summation};
+use crate::kernel::{Backend, CoreModel, Summation};
 use crate::separation::UpperSeparation;
 
-/// Parameters of [`crate::VortexSimulation`]. Lengths are in units of the radius R.
+/// How far a nascent vortex is convected in the step it is born in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum NewbornStep {
+    /// A whole step (the original model: first order in Delta T).
+    Full,
+    /// Half a step: the centroid of circulation released uniformly over the step.
+    Half,
+}
+
+/// Parameters of [`crate::VortexSimulation`]. Lengths are in units of the radius R, times in
+/// units of R/|U| (U the reference speed given to [`crate::VortexSimulation::new`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct VortexParams {
-    /// Delta T = factor R / |U_ref| (the paper: 0.2).
+    /// Delta T = factor R / |U_ref| (the paper: 0.2; the default: the converged 0.05).
     pub time_step_factor: f64,
     /// Points on the circle for the surface velocity, Thwaites' march and the load integrals.
     pub surface_points: usize,
@@ -27,25 +64,33 @@ pub struct VortexParams {
     pub upper_separation: UpperSeparation,
     /// Vortices farther than this from the centre, in R, are removed (bounded vortex count).
     pub far_field: f64,
-    /// An attached sheet holding this many vortices is cut regardless of the crossing criterion.
-    pub max_sheet_length: usize,
-    /// An attached sheet younger than this many steps is not cut.
-    pub min_sheet_age: u64,
-    /// For the first `startup_steps` steps the relative wind is turned by this angle (radians),
+    /// tau, R/U: attached-sheet vortices younger than this are left out of the separation search
+    /// (module docs; 0: the original model).
+    pub sheet_formation_time: f64,
+    /// How far a nascent vortex moves in its birth step (module docs).
+    pub newborn_step: NewbornStep,
+    /// An attached sheet fed for this long (R/U; its vortex count times Delta T) is cut
+    /// regardless of the crossing criterion (30 R/U: 150 vortices at Delta T = 0.2 R/U).
+    pub max_sheet_duration: f64,
+    /// An attached sheet younger than this (R/U) is not cut (1 R/U: 5 steps at 0.2 R/U).
+    pub min_sheet_duration: f64,
+    /// For the first `startup_duration` the relative wind is turned by this angle (radians),
     /// so that a symmetric start breaks symmetry deterministically.
     pub startup_angle: f64,
-    /// See `startup_angle`.
-    pub startup_steps: u64,
+    /// See `startup_angle`, R/U (2 R/U: 10 steps at 0.2 R/U).
+    pub startup_duration: f64,
     /// Shed nascent vortices (false: only convect the vortices present, for tests of the loads).
     pub shedding: bool,
-    /// How the vortex-vortex velocities are summed (direct below `kernel::FMM_CROSSOVER` vortices, FMM above).
+    /// How the vortex-vortex velocities are summed (direct below `kernel::FMM_CROSSOVER` vortices,
+    /// FMM above); `Summation::Direct(backend)` also puts the surface sums on that backend.
     pub summation: Summation,
 }
 
 impl Default for VortexParams {
+    /// The converged configuration: both shedding rules, Delta T = 0.05 R/U.
     fn default() -> Self {
         Self {
-            time_step_factor: 0.2,
+            time_step_factor: 0.05,
             surface_points: 720,
             birth_offset: 0.1,
             core_radius: 0.05,
@@ -55,10 +100,12 @@ impl Default for VortexParams {
                 phi_star: 35f64.to_radians(),
             },
             far_field: 60.0,
-            max_sheet_length: 150,
-            min_sheet_age: 5,
+            sheet_formation_time: 0.2,
+            newborn_step: NewbornStep::Half,
+            max_sheet_duration: 30.0,
+            min_sheet_duration: 1.0,
             startup_angle: 5f64.to_radians(),
-            startup_steps: 10,
+            startup_duration: 2.0,
             shedding: true,
             summation: Summation::Auto,
         }
@@ -66,11 +113,55 @@ impl Default for VortexParams {
 }
 
 impl VortexParams {
+    /// The paper's Delta T = 0.2 R/U with the converged shedding rules (to measure how far the
+    /// paper's step is from the converged answer).
+    pub fn paper_step() -> Self {
+        Self::default().with_time_step(0.2)
+    }
+
+    /// The model before the convergence work: Delta T = 0.2 R/U, separation on the full flow,
+    /// newborns convected a whole step. It does not converge in Delta T (docs/vortex2d.md).
+    pub fn original() -> Self {
+        Self {
+            sheet_formation_time: 0.0,
+            newborn_step: NewbornStep::Full,
+            ..Self::paper_step()
+        }
+    }
+
     /// The defaults with Thwaites' method on both sides (the plain cylinder).
     pub fn plain_cylinder() -> Self {
+        Self::default().with_plain_cylinder()
+    }
+
+    /// These parameters with Thwaites' method on both sides.
+    #[must_use]
+    pub fn with_plain_cylinder(self) -> Self {
         Self {
             upper_separation: UpperSeparation::Thwaites,
-            ..Self::default()
+            ..self
+        }
+    }
+
+    /// These parameters with Delta T = `factor` R/U.
+    #[must_use]
+    pub fn with_time_step(self, factor: f64) -> Self {
+        Self {
+            time_step_factor: factor,
+            ..self
+        }
+    }
+
+    /// A duration in R/U as a whole number of steps (rounded to the nearest).
+    pub fn steps_for(&self, duration: f64) -> u64 {
+        (duration / self.time_step_factor).round().max(0.0) as u64
+    }
+
+    /// The instruction set of the surface sums: the backend forced by `summation`, else `Auto`.
+    pub fn surface_backend(&self) -> Backend {
+        match self.summation {
+            Summation::Direct(backend) => backend,
+            _ => Backend::Auto,
         }
     }
 
@@ -82,12 +173,20 @@ impl VortexParams {
         positive("time_step_factor", self.time_step_factor)?;
         positive("birth_offset", self.birth_offset)?;
         positive("far_field", self.far_field)?;
-        if !(self.core_radius.is_finite() && self.core_radius >= 0.0) {
-            return Err(VortexError::InvalidParameter {
-                name: "core_radius",
-                value: self.core_radius,
-                requirement: "finite and >= 0",
-            });
+        positive("max_sheet_duration", self.max_sheet_duration)?;
+        for (name, value) in [
+            ("core_radius", self.core_radius),
+            ("sheet_formation_time", self.sheet_formation_time),
+            ("min_sheet_duration", self.min_sheet_duration),
+            ("startup_duration", self.startup_duration),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(VortexError::InvalidParameter {
+                    name,
+                    value,
+                    requirement: "finite and >= 0",
+                });
+            }
         }
         if self.surface_points < 16 {
             return Err(VortexError::InvalidParameter {

@@ -81,20 +81,32 @@ pub fn stagnation_point(
 ) -> Result<f64> {
     let h = TAU / points as f64;
     let u = |theta: f64| flow.tangential(theta).0;
-    let mut best: Option<(f64, f64, f64)> = None; // (distance, a, b)
-    let mut theta_a = upwind - PI;
-    let mut u_a = u(theta_a);
-    for k in 1..=points {
-        let theta_b = upwind - PI + h * k as f64;
-        let u_b = u(theta_b);
-        if u_a <= 0.0 && u_b > 0.0 {
-            let distance = wrap(0.5 * (theta_a + theta_b) - upwind).abs();
-            if best.is_none_or(|(d, _, _)| distance < d) {
-                best = Some((distance, theta_a, theta_b));
-            }
+    let theta = |k: usize| upwind - PI + h * k as f64;
+    // Grid intervals [k - 1, k], k = 1..=points, visited in increasing distance |h (k - 1/2) - pi|
+    // of their midpoints from the upwind point (ties: lower k first), so the first diverging
+    // zero found is the nearest; u is evaluated only where the scan has been.
+    let centre = PI / h + 0.5;
+    let mut values = vec![f64::NAN; points + 1];
+    let mut at = |k: usize| {
+        if values[k].is_nan() {
+            values[k] = u(theta(k));
         }
-        theta_a = theta_b;
-        u_a = u_b;
+        values[k]
+    };
+    let (mut lo, mut hi) = (centre.floor() as usize, centre.floor() as usize + 1);
+    let mut best = None;
+    while lo >= 1 || hi <= points {
+        let take_lo = lo >= 1 && (hi > points || centre - lo as f64 <= hi as f64 - centre);
+        let k = if take_lo { lo } else { hi };
+        if at(k - 1) <= 0.0 && at(k) > 0.0 {
+            best = Some(((), theta(k - 1), theta(k)));
+            break;
+        }
+        if take_lo {
+            lo -= 1;
+        } else {
+            hi += 1;
+        }
     }
     let (_, a, b) = best.ok_or(VortexError::NoStagnationPoint { time })?;
     let mut convergency = roots::SimpleConvergency {

@@ -56,7 +56,7 @@ fn free_vortex_run(h_r: f64, steps: usize) -> (Vec<(Complex64, Complex64)>, Vort
     let params = VortexParams {
         shedding: false,
         time_step_factor: 0.005,
-        startup_steps: 0,
+        startup_duration: 0.0,
         surface_points: 1024,
         ..VortexParams::plain_cylinder()
     };
@@ -140,7 +140,7 @@ proptest! {
 #[test]
 fn kelvin_and_the_circulation_budget_hold_through_shedding_removal_and_coalescence() {
     let map = RivuletMap::new(R, 0.2, 50f64.to_radians()).unwrap();
-    let mut sim = VortexSimulation::new(VortexParams::default(), map, RHO, 10.5).unwrap();
+    let mut sim = VortexSimulation::new(VortexParams::paper_step(), map, RHO, 10.5).unwrap();
     let (mut cuts, mut far, mut residual_steps) = (0, 0, 0);
     let records = driver::run_fixed(&mut sim, Complex64::new(10.5, 0.0), RHO, 1500, |o| {
         cuts += o.cuts;
@@ -152,11 +152,16 @@ fn kelvin_and_the_circulation_budget_hold_through_shedding_removal_and_coalescen
     .unwrap();
     assert_eq!(records.len(), 1500);
     assert!(cuts > 20, "sheets must be cut and coalesced: {cuts} cuts");
-    // free vortices + images + the centre carry zero circulation; the budget closes exactly
-    let (shed, removed) = sim.circulation_budget();
+    // free vortices + images + the centre carry zero circulation; the budget closes exactly:
+    // shed = in wake + absorbed + far field + lost at cuts
+    let budget = sim.circulation_budget();
     let alive: f64 = sim.vortices().iter().map(|v| v.circulation).sum();
-    let left_far = -sim.central_circulation();
-    assert!((shed - removed - left_far - alive).abs() < 1e-9 * shed.abs().max(1.0));
+    assert!((budget.in_wake - alive).abs() < 1e-12);
+    assert!((budget.far_field + sim.central_circulation()).abs() < 1e-12);
+    assert!(
+        budget.residual().abs() < 1e-9 * budget.shed.abs().max(1.0),
+        "{budget:?}"
+    );
     // the quadrature sees the bound circulation (Kelvin) except when a vortex grazes the wall
     assert!(
         residual_steps < 1500 / 20,

@@ -64,6 +64,9 @@ pub struct VortexSet {
     sources: Sources,
     /// Circulation of a vortex at the origin: minus that of the vortices removed far away, m^2/s.
     pub central: f64,
+    /// The instruction set of the one-target sums ([`VortexSet::conj_velocity`] and its
+    /// derivative; `Auto` detects the CPU).
+    pub backend: Backend,
 }
 
 /// 1/(2 pi i) = -i/(2 pi): the factor between the Cauchy sum and the conjugate velocity.
@@ -91,6 +94,7 @@ impl VortexSet {
             images,
             sources,
             central: 0.0,
+            backend: Backend::Auto,
         }
     }
 
@@ -137,7 +141,7 @@ impl VortexSet {
         if skip.is_some() {
             return self.conj_velocity_reference(target, skip, kernel);
         }
-        (direct::sum_at(&self.sources, target, kernel, Backend::Auto) + self.central_term(target))
+        (direct::sum_at(&self.sources, target, kernel, self.backend) + self.central_term(target))
             * FACTOR
     }
 
@@ -178,7 +182,7 @@ impl VortexSet {
         } else {
             Complex64::new(0.0, 0.0)
         };
-        -(direct::derivative_sum(&self.sources, target, Backend::Auto) + central) * FACTOR
+        -(direct::derivative_sum(&self.sources, target, self.backend) + central) * FACTOR
     }
 
     /// The plain complex loop of [`VortexSet::conj_velocity_derivative`] (the reference).

@@ -2,31 +2,28 @@
 //!
 //! A step from T to T + Delta T:
 //!
-//! 1. the separation points from the instantaneous surface flow ([`crate::separation`]);
+//! 1. the separation points from the instantaneous surface flow ([`crate::separation`]), on the
+//!    flow without the attached-sheet vortices younger than `sheet_formation_time` (the forming
+//!    shear layer, see [`crate::params`]; if that search fails, on the full flow);
 //! 2. a nascent vortex at each, `birth_offset` R off the surface (on |z| = R it would cancel its
 //!    own image), with strength Gamma = 1/2 u_theta |u_theta| Delta T (eq. 44: the vorticity flux
-//!    of the boundary layer, its sign that of the slip velocity: positive from the lower side for
-//!    wind along +x);
+//!    of the boundary layer, its sign that of the slip velocity u_theta of the full flow: positive
+//!    from the lower side for wind along +x);
 //! 3. every vortex convected by eq. (45) (the velocity without its self term, its own image
 //!    included, desingularised kernel of core `core_radius` R) with Heun's method (explicit
-//!    trapezoidal rule, second order);
+//!    trapezoidal rule, second order), a nascent vortex for Delta T / 2 with
+//!    [`crate::params::NewbornStep::Half`] (both stages use every vortex's predicted position);
 //! 4. the loads of [`crate::loads`] over the step;
 //! 5. events: vortices inside the body (|z| < R) are removed with their images and their
-//!    circulation recorded; vortices beyond `far_field` R are removed but their images, which
-//!    have reached the centre, are kept as one vortex at the origin (so the body keeps its bound
-//!    circulation); attached sheets are cut and the detached locus coalesced (below).
+//!    circulation recorded as absorbed; vortices beyond `far_field` R are removed but their
+//!    images, which have reached the centre, are kept as one vortex at the origin (so the body
+//!    keeps its bound circulation); attached sheets are cut and the detached locus coalesced
+//!    ([`sheets`]).
 //!
-//! **Sheets and coalescence (Fig. 16).** Vortices born at one separation point since the last cut
-//! form that side's attached sheet. The dynamic cut criterion (Gerrard's mechanism): a side's
-//! sheet is cut when a vortex of the opposite side's current sheet, born after this sheet began,
-//! has crossed the wake axis behind the body (in axes along the relative wind: x > 0 and y of the
-//! other side's sign), so the opposite shear layer has been drawn across the wake and cut off the
-//! supply. A sheet younger than `min_sheet_age` steps is not cut; one longer than
-//! `max_sheet_length` is. At a cut the current detached locus (there is at most one) is replaced by
-//! a single coalesced vortex at its centroid of circulation (conserving circulation and its first
-//! moment), and the cut sheet becomes the detached locus.
-//!
-//! Kelvin's theorem holds by construction: every vortex has its image of opposite strength.
+//! Kelvin's theorem holds by construction: every vortex has its image of opposite strength. The
+//! diagnostics of [`crate::output`] are recorded at every step without changing the dynamics.
+
+mod sheets;
 
 use std::f64::consts::PI;
 
@@ -35,9 +32,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, VortexError, positive};
 use crate::kernel::{Kernel, VortexSet};
-use crate::loads::{contour_integrals, impulse};
+use crate::loads::{contour_integrals, contour_integrals_with, impulse};
 use crate::map::RivuletMap;
-use crate::params::VortexParams;
+use crate::output::{CirculationBudget, StepBudget, StepLoads, StepOutput};
+use crate::params::{NewbornStep, VortexParams};
 use crate::separation::{Separation, separation_points, wrap};
 use crate::surface::{Quadrature, SurfaceFlow};
 
@@ -88,46 +86,6 @@ pub struct Vortex {
     pub born: u64,
 }
 
-/// The loads over one step (SI, per unit length).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct StepLoads {
-    /// F = X + i Y from the impulse formula, N/m.
-    pub force: Complex64,
-    /// k.M = -M_1 + M_2, N m/m.
-    pub torque: f64,
-    /// M_1, N m/m (mean of the start and end of the step).
-    pub m1: f64,
-    /// M_2, N m/m.
-    pub m2: f64,
-    /// F from the contour integrals (diagnostic), N/m.
-    pub contour_force: Complex64,
-}
-
-/// What happened in one step.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct StepOutput {
-    /// Mid-step time T + Delta T / 2, s (the loads' time).
-    pub time: f64,
-    /// The relative wind used, m/s.
-    pub incident: Complex64,
-    /// The loads.
-    pub loads: StepLoads,
-    /// The separation points at the start of the step.
-    pub separation: Separation,
-    /// Circulation shed at the upper and lower points, m^2/s.
-    pub shed: [f64; 2],
-    /// Vortices alive after the step.
-    pub vortex_count: usize,
-    /// Vortices removed inside the body / in the far field, and sheets cut, this step.
-    pub removed_inside: usize,
-    /// See `removed_inside`.
-    pub removed_far: usize,
-    /// Number of sheet cuts this step.
-    pub cuts: usize,
-    /// Re ∮ V dz + sum Gamma at the start of the step: the quadrature's Kelvin residual, m^2/s.
-    pub kelvin_residual: f64,
-}
-
 /// The discrete-vortex flow round a fixed or translating cylinder with a rivulet.
 #[derive(Debug, Clone)]
 pub struct VortexSimulation {
@@ -141,10 +99,19 @@ pub struct VortexSimulation {
     time: f64,
     generation: [u32; 2],
     sheet_start: [u64; 2],
-    shed_total: f64,
-    removed_total: f64,
+    counts: StepCounts,
+    budget: CirculationBudget,
     central: f64,
     velocity_scratch: Vec<Complex64>,
+}
+
+/// The durations of [`VortexParams`] as step and vortex counts at this Delta T.
+#[derive(Debug, Clone, Copy)]
+struct StepCounts {
+    startup_steps: u64,
+    min_sheet_steps: u64,
+    max_sheet_vortices: u64,
+    formation_steps: u64,
 }
 
 impl VortexSimulation {
@@ -174,8 +141,13 @@ impl VortexSimulation {
             time: 0.0,
             generation: [0; 2],
             sheet_start: [0; 2],
-            shed_total: 0.0,
-            removed_total: 0.0,
+            counts: StepCounts {
+                startup_steps: params.steps_for(params.startup_duration),
+                min_sheet_steps: params.steps_for(params.min_sheet_duration),
+                max_sheet_vortices: params.steps_for(params.max_sheet_duration).max(1),
+                formation_steps: params.steps_for(params.sheet_formation_time),
+            },
+            budget: CirculationBudget::default(),
             central: 0.0,
             velocity_scratch: Vec::new(),
         })
@@ -201,9 +173,13 @@ impl VortexSimulation {
     pub fn vortices(&self) -> &[Vortex] {
         &self.vortices
     }
-    /// Total circulation shed and removed so far, m^2/s.
-    pub fn circulation_budget(&self) -> (f64, f64) {
-        (self.shed_total, self.removed_total)
+    /// Where the circulation shed so far went ([`CirculationBudget::residual`] closes it).
+    pub fn circulation_budget(&self) -> CirculationBudget {
+        CirculationBudget {
+            in_wake: self.vortices.iter().map(|v| v.circulation).sum(),
+            far_field: -self.central,
+            ..self.budget
+        }
     }
 
     /// Move the rivulet (the coupled model): the map turns, the vortices stay.
@@ -227,14 +203,51 @@ impl VortexSimulation {
         }
     }
 
-    fn set_of(&self, vortices: &[Vortex]) -> VortexSet {
+    fn set_of<'a>(&self, vortices: impl Iterator<Item = &'a Vortex> + Clone) -> VortexSet {
         let mut set = VortexSet::new(
-            vortices.iter().map(|v| v.position).collect(),
-            vortices.iter().map(|v| v.circulation).collect(),
+            vortices.clone().map(|v| v.position).collect(),
+            vortices.map(|v| v.circulation).collect(),
             self.map.radius(),
         );
         set.central = self.central;
+        set.backend = self.params.surface_backend();
         set
+    }
+
+    /// Whether `v` belongs to the forming shear layer left out of the separation search.
+    fn is_forming_sheet(&self, v: &Vortex) -> bool {
+        matches!(v.kind, VortexKind::Sheet { .. })
+            && v.born + self.counts.formation_steps >= self.step
+    }
+
+    /// The separation points: on the flow without the forming sheet, or on `full` if there is
+    /// none or that search fails (the second value says so).
+    fn find_separation(&self, full: &SurfaceFlow<'_>, rivulet: f64) -> Result<(Separation, bool)> {
+        let p = &self.params;
+        let search = |flow: &SurfaceFlow<'_>| {
+            separation_points(
+                flow,
+                p.upper_separation,
+                rivulet,
+                p.surface_points,
+                p.lambda_separation,
+                self.time,
+            )
+        };
+        let forming = self.counts.formation_steps > 0
+            && self.vortices.iter().any(|v| self.is_forming_sheet(v));
+        if forming {
+            let outer = self.set_of(self.vortices.iter().filter(|v| !self.is_forming_sheet(v)));
+            let flow = SurfaceFlow {
+                vortices: &outer,
+                ..*full
+            };
+            if let Ok(found) = search(&flow) {
+                return Ok((found, false));
+            }
+            return search(full).map(|found| (found, true));
+        }
+        search(full).map(|found| (found, false))
     }
 
     /// The circulation kept at the centre for vortices removed in the far field, m^2/s.
@@ -277,16 +290,15 @@ impl VortexSimulation {
     /// # Errors
     /// The separation errors, or [`VortexError::NonFinite`] if the state blows up.
     pub fn step(&mut self, incident: Complex64) -> Result<StepOutput> {
-        let wind = if self.step < self.params.startup_steps {
+        let wind = if self.step < self.counts.startup_steps {
             incident * Complex64::from_polar(1.0, self.params.startup_angle)
         } else {
             incident
         };
         let dt = self.time_step;
         let radius = self.map.radius();
-        let n = self.params.surface_points;
         // 1. the flow at the start of the step
-        let start = self.set_of(&self.vortices);
+        let start = self.set_of(self.vortices.iter());
         let flow = SurfaceFlow {
             radius,
             incident: wind,
@@ -294,17 +306,10 @@ impl VortexSimulation {
         };
         let upwind = wind.arg() + PI;
         let rivulet = wrap(upwind - (PI - self.map.rivulet_angle()));
-        let separation = if self.params.shedding {
-            separation_points(
-                &flow,
-                self.params.upper_separation,
-                rivulet,
-                n,
-                self.params.lambda_separation,
-                self.time,
-            )?
+        let (separation, separation_fallback) = if self.params.shedding {
+            self.find_separation(&flow, rivulet)?
         } else {
-            Separation::default()
+            (Separation::default(), false)
         };
         let at_start = contour_integrals(&self.map, &flow, &self.quadrature);
         let kelvin_residual =
@@ -312,7 +317,7 @@ impl VortexSimulation {
         let impulse_start = impulse(&start);
         // 2. nascent vortices
         let old = self.vortices.len();
-        let mut shed = [0.0; 2];
+        let (mut shed, mut slip) = ([0.0; 2], [0.0; 2]);
         let sites = [
             (Side::Upper, separation.upper),
             (Side::Lower, separation.lower),
@@ -321,7 +326,8 @@ impl VortexSimulation {
             let (u, _) = flow.tangential(theta);
             let circulation = 0.5 * u * u.abs() * dt;
             shed[side.index()] = circulation;
-            self.shed_total += circulation;
+            slip[side.index()] = u;
+            self.budget.shed += circulation;
             self.vortices.push(Vortex {
                 position: Complex64::from_polar(radius * (1.0 + self.params.birth_offset), theta),
                 circulation,
@@ -332,15 +338,31 @@ impl VortexSimulation {
                 born: self.step,
             });
         }
-        // 3. Heun's method
+        let birth_impulse = impulse(&self.set_of(self.vortices[old..].iter()));
+        // 3. Heun's method; a newborn moves half a step with NewbornStep::Half
+        let newborn_dt = match self.params.newborn_step {
+            NewbornStep::Full => dt,
+            NewbornStep::Half => 0.5 * dt,
+        };
+        let step_of = |k: usize| if k >= old { newborn_dt } else { dt };
         let z0: Vec<Complex64> = self.vortices.iter().map(|v| v.position).collect();
         let mut k1 = Vec::new();
         self.vortex_velocities(&z0, wind, &mut k1);
-        let predicted: Vec<Complex64> = z0.iter().zip(&k1).map(|(z, k)| z + k * dt).collect();
+        let predicted: Vec<Complex64> = z0
+            .iter()
+            .zip(&k1)
+            .enumerate()
+            .map(|(k, (z, v))| z + v * step_of(k))
+            .collect();
         let mut k2 = Vec::new();
         self.vortex_velocities(&predicted, wind, &mut k2);
-        for (v, ((z, a), b)) in self.vortices.iter_mut().zip(z0.iter().zip(&k1).zip(&k2)) {
-            v.position = z + (a + b) * (0.5 * dt);
+        for (k, (v, ((z, a), b))) in self
+            .vortices
+            .iter_mut()
+            .zip(z0.iter().zip(&k1).zip(&k2))
+            .enumerate()
+        {
+            v.position = z + (a + b) * (0.5 * step_of(k));
         }
         if self
             .vortices
@@ -349,32 +371,30 @@ impl VortexSimulation {
         {
             return Err(VortexError::NonFinite { step: self.step });
         }
-        // 4. loads
-        let end = self.set_of(&self.vortices);
-        let end_flow = SurfaceFlow {
-            radius,
-            incident: wind,
-            vortices: &end,
-        };
-        let at_end = contour_integrals(&self.map, &end_flow, &self.quadrature);
-        let survivors = self.set_of(&self.vortices[..old]);
+        // 4. loads: the survivors and all vortices at the end of the step, in one pass
+        let survivors = self.set_of(self.vortices[..old].iter());
+        let mut newborn = self.set_of(self.vortices[old..].iter());
+        newborn.central = 0.0;
         let survivors_flow = SurfaceFlow {
             radius,
             incident: wind,
             vortices: &survivors,
         };
-        let survivors_end = contour_integrals(&self.map, &survivors_flow, &self.quadrature);
+        let (survivors_end, at_end) =
+            contour_integrals_with(&self.map, &survivors_flow, &newborn, &self.quadrature);
         let rho = self.density;
         // The vortices removed far away would go on carrying their impulse downstream at the
         // relative wind: the Kutta-Joukowski force of the circulation kept at the centre.
         let far_wake = -Complex64::i() * rho * self.central * wind;
-        let force = Complex64::i() * rho * (impulse(&end) - impulse_start) / dt + far_wake;
+        let impulse_end = impulse(&survivors) + impulse(&newborn);
+        let force = Complex64::i() * rho * (impulse_end - impulse_start) / dt + far_wake;
         let m1 = 0.5 * rho * (at_start.m1 + at_end.m1);
         let m2 = rho * (survivors_end.m2_potential - at_start.m2_potential) / dt;
         let contour_conj = 0.5 * rho * (at_start.blasius + at_end.blasius)
             - rho * (survivors_end.force_potential - at_start.force_potential) / dt;
         let loads = StepLoads {
             force,
+            birth_force: Complex64::i() * rho * birth_impulse / dt,
             torque: -m1 + m2,
             m1,
             m2,
@@ -383,24 +403,32 @@ impl VortexSimulation {
         // 5. events
         let far = self.params.far_field * radius;
         let (mut removed_inside, mut removed_far) = (0, 0);
-        let (mut removed, mut left) = (0.0, 0.0);
+        let mut budget = StepBudget {
+            shed,
+            ..StepBudget::default()
+        };
         self.vortices.retain(|v| {
             let r = v.position.norm();
             if r < radius {
                 removed_inside += 1;
-                removed += v.circulation;
+                budget.absorbed += v.circulation;
+                budget.absorbed_absolute += v.circulation.abs();
                 false
             } else if r > far {
                 removed_far += 1;
-                left += v.circulation;
+                budget.far_field += v.circulation;
+                budget.far_field_absolute += v.circulation.abs();
                 false
             } else {
                 true
             }
         });
-        self.removed_total += removed;
-        self.central -= left;
+        self.budget.absorbed += budget.absorbed;
+        self.central -= budget.far_field;
         let cuts = self.cut_sheets(wind);
+        budget.lost_at_cuts = cuts.lost;
+        budget.merged_absolute = cuts.merged_absolute;
+        self.budget.lost_at_cuts += cuts.lost;
         self.step += 1;
         let time = self.time + 0.5 * dt;
         self.time += dt;
@@ -409,96 +437,16 @@ impl VortexSimulation {
             incident: wind,
             loads,
             separation,
+            separation_fallback,
+            slip,
             shed,
+            budget,
+            cut_impulse_jump: cuts.impulse_jump,
             vortex_count: self.vortices.len(),
             removed_inside,
             removed_far,
-            cuts,
+            cuts: cuts.cuts,
             kelvin_residual,
         })
-    }
-
-    /// Apply the cut criterion to both sides; returns the number of cuts.
-    fn cut_sheets(&mut self, wind: Complex64) -> usize {
-        let rotate = Complex64::from_polar(1.0, -wind.arg());
-        let mut cuts = 0;
-        for (side, opposite, sign) in [
-            (Side::Upper, Side::Lower, 1.0),
-            (Side::Lower, Side::Upper, -1.0),
-        ] {
-            let (s, o) = (side.index(), opposite.index());
-            let in_sheet = |v: &Vortex, side: Side, generation: u32| {
-                v.kind == VortexKind::Sheet { side, generation }
-            };
-            let length = self
-                .vortices
-                .iter()
-                .filter(|v| in_sheet(v, side, self.generation[s]))
-                .count();
-            let age = self.step.saturating_sub(self.sheet_start[s]);
-            let crossed = self.vortices.iter().any(|v| {
-                let w = v.position * rotate;
-                in_sheet(v, opposite, self.generation[o])
-                    && v.born > self.sheet_start[s]
-                    && w.re > 0.0
-                    && sign * w.im > 0.0
-            });
-            if length > 0
-                && age >= self.params.min_sheet_age
-                && (crossed || length >= self.params.max_sheet_length)
-            {
-                self.cut(side);
-                cuts += 1;
-            }
-        }
-        cuts
-    }
-
-    /// Cut the attached sheet of `side`: coalesce the detached locus, detach the sheet.
-    fn cut(&mut self, side: Side) {
-        let s = side.index();
-        let (mut circulation, mut moment, mut count) = (0.0, Complex64::new(0.0, 0.0), 0);
-        for v in self
-            .vortices
-            .iter()
-            .filter(|v| v.kind == VortexKind::Detached)
-        {
-            circulation += v.circulation;
-            moment += v.position * v.circulation;
-            count += 1;
-        }
-        if count > 0 {
-            let absolute: f64 = self
-                .vortices
-                .iter()
-                .filter(|v| v.kind == VortexKind::Detached)
-                .map(|v| v.circulation.abs())
-                .sum();
-            let born = self.step;
-            self.vortices.retain(|v| v.kind != VortexKind::Detached);
-            if circulation.abs() > 1e-9 * absolute {
-                let position = moment / circulation;
-                if position.norm() >= self.map.radius() {
-                    self.vortices.push(Vortex {
-                        position,
-                        circulation,
-                        kind: VortexKind::Coalesced,
-                        born,
-                    });
-                } else {
-                    self.removed_total += circulation;
-                }
-            } else {
-                self.removed_total += circulation;
-            }
-        }
-        let generation = self.generation[s];
-        for v in &mut self.vortices {
-            if v.kind == (VortexKind::Sheet { side, generation }) {
-                v.kind = VortexKind::Detached;
-            }
-        }
-        self.generation[s] += 1;
-        self.sheet_start[s] = self.step;
     }
 }
