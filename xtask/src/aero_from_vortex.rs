@@ -54,8 +54,6 @@ pub const RADIUS: f64 = 0.09;
 pub const DENSITY: f64 = 1.293;
 /// The relative rivulet height of the paper's runs.
 pub const RIVULET_HEIGHT: f64 = 0.2;
-/// Sub-windows for the spread of the averages.
-pub const WINDOWS: usize = 5;
 
 /// The vortex parameters for phi* (degrees).
 pub fn params_for(phi_star_deg: f64) -> VortexParams {
@@ -82,7 +80,6 @@ pub fn run_at(
         SPEED,
         transient,
         average,
-        WINDOWS,
     )
     .map_err(|source| XtaskError::VortexRun { phi_deg, source })
 }
@@ -105,10 +102,10 @@ pub fn sweep(args: &Args) -> Result<Vec<(f64, FixedBodyRun)>, XtaskError> {
 #[derive(Serialize)]
 struct SpreadRow {
     phi_deg: f64,
-    c_l: vortex2d::driver::Average,
-    c_d: vortex2d::driver::Average,
-    c_m: vortex2d::driver::Average,
-    strouhal: Option<f64>,
+    c_l: vortex2d::MeanEstimate,
+    c_d: vortex2d::MeanEstimate,
+    c_m: vortex2d::MeanEstimate,
+    strouhal: Option<vortex2d::StrouhalEstimate>,
 }
 
 /// Build the table with provenance from a sweep.

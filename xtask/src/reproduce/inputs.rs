@@ -37,6 +37,8 @@ pub struct Inputs {
     pub fit: FitMethod,
     /// Coarse grids.
     pub quick: bool,
+    /// Long vortex records (the convergence study).
+    pub long: bool,
     /// `git describe` of the working tree, or "unknown".
     pub revision: String,
 }
@@ -100,6 +102,7 @@ impl Inputs {
             coefficient_origin,
             fit,
             quick,
+            long: false,
             revision: crate::output::revision(),
         })
     }

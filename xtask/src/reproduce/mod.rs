@@ -7,7 +7,7 @@
 //! figure and every numerical claim of the text with our number or the reason there is none.
 //!
 //! Options: `--out DIR` (default `target/reproduce`), `--fig N` (repeatable), `--list`, `--quick`
-//! (coarse grids, for CI), `--aero FILE` and `--phi0 FILE` (users' tables in the formats of
+//! (coarse grids, for CI), `--long` (long vortex records for the convergence study), `--aero FILE` and `--phi0 FILE` (users' tables in the formats of
 //! `aero-data`), `--fresh`. Outputs are written atomically; bad input exits with code 2. A run
 //! that is interrupted and started again keeps the figures an earlier run finished with the same
 //! inputs and code revision ([`resume`]).
@@ -40,6 +40,10 @@ pub struct Args {
     /// Coarse grids and short runs (a smoke test).
     #[arg(long)]
     quick: bool,
+    /// Long vortex records (about 100 shedding periods, and Delta T down to 0.025 R/U) for the
+    /// convergence study `conv` (docs/vortex2d.md; about 15 minutes on 2 cores).
+    #[arg(long, conflicts_with = "quick")]
+    long: bool,
     /// A coefficient table (CSV or JSON) replacing the default set.
     #[arg(long)]
     aero: Option<PathBuf>,
@@ -113,7 +117,8 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
             return Err(CaseError::UnknownFigure { id: id.clone() }.into());
         }
     }
-    let inputs = inputs::Inputs::load(args.aero.as_deref(), args.phi0.as_deref(), args.quick)?;
+    let mut inputs = inputs::Inputs::load(args.aero.as_deref(), args.phi0.as_deref(), args.quick)?;
+    inputs.long = args.long;
     let selected: Vec<_> = figures::FIGURES
         .iter()
         .filter(|f| args.figures.is_empty() || args.figures.iter().any(|id| id == f.id))

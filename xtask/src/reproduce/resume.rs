@@ -1,6 +1,6 @@
 //! Resuming an interrupted reproduction: after each figure a marker
 //! `.done/fig<ID>.json` records its outcome and the inputs it was computed from (code revision,
-//! coefficient set, phi0 rule, quick or full). A later run with the same key and all the files
+//! coefficient set, phi0 rule, quick, full or long). A later run with the same key and all the files
 //! still present keeps the figure instead of recomputing it. A revision with local changes
 //! (`-dirty`) never matches, so edited code is always rerun.
 
@@ -14,11 +14,12 @@ use crate::output::write_atomic;
 /// The inputs a figure depends on, as one string.
 pub fn key(inputs: &Inputs) -> String {
     format!(
-        "revision={}; coefficients={}; phi0={}; quick={}",
+        "revision={}; coefficients={}; phi0={}; quick={}; long={}",
         inputs.revision,
         inputs.coefficient_origin,
         inputs.phi0.rule().describe(),
-        inputs.quick
+        inputs.quick,
+        inputs.long
     )
 }
 

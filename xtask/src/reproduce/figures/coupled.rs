@@ -243,11 +243,11 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     }
     let mut files = vec![t.write(out, "fig24_histories.csv")?];
     let vp = late_peaks(&vortex, &s.rest);
-    // dominant frequencies over the second half (vortex2d's spectral peak with D = U = 1 gives Hz)
+    // dominant frequencies over the second half
     let half = &vortex.samples[vortex.samples.len() / 2..];
     let frequency = |f: fn(&cable_coupled::Sample) -> f64| {
         let signal: Vec<f64> = half.iter().map(f).collect();
-        vortex2d::driver::strouhal(&signal, dt, 1.0, 1.0)
+        vortex2d::statistics::spectral_peak(&signal, dt)
             .map_or("-".into(), |hz| format!("{hz:.3} Hz"))
     };
     let frequencies = format!(

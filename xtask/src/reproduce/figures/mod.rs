@@ -1,5 +1,6 @@
 //! The figures of the paper: a registry and the shared writers.
 
+mod convergence;
 mod coupled;
 mod linear;
 mod vortex;
@@ -142,8 +143,8 @@ pub const FIGURES: &[Figure] = &[
     },
     Figure {
         id: "conv",
-        title: "Vortex method: mean C_d against time step, surface points, birth offset",
-        compute: vortex::convergence,
+        title: "Vortex method: convergence in time step, surface points, sheet formation time and birth offset, with intervals and shedding diagnostics",
+        compute: convergence::convergence,
     },
     Figure {
         id: "limit",
@@ -176,6 +177,20 @@ impl Table {
     pub fn row(&mut self, values: &[f64]) {
         debug_assert_eq!(values.len(), self.header.len());
         let cells: Vec<String> = values.iter().map(|v| format!("{v:.10e}")).collect();
+        self.text.push_str(&cells.join(","));
+        self.text.push('\n');
+    }
+
+    /// Append a row whose first cells are text (labels without commas), then numbers; together
+    /// as long as the header.
+    pub fn labelled_row(&mut self, labels: &[&str], values: &[f64]) {
+        debug_assert_eq!(labels.len() + values.len(), self.header.len());
+        debug_assert!(labels.iter().all(|l| !l.contains(',')));
+        let cells: Vec<String> = labels
+            .iter()
+            .map(|l| (*l).to_owned())
+            .chain(values.iter().map(|v| format!("{v:.10e}")))
+            .collect();
         self.text.push_str(&cells.join(","));
         self.text.push('\n');
     }

@@ -3,14 +3,13 @@
 use std::f64::consts::FRAC_PI_4;
 use std::path::Path;
 
-use rayon::prelude::*;
 use serde_json::json;
 use vortex2d::driver::{FixedBodyRun, fixed_body};
 use vortex2d::{RivuletMap, VortexParams};
 
 use super::{Table, sidecar};
 use crate::XtaskError;
-use crate::aero_from_vortex::{self as afv, DENSITY, RADIUS, RIVULET_HEIGHT, SPEED, WINDOWS};
+use crate::aero_from_vortex::{self as afv, DENSITY, RADIUS, RIVULET_HEIGHT, SPEED};
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
 
@@ -47,18 +46,23 @@ fn history_table(run: &FixedBodyRun) -> Table {
     t
 }
 
+/// "m +- ci" with the 95 % interval.
+pub(super) fn with_ci(estimate: &vortex2d::MeanEstimate, digits: usize) -> String {
+    format!("{:.digits$} +- {:.digits$}", estimate.mean, estimate.ci95)
+}
+
 fn summary(run: &FixedBodyRun) -> String {
     format!(
-        "after {:.2} s: C_d = {:.3} +- {:.3}, C_l = {:.3} +- {:.3} (rms {:.3}), C_m = {:.4} +- {:.4}, St = {}, {} vortices at the end",
+        "after {:.2} s: C_d = {}, C_l = {} (rms {}), C_m = {} (95 % intervals), St = {}, {} vortices at the end",
         run.average_from,
-        run.drag.mean,
-        run.drag.window_spread,
-        run.lift.mean,
-        run.lift.window_spread,
-        run.lift.rms,
-        run.moment.mean,
-        run.moment.window_spread,
-        run.strouhal.map_or("-".into(), |s| format!("{s:.3}")),
+        with_ci(&run.drag, 3),
+        with_ci(&run.lift, 3),
+        with_ci(&run.lift_rms, 3),
+        with_ci(&run.moment, 4),
+        run.strouhal.map_or("-".into(), |s| format!(
+            "{:.3} +- {:.3} (peak {:.3})",
+            s.centroid, s.ci95, s.peak
+        )),
         run.final_vortex_count
     )
 }
@@ -180,7 +184,7 @@ pub fn fig22(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
     fixed_rivulet(i, o, "22", 60.0)
 }
 
-/// Fig. 23: time averages versus phi for phi* = 30, 35, 40 deg, with the window spread.
+/// Fig. 23: time averages versus phi for phi* = 30, 35, 40 deg, with their 95 % intervals.
 pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     let (transient, average) = durations(inputs);
     let step = if inputs.quick { 20.0 } else { 5.0 };
@@ -188,11 +192,11 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         "phi_star_deg",
         "phi_deg",
         "C_l",
-        "C_l_spread",
+        "C_l_ci95",
         "C_d",
-        "C_d_spread",
+        "C_d_ci95",
         "C_m",
-        "C_m_spread",
+        "C_m_ci95",
     ]);
     let mut findings = Vec::new();
     let bar =
@@ -219,11 +223,11 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
                 phi_star,
                 *phi,
                 r.lift.mean,
-                r.lift.window_spread,
+                r.lift.ci95,
                 r.drag.mean,
-                r.drag.window_spread,
+                r.drag.ci95,
                 r.moment.mean,
-                r.moment.window_spread,
+                r.moment.ci95,
             ]);
         }
         let at = |deg: f64| {
@@ -256,7 +260,7 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     }
     bar.finish_and_clear();
     let mut files = vec![t.write(out, "fig23_averages.csv")?];
-    files.push(sidecar(inputs, out, "23", &files, &json!({ "h_r": RIVULET_HEIGHT, "U_mps": SPEED, "transient_s": transient, "average_s": average, "windows": WINDOWS }))?);
+    files.push(sidecar(inputs, out, "23", &files, &json!({ "h_r": RIVULET_HEIGHT, "U_mps": SPEED, "transient_s": transient, "average_s": average, "vortex": afv::params_for(35.0) }))?);
     let spread = lift_at_40.iter().copied().fold(f64::NEG_INFINITY, f64::max)
         - lift_at_40.iter().copied().fold(f64::INFINITY, f64::min);
     let metrics = [("lift_spread_40", spread)];
@@ -274,7 +278,6 @@ pub fn plain(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         SPEED,
         transient,
         average,
-        WINDOWS,
     )?;
     let mut files = vec![history_table(&run).write(out, "plain_history.csv")?];
     files.push(sidecar(
@@ -283,88 +286,14 @@ pub fn plain(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         "plain",
         &files,
         &json!({ "vortex": VortexParams::plain_cylinder(), "U_mps": SPEED, "R_m": RADIUS,
-        "drag": run.drag, "lift": run.lift, "strouhal": run.strouhal }),
+        "drag": run.drag, "lift": run.lift, "lift_rms": run.lift_rms, "strouhal": run.strouhal,
+        "diagnostics": run.diagnostics }),
     )?);
     Ok(FigureOutcome::computed(
         files,
         vec![format!(
-            "plain cylinder {} (experiments, sub-critical: C_d about 1.2, St about 0.2)",
+            "plain cylinder {} (sub-critical experiments: C_d about 1.2, St about 0.2; docs/vortex2d.md)",
             summary(&run)
         )],
     ))
-}
-
-/// Beyond the paper: mean C_d of the plain cylinder against time step, surface points and birth
-/// offset, one parameter varied at a time from the defaults.
-pub fn convergence(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let (transient, average) = durations(inputs);
-    let base = VortexParams::plain_cylinder();
-    let mut cases: Vec<(&str, f64, VortexParams)> = Vec::new();
-    for f in [0.4, 0.2, 0.1] {
-        cases.push((
-            "time_step_factor",
-            f,
-            VortexParams {
-                time_step_factor: f,
-                ..base
-            },
-        ));
-    }
-    for n in [360usize, 720, 1440] {
-        cases.push((
-            "surface_points",
-            n as f64,
-            VortexParams {
-                surface_points: n,
-                ..base
-            },
-        ));
-    }
-    for e in [0.05, 0.1, 0.2] {
-        cases.push((
-            "birth_offset_R",
-            e,
-            VortexParams {
-                birth_offset: e,
-                ..base
-            },
-        ));
-    }
-    let map = RivuletMap::new(RADIUS, 0.0, 0.0)?;
-    let runs: Vec<FixedBodyRun> = cases
-        .par_iter()
-        .map(|(_, _, p)| {
-            fixed_body(map, *p, DENSITY, SPEED, transient, average, WINDOWS)
-                .map_err(XtaskError::from)
-        })
-        .collect::<Result<_, _>>()?;
-    let mut t = Table::new(&[
-        "case",
-        "value",
-        "C_d_mean",
-        "C_d_spread",
-        "C_l_rms",
-        "strouhal",
-    ]);
-    let mut findings = Vec::new();
-    for (k, ((name, value, _), run)) in cases.iter().zip(&runs).enumerate() {
-        t.row(&[
-            (k / 3) as f64,
-            *value,
-            run.drag.mean,
-            run.drag.window_spread,
-            run.lift.rms,
-            run.strouhal.unwrap_or(f64::NAN),
-        ]);
-        findings.push(format!(
-            "{name} = {value}: C_d {:.3} +- {:.3}, rms C_l {:.3}, St {}",
-            run.drag.mean,
-            run.drag.window_spread,
-            run.lift.rms,
-            run.strouhal.map_or("-".into(), |s| format!("{s:.3}"))
-        ));
-    }
-    let mut files = vec![t.write(out, "convergence.csv")?];
-    files.push(sidecar(inputs, out, "conv", &files, &json!({ "case_codes": ["time_step_factor", "surface_points", "birth_offset_R"], "base": base, "transient_s": transient, "average_s": average }))?);
-    Ok(FigureOutcome::computed(files, findings))
 }
