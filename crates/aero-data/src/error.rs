@@ -108,6 +108,20 @@ pub enum AeroError {
         /// The value found.
         value: f64,
     },
+    /// An interval (uncertainty) column holds a negative half-width.
+    #[error(
+        "{data_source}, line {line}, column `{column}`: interval half-width {value} is negative"
+    )]
+    NegativeInterval {
+        /// The data source.
+        data_source: String,
+        /// 1-based line in the file (for JSON and tables built in code: 1-based row).
+        line: usize,
+        /// The column.
+        column: String,
+        /// The value found.
+        value: f64,
+    },
     /// Two rows share the same abscissa.
     #[error(
         "{data_source}, line {line}, column `{column}`: value {value} repeats line {first_line} \

@@ -11,6 +11,9 @@
 //! 20,0.12,1.05,-0.021
 //! ```
 //!
+//! A coefficient table may add the half-widths of the 95 % intervals of its values as the columns
+//! `C_l_ci95,C_d_ci95,C_m_ci95` (all three or none; finite and >= 0).
+//!
 //! The angle column is `alpha_deg` or `alpha_rad`; for phi0 tables the columns are `U_mps` (m/s)
 //! and `phi0_deg` or `phi0_rad`. JSON holds the same as arrays:
 //! `{"provenance": {"source": ...}, "angle_unit": "deg", "alpha": [...], "C_l": [...], ...}` and
@@ -22,7 +25,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{AeroError, Result};
 use crate::provenance::Provenance;
-use crate::table::{CoefficientTable, Phi0Table};
+use crate::table::{CoefficientIntervals, CoefficientTable, INTERVAL_COLUMNS, Phi0Table};
 
 /// The unit of angles in a file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -49,32 +52,53 @@ impl AngleUnit {
     }
 }
 
-/// One column of a CSV format: its accepted header names with the factor to SI / radians.
+/// One column of a CSV format: its accepted header names with the factor to SI / radians, and
+/// whether a file must have it.
 struct ColumnSpec {
     names: &'static [(&'static str, f64)],
+    required: bool,
 }
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
-const COEFFICIENT_COLUMNS: [ColumnSpec; 4] = [
+const COEFFICIENT_COLUMNS: [ColumnSpec; 7] = [
     ColumnSpec {
         names: &[("alpha_deg", DEG), ("alpha_rad", 1.0)],
+        required: true,
     },
     ColumnSpec {
         names: &[("C_l", 1.0)],
+        required: true,
     },
     ColumnSpec {
         names: &[("C_d", 1.0)],
+        required: true,
     },
     ColumnSpec {
         names: &[("C_m", 1.0)],
+        required: true,
+    },
+    // the 95 % interval half-widths: all three or none
+    ColumnSpec {
+        names: &[("C_l_ci95", 1.0)],
+        required: false,
+    },
+    ColumnSpec {
+        names: &[("C_d_ci95", 1.0)],
+        required: false,
+    },
+    ColumnSpec {
+        names: &[("C_m_ci95", 1.0)],
+        required: false,
     },
 ];
 const PHI0_COLUMNS: [ColumnSpec; 2] = [
     ColumnSpec {
         names: &[("U_mps", 1.0)],
+        required: true,
     },
     ColumnSpec {
         names: &[("phi0_deg", DEG), ("phi0_rad", 1.0)],
+        required: true,
     },
 ];
 
@@ -146,7 +170,10 @@ fn parse_provenance(text: &str, data_source: &str) -> Result<Provenance> {
 struct CsvColumns {
     provenance: Provenance,
     lines: Vec<usize>,
+    /// One per spec, empty for an optional column the file does not have.
     columns: Vec<Vec<f64>>,
+    /// Whether the file has each spec's column.
+    present: Vec<bool>,
 }
 
 fn read_csv(text: &str, data_source: &str, specs: &[ColumnSpec]) -> Result<CsvColumns> {
@@ -186,6 +213,10 @@ fn read_csv(text: &str, data_source: &str, specs: &[ColumnSpec]) -> Result<CsvCo
                 .map(|p| (p, *name, *scale))
         });
         let Some(found) = found else {
+            if !spec.required {
+                positions.push(None);
+                continue;
+            }
             return Err(AeroError::MissingColumn {
                 data_source: data_source.to_owned(),
                 column: spec.names[0].0.to_owned(),
@@ -197,14 +228,17 @@ fn read_csv(text: &str, data_source: &str, specs: &[ColumnSpec]) -> Result<CsvCo
                     .join(" or "),
             });
         };
-        positions.push(found);
+        positions.push(Some(found));
     }
     let mut lines = Vec::new();
     let mut columns = vec![Vec::new(); specs.len()];
     for record in reader.records() {
         let record = record.map_err(csv_error)?;
         let line = record.position().map_or(0, |p| p.line() as usize);
-        for (column, &(position, name, scale)) in columns.iter_mut().zip(&positions) {
+        let present = columns.iter_mut().zip(&positions);
+        for (column, &(position, name, scale)) in
+            present.filter_map(|(c, p)| p.as_ref().map(|p| (c, p)))
+        {
             let text = record.get(position).unwrap_or("");
             let value: f64 = text.parse().map_err(|_| AeroError::ParseNumber {
                 data_source: data_source.to_owned(),
@@ -220,6 +254,7 @@ fn read_csv(text: &str, data_source: &str, specs: &[ColumnSpec]) -> Result<CsvCo
         provenance,
         lines,
         columns,
+        present: positions.iter().map(Option::is_some).collect(),
     })
 }
 
@@ -235,6 +270,12 @@ struct CoefficientJson {
     drag: Vec<f64>,
     #[serde(rename = "C_m")]
     moment: Vec<f64>,
+    #[serde(rename = "C_l_ci95", default, skip_serializing_if = "Option::is_none")]
+    lift_ci95: Option<Vec<f64>>,
+    #[serde(rename = "C_d_ci95", default, skip_serializing_if = "Option::is_none")]
+    drag_ci95: Option<Vec<f64>>,
+    #[serde(rename = "C_m_ci95", default, skip_serializing_if = "Option::is_none")]
+    moment_ci95: Option<Vec<f64>>,
 }
 
 #[derive(Serialize, Deserialize)]
@@ -294,11 +335,12 @@ impl CoefficientTable {
             provenance,
             lines,
             columns,
+            present,
         } = read_csv(text, data_source, &COEFFICIENT_COLUMNS)?;
-        let [alpha, lift, drag, moment]: [Vec<f64>; 4] = columns
+        let [alpha, lift, drag, moment, lift_ci, drag_ci, moment_ci]: [Vec<f64>; 7] = columns
             .try_into()
-            .unwrap_or_else(|_| unreachable!("four column specs"));
-        Self::with_source(
+            .unwrap_or_else(|_| unreachable!("seven column specs"));
+        let table = Self::with_source(
             provenance,
             data_source.into(),
             Some(&lines),
@@ -306,6 +348,25 @@ impl CoefficientTable {
             lift,
             drag,
             moment,
+        )?;
+        let intervals = &present[4..];
+        if intervals.iter().all(|p| !p) {
+            return Ok(table);
+        }
+        if let Some(missing) = intervals.iter().position(|p| !p) {
+            return Err(AeroError::MissingColumn {
+                data_source: data_source.to_owned(),
+                column: INTERVAL_COLUMNS[missing].to_owned(),
+                expected: format!("all of {} or none", INTERVAL_COLUMNS.join(", ")),
+            });
+        }
+        table.with_intervals_from(
+            CoefficientIntervals {
+                lift: lift_ci,
+                drag: drag_ci,
+                moment: moment_ci,
+            },
+            Some(&lines),
         )
     }
 
@@ -320,7 +381,7 @@ impl CoefficientTable {
                 source,
             })?;
         let factor = json_angle_unit(&json.angle_unit, data_source)?.to_radians();
-        Self::with_source(
+        let table = Self::with_source(
             json.provenance,
             data_source.into(),
             None,
@@ -328,21 +389,47 @@ impl CoefficientTable {
             json.lift,
             json.drag,
             json.moment,
-        )
+        )?;
+        match (json.lift_ci95, json.drag_ci95, json.moment_ci95) {
+            (None, None, None) => Ok(table),
+            (Some(lift), Some(drag), Some(moment)) => {
+                table.with_intervals(CoefficientIntervals { lift, drag, moment })
+            }
+            (lift, drag, _) => Err(AeroError::MissingColumn {
+                data_source: data_source.to_owned(),
+                column: INTERVAL_COLUMNS[if lift.is_none() {
+                    0
+                } else if drag.is_none() {
+                    1
+                } else {
+                    2
+                }]
+                .to_owned(),
+                expected: format!("all of {} or none", INTERVAL_COLUMNS.join(", ")),
+            }),
+        }
     }
 
     /// The table as CSV with provenance comment lines, angles in `unit`.
     pub fn to_csv_string(&self, unit: AngleUnit) -> String {
         let mut out = self.provenance.to_comment_lines();
-        out.push_str(&format!("alpha_{},C_l,C_d,C_m\n", unit.suffix()));
+        out.push_str(&format!("alpha_{},C_l,C_d,C_m", unit.suffix()));
+        if self.intervals().is_some() {
+            out.push_str(&format!(",{}", INTERVAL_COLUMNS.join(",")));
+        }
+        out.push('\n');
         for i in 0..self.alpha().len() {
             out.push_str(&format!(
-                "{},{},{},{}\n",
+                "{},{},{},{}",
                 angle_out(self.alpha()[i], unit),
                 self.lift()[i],
                 self.drag()[i],
                 self.moment()[i]
             ));
+            if let Some(ci) = self.intervals() {
+                out.push_str(&format!(",{},{},{}", ci.lift[i], ci.drag[i], ci.moment[i]));
+            }
+            out.push('\n');
         }
         out
     }
@@ -356,6 +443,9 @@ impl CoefficientTable {
             lift: self.lift().to_vec(),
             drag: self.drag().to_vec(),
             moment: self.moment().to_vec(),
+            lift_ci95: self.intervals().map(|c| c.lift.clone()),
+            drag_ci95: self.intervals().map(|c| c.drag.clone()),
+            moment_ci95: self.intervals().map(|c| c.moment.clone()),
         })
     }
 }
@@ -378,6 +468,7 @@ impl Phi0Table {
             provenance,
             lines,
             columns,
+            ..
         } = read_csv(text, data_source, &PHI0_COLUMNS)?;
         let [speed, phi0]: [Vec<f64>; 2] = columns
             .try_into()

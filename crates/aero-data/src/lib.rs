@@ -54,4 +54,4 @@ pub use error::{AeroError, Result};
 pub use fit::{Derivatives, FitMethod, FitReport, FittedCurve};
 pub use io::AngleUnit;
 pub use provenance::Provenance;
-pub use table::{CoefficientTable, Phi0Table};
+pub use table::{CoefficientIntervals, CoefficientTable, INTERVAL_COLUMNS, Phi0Table};

@@ -29,7 +29,24 @@ pub struct CoefficientTable {
     lift: Vec<f64>,
     drag: Vec<f64>,
     moment: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    intervals: Option<CoefficientIntervals>,
 }
+
+/// The uncertainty of a computed or measured table: the half-width of the 95 % interval of each
+/// coefficient at each angle (columns `C_l_ci95`, `C_d_ci95`, `C_m_ci95` of a file).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CoefficientIntervals {
+    /// Half-widths for C_l.
+    pub lift: Vec<f64>,
+    /// Half-widths for C_d.
+    pub drag: Vec<f64>,
+    /// Half-widths for C_m.
+    pub moment: Vec<f64>,
+}
+
+/// The column names of the interval half-widths, in the order lift, drag, moment.
+pub const INTERVAL_COLUMNS: [&str; 3] = ["C_l_ci95", "C_d_ci95", "C_m_ci95"];
 
 /// The rivulet equilibrium angle phi0 tabulated over the wind speed U.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -172,7 +189,55 @@ impl CoefficientTable {
             lift,
             drag,
             moment,
+            intervals: None,
         })
+    }
+
+    /// This table with 95 % interval half-widths for each coefficient.
+    ///
+    /// # Errors
+    /// [`AeroError::RaggedColumns`] if a column's length differs from the table's,
+    /// [`AeroError::NonFinite`] or [`AeroError::NegativeInterval`] for a bad value.
+    pub fn with_intervals(self, intervals: CoefficientIntervals) -> Result<Self> {
+        self.with_intervals_from(intervals, None)
+    }
+
+    pub(crate) fn with_intervals_from(
+        mut self,
+        intervals: CoefficientIntervals,
+        lines: Option<&[usize]>,
+    ) -> Result<Self> {
+        let columns = [&intervals.lift, &intervals.drag, &intervals.moment];
+        validate(
+            &self.data_source,
+            &RawColumn {
+                name: "alpha",
+                values: &self.alpha,
+            },
+            &INTERVAL_COLUMNS
+                .iter()
+                .zip(columns)
+                .map(|(name, values)| RawColumn { name, values })
+                .collect::<Vec<_>>(),
+            lines,
+        )?;
+        for (name, values) in INTERVAL_COLUMNS.iter().zip(columns) {
+            if let Some(i) = values.iter().position(|v| *v < 0.0) {
+                return Err(AeroError::NegativeInterval {
+                    data_source: self.data_source.clone(),
+                    line: lines.map_or(i + 1, |l| l[i]),
+                    column: (*name).to_owned(),
+                    value: values[i],
+                });
+            }
+        }
+        self.intervals = Some(intervals);
+        Ok(self)
+    }
+
+    /// The 95 % interval half-widths, if the table has them.
+    pub fn intervals(&self) -> Option<&CoefficientIntervals> {
+        self.intervals.as_ref()
     }
 
     /// Angles of attack, radians.
