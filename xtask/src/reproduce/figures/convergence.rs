@@ -2,8 +2,8 @@
 //!
 //! The plain cylinder and the rivulet at 40 and 60 degrees against the time step Delta T
 //! (0.4 ... 0.05 R/U, and 0.025 with `--long`) with the converged shedding rules; the plain
-//! cylinder also with the original rules (which drift), against surface points, the sheet
-//! formation time tau and the birth offset; every mean with its 95 % interval and the shedding
+//! cylinder also with the original rules (which drift); with `--long` (and `--quick`) also
+//! against surface points, the sheet formation time tau and the birth offset; every mean with its 95 % interval and the shedding
 //! diagnostics (separation angles, slip speeds, the circulation budget, cut frequency and impulse
 //! jumps, the birth share of the drag). An ensemble of independent start-ups checks the
 //! batch-means interval: the spread of the ensemble's means must agree with it.
@@ -78,6 +78,10 @@ fn cases(inputs: &Inputs) -> Vec<Case> {
                 .with_time_step(dt),
         });
     }
+    if !inputs.long && !inputs.quick {
+        // the sensitivity rows cost 8 runs at the finest step: in the long study only
+        return cases;
+    }
     let at_fine = |body: usize| base(body).with_time_step(fine);
     for body in [0, 1] {
         for n in [360usize, 1440] {
@@ -120,14 +124,14 @@ fn cases(inputs: &Inputs) -> Vec<Case> {
     cases
 }
 
-/// (transient, averaging interval) in seconds: about 5, 20 and 100 shedding periods averaged.
+/// (transient, averaging interval) in seconds: about 3, 15 and 100 shedding periods averaged.
 fn durations(inputs: &Inputs) -> (f64, f64) {
     if inputs.quick {
         (0.05, 0.2)
     } else if inputs.long {
         (1.0, 7.0)
     } else {
-        (0.5, 1.5)
+        (0.5, 1.0)
     }
 }
 

@@ -82,6 +82,14 @@ fn start(s: &Setup) -> CableState {
 
 /// Simulated time of the Fig. 24 run: 60 s, two decay times 1/(xi_x omega) = 28 s of the heavily
 /// damped cable and about 300 periods of the rivulet mode, enough to see whether it settles.
+/// The vortex model of the coupled run: the converged shedding rules at the paper's Delta T =
+/// 0.2 R/U, not the converged 0.05 R/U, because 60 s of coupled flow at 0.05 R/U would take about
+/// ten minutes on 2 cores; the `conv` figure measures how far this step is from the converged
+/// answer (docs/vortex2d.md), and the report says so.
+fn coupled_vortex_params() -> vortex2d::VortexParams {
+    afv::params_for(35.0).with_time_step(0.2)
+}
+
 fn duration(inputs: &Inputs) -> f64 {
     if inputs.quick { 0.2 } else { 60.0 }
 }
@@ -101,7 +109,7 @@ fn compute_vortex_run(
     s: &Setup,
 ) -> Result<Result<Trajectory, String>, XtaskError> {
     let map = RivuletMap::new(RADIUS, RIVULET_HEIGHT, s.phi0 + INITIAL.phi)?;
-    let simulation = VortexSimulation::new(afv::params_for(35.0), map, DENSITY, SPEED)?;
+    let simulation = VortexSimulation::new(coupled_vortex_params(), map, DENSITY, SPEED)?;
     let mut forces = VortexForces::new(simulation, SPEED);
     let settings = RunParams {
         duration: duration(inputs),
@@ -297,7 +305,7 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         "linear: last fifth: {:.2e} m, {:.2e} m, {:.3} rad",
         lp[0], lp[1], lp[2]
     ));
-    files.push(sidecar(inputs, out, "24", &files, &json!({ "cable": s.params, "U_mps": SPEED, "initial": INITIAL, "phi0_rad": s.phi0, "step_s": dt, "duration_s": length, "vortex": afv::params_for(35.0) }))?);
+    files.push(sidecar(inputs, out, "24", &files, &json!({ "cable": s.params, "U_mps": SPEED, "initial": INITIAL, "phi0_rad": s.phi0, "step_s": dt, "duration_s": length, "vortex": coupled_vortex_params() }))?);
     let quasi_completed = if quasi.as_ref().is_ok_and(|q| q.stop == Stop::Completed) {
         1.0
     } else {

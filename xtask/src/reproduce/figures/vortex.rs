@@ -187,7 +187,8 @@ pub fn fig22(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
 /// Fig. 23: time averages versus phi for phi* = 30, 35, 40 deg, with their 95 % intervals.
 pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     let (transient, average) = durations(inputs);
-    let step = if inputs.quick { 20.0 } else { 5.0 };
+    // 10-degree steps: 27 runs of 1.5 s at the converged Delta T keep the full run near 3 minutes
+    let step = if inputs.quick { 20.0 } else { 10.0 };
     let mut t = Table::new(&[
         "phi_star_deg",
         "phi_deg",
