@@ -224,7 +224,7 @@ impl CoefficientTable {
         for (name, values) in INTERVAL_COLUMNS.iter().zip(columns) {
             if let Some(i) = values.iter().position(|v| *v < 0.0) {
                 return Err(AeroError::NegativeInterval {
-                    data_source: self.data_source.clone(),
+                    data_source: self.data_source,
                     line: lines.map_or(i + 1, |l| l[i]),
                     column: (*name).to_owned(),
                     value: values[i],

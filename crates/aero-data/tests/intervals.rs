@@ -17,7 +17,8 @@ fn intervals_are_read_and_survive_csv_and_json_round_trips() {
     assert_eq!(ci.moment, vec![0.001, 0.002, 0.003]);
     let csv = CoefficientTable::from_csv_str(&t.to_csv_string(AngleUnit::Deg), "x.csv").unwrap();
     assert_eq!(csv.intervals(), t.intervals());
-    let json = CoefficientTable::from_json_str(&t.to_json_string(AngleUnit::Rad), "x.json").unwrap();
+    let json =
+        CoefficientTable::from_json_str(&t.to_json_string(AngleUnit::Rad), "x.json").unwrap();
     assert_eq!(json.intervals(), t.intervals());
 }
 

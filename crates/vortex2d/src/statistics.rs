@@ -19,9 +19,11 @@
 //! St 0.22 and 0.31), so the largest bin of one periodogram jumps between them with the record
 //! length. We define St as the power-weighted mean frequency (the spectral centroid) of the
 //! Welch-averaged lift spectrum in the band St in [[`STROUHAL_BAND`]], times D/U: a continuous
-//! functional of the spectrum, which converges as the spectrum does. Its 95 % interval is from
-//! the centroids of [`WELCH_SEGMENTS`] non-overlapping segments (t with segments - 1 degrees of
-//! freedom); the Welch average uses 50 %-overlapping Hann-windowed segments of the same length.
+//! functional of the spectrum, which converges as the spectrum does. The segments resolve
+//! [`STROUHAL_RESOLUTION`] in St (each lasts D / (0.02 U), about 12 shedding periods); the Welch
+//! average uses 50 %-overlapping Hann-windowed segments, and the 95 % interval comes from the
+//! centroids of the non-overlapping ones (t with segments - 1 degrees of freedom; none below
+//! [`MIN_SEGMENTS`]).
 //! The peak of the Welch spectrum (parabolic refinement) is reported beside it, since experiments
 //! quote the peak.
 
@@ -36,8 +38,10 @@ pub const BATCH_TAU_MULTIPLE: f64 = 10.0;
 pub const SOKAL_WINDOW: f64 = 5.0;
 /// The St band of the spectral centroid.
 pub const STROUHAL_BAND: [f64; 2] = [0.1, 0.5];
-/// Non-overlapping segments for the St interval (the Welch average has 2 x - 1 of them).
-pub const WELCH_SEGMENTS: usize = 8;
+/// The frequency resolution of the Welch segments, in St: a segment lasts D / (U x this).
+pub const STROUHAL_RESOLUTION: f64 = 0.02;
+/// The fewest non-overlapping segments an St interval is built from.
+pub const MIN_SEGMENTS: usize = 3;
 
 /// A time average with its uncertainty.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -198,10 +202,11 @@ pub struct StrouhalEstimate {
 }
 
 /// The Strouhal number of `signal` sampled every `dt` s, for diameter `diameter` (m) and speed
-/// `speed` (m/s). None if the record is too short for [`WELCH_SEGMENTS`] segments of 16 samples.
+/// `speed` (m/s). None if the record is shorter than one segment (D / (0.02 U)) or a segment has
+/// fewer than 16 samples; the interval is NaN with fewer than [`MIN_SEGMENTS`] segments.
 pub fn strouhal(signal: &[f64], dt: f64, diameter: f64, speed: f64) -> Option<StrouhalEstimate> {
-    let length = signal.len() / WELCH_SEGMENTS;
-    if length < 16 {
+    let length = (diameter / (speed * dt * STROUHAL_RESOLUTION)).ceil() as usize;
+    if length < 16 || signal.len() < length {
         return None;
     }
     let to_st = diameter / (speed * dt * length as f64); // St per bin
@@ -218,7 +223,7 @@ pub fn strouhal(signal: &[f64], dt: f64, diameter: f64, speed: f64) -> Option<St
         num / den
     };
     let mut welch = vec![0.0; length / 2];
-    let mut segment_centroids = Vec::with_capacity(WELCH_SEGMENTS);
+    let mut segment_centroids = Vec::new();
     let mut planner = rustfft::FftPlanner::new();
     let fft = planner.plan_fft_forward(length);
     let half = length / 2;
@@ -230,7 +235,7 @@ pub fn strouhal(signal: &[f64], dt: f64, diameter: f64, speed: f64) -> Option<St
         for (w, p) in welch.iter_mut().zip(&power) {
             *w += p;
         }
-        if index % 2 == 0 && segment_centroids.len() < WELCH_SEGMENTS {
+        if index % 2 == 0 {
             segment_centroids.push(centroid_of(&power));
         }
     }
@@ -246,7 +251,7 @@ pub fn strouhal(signal: &[f64], dt: f64, diameter: f64, speed: f64) -> Option<St
         .filter(|c| c.is_finite())
         .collect();
     let m = finite.len();
-    let ci95 = if m > 1 {
+    let ci95 = if m >= MIN_SEGMENTS {
         let mean = finite.iter().sum::<f64>() / m as f64;
         let var = finite.iter().map(|c| (c - mean).powi(2)).sum::<f64>() / (m - 1) as f64;
         student_t_975(m - 1) * (var / m as f64).sqrt()

@@ -32,7 +32,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, VortexError, positive};
 use crate::kernel::{Kernel, VortexSet};
-use crate::loads::{contour_integrals, contour_integrals_with, impulse};
+use crate::loads::{ContourIntegrals, contour_integrals, contour_integrals_with, impulse};
 use crate::map::RivuletMap;
 use crate::output::{CirculationBudget, StepBudget, StepLoads, StepOutput};
 use crate::params::{NewbornStep, VortexParams};
@@ -103,6 +103,9 @@ pub struct VortexSimulation {
     budget: CirculationBudget,
     central: f64,
     velocity_scratch: Vec<Complex64>,
+    /// The contour integrals at the end of the last step and its wind, when no event changed
+    /// the vortices after them: the next step's start-of-step integrals.
+    end_integrals: Option<(Complex64, ContourIntegrals)>,
 }
 
 /// The durations of [`VortexParams`] as step and vortex counts at this Delta T.
@@ -150,6 +153,7 @@ impl VortexSimulation {
             budget: CirculationBudget::default(),
             central: 0.0,
             velocity_scratch: Vec::new(),
+            end_integrals: None,
         })
     }
 
@@ -188,11 +192,13 @@ impl VortexSimulation {
     /// As [`RivuletMap::new`].
     pub fn set_rivulet_angle(&mut self, rivulet_angle: f64) -> Result<()> {
         self.map = self.map.rotated(rivulet_angle)?;
+        self.end_integrals = None;
         Ok(())
     }
 
     /// Add free vortices (for tests and initial conditions); they belong to no sheet.
     pub fn add_vortices(&mut self, vortices: impl IntoIterator<Item = (Complex64, f64)>) {
+        self.end_integrals = None;
         for (position, circulation) in vortices {
             self.vortices.push(Vortex {
                 position,
@@ -311,7 +317,10 @@ impl VortexSimulation {
         } else {
             (Separation::default(), false)
         };
-        let at_start = contour_integrals(&self.map, &flow, &self.quadrature);
+        let at_start = match self.end_integrals.take() {
+            Some((w, integrals)) if w == wind => integrals,
+            _ => contour_integrals(&self.map, &flow, &self.quadrature),
+        };
         let kelvin_residual =
             at_start.bound_circulation + start.circulations().iter().sum::<f64>() - self.central;
         let impulse_start = impulse(&start);
@@ -426,6 +435,9 @@ impl VortexSimulation {
         self.budget.absorbed += budget.absorbed;
         self.central -= budget.far_field;
         let cuts = self.cut_sheets(wind);
+        if removed_inside + removed_far + cuts.cuts == 0 {
+            self.end_integrals = Some((wind, at_end));
+        }
         budget.lost_at_cuts = cuts.lost;
         budget.merged_absolute = cuts.merged_absolute;
         self.budget.lost_at_cuts += cuts.lost;
