@@ -3,6 +3,7 @@
 use std::f64::consts::FRAC_PI_4;
 use std::path::Path;
 
+use rayon::prelude::*;
 use serde_json::json;
 use vortex2d::driver::{FixedBodyRun, fixed_body};
 use vortex2d::{RivuletMap, VortexParams};
@@ -129,6 +130,57 @@ pub fn fig19(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     ))
 }
 
+/// The rivulet angles of Figs 18 and 20-22, degrees.
+const FIXED_ANGLES: [f64; 3] = [40.0, 50.0, 60.0];
+
+/// The fixed-rivulet run at `phi_deg` (one of [`FIXED_ANGLES`]): the three runs are computed
+/// once per process, in parallel, the first time any of Figs 18, 20-22 asks (Figs 18 and 20 share
+/// the 40-degree run).
+fn fixed_rivulet_run(inputs: &Inputs, phi_deg: f64) -> Result<&'static FixedBodyRun, XtaskError> {
+    static RUNS: std::sync::OnceLock<Vec<FixedBodyRun>> = std::sync::OnceLock::new();
+    let runs = match RUNS.get() {
+        Some(runs) => runs,
+        None => {
+            let (transient, average) = durations(inputs);
+            let computed = FIXED_ANGLES
+                .par_iter()
+                .map(|&phi| afv::run_at(phi, 35.0, transient, average))
+                .collect::<Result<Vec<_>, _>>()?;
+            RUNS.get_or_init(|| computed)
+        }
+    };
+    let index = FIXED_ANGLES
+        .iter()
+        .position(|a| (a - phi_deg).abs() < 1e-9)
+        .unwrap_or(0);
+    Ok(&runs[index])
+}
+
+/// The committed default set (phi* = 35 deg) from 20 to 100 degrees: (phi in degrees, and the
+/// (mean, 95 % half-width) of C_l, C_d, C_m).
+fn default_set_rows() -> Result<Vec<(f64, [(f64, f64); 3])>, XtaskError> {
+    let table = aero_data::defaults::vortex_default()?;
+    let ci = table.intervals();
+    let half = |column: Option<&Vec<f64>>, k: usize| column.map_or(f64::NAN, |c| c[k]);
+    Ok(table
+        .alpha()
+        .iter()
+        .enumerate()
+        .map(|(k, a)| (a.to_degrees(), k))
+        .filter(|(deg, _)| (20.0 - 1e-9..=100.0 + 1e-9).contains(deg))
+        .map(|(deg, k)| {
+            (
+                deg.round(),
+                [
+                    (table.lift()[k], half(ci.map(|c| &c.lift), k)),
+                    (table.drag()[k], half(ci.map(|c| &c.drag), k)),
+                    (table.moment()[k], half(ci.map(|c| &c.moment), k)),
+                ],
+            )
+        })
+        .collect())
+}
+
 /// A fixed rivulet at `phi_deg` (h_r = 0.2, phi* = 35 deg): histories and averages.
 fn fixed_rivulet(
     inputs: &Inputs,
@@ -137,8 +189,8 @@ fn fixed_rivulet(
     phi_deg: f64,
 ) -> Result<FigureOutcome, XtaskError> {
     let (transient, average) = durations(inputs);
-    let run = afv::run_at(phi_deg, 35.0, transient, average)?;
-    let mut files = vec![history_table(&run).write(out, &format!("fig{id}_history.csv"))?];
+    let run = fixed_rivulet_run(inputs, phi_deg)?;
+    let mut files = vec![history_table(run).write(out, &format!("fig{id}_history.csv"))?];
     let m1: f64 = run
         .records
         .iter()
@@ -153,7 +205,7 @@ fn fixed_rivulet(
         .sum::<f64>();
     let mut findings = vec![format!(
         "phi = {phi_deg} deg, h_r = {RIVULET_HEIGHT}, U = {SPEED} m/s: {}",
-        summary(&run)
+        summary(run)
     )];
     findings.push(format!(
         "rms M_1 / rms M_2 = {:.2}",
@@ -187,9 +239,11 @@ pub fn fig22(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
 /// Fig. 23: time averages versus phi for phi* = 30, 35, 40 deg, with their 95 % intervals.
 pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     let (transient, average) = durations(inputs);
-    // 10-degree steps: 27 runs of 1.5 s at the converged Delta T keep the full run near 3 minutes
+    // phi* = 35 deg is the committed default set (the same model, 7 s averages with the GCI in
+    // their intervals); phi* = 30 and 40 deg are runs of `average` s in 10-degree steps
     let step = if inputs.quick { 20.0 } else { 10.0 };
     let mut t = Table::new(&[
+        "source",
         "phi_star_deg",
         "phi_deg",
         "C_l",
@@ -201,57 +255,64 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     ]);
     let mut findings = Vec::new();
     let bar =
-        indicatif::ProgressBar::new(3).with_message("fixed-rivulet sweeps, phi* = 30, 35, 40 deg");
+        indicatif::ProgressBar::new(2).with_message("fixed-rivulet sweeps, phi* = 30, 40 deg");
     bar.set_style(
         indicatif::ProgressStyle::with_template("      {msg} [{bar:40}] {pos}/{len} ({elapsed})")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     let mut lift_at_40 = Vec::new();
     for phi_star in [30.0, 35.0, 40.0] {
-        bar.inc(1);
-        let args = afv::Args {
-            out: None,
-            phi_star,
-            from: 20.0,
-            to: 100.0,
-            step,
-            transient,
-            average,
-        };
-        let runs = afv::sweep(&args)?;
-        for (phi, r) in &runs {
-            t.row(&[
+        // (phi in degrees, C_l, C_d, C_m), each a (mean, ci95)
+        let rows: Vec<(f64, [(f64, f64); 3])> = if phi_star == 35.0 {
+            default_set_rows()?
+        } else {
+            bar.inc(1);
+            let args = afv::Args {
+                out: None,
                 phi_star,
-                *phi,
-                r.lift.mean,
-                r.lift.ci95,
-                r.drag.mean,
-                r.drag.ci95,
-                r.moment.mean,
-                r.moment.ci95,
-            ]);
+                from: 20.0,
+                to: 100.0,
+                step,
+                transient,
+                average,
+            };
+            afv::sweep(&args)?
+                .iter()
+                .map(|(phi, r)| {
+                    let e = |m: &vortex2d::MeanEstimate| (m.mean, m.ci95);
+                    (*phi, [e(&r.lift), e(&r.drag), e(&r.moment)])
+                })
+                .collect()
+        };
+        let source = if phi_star == 35.0 {
+            "committed default set"
+        } else {
+            "run"
+        };
+        for (phi, [l, d, m]) in &rows {
+            t.labelled_row(&[source], &[phi_star, *phi, l.0, l.1, d.0, d.1, m.0, m.1]);
         }
         let at = |deg: f64| {
-            runs.iter()
+            rows.iter()
                 .find(|(p, _)| (p - deg).abs() < 1e-9)
                 .map(|(_, r)| r)
         };
         if let Some(r) = at(40.0) {
-            lift_at_40.push(r.lift.mean);
+            lift_at_40.push(r[0].0);
         }
         let parts: Vec<String> = [40.0, 50.0, 60.0]
             .iter()
             .filter_map(|&d| {
-                at(d).map(|r| {
+                at(d).map(|[l, c, m]| {
                     format!(
-                        "{d}: C_l {:.3}, C_d {:.3}, C_m {:.4}",
-                        r.lift.mean, r.drag.mean, r.moment.mean
+                        "{d}: C_l {:.3} +- {:.3}, C_d {:.3} +- {:.3}, C_m {:.4} +- {:.4}",
+                        l.0, l.1, c.0, c.1, m.0, m.1
                     )
                 })
             })
             .collect();
         findings.push(format!(
-            "phi* = {phi_star} deg: {}",
+            "phi* = {phi_star} deg ({source}): {}",
             if parts.is_empty() {
                 "-".into()
             } else {
