@@ -74,8 +74,7 @@ pub struct StepOutput {
     /// The separation points at the start of the step.
     pub separation: Separation,
     /// Whether the separation search on the flow without the young sheet failed and the full
-    /// flow, or if that failed too the previous step's points, were used instead (see
-    /// `VortexParams::sheet_formation_time`).
+    /// flow was used instead (see `VortexParams::sheet_formation_time`).
     pub separation_fallback: bool,
     /// The slip velocity u_theta at the upper and lower separation points (the flux of eq. 44 is
     /// 1/2 u |u|), m/s.

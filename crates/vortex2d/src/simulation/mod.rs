@@ -4,8 +4,7 @@
 //!
 //! 1. the separation points from the instantaneous surface flow ([`crate::separation`]), on the
 //!    flow without the attached-sheet vortices younger than `sheet_formation_time` (the forming
-//!    shear layer, see [`crate::params`]; if that search fails, on the full flow, and if that
-//!    fails too, the previous step's points are kept; each fallback is reported);
+//!    shear layer, see [`crate::params`]; if that search fails, on the full flow);
 //! 2. a nascent vortex at each, `birth_offset` R off the surface (on |z| = R it would cancel its
 //!    own image), with strength Gamma = 1/2 u_theta |u_theta| Delta T (eq. 44: the vorticity flux
 //!    of the boundary layer, its sign that of the slip velocity u_theta of the full flow: positive
@@ -107,8 +106,6 @@ pub struct VortexSimulation {
     /// The contour integrals at the end of the last step and its wind, when no event changed
     /// the vortices after them: the next step's start-of-step integrals.
     end_integrals: Option<(Complex64, ContourIntegrals)>,
-    /// The separation points of the last step (the fallback of [`Self::find_separation`]).
-    last_separation: Option<Separation>,
 }
 
 /// The durations of [`VortexParams`] as step and vortex counts at this Delta T.
@@ -157,7 +154,6 @@ impl VortexSimulation {
             central: 0.0,
             velocity_scratch: Vec::new(),
             end_integrals: None,
-            last_separation: None,
         })
     }
 
@@ -230,10 +226,8 @@ impl VortexSimulation {
             && v.born + self.counts.formation_steps >= self.step
     }
 
-    /// The separation points: on the flow without the forming sheet; if there is none, on the
-    /// full flow. If the search fails (no diverging stagnation point, no Thwaites separation on a
-    /// side), the next flow is tried: the full flow, then the previous step's points (the second
-    /// value says a fallback was used). Only a failure at the first step is an error.
+    /// The separation points: on the flow without the forming sheet, or on `full` if there is
+    /// none or that search fails (the second value says so).
     fn find_separation(&self, full: &SurfaceFlow<'_>, rivulet: f64) -> Result<(Separation, bool)> {
         let p = &self.params;
         let search = |flow: &SurfaceFlow<'_>| {
@@ -257,12 +251,9 @@ impl VortexSimulation {
             if let Ok(found) = search(&flow) {
                 return Ok((found, false));
             }
+            return search(full).map(|found| (found, true));
         }
-        match (search(full), self.last_separation) {
-            (Ok(found), _) => Ok((found, forming)),
-            (Err(_), Some(previous)) => Ok((previous, true)),
-            (Err(error), None) => Err(error),
-        }
+        search(full).map(|found| (found, false))
     }
 
     /// The circulation kept at the centre for vortices removed in the far field, m^2/s.
@@ -326,7 +317,6 @@ impl VortexSimulation {
         } else {
             (Separation::default(), false)
         };
-        self.last_separation = Some(separation);
         let at_start = match self.end_integrals.take() {
             Some((w, integrals)) if w == wind => integrals,
             _ => contour_integrals(&self.map, &flow, &self.quadrature),

@@ -82,12 +82,17 @@ fn start(s: &Setup) -> CableState {
 
 /// Simulated time of the Fig. 24 run: 60 s, two decay times 1/(xi_x omega) = 28 s of the heavily
 /// damped cable and about 300 periods of the rivulet mode, enough to see whether it settles.
-/// The vortex model of the coupled run: the converged shedding rules at the paper's Delta T =
-/// 0.2 R/U, not the converged 0.05 R/U, because 60 s of coupled flow at 0.05 R/U would take about
-/// ten minutes on 2 cores; the `conv` figure measures how far this step is from the converged
-/// answer (docs/vortex2d.md), and the report says so.
+/// The vortex model of the coupled run: the original model (the shedding rules before the
+/// convergence work) at the paper's Delta T = 0.2 R/U, with phi* = 35 deg. With the converged
+/// rules the coupled run stops at t = 0.19 s (no diverging stagnation point on the surface of the
+/// moving cable), and 60 s of coupled flow at the converged 0.05 R/U would take about ten
+/// minutes on 2 cores; docs/coupled.md and docs/vortex2d.md say so, and the report's sidecar
+/// records these parameters.
 fn coupled_vortex_params() -> vortex2d::VortexParams {
-    afv::params_for(35.0).with_time_step(0.2)
+    vortex2d::VortexParams {
+        upper_separation: afv::params_for(35.0).upper_separation,
+        ..vortex2d::VortexParams::original()
+    }
 }
 
 fn duration(inputs: &Inputs) -> f64 {

@@ -156,9 +156,11 @@ fn fixed_rivulet_run(inputs: &Inputs, phi_deg: f64) -> Result<&'static FixedBody
     Ok(&runs[index])
 }
 
-/// The committed default set (phi* = 35 deg) from 20 to 100 degrees: (phi in degrees, and the
-/// (mean, 95 % half-width) of C_l, C_d, C_m).
-fn default_set_rows() -> Result<Vec<(f64, [(f64, f64); 3])>, XtaskError> {
+/// One point of a Fig. 23 sweep: phi in degrees, and the (mean, 95 % half-width) of C_l, C_d, C_m.
+type SweepRow = (f64, [(f64, f64); 3]);
+
+/// The committed default set (phi* = 35 deg) from 20 to 100 degrees.
+fn default_set_rows() -> Result<Vec<SweepRow>, XtaskError> {
     let table = aero_data::defaults::vortex_default()?;
     let ci = table.intervals();
     let half = |column: Option<&Vec<f64>>, k: usize| column.map_or(f64::NAN, |c| c[k]);
@@ -262,8 +264,8 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     );
     let mut lift_at_40 = Vec::new();
     for phi_star in [30.0, 35.0, 40.0] {
-        // (phi in degrees, C_l, C_d, C_m), each a (mean, ci95)
-        let rows: Vec<(f64, [(f64, f64); 3])> = if phi_star == 35.0 {
+        let from_default_set = (phi_star - 35.0_f64).abs() < 1e-9;
+        let rows: Vec<SweepRow> = if from_default_set {
             default_set_rows()?
         } else {
             bar.inc(1);
@@ -284,7 +286,7 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
                 })
                 .collect()
         };
-        let source = if phi_star == 35.0 {
+        let source = if from_default_set {
             "committed default set"
         } else {
             "run"
