@@ -107,19 +107,6 @@ fn angles(args: &Args) -> Vec<f64> {
     (0..n).map(|k| args.from + args.step * k as f64).collect()
 }
 
-/// The averaged set at the default step: angles (degrees) and the runs, computed in parallel.
-pub fn sweep(args: &Args) -> Result<Vec<(f64, FixedBodyRun)>, XtaskError> {
-    angles(args)
-        .par_iter()
-        .map(|&phi| {
-            Ok((
-                phi,
-                run_at(phi, args.phi_star, args.transient, args.average)?,
-            ))
-        })
-        .collect()
-}
-
 /// One tabulated value: the fine-step estimate, the coarse-step mean and the interval parts.
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct TabulatedValue {

@@ -5,8 +5,9 @@
 //! cylinder also with the original rules (which drift); with `--long` (and `--quick`) also
 //! against surface points, the sheet formation time tau and the birth offset; every mean with its 95 % interval and the shedding
 //! diagnostics (separation angles, slip speeds, the circulation budget, cut frequency and impulse
-//! jumps, the birth share of the drag). An ensemble of independent start-ups checks the
-//! batch-means interval: the spread of the ensemble's means must agree with it.
+//! jumps, the birth share of the drag). With `--long` (and `--quick`) an ensemble of independent
+//! start-ups checks the batch-means interval: the spread of the ensemble's means must agree with
+//! it.
 
 use std::path::Path;
 
@@ -306,9 +307,13 @@ pub fn convergence(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskEr
         ))
     ));
     let mut files = vec![t.write(out, "convergence.csv")?];
-    let (ensemble_file, ensemble_finding) = ensemble(inputs, out, transient, average)?;
-    files.push(ensemble_file);
-    findings.push(ensemble_finding);
+    // the start-up ensemble needs long records to say anything: with --long (and --quick, to
+    // keep it tested), not in the default run
+    if inputs.long || inputs.quick {
+        let (ensemble_file, ensemble_finding) = ensemble(inputs, out, transient, average)?;
+        files.push(ensemble_file);
+        findings.push(ensemble_finding);
+    }
     files.push(sidecar(
         inputs,
         out,

@@ -133,27 +133,45 @@ pub fn fig19(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
 /// The rivulet angles of Figs 18 and 20-22, degrees.
 const FIXED_ANGLES: [f64; 3] = [40.0, 50.0, 60.0];
 
-/// The fixed-rivulet run at `phi_deg` (one of [`FIXED_ANGLES`]): the three runs are computed
-/// once per process, in parallel, the first time any of Figs 18, 20-22 asks (Figs 18 and 20 share
-/// the 40-degree run).
-fn fixed_rivulet_run(inputs: &Inputs, phi_deg: f64) -> Result<&'static FixedBodyRun, XtaskError> {
+/// The fixed-body runs of Figs 18, 20-22 and `plain`: the rivulet at each of [`FIXED_ANGLES`]
+/// (phi* = 35 deg), then the plain cylinder, computed once per process, in parallel, the first
+/// time one of those figures asks (Figs 18 and 20 share the 40-degree run).
+fn fixed_body_runs(inputs: &Inputs) -> Result<&'static [FixedBodyRun], XtaskError> {
     static RUNS: std::sync::OnceLock<Vec<FixedBodyRun>> = std::sync::OnceLock::new();
-    let runs = match RUNS.get() {
-        Some(runs) => runs,
-        None => {
-            let (transient, average) = durations(inputs);
-            let computed = FIXED_ANGLES
-                .par_iter()
-                .map(|&phi| afv::run_at(phi, 35.0, transient, average))
-                .collect::<Result<Vec<_>, _>>()?;
-            RUNS.get_or_init(|| computed)
-        }
-    };
+    if let Some(runs) = RUNS.get() {
+        return Ok(runs);
+    }
+    let (transient, average) = durations(inputs);
+    let plain = FIXED_ANGLES.len();
+    let computed = (0..=plain)
+        .into_par_iter()
+        .map(|k| {
+            if k == plain {
+                let map = RivuletMap::new(RADIUS, 0.0, 0.0)?;
+                fixed_body(
+                    map,
+                    VortexParams::plain_cylinder(),
+                    DENSITY,
+                    SPEED,
+                    transient,
+                    average,
+                )
+                .map_err(XtaskError::from)
+            } else {
+                afv::run_at(FIXED_ANGLES[k], 35.0, transient, average)
+            }
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(RUNS.get_or_init(|| computed))
+}
+
+/// The fixed-rivulet run at `phi_deg` (one of [`FIXED_ANGLES`]).
+fn fixed_rivulet_run(inputs: &Inputs, phi_deg: f64) -> Result<&'static FixedBodyRun, XtaskError> {
     let index = FIXED_ANGLES
         .iter()
         .position(|a| (a - phi_deg).abs() < 1e-9)
         .unwrap_or(0);
-    Ok(&runs[index])
+    Ok(&fixed_body_runs(inputs)?[index])
 }
 
 /// One point of a Fig. 23 sweep: phi in degrees, and the (mean, 95 % half-width) of C_l, C_d, C_m.
@@ -262,25 +280,27 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         indicatif::ProgressStyle::with_template("      {msg} [{bar:40}] {pos}/{len} ({elapsed})")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
+    // both sweeps as one parallel batch
+    let n = (80.0_f64 / step).round() as usize + 1;
+    let jobs: Vec<(f64, f64)> = [30.0, 40.0]
+        .into_iter()
+        .flat_map(|star| (0..n).map(move |k| (star, 20.0 + step * k as f64)))
+        .collect();
+    let swept = jobs
+        .par_iter()
+        .map(|&(star, phi)| Ok((star, phi, afv::run_at(phi, star, transient, average)?)))
+        .collect::<Result<Vec<_>, XtaskError>>()?;
+    bar.inc(2);
     let mut lift_at_40 = Vec::new();
     for phi_star in [30.0, 35.0, 40.0] {
         let from_default_set = (phi_star - 35.0_f64).abs() < 1e-9;
         let rows: Vec<SweepRow> = if from_default_set {
             default_set_rows()?
         } else {
-            bar.inc(1);
-            let args = afv::Args {
-                out: None,
-                phi_star,
-                from: 20.0,
-                to: 100.0,
-                step,
-                transient,
-                average,
-            };
-            afv::sweep(&args)?
+            swept
                 .iter()
-                .map(|(phi, r)| {
+                .filter(|(star, _, _)| (star - phi_star).abs() < 1e-9)
+                .map(|(_, phi, r)| {
                     let e = |m: &vortex2d::MeanEstimate| (m.mean, m.ci95);
                     (*phi, [e(&r.lift), e(&r.drag), e(&r.moment)])
                 })
@@ -333,17 +353,8 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
 
 /// Beyond the paper: the plain cylinder (h_r = 0), against C_d about 1.2 and St about 0.2.
 pub fn plain(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let (transient, average) = durations(inputs);
-    let map = RivuletMap::new(RADIUS, 0.0, 0.0)?;
-    let run = fixed_body(
-        map,
-        VortexParams::plain_cylinder(),
-        DENSITY,
-        SPEED,
-        transient,
-        average,
-    )?;
-    let mut files = vec![history_table(&run).write(out, "plain_history.csv")?];
+    let run = &fixed_body_runs(inputs)?[FIXED_ANGLES.len()];
+    let mut files = vec![history_table(run).write(out, "plain_history.csv")?];
     files.push(sidecar(
         inputs,
         out,
@@ -357,7 +368,7 @@ pub fn plain(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         files,
         vec![format!(
             "plain cylinder {} (sub-critical experiments: C_d about 1.2, St about 0.2; docs/vortex2d.md)",
-            summary(&run)
+            summary(run)
         )],
     ))
 }
