@@ -66,8 +66,12 @@ fn by_default_it_uses_the_embedded_vortex_set_and_says_so() {
             "{plot}"
         );
     }
-    // results the coupled model must give are still declared missing
-    assert!(report.contains("| 24 |") && report.contains("not computed"));
+    // the coupled figures are computed (the vortex-driven run finishes even in the quick run)
+    assert!(
+        report
+            .contains("| 24 | Coupled nonlinear displacement histories, U = 10.5 m/s | computed |"),
+        "Fig. 24 computed"
+    );
 }
 
 #[test]

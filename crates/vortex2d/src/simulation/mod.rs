@@ -191,8 +191,10 @@ impl VortexSimulation {
     /// # Errors
     /// As [`RivuletMap::new`].
     pub fn set_rivulet_angle(&mut self, rivulet_angle: f64) -> Result<()> {
-        self.map = self.map.rotated(rivulet_angle)?;
-        self.end_integrals = None;
+        if rivulet_angle.to_bits() != self.map.rivulet_angle().to_bits() {
+            self.map = self.map.rotated(rivulet_angle)?;
+            self.end_integrals = None;
+        }
         Ok(())
     }
 
