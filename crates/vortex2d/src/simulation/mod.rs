@@ -18,7 +18,9 @@
 //!    circulation recorded as absorbed; vortices beyond `far_field` R are removed but their
 //!    images, which have reached the centre, are kept as one vortex at the origin (so the body
 //!    keeps its bound circulation); attached sheets are cut and the detached locus coalesced
-//!    ([`sheets`]).
+//!    (Fig. 16: a side's sheet is cut when the opposite shear layer has been drawn across the
+//!    wake, Gerrard's mechanism; the detached locus becomes one vortex at its circulation
+//!    centroid, and the impulse jump this makes is reported).
 //!
 //! Kelvin's theorem holds by construction: every vortex has its image of opposite strength. The
 //! diagnostics of [`crate::output`] are recorded at every step without changing the dynamics.

@@ -16,7 +16,7 @@ use serde_json::json;
 use vortex2d::driver::{FixedBodyRun, fixed_body, fixed_body_all, startup_ensemble};
 use vortex2d::{RivuletMap, VortexParams};
 
-use super::vortex::with_ci;
+use super::vortex::{strouhal_text, with_ci};
 use super::{Table, sidecar};
 use crate::XtaskError;
 use crate::aero_from_vortex::{self as afv, DENSITY, RADIUS, RIVULET_HEIGHT, SPEED};
@@ -278,10 +278,7 @@ pub fn convergence(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskEr
                     "C_d {}, rms C_l {}, St {}",
                     with_ci(&r.drag, 3),
                     with_ci(&r.lift_rms, 3),
-                    r.strouhal.map_or("-".into(), |s| format!(
-                        "{:.3} +- {:.3}",
-                        s.centroid, s.ci95
-                    ))
+                    strouhal_text(r.strouhal)
                 )
             }
         } else {

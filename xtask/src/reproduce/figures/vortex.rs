@@ -52,6 +52,21 @@ pub(super) fn with_ci(estimate: &vortex2d::MeanEstimate, digits: usize) -> Strin
     format!("{:.digits$} +- {:.digits$}", estimate.mean, estimate.ci95)
 }
 
+/// The Strouhal number as "centroid +- ci (peak p)", or without the interval when the record
+/// holds fewer than three spectral segments.
+pub(super) fn strouhal_text(st: Option<vortex2d::StrouhalEstimate>) -> String {
+    match st {
+        None => "- (record shorter than one spectral segment)".into(),
+        Some(s) if s.ci95.is_finite() => {
+            format!("{:.3} +- {:.3} (peak {:.3})", s.centroid, s.ci95, s.peak)
+        }
+        Some(s) => format!(
+            "{:.3} (peak {:.3}; no interval: fewer than 3 spectral segments)",
+            s.centroid, s.peak
+        ),
+    }
+}
+
 fn summary(run: &FixedBodyRun) -> String {
     format!(
         "after {:.2} s: C_d = {}, C_l = {} (rms {}), C_m = {} (95 % intervals), St = {}, {} vortices at the end",
@@ -60,10 +75,7 @@ fn summary(run: &FixedBodyRun) -> String {
         with_ci(&run.lift, 3),
         with_ci(&run.lift_rms, 3),
         with_ci(&run.moment, 4),
-        run.strouhal.map_or("-".into(), |s| format!(
-            "{:.3} +- {:.3} (peak {:.3})",
-            s.centroid, s.ci95, s.peak
-        )),
+        strouhal_text(run.strouhal),
         run.final_vortex_count
     )
 }
