@@ -1,7 +1,7 @@
 //! The project's default coefficient set, embedded in the crate.
 //!
 //! The paper's wind-tunnel coefficients (its Fig. 3, Yamaguchi 1990) are not available as numbers
-//! (MODEL_NOTES.md section 3). The default set is instead the one this project's own vortex method
+//! (docs/model.md). The default set is instead the one this project's own vortex method
 //! computes for a fixed cylinder with a fixed rivulet (Section 4: h_r = 0.2, the paper's d/D = 0.1,
 //! phi* = 35 degrees), time-averaged over about 100 shedding periods at rivulet angles 0-120
 //! degrees (the paper's Fig. 23 covers 20-100) at the method's converged time step, with the 95 %
