@@ -3,7 +3,7 @@
 //! The loads of eq. (15) of the paper are
 //!   f_d = 1/2 rho_a D U^2 C_d(alpha),  f_l = 1/2 rho_a D U^2 C_l(alpha),  M = 1/2 rho_a D^2 U^2 C_m(alpha),
 //! with alpha the angle from the incident wind to the rivulet, measured clockwise (the paper's phi
-//! convention, MODEL_NOTES.md section 2), in radians; drag along the wind, lift along k x wind
+//! convention, docs/model.md), in radians; drag along the wind, lift along k x wind
 //! (upward for wind along +x), and M the counter-clockwise (k) component of the torque about the
 //! cable centre. Derivatives are per radian.
 //!

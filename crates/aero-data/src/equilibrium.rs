@@ -2,7 +2,7 @@
 //!
 //! Eq. (27) of the paper fixes the static friction F_0 so that any phi0 is an equilibrium. The
 //! paper takes phi0(U) from rain-wind tunnel tests (its Fig. 4, Hikami and Shiraishi 1988), which
-//! are not available as numbers (MODEL_NOTES.md section 3). Three sources are offered:
+//! are not available as numbers (docs/model.md). Three sources are offered:
 //!
 //! * a measured table, fitted ([`FittedPhi0`], from [`crate::Phi0Table::fit`]);
 //! * a constant angle ([`ConstantPhi0`]), for sweeps over (U, phi0);

@@ -1,6 +1,6 @@
 //! Where a data set came from: source, how it was obtained, angle convention and units.
 //!
-//! The paper's Figs 3 and 4 are not available as numbers (MODEL_NOTES.md section 3), so every
+//! The paper's Figs 3 and 4 are not available as numbers (docs/model.md), so every
 //! table in this project says plainly what it is. Provenance travels with the data through fits
 //! into results, so a report can name the source of every curve it used.
 

@@ -10,8 +10,8 @@
 //! ```
 //!
 //! with the relative wind of (17)-(18) at the characteristic point C, alpha^ = phi - beta (19),
-//! f_x, f_y of (28), M^ = +1/2 rho_a D^2 U_r^2 C_m(alpha^) (eq. 15 as printed; MODEL_NOTES.md
-//! section 2), friction F = F_0 + c_phi omega phi~' (26) and F_0 = -m_r g cos phi0 - rho_a D U^2
+//! f_x, f_y of (28), M^ = +1/2 rho_a D^2 U_r^2 C_m(alpha^) (eq. 15 as printed; sign conventions in
+//! docs/model.md), friction F = F_0 + c_phi omega phi~' (26) and F_0 = -m_r g cos phi0 - rho_a D U^2
 //! C_m(phi0) (27), which makes z0 of (36) an equilibrium. Nothing here is linearised: the
 //! `cable-coupled` crate integrates it in time, and the tests differentiate it numerically to
 //! rebuild G_k and G_d of [`crate::LinearSystem`].

@@ -16,10 +16,10 @@
 //! plus -i rho Gamma_c U for the circulation Gamma_c kept at the centre when vortices leave through
 //! the far field (they would go on carrying their impulse downstream at the relative wind U),
 //! with the rate taken over a whole step, births included (the impulse of a vortex born at the
-//! surface is part of the shedding), removals and merges excluded (MODEL_NOTES.md section 5). The
+//! surface is part of the shedding), removals and merges excluded (docs/vortex2d.md, "Loads"). The
 //! acceleration (added-mass) part from a changing relative wind is not included, as in the paper.
 //!
-//! **Contour integrals (eq. 45 ff., with dz in the second force integral, MODEL_NOTES.md 5).**
+//! **Contour integrals (eq. 45 ff., with dz in the second force integral, docs/vortex2d.md).**
 //!
 //!   conj(F) = rho ∮ i V^2 / (2 f') dz - rho d/dT ∮ i conj(f) V_v dz,
 //!   k.M     = -M_1 + M_2,  M_1 = rho Re ∮ (f / 2f') V^2 dz,  M_2 = rho d/dT Re ∮ (f conj(f)/2) V_v dz.

@@ -2,7 +2,7 @@
 //!
 //! Every figure of the paper with results (3-15, 17-25) has an entry in [`figures::FIGURES`].
 //! Each entry either computes its data from the project's crates or states why it cannot yet
-//! (the wind-tunnel data of Figs 3-4 are not available, MODEL_NOTES.md section 3; the vortex and
+//! (the wind-tunnel data of Figs 3-4 are not available, docs/model.md; the vortex and
 //! coupled results need the `vortex2d` and `cable-coupled` crates). `report.md` lists every
 //! figure and every numerical claim of the text with our number or the reason there is none.
 //!
