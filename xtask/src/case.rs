@@ -20,9 +20,11 @@
 
 use std::path::{Path, PathBuf};
 
-use aero_data::{AeroCoefficients, CoefficientSample, CoefficientTable, Derivatives, FitMethod};
-use cable_linear::{CableParams, OperatingPoint};
 use serde::Deserialize;
+use stay_cable::aero_data::{
+    AeroCoefficients, CoefficientSample, CoefficientTable, Derivatives, FitMethod,
+};
+use stay_cable::cable_linear::{CableParams, OperatingPoint};
 
 /// A bad case file.
 #[derive(Debug, thiserror::Error)]
@@ -63,7 +65,7 @@ pub enum CaseError {
         /// The file.
         path: PathBuf,
         /// What is wrong.
-        source: cable_linear::LinearError,
+        source: stay_cable::cable_linear::LinearError,
     },
     /// `--fig` names a figure the paper does not have or that holds no results.
     #[error("unknown figure `{id}`; `cargo xtask reproduce --list` shows them")]
@@ -77,7 +79,7 @@ pub enum CaseError {
         /// The file.
         path: PathBuf,
         /// What is wrong.
-        source: aero_data::AeroError,
+        source: stay_cable::aero_data::AeroError,
     },
 }
 

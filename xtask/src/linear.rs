@@ -8,8 +8,8 @@
 
 use std::path::PathBuf;
 
-use cable_linear::hurwitz::is_hurwitz;
-use cable_linear::{Analysis, LinearSystem};
+use stay_cable::cable_linear::hurwitz::is_hurwitz;
+use stay_cable::cable_linear::{Analysis, LinearSystem};
 
 use crate::XtaskError;
 use crate::case::Case;

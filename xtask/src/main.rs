@@ -46,21 +46,25 @@ pub enum XtaskError {
     Input(#[from] case::CaseError),
     /// Bad data files: exit code 2.
     #[error(transparent)]
-    Data(#[from] aero_data::AeroError),
+    Data(#[from] stay_cable::aero_data::AeroError),
+    /// An experiment of the library failed: exit code 2 for bad data (an `aero-data` error),
+    /// else 1.
+    #[error(transparent)]
+    Model(#[from] stay_cable::StayCableError),
     /// A vortex simulation failed: exit code 1.
     #[error(transparent)]
-    Vortex(#[from] vortex2d::VortexError),
+    Vortex(#[from] stay_cable::vortex2d::VortexError),
     /// The vortex run of one rivulet angle failed: exit code 1.
     #[error("vortex run at phi = {phi_deg} deg: {source}")]
     VortexRun {
         /// The rivulet angle, degrees.
         phi_deg: f64,
         /// The error.
-        source: vortex2d::VortexError,
+        source: stay_cable::vortex2d::VortexError,
     },
     /// A coupled run failed: exit code 1.
     #[error(transparent)]
-    Coupled(#[from] cable_coupled::CoupledError),
+    Coupled(#[from] stay_cable::cable_coupled::CoupledError),
     /// JSON (de)serialisation failed: exit code 1.
     #[error(transparent)]
     Json(#[from] serde_json::Error),
@@ -110,7 +114,7 @@ pub enum XtaskError {
     ThreadPool(#[from] rayon::ThreadPoolBuildError),
     /// An analysis failed: exit code 1.
     #[error(transparent)]
-    Linear(#[from] cable_linear::LinearError),
+    Linear(#[from] stay_cable::cable_linear::LinearError),
     /// Writing output failed: exit code 1.
     #[error("cannot write {path}: {source}")]
     Write {
@@ -140,7 +144,9 @@ fn main() -> ExitCode {
         Err(e) => {
             eprintln!("error: {e}");
             match e {
-                XtaskError::Input(_) | XtaskError::Data(_) => ExitCode::from(2),
+                XtaskError::Input(_)
+                | XtaskError::Data(_)
+                | XtaskError::Model(stay_cable::StayCableError::Aero(_)) => ExitCode::from(2),
                 _ => ExitCode::from(1),
             }
         }

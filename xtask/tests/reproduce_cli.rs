@@ -21,7 +21,9 @@ fn scratch(name: &str) -> PathBuf {
 
 /// The analytic test set of aero-data tabulated on a 2-degree grid: closed-form, not data.
 fn test_table(dir: &Path) -> PathBuf {
-    use aero_data::{AeroCoefficients, AnalyticCoefficients, AngleUnit, CoefficientTable};
+    use stay_cable::aero_data::{
+        AeroCoefficients, AnalyticCoefficients, AngleUnit, CoefficientTable,
+    };
     let exact = AnalyticCoefficients::test_set();
     let alpha: Vec<f64> = (0..=90).map(|i| (2.0 * i as f64).to_radians()).collect();
     let s: Vec<_> = alpha.iter().map(|&a| exact.sample(a).unwrap()).collect();
@@ -52,7 +54,7 @@ fn by_default_it_uses_the_embedded_vortex_set_and_says_so() {
         report.contains("the project's default set"),
         "origin of the coefficients stated"
     );
-    assert!(report.contains("MODEL_NOTES.md section 3"));
+    assert!(report.contains("docs/paper-notes.md"));
     assert!(out.join("fig5_map.csv").exists());
     for plot in [
         "fig5.png",
@@ -204,7 +206,7 @@ fn aero_from_vortex_writes_a_loadable_table_with_provenance() {
         "{}",
         String::from_utf8_lossy(&run.stderr)
     );
-    let table = aero_data::CoefficientTable::from_path(&csv).unwrap();
+    let table = stay_cable::aero_data::CoefficientTable::from_path(&csv).unwrap();
     assert_eq!(table.alpha().len(), 3);
     assert!(table.provenance.source.contains("vortex2d"));
     assert!(table.provenance.extra["command"].contains("--step 10"));

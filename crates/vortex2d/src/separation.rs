@@ -46,6 +46,21 @@ pub enum UpperSeparation {
     },
 }
 
+impl UpperSeparation {
+    /// The upper separation angle zeta_- (radians from the upwind direction) for rivulet angle
+    /// `rivulet_angle` when Thwaites' march gives `zeta_thwaites`: Thwaites' own angle, or the
+    /// heuristic of eqs. (46)-(47), zeta_- = min(pi/4 + |phi* - phi|, zeta_T).
+    pub fn zeta_minus(&self, rivulet_angle: f64, zeta_thwaites: f64) -> f64 {
+        match *self {
+            Self::Thwaites => zeta_thwaites,
+            Self::RivuletHeuristic { phi_star } => {
+                let zeta_0 = FRAC_PI_4 + (phi_star - rivulet_angle).abs();
+                zeta_0.min(zeta_thwaites)
+            }
+        }
+    }
+}
+
 /// Where the boundary layers separate at one instant (all zero when shedding is off).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Separation {
@@ -184,13 +199,7 @@ pub fn separation_points(
     let lower = stagnation + lower_psi;
     let thwaites_upper = stagnation - upper_psi;
     let zeta_thwaites = wrap(upwind - thwaites_upper);
-    let zeta_minus = match upper_rule {
-        UpperSeparation::Thwaites => zeta_thwaites,
-        UpperSeparation::RivuletHeuristic { phi_star } => {
-            let zeta_0 = FRAC_PI_4 + (phi_star - rivulet_angle).abs();
-            zeta_0.min(zeta_thwaites)
-        }
-    };
+    let zeta_minus = upper_rule.zeta_minus(rivulet_angle, zeta_thwaites);
     Ok(Separation {
         stagnation,
         lower,

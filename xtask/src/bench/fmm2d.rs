@@ -1,7 +1,7 @@
 //! `cargo xtask bench --fmm2d`: our FMM and Flatiron's fmm2d (PyPI `fmm2dpy`) on the same cloud in
 //! one run, one thread each, and the error of both against the direct sum.
 //!
-//! The cloud is `vortex2d::kernel::clouds::annulus_with_images` (N vortices plus N images as
+//! The cloud is `stay_cable::vortex2d::kernel::clouds::annulus_with_images` (N vortices plus N images as
 //! sources, the vortices as targets). It is written as raw little-endian f64 to
 //! `target/fmm2d-compare/`, `xtask/scripts/fmm2d_compare.py` times `cfmm2d` there with
 //! OMP_NUM_THREADS=1 and writes its values back. `--install-fmm2d` makes the virtual environment
@@ -11,10 +11,10 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-use num_complex::Complex64;
-use vortex2d::kernel::clouds::{self, max_relative_error};
-use vortex2d::kernel::direct::{self, Backend, Kernel};
-use vortex2d::kernel::fmm::{self, FmmParams};
+use stay_cable::num_complex::Complex64;
+use stay_cable::vortex2d::kernel::clouds::{self, max_relative_error};
+use stay_cable::vortex2d::kernel::direct::{self, Backend, Kernel};
+use stay_cable::vortex2d::kernel::fmm::{self, FmmParams};
 
 use super::run_tool;
 use crate::XtaskError;

@@ -70,9 +70,9 @@ pub struct FigureOutcome {
     pub findings: Vec<String>,
     /// Why nothing (or only part) could be computed, if so.
     pub missing: Option<String>,
-    /// Key numbers for the claim verdicts of the report.
+    /// What the figure's experiment produced for the claims of the paper that rest on it.
     #[serde(default)]
-    pub metrics: std::collections::BTreeMap<String, f64>,
+    pub evidence: Vec<stay_cable::Evidence>,
     /// Wall time, s.
     pub seconds: f64,
 }
@@ -87,10 +87,12 @@ impl FigureOutcome {
         }
     }
 
-    /// The same with key numbers for the claim verdicts.
-    pub fn with_metrics(mut self, metrics: &[(&str, f64)]) -> Self {
-        self.metrics
-            .extend(metrics.iter().map(|(k, v)| ((*k).to_owned(), *v)));
+    /// The same with the evidence for the claims of the paper.
+    pub fn with_evidence(
+        mut self,
+        evidence: impl IntoIterator<Item = stay_cable::Evidence>,
+    ) -> Self {
+        self.evidence.extend(evidence);
         self
     }
 

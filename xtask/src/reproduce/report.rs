@@ -1,172 +1,25 @@
 //! `report.md`: every figure and every numerical claim of the paper beside what we computed.
 
+use stay_cable::{Claim, Outcome, Verdict};
+
 use super::FigureOutcome;
 use super::inputs::Inputs;
 
-/// Why a claim cannot be checked number for number.
-#[derive(Clone, Copy)]
-enum Basis {
-    /// Linear results: they depend on the coefficient set, which is not the paper's.
-    Linear,
-    /// Vortex results: the paper's figures exist only as pictures.
-    Vortex,
-}
-
-/// The claims of the text (MODEL_NOTES.md section 4) and the figure that addresses each.
-const CLAIMS: &[(&str, &str, Basis)] = &[
-    (
-        "5",
-        "Stable for 9.3 to 12.5 m/s at small R_c; unstable for R_c > 0.012 m except near 12.5 m/s.",
-        Basis::Linear,
-    ),
-    (
-        "6",
-        "In unstable regions delta > 0.9 mostly.",
-        Basis::Linear,
-    ),
-    (
-        "7",
-        "delta < 0.9 with Lambda > 0 only in 9.25-9.26 and 12.60-12.64 m/s.",
-        Basis::Linear,
-    ),
-    (
-        "8",
-        "U = 9.254 m/s, R_c = 0: transverse oscillation grows from phi(0) = 0.1 rad.",
-        Basis::Linear,
-    ),
-    (
-        "9",
-        "U = 12.605 m/s, R_c = 0: transverse oscillation grows from phi(0) = 0.1 rad.",
-        Basis::Linear,
-    ),
-    (
-        "10",
-        "U = 12.68 m/s: non-oscillatory growth of the rivulet angle.",
-        Basis::Linear,
-    ),
-    ("11", "U = 10.5 m/s, R_c = 0: stable.", Basis::Linear),
-    ("12", "U = 10.5 m/s, R_c = 0.005 m: stable.", Basis::Linear),
-    (
-        "13",
-        "U = 10.5 m/s, R_c = 0.01 m: unstable with delta > 0.9; cable motion non-increasing in the first 50 s.",
-        Basis::Linear,
-    ),
-    (
-        "14",
-        "Heavy damping still becomes unstable as R_c grows.",
-        Basis::Linear,
-    ),
-    (
-        "18",
-        "Fixed rivulet at 40 deg, h_r = 0.2: the torque term M_1 dominates M_2.",
-        Basis::Vortex,
-    ),
-    (
-        "23",
-        "phi* = 35 deg fits the measured averages (20-70 deg); histories insensitive to phi* +- 5 deg.",
-        Basis::Vortex,
-    ),
-    (
-        "24",
-        "Coupled run at 10.5 m/s, heavy damping: the two approaches have a common overlap.",
-        Basis::Vortex,
-    ),
-];
-
-/// Agree, differ or cannot be compared, with the reason, from the figure's metrics.
-fn verdict(id: &str, o: &FigureOutcome, basis: Basis) -> String {
-    let m = |key: &str| o.metrics.get(key).copied().unwrap_or(f64::NAN);
-    let why = match basis {
-        Basis::Linear => {
-            "our coefficients are the vortex-derived default set, not the paper's wind-tunnel data, and phi0(U) is the frictionless equilibrium, not Fig. 4"
-        }
-        Basis::Vortex => {
-            "the paper does not state the numerical choices of its vortex method (birth offset, sheet cutting, time integration, averaging) and its figures exist only as pictures; ours are in docs/vortex2d.md"
-        }
+/// A verdict as report text: "**agrees** (ours)", "**differs** (ours; reason: ...)", or why it
+/// cannot be compared.
+fn verdict_text(v: &Verdict) -> String {
+    let checked = match (v.outcome, &v.reason) {
+        (Outcome::Agrees, _) => format!("**agrees** ({})", v.ours),
+        (Outcome::Differs, Some(why)) => format!("**differs** ({}; reason: {why})", v.ours),
+        (Outcome::Differs, None) => format!("**differs** ({})", v.ours),
+        (Outcome::CannotBeCompared, why) => format!(
+            "**cannot be compared** ({})",
+            why.as_deref().unwrap_or("no evidence")
+        ),
     };
-    let verdict = |agrees: bool, ours: String| {
-        if agrees {
-            format!("**agrees** ({ours})")
-        } else {
-            format!("**differs** ({ours}; reason: {why})")
-        }
-    };
-    match id {
-        "5" => {
-            let (a, b) = (m("widest_from_rc0"), m("widest_to_rc0"));
-            verdict(
-                (a - 9.3).abs() < 0.3 && (b - 12.5).abs() < 0.3,
-                format!("widest stable interval at R_c = 0: {a:.3}-{b:.3} m/s"),
-            )
-        }
-        "6" => verdict(
-            m("rivulet_fraction") > 0.5,
-            format!(
-                "delta > 0.9 at {:.0} % of unstable points",
-                100.0 * m("rivulet_fraction")
-            ),
-        ),
-        "7" => verdict(
-            m("flagged") > 0.0,
-            format!(
-                "{} grid points with Lambda > 0 and delta < 0.9 in the two ranges",
-                m("flagged")
-            ),
-        ),
-        "8" | "9" => verdict(m("lambda") > 0.0, format!("Lambda = {:+.3e}", m("lambda"))),
-        "10" => verdict(
-            m("lambda") > 0.0 && m("oscillatory") == 0.0,
-            format!(
-                "Lambda = {:+.3e}, leading eigenvalue {}",
-                m("lambda"),
-                if m("oscillatory") == 0.0 {
-                    "real"
-                } else {
-                    "complex"
-                }
-            ),
-        ),
-        "11" | "12" => verdict(m("lambda") < 0.0, format!("Lambda = {:+.3e}", m("lambda"))),
-        "13" => verdict(
-            m("lambda") > 0.0 && m("delta") > 0.9,
-            format!("Lambda = {:+.3e}, delta = {:.3}", m("lambda"), m("delta")),
-        ),
-        "14" => verdict(
-            m("stable_length_rcmax") < m("stable_length_rc0"),
-            format!(
-                "stable length {:.3} m/s at R_c = 0, {:.3} m/s at 0.03 m",
-                m("stable_length_rc0"),
-                m("stable_length_rcmax")
-            ),
-        ),
-        "18" => verdict(
-            m("m1_over_m2") > 1.0,
-            format!("rms M_1 / rms M_2 = {:.2}", m("m1_over_m2")),
-        ),
-        "23" => format!(
-            "fit to measured averages **cannot be compared** (no data); insensitivity to phi*: {}",
-            verdict(
-                m("lift_spread_40") < 0.05,
-                format!(
-                    "C_l at 40 deg varies by {:.3} over phi* = 30-40 deg",
-                    m("lift_spread_40")
-                )
-            )
-        ),
-        "24" => verdict(
-            m("lambda_linear") < 0.0 && m("quasi_completed") > 0.5,
-            format!(
-                "linear Lambda = {:+.3e}, quasi-steady run {}, vortex-driven rivulet ends {:.2} rad from phi0",
-                m("lambda_linear"),
-                if m("quasi_completed") > 0.5 {
-                    "completed"
-                } else {
-                    "left the coefficient table"
-                },
-                m("vortex_phi_late")
-            ),
-        ),
-        _ => format!("qualitative only: {why}"),
+    match v.not_comparable {
+        Some(part) => format!("{part}: **cannot be compared**; the rest: {checked}"),
+        None => checked,
     }
 }
 
@@ -182,11 +35,11 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
             ""
         },
         inputs.coefficient_origin,
-        inputs.phi0.rule().describe(),
+        inputs.phi0_text(),
     ));
     md.push_str(
         "The wind-tunnel data of the paper's Figs 3 and 4 are not available as numbers \
-         (MODEL_NOTES.md section 3), so every linear result below depends on the coefficient set \
+         (docs/paper-notes.md, \"The missing data\"), so every linear result below depends on the coefficient set \
          named above and can be compared with the paper only qualitatively unless that set is the \
          paper's own. Eigenvalues and Lambda are in the dimensionless time t = omega T, with \
          omega = sqrt(k_x/(m+m_r)) = 4.8417 rad/s (the paper prints 4.833). Plots come with the \
@@ -218,10 +71,14 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
         }
     }
     md.push_str("\n## Claims of the text\n\n| figure | the paper says | ours | verdict |\n|---|---|---|---|\n");
-    for (id, claim, basis) in CLAIMS {
-        let ours = outcomes.iter().find(|o| o.id == *id);
+    for claim in Claim::ALL {
+        let id = claim.figure();
+        let ours = outcomes.iter().find(|o| o.id == id);
         let (text, verdict) = match ours {
-            Some(o) if o.missing.is_none() => (o.findings.join("<br>"), verdict(id, o, *basis)),
+            Some(o) if o.missing.is_none() => (
+                o.findings.join("<br>"),
+                verdict_text(&claim.verdict(&o.evidence)),
+            ),
             Some(o) => (
                 "-".to_owned(),
                 format!(
@@ -231,7 +88,10 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
             ),
             None => ("-".to_owned(), "not run (filtered by --fig)".to_owned()),
         };
-        md.push_str(&format!("| {id} | {claim} | {text} | {verdict} |\n"));
+        md.push_str(&format!(
+            "| {id} | {} | {text} | {verdict} |\n",
+            claim.text()
+        ));
     }
     md
 }
@@ -253,7 +113,7 @@ pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
         escape(&inputs.revision),
         if inputs.quick { ", quick run" } else { "" },
         escape(&inputs.coefficient_origin),
-        escape(&inputs.phi0.rule().describe()),
+        escape(&inputs.phi0_text()),
     ));
     for o in outcomes {
         html.push_str(&format!("<h2>{}: {}</h2>\n", escape(o.id), escape(o.title)));

@@ -17,7 +17,7 @@ pub fn key(inputs: &Inputs) -> String {
         "revision={}; coefficients={}; phi0={}; quick={}; long={}",
         inputs.revision,
         inputs.coefficient_origin,
-        inputs.phi0.rule().describe(),
+        inputs.phi0_text(),
         inputs.quick,
         inputs.long
     )

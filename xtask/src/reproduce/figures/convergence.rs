@@ -11,134 +11,26 @@
 
 use std::path::Path;
 
-use rayon::prelude::*;
 use serde_json::json;
-use vortex2d::driver::{FixedBodyRun, fixed_body, fixed_body_all, startup_ensemble};
-use vortex2d::{RivuletMap, VortexParams};
+use stay_cable::FixedBodyRun;
+use stay_cable::experiments::convergence::{
+    StudyCase, StudyLevel, StudyParameter, run_study, startup_study, study_bodies, study_cases,
+};
 
-use super::vortex::{strouhal_text, with_ci};
+use super::vortex::{SPEED, strouhal_text, with_ci};
 use super::{Table, sidecar};
 use crate::XtaskError;
-use crate::aero_from_vortex::{self as afv, DENSITY, RADIUS, RIVULET_HEIGHT, SPEED};
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
 
-/// A body of the study: its name, h_r and rivulet angle (degrees).
-const BODIES: [(&str, f64, f64); 3] = [
-    ("plain cylinder", 0.0, 0.0),
-    ("rivulet at 40 deg", RIVULET_HEIGHT, 40.0),
-    ("rivulet at 60 deg", RIVULET_HEIGHT, 60.0),
-];
-
-struct Case {
-    body: usize,
-    parameter: &'static str,
-    value: f64,
-    rules: &'static str,
-    params: VortexParams,
-}
-
-fn base(body: usize) -> VortexParams {
-    if BODIES[body].1 == 0.0 {
-        VortexParams::plain_cylinder()
-    } else {
-        afv::params_for(35.0)
-    }
-}
-
-/// The study's runs for the chosen resolution.
-fn cases(inputs: &Inputs) -> Vec<Case> {
-    let steps: &[f64] = if inputs.quick {
-        &[0.2, 0.1]
-    } else if inputs.long {
-        &[0.4, 0.2, 0.1, 0.05, 0.025]
-    } else {
-        &[0.4, 0.2, 0.1, 0.05]
-    };
-    let fine = if inputs.quick { 0.1 } else { 0.05 };
-    let mut cases = Vec::new();
-    for body in 0..BODIES.len() {
-        for &dt in steps {
-            cases.push(Case {
-                body,
-                parameter: "time_step_R_over_U",
-                value: dt,
-                rules: "converged",
-                params: base(body).with_time_step(dt),
-            });
-        }
-    }
-    for &dt in steps.iter().filter(|&&dt| (0.05..=0.2).contains(&dt)) {
-        cases.push(Case {
-            body: 0,
-            parameter: "time_step_R_over_U",
-            value: dt,
-            rules: "original",
-            params: VortexParams::original()
-                .with_plain_cylinder()
-                .with_time_step(dt),
-        });
-    }
-    if !inputs.long && !inputs.quick {
-        // the sensitivity rows cost 8 runs at the finest step: in the long study only
-        return cases;
-    }
-    let at_fine = |body: usize| base(body).with_time_step(fine);
-    for body in [0, 1] {
-        for n in [360usize, 1440] {
-            cases.push(Case {
-                body,
-                parameter: "surface_points",
-                value: n as f64,
-                rules: "converged",
-                params: VortexParams {
-                    surface_points: n,
-                    ..at_fine(body)
-                },
-            });
-        }
-    }
-    for tau in [0.1, 0.4] {
-        cases.push(Case {
-            body: 0,
-            parameter: "sheet_formation_time_R_over_U",
-            value: tau,
-            rules: "converged",
-            params: VortexParams {
-                sheet_formation_time: tau,
-                ..at_fine(0)
-            },
-        });
-    }
-    for h in [0.05, 0.2] {
-        cases.push(Case {
-            body: 0,
-            parameter: "birth_offset_R",
-            value: h,
-            rules: "converged",
-            params: VortexParams {
-                birth_offset: h,
-                ..at_fine(0)
-            },
-        });
-    }
-    cases
-}
-
-/// (transient, averaging interval) in seconds: about 3, 15 and 100 shedding periods averaged.
-fn durations(inputs: &Inputs) -> (f64, f64) {
+fn level(inputs: &Inputs) -> StudyLevel {
     if inputs.quick {
-        (0.05, 0.2)
+        StudyLevel::Quick
     } else if inputs.long {
-        (1.0, 7.0)
+        StudyLevel::Long
     } else {
-        (0.5, 1.0)
+        StudyLevel::Standard
     }
-}
-
-fn map_of(body: usize) -> Result<RivuletMap, XtaskError> {
-    let (_, h_r, phi) = BODIES[body];
-    Ok(RivuletMap::new(RADIUS, h_r, phi.to_radians())?)
 }
 
 const HEADER: &[&str] = &[
@@ -183,13 +75,13 @@ const HEADER: &[&str] = &[
     "final_vortices",
 ];
 
-fn row(t: &mut Table, case: &Case, run: &FixedBodyRun, averaged: f64) {
+fn row(t: &mut Table, name: &str, case: &StudyCase, run: &FixedBodyRun, averaged: f64) {
     let d = &run.diagnostics;
     let p = &case.params;
     let st = run.strouhal;
     let nan = f64::NAN;
     t.labelled_row(
-        &[BODIES[case.body].0, case.parameter, case.rules],
+        &[name, case.parameter.label(), case.rules.label()],
         &[
             case.value,
             p.time_step_factor,
@@ -231,9 +123,9 @@ fn row(t: &mut Table, case: &Case, run: &FixedBodyRun, averaged: f64) {
     );
 }
 
-/// "a / b / c" of the estimates picked by `value` for the time-step series of `body`.
+/// "value at Delta T; ..." over the time-step cases of one body and one set of rules.
 fn series(
-    cases: &[Case],
+    cases: &[StudyCase],
     runs: &[FixedBodyRun],
     body: usize,
     rules: &str,
@@ -242,37 +134,29 @@ fn series(
     cases
         .iter()
         .zip(runs)
-        .filter(|(c, _)| c.body == body && c.rules == rules && c.parameter == "time_step_R_over_U")
+        .filter(|(c, _)| {
+            c.body == body && c.rules.label() == rules && c.parameter == StudyParameter::TimeStep
+        })
         .map(|(c, r)| format!("{} at {}", value(r), c.value))
         .collect::<Vec<_>>()
         .join("; ")
 }
 
-/// The `conv` figure.
+/// The study: every case in one parallel batch, one CSV row each.
 pub fn convergence(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let (transient, average) = durations(inputs);
-    let cases = cases(inputs);
-    let runs: Vec<FixedBodyRun> = cases
-        .par_iter()
-        .map(|c| {
-            fixed_body(
-                map_of(c.body)?,
-                c.params,
-                DENSITY,
-                SPEED,
-                transient,
-                average,
-            )
-            .map_err(XtaskError::from)
-        })
-        .collect::<Result<_, _>>()?;
+    let scenario = &inputs.scenario;
+    let level = level(inputs);
+    let averaging = level.averaging();
+    let bodies = study_bodies(scenario);
+    let cases = study_cases(scenario, level);
+    let runs = run_study(scenario, &cases, SPEED, averaging)?;
     let mut t = Table::new(HEADER);
     for (case, run) in cases.iter().zip(&runs) {
-        row(&mut t, case, run, average);
+        row(&mut t, bodies[case.body].name, case, run, averaging.average);
     }
     let mut findings = Vec::new();
-    for (body, (name, h_r, _)) in BODIES.iter().enumerate() {
-        let pick: fn(&FixedBodyRun) -> String = if *h_r == 0.0 {
+    for (body, b) in bodies.iter().enumerate() {
+        let pick: fn(&FixedBodyRun) -> String = if b.rivulet_height == 0.0 {
             |r| {
                 format!(
                     "C_d {}, rms C_l {}, St {}",
@@ -292,7 +176,8 @@ pub fn convergence(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskEr
             }
         };
         findings.push(format!(
-            "{name}, converged rules, by Delta T (R/U): {}",
+            "{}, converged rules, by Delta T (R/U): {}",
+            b.name,
             series(&cases, &runs, body, "converged", pick)
         ));
     }
@@ -304,10 +189,8 @@ pub fn convergence(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskEr
         ))
     ));
     let mut files = vec![t.write(out, "convergence.csv")?];
-    // the start-up ensemble needs long records to say anything: with --long (and --quick, to
-    // keep it tested), not in the default run
-    if inputs.long || inputs.quick {
-        let (ensemble_file, ensemble_finding) = ensemble(inputs, out, transient, average)?;
+    if level != StudyLevel::Standard {
+        let (ensemble_file, ensemble_finding) = ensemble(inputs, out, level)?;
         files.push(ensemble_file);
         findings.push(ensemble_finding);
     }
@@ -316,24 +199,22 @@ pub fn convergence(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskEr
         out,
         "conv",
         &files,
-        &json!({ "U_mps": SPEED, "R_m": RADIUS, "transient_s": transient, "average_s": average,
-            "bodies": BODIES.iter().map(|b| json!({"name": b.0, "h_r": b.1, "phi_deg": b.2})).collect::<Vec<_>>(),
-            "base_plain": VortexParams::plain_cylinder(), "base_rivulet": afv::params_for(35.0) }),
+        &json!({ "U_mps": SPEED, "R_m": scenario.cable().radius(), "transient_s": averaging.transient, "average_s": averaging.average,
+            "bodies": bodies.iter().map(|b| json!({"name": b.name, "h_r": b.rivulet_height, "phi_deg": b.phi_deg})).collect::<Vec<_>>(),
+            "base_plain": scenario.vortex().params.with_plain_cylinder(), "base_rivulet": scenario.vortex().params }),
     )?);
     Ok(FigureOutcome::computed(files, findings))
 }
 
-/// Independent start-ups of the plain cylinder: the spread of their mean C_d against the
-/// batch-means standard error of one run.
+/// Independent start-ups of the plain cylinder: does the spread of their means match the
+/// batch-means standard error of one run?
 fn ensemble(
     inputs: &Inputs,
     out: &Path,
-    transient: f64,
-    average: f64,
+    level: StudyLevel,
 ) -> Result<(String, String), XtaskError> {
     let (members, dt) = if inputs.quick { (3, 0.2) } else { (8, 0.1) };
-    let params = startup_ensemble(VortexParams::plain_cylinder().with_time_step(dt), members);
-    let runs = fixed_body_all(map_of(0)?, &params, DENSITY, SPEED, transient, average)?;
+    let e = startup_study(&inputs.scenario, members, dt, SPEED, level.averaging())?;
     let mut t = Table::new(&[
         "member",
         "startup_angle_deg",
@@ -343,7 +224,7 @@ fn ensemble(
         "C_l_rms",
         "C_l_rms_std_error",
     ]);
-    for (k, (p, r)) in params.iter().zip(&runs).enumerate() {
+    for (k, (p, r)) in e.members.iter().zip(&e.runs).enumerate() {
         t.row(&[
             k as f64,
             p.startup_angle.to_degrees(),
@@ -354,18 +235,14 @@ fn ensemble(
             r.lift_rms.std_error,
         ]);
     }
-    let means: Vec<f64> = runs.iter().map(|r| r.drag.mean).collect();
-    let n = means.len() as f64;
-    let mean = means.iter().sum::<f64>() / n;
-    let spread = (means.iter().map(|m| (m - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
-    let error = runs.iter().map(|r| r.drag.std_error).sum::<f64>() / n;
+    let (spread, error) = (e.drag_spread(), e.mean_standard_error());
     let finding = format!(
         "{members} independent start-ups of the plain cylinder at Delta T = {dt} R/U: the standard \
          deviation of their mean C_d is {spread:.4}, the mean batch-means standard error of one run \
          {error:.4} (ratio {:.2}; with {members} members the ratio itself is uncertain by about \
          +-{:.0} %)",
         spread / error,
-        100.0 / (2.0 * (n - 1.0)).sqrt()
+        100.0 * e.ratio_uncertainty()
     );
     Ok((t.write(out, "convergence_ensemble.csv")?, finding))
 }

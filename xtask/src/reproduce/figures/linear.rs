@@ -1,32 +1,26 @@
-//! The linear-model figures (3-15) and the (U, phi0) stability map.
+//! The linear-model figures (3-15) and the (U, phi0) stability map: each calls its experiment in
+//! `stay_cable::experiments::linear` and writes the result.
 
 use std::path::Path;
 
-use aero_data::AeroCoefficients;
-use aero_data::roots::RootScanParams;
-use cable_linear::{
-    CableParams, Deviation, StabilityMap, StabilityProblem, linear_history, stability_boundaries,
-    sweep_speed_angle, sweep_speed_radius,
-};
 use serde_json::json;
+use stay_cable::aero_data::roots::RootScanParams;
+use stay_cable::cable_linear::StabilityMap;
+use stay_cable::experiments::linear::{
+    self as experiment, RadiusBoundaries, SpeedRadiusStudy, analyse, linear_history_of,
+};
+use stay_cable::grid::{PAPER_SPEED_RANGE as SPEEDS, linspace};
+use stay_cable::{AeroCoefficients, Deviation, Evidence, Scenario};
 
 use super::{Table, sidecar};
 use crate::XtaskError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
 
-/// The paper's speed range, m/s.
-const SPEEDS: (f64, f64) = (9.0, 16.0);
-
-fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|i| lo + (hi - lo) * i as f64 / (n.max(2) - 1) as f64)
-        .collect()
-}
-
 /// Fig. 3: the coefficient table in use and its fit with derivatives.
 pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let (table, fit) = (&inputs.table, &inputs.coefficients);
+    let set = inputs.scenario.coefficient_set();
+    let (table, fit) = (set.table(), set.fitted_curves());
     let mut points = Table::new(&["alpha_deg", "C_l", "C_d", "C_m"]);
     for i in 0..table.alpha().len() {
         points.row(&[
@@ -46,8 +40,8 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         "dC_d_per_rad",
         "dC_m_per_rad",
     ]);
-    for alpha in linspace(lo, hi, inputs.pick(501, 51)) {
-        let s = fit.sample(alpha)?;
+    let alphas = linspace(lo, hi, inputs.pick(501, 51));
+    for (alpha, s) in experiment::coefficient_curve(&inputs.scenario, &alphas)? {
         curve.row(&[
             alpha.to_degrees(),
             s.lift.value,
@@ -69,7 +63,7 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         out,
         "3",
         &files,
-        &json!({ "fit": format!("{:?}", inputs.fit), "residuals": residual }),
+        &json!({ "fit": format!("{:?}", inputs.fit()), "residuals": residual }),
     )?);
     Ok(FigureOutcome::computed(
         files,
@@ -78,7 +72,7 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
             table.alpha().len(),
             lo.to_degrees(),
             hi.to_degrees(),
-            inputs.fit,
+            inputs.fit(),
             fit.lift.report.rms_residual,
             fit.drag.report.rms_residual,
             fit.moment.report.rms_residual
@@ -88,15 +82,15 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
 
 /// Fig. 4: phi0(U) in use.
 pub fn fig4(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let rule = &inputs.phi0;
     let mut curve = Table::new(&["U_mps", "phi0_deg"]);
-    let mut failures = 0;
-    for u in linspace(SPEEDS.0, SPEEDS.1, inputs.pick(141, 15)) {
-        match rule.rule().phi0(u) {
-            Ok(phi0) => curve.row(&[u, phi0.to_degrees()]),
-            Err(_) => failures += 1,
+    let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(141, 15));
+    let points = experiment::phi0_curve(&inputs.scenario, &speeds);
+    for (u, phi0) in &points {
+        if let Some(phi0) = phi0 {
+            curve.row(&[*u, phi0.to_degrees()]);
         }
     }
+    let failures = points.iter().filter(|(_, p)| p.is_none()).count();
     let mut files = vec![curve.write(out, "fig4_phi0.csv")?];
     if let Some(table) = &inputs.phi0_table {
         let mut points = Table::new(&["U_mps", "phi0_deg"]);
@@ -112,7 +106,7 @@ pub fn fig4(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         &files,
         &json!({ "speeds_mps": SPEEDS }),
     )?);
-    let mut findings = vec![format!("phi0(U): {}", rule.rule().describe())];
+    let mut findings = vec![format!("phi0(U): {}", inputs.phi0_text())];
     if failures > 0 {
         findings.push(format!(
             "{failures} speeds without a unique equilibrium are left out"
@@ -136,24 +130,6 @@ fn write_map(map: &StabilityMap, out: &Path, name: &str) -> Result<String, Xtask
     t.write(out, name)
 }
 
-/// The maximal runs of grid speeds where the equilibrium rule gave an angle.
-fn valid_ranges(map: &StabilityMap) -> Vec<(f64, f64)> {
-    let mut ranges: Vec<(f64, f64)> = Vec::new();
-    let mut open = false;
-    for (i, &u) in map.speeds.iter().enumerate() {
-        let valid = !map.at(i, 0).operating_point.phi0.is_nan();
-        if valid && open {
-            if let Some(last) = ranges.last_mut() {
-                last.1 = u;
-            }
-        } else if valid {
-            ranges.push((u, u));
-        }
-        open = valid;
-    }
-    ranges
-}
-
 fn intervals_text(intervals: &[(f64, f64)]) -> String {
     if intervals.is_empty() {
         return "no speed in 9-16 m/s".into();
@@ -165,142 +141,110 @@ fn intervals_text(intervals: &[(f64, f64)]) -> String {
         .join(", ")
 }
 
+fn boundaries_json(b: &RadiusBoundaries) -> Vec<serde_json::Value> {
+    b.ranges
+        .iter()
+        .map(|r| {
+            json!({ "R_c_m": b.characteristic_radius, "range_mps": r.range,
+            "boundaries_mps": r.intervals.boundaries, "stable_mps": r.intervals.stable })
+        })
+        .collect()
+}
+
 /// The (U, R_c) sweep behind Figs 5, 6, 14 and 15, with boundaries at a few radii.
 fn speed_radius(
     inputs: &Inputs,
     out: &Path,
     id: &str,
-    params: CableParams,
+    scenario: &Scenario,
     max_radius: f64,
 ) -> Result<FigureOutcome, XtaskError> {
-    let coefficients = &inputs.coefficients;
-    let rule = &inputs.phi0;
-    let problem = StabilityProblem::new(params, coefficients);
     let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(281, 15));
     let radii = linspace(0.0, max_radius, inputs.pick(49, 4));
-    let map = sweep_speed_radius(&problem, rule.rule(), &speeds, &radii)?;
-    let mut files = vec![write_map(&map, out, &format!("fig{id}_map.csv"))?];
+    let boundary_radii = linspace(0.0, max_radius, 3);
     let scan = RootScanParams {
         samples: inputs.pick(280, 14),
         ..RootScanParams::default()
     };
+    let study: SpeedRadiusStudy =
+        experiment::speed_radius_study(scenario, &speeds, &radii, &boundary_radii, scan)?;
+    let map = &study.map;
+    let mut files = vec![write_map(map, out, &format!("fig{id}_map.csv"))?];
     let mut findings = Vec::new();
-    let ranges = valid_ranges(&map);
     if !map.skipped.is_empty() {
         findings.push(format!(
             "no rivulet equilibrium at {} of {} grid speeds; phi0 exists on {}",
             map.skipped.len(),
             map.speeds.len(),
-            intervals_text(&ranges)
+            intervals_text(&study.equilibrium_ranges)
         ));
     }
-    let mut metrics = std::collections::BTreeMap::new();
-    let mut boundaries = Vec::new();
-    for rc in [0.0, 0.5 * max_radius, max_radius] {
-        let mut stable = Vec::new();
-        for &range in ranges.iter().filter(|r| r.1 > r.0) {
-            let b = stability_boundaries(&problem, rule.rule(), rc, range, scan)?;
-            boundaries.push(json!({ "R_c_m": rc, "range_mps": range, "boundaries_mps": b.boundaries, "stable_mps": b.stable }));
-            stable.extend(b.stable);
-        }
-        let length: f64 = stable.iter().map(|(a, b)| b - a).sum();
-        let widest = stable
-            .iter()
-            .copied()
-            .max_by(|x, y| (x.1 - x.0).total_cmp(&(y.1 - y.0)));
-        if rc == 0.0 {
-            metrics.insert("stable_length_rc0".into(), length);
-            if let Some((a, b)) = widest {
-                metrics.insert("widest_from_rc0".into(), a);
-                metrics.insert("widest_to_rc0".into(), b);
-            }
-        } else if rc >= max_radius {
-            metrics.insert("stable_length_rcmax".into(), length);
-        }
+    for b in &study.boundaries {
         findings.push(format!(
-            "R_c = {rc:.4} m: stable for {}",
-            intervals_text(&stable)
+            "R_c = {:.4} m: stable for {}",
+            b.characteristic_radius,
+            intervals_text(&b.stable())
         ));
     }
-    let analysed: Vec<_> = map
-        .points
-        .iter()
-        .filter(|p| !p.stability_index.is_nan())
-        .collect();
-    let unstable: Vec<_> = analysed
-        .iter()
-        .filter(|p| p.stability_index > 0.0)
-        .collect();
-    if !unstable.is_empty() {
-        let rivulet = unstable.iter().filter(|p| p.mode_character > 0.9).count();
-        metrics.insert(
-            "rivulet_fraction".into(),
-            rivulet as f64 / unstable.len() as f64,
-        );
+    if let Some(fraction) = study.rivulet_mode_fraction() {
         findings.push(format!(
             "{} of {} analysed grid points unstable; delta > 0.9 at {:.1} % of them",
-            unstable.len(),
-            analysed.len(),
-            100.0 * rivulet as f64 / unstable.len() as f64
+            study.unstable_points(),
+            study.analysed_points(),
+            100.0 * fraction
         ));
     }
-    let parameters = json!({ "cable": params, "speeds_mps": [SPEEDS.0, SPEEDS.1, speeds.len()],
+    let boundaries: Vec<_> = study.boundaries.iter().flat_map(boundaries_json).collect();
+    let parameters = json!({ "cable": scenario.cable(), "speeds_mps": [SPEEDS.0, SPEEDS.1, speeds.len()],
         "radii_m": [0.0, max_radius, radii.len()], "boundaries": boundaries, "skipped_speeds": map.skipped });
     files.push(sidecar(inputs, out, id, &files, &parameters)?);
-    Ok(FigureOutcome {
-        metrics,
-        ..FigureOutcome::computed(files, findings)
-    })
+    Ok(FigureOutcome::computed(files, findings).with_evidence(Evidence::of_speed_radius(&study)))
 }
+
+/// The largest R_c of the light-damping sweeps (the paper's Figs 5-6), m.
+const LIGHT_MAX_RADIUS: f64 = 0.012;
+/// The largest R_c of the heavy-damping sweeps: the paper's range is not stated, we use 0.03 m.
+const HEAVY_MAX_RADIUS: f64 = 0.03;
 
 /// Fig. 5: stability range, light damping.
 pub fn fig5(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    speed_radius(inputs, out, "5", CableParams::light(), 0.012)
+    speed_radius(inputs, out, "5", &inputs.scenario, LIGHT_MAX_RADIUS)
 }
 
 /// Fig. 6: Lambda and delta contours, light damping (the same sweep as Fig. 5).
 pub fn fig6(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    speed_radius(inputs, out, "6", CableParams::light(), 0.012)
+    speed_radius(inputs, out, "6", &inputs.scenario, LIGHT_MAX_RADIUS)
 }
 
-/// Fig. 14: stability range, heavy damping; the paper's R_c range is not stated, we use 0-0.03 m.
+/// Fig. 14: stability range, heavy damping.
 pub fn fig14(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    speed_radius(inputs, out, "14", CableParams::heavy(), 0.03)
+    speed_radius(inputs, out, "14", &inputs.heavy()?, HEAVY_MAX_RADIUS)
 }
 
 /// Fig. 15: Lambda and delta contours, heavy damping.
 pub fn fig15(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    speed_radius(inputs, out, "15", CableParams::heavy(), 0.03)
+    speed_radius(inputs, out, "15", &inputs.heavy()?, HEAVY_MAX_RADIUS)
 }
 
 /// Fig. 7: the two narrow speed ranges where the paper finds Lambda > 0 with delta < 0.9.
 pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let coefficients = &inputs.coefficients;
-    let rule = &inputs.phi0;
-    let problem = StabilityProblem::new(CableParams::light(), coefficients);
     let mut files = Vec::new();
     let mut findings = Vec::new();
-    let mut flagged_total = 0.0;
+    let mut flagged_total = 0;
     for (name, lo, hi) in [("a", 9.2, 9.3), ("b", 12.55, 12.70)] {
         let speeds = linspace(lo, hi, inputs.pick(201, 11));
-        let radii = linspace(0.0, 0.012, inputs.pick(25, 3));
-        let map = match sweep_speed_radius(&problem, rule.rule(), &speeds, &radii) {
-            Ok(map) => map,
+        let radii = linspace(0.0, LIGHT_MAX_RADIUS, inputs.pick(25, 3));
+        let range = match experiment::narrow_range(&inputs.scenario, &speeds, &radii) {
+            Ok(range) => range,
             Err(e) => {
                 return Ok(FigureOutcome::not_computed(format!(
                     "the sweep failed: {e}"
                 )));
             }
         };
-        files.push(write_map(&map, out, &format!("fig7{name}_map.csv"))?);
-        let flagged: Vec<f64> = (0..speeds.len())
-            .filter(|&i| {
-                let p = map.at(i, 0);
-                p.stability_index > 0.0 && p.mode_character < 0.9
-            })
-            .map(|i| speeds[i])
-            .collect();
-        flagged_total += flagged.len() as f64;
+        files.push(write_map(&range.map, out, &format!("fig7{name}_map.csv"))?);
+        let flagged = &range.cable_mode_speeds;
+        flagged_total += flagged.len();
         findings.push(match (flagged.first(), flagged.last()) {
             (Some(a), Some(b)) => format!("{lo}-{hi} m/s, R_c = 0: Lambda > 0 with delta < 0.9 for U in {a:.4}-{b:.4} m/s ({} grid points)", flagged.len()),
             _ => format!("{lo}-{hi} m/s, R_c = 0: no point with Lambda > 0 and delta < 0.9"),
@@ -311,10 +255,13 @@ pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         out,
         "7",
         &files,
-        &json!({ "cable": CableParams::light() }),
+        &json!({ "cable": inputs.scenario.cable() }),
     )?);
-    let metrics = [("flagged", flagged_total)];
-    Ok(FigureOutcome::computed(files, findings).with_metrics(&metrics))
+    Ok(
+        FigureOutcome::computed(files, findings).with_evidence([Evidence::CableModes {
+            points: flagged_total,
+        }]),
+    )
 }
 
 /// A linear history of Figs 8-13 (light damping).
@@ -326,11 +273,8 @@ fn history(
     rc: f64,
     initial: Deviation,
 ) -> Result<FigureOutcome, XtaskError> {
-    let coefficients = &inputs.coefficients;
-    let rule = &inputs.phi0;
-    let params = CableParams::light();
-    let problem = StabilityProblem::new(params, coefficients);
-    let analysis = match problem.analyse_with(rule.rule(), u, rc) {
+    let scenario = &inputs.scenario;
+    let analysis = match analyse(scenario, u, rc) {
         Ok(a) => a,
         Err(e) => {
             return Ok(FigureOutcome::not_computed(format!(
@@ -343,7 +287,8 @@ fn history(
     } else {
         (100.0, 0.02)
     };
-    let h = linear_history(&analysis, params.diameter, initial, duration, step)?;
+    let run = linear_history_of(scenario, analysis, initial, duration, step)?;
+    let (h, analysis) = (&run.history, &run.analysis);
     let mut t = Table::new(&[
         "time_s",
         "X_minus_X0_m",
@@ -354,20 +299,13 @@ fn history(
         t.row(&[*time, s.x, s.y, s.phi]);
     }
     let mut files = vec![t.write(out, &format!("fig{id}_history.csv"))?];
-    let tail = h.states.len() - h.states.len() / 10;
-    let peak = |f: fn(&Deviation) -> f64, range: std::ops::Range<usize>| {
-        h.states[range]
-            .iter()
-            .map(|s| f(s).abs())
-            .fold(0.0, f64::max)
-    };
-    let n = h.states.len();
+    let (y, phi) = (run.transverse_peaks(), run.rivulet_peaks());
     let findings = vec![
         format!(
             "phi0 = {:.3} deg, Lambda = {:+.4e} ({:+.4e} 1/s), delta = {:.3}: {}",
             analysis.system.operating_point.phi0.to_degrees(),
             analysis.stability_index(),
-            analysis.stability_index() * params.omega(),
+            run.growth_rate,
             analysis.mode_character(),
             if analysis.modes.is_stable() {
                 "stable"
@@ -377,24 +315,14 @@ fn history(
         ),
         format!(
             "max abs(Y - Y0) {:.3e} m in the first tenth, {:.3e} m in the last tenth of {duration} s; max abs(phi - phi0) {:.3e} -> {:.3e} rad",
-            peak(|s| s.y, 0..n / 10),
-            peak(|s| s.y, tail..n),
-            peak(|s| s.phi, 0..n / 10),
-            peak(|s| s.phi, tail..n)
+            y.early, y.late, phi.early, phi.late
         ),
     ];
-    let parameters = json!({ "cable": params, "U_mps": u, "R_c_m": rc, "initial": initial,
+    let parameters = json!({ "cable": scenario.cable(), "U_mps": u, "R_c_m": rc, "initial": initial,
         "duration_s": duration, "step_s": step, "eigenvalues": analysis.modes.eigenvalues,
         "delta": analysis.modes.delta });
     files.push(sidecar(inputs, out, id, &files, &parameters)?);
-    let leading = analysis.modes.eigenvalues[0];
-    let oscillatory = if leading.im.abs() > 1e-9 { 1.0 } else { 0.0 };
-    let metrics = [
-        ("lambda", analysis.stability_index()),
-        ("delta", analysis.mode_character()),
-        ("oscillatory", oscillatory),
-    ];
-    Ok(FigureOutcome::computed(files, findings).with_metrics(&metrics))
+    Ok(FigureOutcome::computed(files, findings).with_evidence([Evidence::of_history(&run)]))
 }
 
 const PHI_ONLY: Deviation = Deviation {
@@ -451,36 +379,27 @@ pub fn fig13(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
 /// Beyond the paper: Lambda and delta over (U, phi0), which needs no phi0(U); the curve in use is
 /// written beside it for overlaying.
 pub fn map(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let coefficients = &inputs.coefficients;
-    let problem = StabilityProblem::new(CableParams::light(), coefficients);
-    let (lo, hi) = coefficients.alpha_range();
+    let scenario = &inputs.scenario;
+    let (lo, hi) = experiment::equilibrium_bracket(scenario);
     let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(141, 8));
-    let angles = linspace(
-        lo.max(0.0),
-        hi.min(std::f64::consts::PI),
-        inputs.pick(181, 10),
-    );
+    let angles = linspace(lo, hi, inputs.pick(181, 10));
     let mut files = Vec::new();
     let mut findings = Vec::new();
-    for rc in [0.0, 0.01] {
-        let m = sweep_speed_angle(&problem, rc, &speeds, &angles)?;
+    for (rc, name) in [(0.0, "map_rc0mm.csv"), (0.01, "map_rc10mm.csv")] {
+        let m = experiment::speed_angle_map(scenario, rc, &speeds, &angles)?;
         let stable = m.points.iter().filter(|p| p.stability_index < 0.0).count();
         findings.push(format!(
             "R_c = {rc} m: {stable} of {} (U, phi0) points stable",
             m.points.len()
         ));
-        files.push(write_map(
-            &m,
-            out,
-            &format!("map_rc{}mm.csv", (rc * 1000.0).round()),
-        )?);
+        files.push(write_map(&m, out, name)?);
     }
     files.push(sidecar(
         inputs,
         out,
         "map",
         &files,
-        &json!({ "cable": CableParams::light() }),
+        &json!({ "cable": scenario.cable() }),
     )?);
     Ok(FigureOutcome::computed(files, findings))
 }

@@ -149,7 +149,7 @@ pub const FIGURES: &[Figure] = &[
     Figure {
         id: "limit",
         title: "Quasi-steady limit-cycle amplitudes over the linearly unstable speeds",
-        compute: coupled::limit_cycles,
+        compute: coupled::limit_cycles_figure,
     },
     Figure {
         id: "map",
@@ -216,7 +216,7 @@ pub fn sidecar(
         "files": files,
         "parameters": parameters,
         "coefficients": inputs.coefficient_origin,
-        "phi0": inputs.phi0.rule().describe(),
+        "phi0": inputs.phi0_text(),
         "quick": inputs.quick,
         "code_revision": inputs.revision,
         "command": std::env::args().collect::<Vec<_>>().join(" "),

@@ -1,0 +1,412 @@
+//! The claims of the paper's text, each checked against typed evidence from an experiment.
+//!
+//! A claim is a sentence of the paper with the figure that supports it; its [`Evidence`] is a
+//! struct of the numbers our experiment produced for it (no string keys, no NaN defaults), and
+//! [`Claim::verdict`] says whether ours agree, differ (with the reason a difference is expected)
+//! or cannot be compared.
+
+use serde::{Deserialize, Serialize};
+
+use crate::experiments::coupled::ModelComparison;
+use crate::experiments::linear::{LinearHistory, RIVULET_MODE_CHARACTER, SpeedRadiusStudy};
+
+/// Why our numbers may differ from the paper's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Basis {
+    /// Linear results depend on the coefficient set, which is not the paper's.
+    Linear,
+    /// Vortex results: the paper's numerical choices are not stated and its figures are pictures.
+    Vortex,
+}
+
+impl Basis {
+    /// The reason a difference is expected.
+    pub fn reason(self) -> &'static str {
+        match self {
+            Self::Linear => {
+                "our coefficients are the vortex-derived default set, not the paper's wind-tunnel data, and phi0(U) is the frictionless equilibrium, not Fig. 4"
+            }
+            Self::Vortex => {
+                "the paper does not state the numerical choices of its vortex method (birth offset, sheet cutting, time integration, averaging) and its figures exist only as pictures; ours are in docs/vortex2d.md"
+            }
+        }
+    }
+}
+
+/// The numbers an experiment produced for the claims that rest on it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum Evidence {
+    /// The widest stable speed interval at R_c = 0, m/s (Figs 5, 14).
+    StableRange {
+        /// The interval, if any speed is stable.
+        widest_at_zero_radius: Option<(f64, f64)>,
+    },
+    /// The share of unstable grid points whose leading mode is a rivulet mode (delta > 0.9).
+    RivuletModes {
+        /// The share, if any point is unstable.
+        fraction: Option<f64>,
+    },
+    /// Grid points with Lambda > 0 and delta < 0.9 in the narrow ranges of Fig. 7.
+    CableModes {
+        /// Their number.
+        points: usize,
+    },
+    /// The linear analysis of one history (Figs 8-13).
+    Growth {
+        /// Lambda (dimensionless time).
+        lambda: f64,
+        /// delta of the leading mode.
+        delta: f64,
+        /// Whether the leading eigenvalue is complex.
+        oscillatory: bool,
+    },
+    /// Total stable length at R_c = 0 and at the largest R_c of a sweep, m/s.
+    StableLengths {
+        /// At R_c = 0.
+        at_zero_radius: f64,
+        /// At the largest R_c.
+        at_largest_radius: f64,
+    },
+    /// rms M_1 / rms M_2 of a fixed-rivulet run (Fig. 18).
+    TorqueRatio {
+        /// The ratio.
+        m1_over_m2: f64,
+    },
+    /// The spread of mean C_l at 40 deg over phi* = 30-40 deg (Fig. 23).
+    PhiStarSensitivity {
+        /// max - min, if at least two series have the angle.
+        lift_spread_at_40: Option<f64>,
+    },
+    /// The three models of the coupled run (Fig. 24).
+    CoupledModels {
+        /// Lambda of the linear model at the run's phi0.
+        lambda_linear: f64,
+        /// Whether the quasi-steady run completed.
+        quasi_completed: bool,
+        /// Peak |phi - phi0| of the vortex-driven run over its last fifth, rad.
+        vortex_phi_late: f64,
+    },
+}
+
+impl Evidence {
+    /// The evidence of a (U, R_c) study: the stable range and stable lengths at the first and
+    /// last boundary radius, and the rivulet-mode share.
+    pub fn of_speed_radius(study: &SpeedRadiusStudy) -> Vec<Self> {
+        let mut evidence = vec![Self::RivuletModes {
+            fraction: study.rivulet_mode_fraction(),
+        }];
+        if let (Some(first), Some(last)) = (study.boundaries.first(), study.boundaries.last()) {
+            evidence.push(Self::StableRange {
+                widest_at_zero_radius: first.widest_stable(),
+            });
+            evidence.push(Self::StableLengths {
+                at_zero_radius: first.stable_length(),
+                at_largest_radius: last.stable_length(),
+            });
+        }
+        evidence
+    }
+
+    /// The evidence of a linear history.
+    pub fn of_history(history: &LinearHistory) -> Self {
+        Self::Growth {
+            lambda: history.analysis.stability_index(),
+            delta: history.analysis.mode_character(),
+            oscillatory: history.oscillatory,
+        }
+    }
+
+    /// The evidence of the coupled comparison.
+    pub fn of_coupled(comparison: &ModelComparison) -> Self {
+        Self::CoupledModels {
+            lambda_linear: comparison.analysis.stability_index(),
+            quasi_completed: comparison.quasi_completed(),
+            vortex_phi_late: comparison.setup.late_peaks(&comparison.vortex)[2],
+        }
+    }
+}
+
+/// How a verdict came out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Outcome {
+    /// Ours agree with the claim.
+    Agrees,
+    /// Ours differ (the verdict gives the reason a difference is expected).
+    Differs,
+    /// There is nothing to compare (no evidence, or the paper's data are missing).
+    CannotBeCompared,
+}
+
+/// A claim's verdict: the outcome, our numbers in words, and the reason where one is due.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Verdict {
+    /// Agree, differ, or cannot be compared.
+    pub outcome: Outcome,
+    /// Our numbers, in words.
+    pub ours: String,
+    /// Why ours may differ, or why there is nothing to compare.
+    pub reason: Option<String>,
+    /// A part of the claim that cannot be compared at all (the paper's data are missing).
+    pub not_comparable: Option<&'static str>,
+}
+
+/// The claims of the paper.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Claim {
+    /// Fig. 5: stable 9.3-12.5 m/s at small R_c.
+    StableRangeLightDamping,
+    /// Fig. 6: unstable regions mostly delta > 0.9.
+    MostlyRivuletModes,
+    /// Fig. 7: delta < 0.9 with Lambda > 0 only in two narrow ranges.
+    NarrowCableModeRanges,
+    /// Fig. 8: U = 9.254 m/s grows.
+    GrowthAt9254,
+    /// Fig. 9: U = 12.605 m/s grows.
+    GrowthAt12605,
+    /// Fig. 10: U = 12.68 m/s, non-oscillatory growth.
+    MonotonicGrowthAt1268,
+    /// Fig. 11: U = 10.5 m/s, R_c = 0 stable.
+    StableAt105Rc0,
+    /// Fig. 12: U = 10.5 m/s, R_c = 5 mm stable.
+    StableAt105Rc5,
+    /// Fig. 13: U = 10.5 m/s, R_c = 10 mm unstable rivulet mode.
+    RivuletModeAt105Rc10,
+    /// Fig. 14: heavy damping still becomes unstable as R_c grows.
+    HeavyDampingRadius,
+    /// Fig. 18: M_1 dominates M_2.
+    TorqueM1Dominates,
+    /// Fig. 23: phi* = 35 deg fits, histories insensitive to phi* +- 5 deg.
+    PhiStarInsensitive,
+    /// Fig. 24: the two approaches overlap.
+    CoupledOverlap,
+}
+
+impl Claim {
+    /// Every claim, in the paper's order.
+    pub const ALL: [Claim; 13] = [
+        Self::StableRangeLightDamping,
+        Self::MostlyRivuletModes,
+        Self::NarrowCableModeRanges,
+        Self::GrowthAt9254,
+        Self::GrowthAt12605,
+        Self::MonotonicGrowthAt1268,
+        Self::StableAt105Rc0,
+        Self::StableAt105Rc5,
+        Self::RivuletModeAt105Rc10,
+        Self::HeavyDampingRadius,
+        Self::TorqueM1Dominates,
+        Self::PhiStarInsensitive,
+        Self::CoupledOverlap,
+    ];
+
+    /// The figure that addresses it (the paper's number).
+    pub fn figure(self) -> &'static str {
+        match self {
+            Self::StableRangeLightDamping => "5",
+            Self::MostlyRivuletModes => "6",
+            Self::NarrowCableModeRanges => "7",
+            Self::GrowthAt9254 => "8",
+            Self::GrowthAt12605 => "9",
+            Self::MonotonicGrowthAt1268 => "10",
+            Self::StableAt105Rc0 => "11",
+            Self::StableAt105Rc5 => "12",
+            Self::RivuletModeAt105Rc10 => "13",
+            Self::HeavyDampingRadius => "14",
+            Self::TorqueM1Dominates => "18",
+            Self::PhiStarInsensitive => "23",
+            Self::CoupledOverlap => "24",
+        }
+    }
+
+    /// What the paper says.
+    pub fn text(self) -> &'static str {
+        match self {
+            Self::StableRangeLightDamping => {
+                "Stable for 9.3 to 12.5 m/s at small R_c; unstable for R_c > 0.012 m except near 12.5 m/s."
+            }
+            Self::MostlyRivuletModes => "In unstable regions delta > 0.9 mostly.",
+            Self::NarrowCableModeRanges => {
+                "delta < 0.9 with Lambda > 0 only in 9.25-9.26 and 12.60-12.64 m/s."
+            }
+            Self::GrowthAt9254 => {
+                "U = 9.254 m/s, R_c = 0: transverse oscillation grows from phi(0) = 0.1 rad."
+            }
+            Self::GrowthAt12605 => {
+                "U = 12.605 m/s, R_c = 0: transverse oscillation grows from phi(0) = 0.1 rad."
+            }
+            Self::MonotonicGrowthAt1268 => {
+                "U = 12.68 m/s: non-oscillatory growth of the rivulet angle."
+            }
+            Self::StableAt105Rc0 => "U = 10.5 m/s, R_c = 0: stable.",
+            Self::StableAt105Rc5 => "U = 10.5 m/s, R_c = 0.005 m: stable.",
+            Self::RivuletModeAt105Rc10 => {
+                "U = 10.5 m/s, R_c = 0.01 m: unstable with delta > 0.9; cable motion non-increasing in the first 50 s."
+            }
+            Self::HeavyDampingRadius => "Heavy damping still becomes unstable as R_c grows.",
+            Self::TorqueM1Dominates => {
+                "Fixed rivulet at 40 deg, h_r = 0.2: the torque term M_1 dominates M_2."
+            }
+            Self::PhiStarInsensitive => {
+                "phi* = 35 deg fits the measured averages (20-70 deg); histories insensitive to phi* +- 5 deg."
+            }
+            Self::CoupledOverlap => {
+                "Coupled run at 10.5 m/s, heavy damping: the two approaches have a common overlap."
+            }
+        }
+    }
+
+    /// Why a difference is expected.
+    pub fn basis(self) -> Basis {
+        match self {
+            Self::TorqueM1Dominates | Self::PhiStarInsensitive | Self::CoupledOverlap => {
+                Basis::Vortex
+            }
+            _ => Basis::Linear,
+        }
+    }
+
+    /// The verdict from the evidence of the claim's figure.
+    pub fn verdict(self, evidence: &[Evidence]) -> Verdict {
+        match self.check(evidence) {
+            Some((agrees, ours)) => {
+                let mut v = Verdict {
+                    outcome: if agrees {
+                        Outcome::Agrees
+                    } else {
+                        Outcome::Differs
+                    },
+                    ours,
+                    reason: (!agrees).then(|| self.basis().reason().to_owned()),
+                    not_comparable: None,
+                };
+                if self == Self::PhiStarInsensitive {
+                    v.not_comparable = Some("the fit to measured averages (no data)");
+                }
+                v
+            }
+            None => Verdict {
+                outcome: Outcome::CannotBeCompared,
+                ours: "-".into(),
+                reason: Some(format!(
+                    "figure {} produced no evidence for this claim",
+                    self.figure()
+                )),
+                not_comparable: None,
+            },
+        }
+    }
+
+    /// (agrees, our numbers) if the evidence holds what the claim needs.
+    fn check(self, evidence: &[Evidence]) -> Option<(bool, String)> {
+        use Evidence as E;
+        let find = |want: fn(&E) -> bool| evidence.iter().copied().find(&want);
+        let growth = || find(|e| matches!(e, E::Growth { .. }));
+        match self {
+            Self::StableRangeLightDamping => match find(|e| matches!(e, E::StableRange { .. }))? {
+                E::StableRange {
+                    widest_at_zero_radius: Some((a, b)),
+                } => Some((
+                    (a - 9.3).abs() < 0.3 && (b - 12.5).abs() < 0.3,
+                    format!("widest stable interval at R_c = 0: {a:.3}-{b:.3} m/s"),
+                )),
+                _ => Some((false, "no stable speed at R_c = 0".into())),
+            },
+            Self::MostlyRivuletModes => match find(|e| matches!(e, E::RivuletModes { .. }))? {
+                E::RivuletModes { fraction: Some(f) } => Some((
+                    f > 0.5,
+                    format!(
+                        "delta > {RIVULET_MODE_CHARACTER} at {:.0} % of unstable points",
+                        100.0 * f
+                    ),
+                )),
+                _ => Some((false, "no unstable grid point".into())),
+            },
+            Self::NarrowCableModeRanges => match find(|e| matches!(e, E::CableModes { .. }))? {
+                E::CableModes { points } => Some((
+                    points > 0,
+                    format!(
+                        "{points} grid points with Lambda > 0 and delta < 0.9 in the two ranges"
+                    ),
+                )),
+                _ => None,
+            },
+            Self::GrowthAt9254 | Self::GrowthAt12605 => match growth()? {
+                E::Growth { lambda, .. } => Some((lambda > 0.0, format!("Lambda = {lambda:+.3e}"))),
+                _ => None,
+            },
+            Self::MonotonicGrowthAt1268 => match growth()? {
+                E::Growth {
+                    lambda,
+                    oscillatory,
+                    ..
+                } => Some((
+                    lambda > 0.0 && !oscillatory,
+                    format!(
+                        "Lambda = {lambda:+.3e}, leading eigenvalue {}",
+                        if oscillatory { "complex" } else { "real" }
+                    ),
+                )),
+                _ => None,
+            },
+            Self::StableAt105Rc0 | Self::StableAt105Rc5 => match growth()? {
+                E::Growth { lambda, .. } => Some((lambda < 0.0, format!("Lambda = {lambda:+.3e}"))),
+                _ => None,
+            },
+            Self::RivuletModeAt105Rc10 => match growth()? {
+                E::Growth { lambda, delta, .. } => Some((
+                    lambda > 0.0 && delta > RIVULET_MODE_CHARACTER,
+                    format!("Lambda = {lambda:+.3e}, delta = {delta:.3}"),
+                )),
+                _ => None,
+            },
+            Self::HeavyDampingRadius => match find(|e| matches!(e, E::StableLengths { .. }))? {
+                E::StableLengths {
+                    at_zero_radius,
+                    at_largest_radius,
+                } => Some((
+                    at_largest_radius < at_zero_radius,
+                    format!(
+                        "stable length {at_zero_radius:.3} m/s at R_c = 0, {at_largest_radius:.3} m/s at the largest R_c"
+                    ),
+                )),
+                _ => None,
+            },
+            Self::TorqueM1Dominates => match find(|e| matches!(e, E::TorqueRatio { .. }))? {
+                E::TorqueRatio { m1_over_m2 } => Some((
+                    m1_over_m2 > 1.0,
+                    format!("rms M_1 / rms M_2 = {m1_over_m2:.2}"),
+                )),
+                _ => None,
+            },
+            Self::PhiStarInsensitive => {
+                match find(|e| matches!(e, E::PhiStarSensitivity { .. }))? {
+                    E::PhiStarSensitivity {
+                        lift_spread_at_40: Some(spread),
+                    } => Some((
+                        spread < 0.05,
+                        format!("C_l at 40 deg varies by {spread:.3} over phi* = 30-40 deg"),
+                    )),
+                    _ => Some((false, "fewer than two phi* series at 40 deg".into())),
+                }
+            }
+            Self::CoupledOverlap => match find(|e| matches!(e, E::CoupledModels { .. }))? {
+                E::CoupledModels {
+                    lambda_linear,
+                    quasi_completed,
+                    vortex_phi_late,
+                } => Some((
+                    lambda_linear < 0.0 && quasi_completed,
+                    format!(
+                        "linear Lambda = {lambda_linear:+.3e}, quasi-steady run {}, vortex-driven rivulet ends {vortex_phi_late:.2} rad from phi0",
+                        if quasi_completed {
+                            "completed"
+                        } else {
+                            "left the coefficient table"
+                        }
+                    ),
+                )),
+                _ => None,
+            },
+        }
+    }
+}

@@ -1,0 +1,466 @@
+//! The coupled nonlinear experiments (Figs 24-25) and quasi-steady limit cycles.
+//!
+//! The equations of motion (22)-(27) in SI units, integrated by `cable-coupled`, with the loads
+//! of the quasi-steady model (eqs. 15-21 without linearisation) or of the vortex method driven by
+//! the moving section. Every run starts from the static equilibrium (X0, Y0, phi0) under the
+//! steady loads at phi0, displaced by a [`Deviation`]; the rivulet stays on the surface whatever
+//! the normal force N (unlimited adhesion, as in the paper), and [`NormalForceSummary`] says
+//! when N first fell below zero.
+
+use cable_coupled::{
+    AeroLoads, CableState, QuasiSteady, RunParams, Sample, SectionModel, Stop, Trajectory,
+    VortexForces, run,
+};
+use cable_linear::quasi_steady::quasi_steady_loads;
+use cable_linear::{
+    Analysis, Deviation, OperatingPoint, StabilityProblem, TimeHistory, linear_history,
+};
+use vortex2d::{VortexParams, VortexSimulation};
+
+use crate::error::Result;
+use crate::scenario::Scenario;
+
+/// The set-up of coupled runs at one wind speed: phi0, the model and its static equilibrium.
+#[derive(Debug, Clone)]
+pub struct CoupledSetup {
+    /// Wind speed U, m/s.
+    pub wind_speed: f64,
+    /// The equilibrium rivulet angle, radians.
+    pub phi0: f64,
+    /// The equations of motion.
+    pub model: SectionModel,
+    /// The static equilibrium (X0, Y0, phi0) under the steady loads at phi0.
+    pub rest: CableState,
+}
+
+/// Why a coupled set-up has no equilibrium: the scenario's rule gave no phi0 at U.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NoEquilibrium {
+    /// Wind speed U, m/s.
+    pub wind_speed: f64,
+    /// The rule's message.
+    pub reason: String,
+}
+
+impl std::fmt::Display for NoEquilibrium {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "no rivulet equilibrium at U = {} m/s: {}",
+            self.wind_speed, self.reason
+        )
+    }
+}
+
+/// The set-up at `wind_speed` (m/s), or why phi0 does not exist there (the outer error is a
+/// failure; the inner one a property of the scenario).
+///
+/// # Errors
+/// Invalid cable parameters, or phi0 outside the coefficient set.
+pub fn coupled_setup(
+    scenario: &Scenario,
+    wind_speed: f64,
+) -> Result<std::result::Result<CoupledSetup, NoEquilibrium>> {
+    let phi0 = match scenario.phi0_rule().phi0(wind_speed) {
+        Ok(p) => p,
+        Err(e) => {
+            return Ok(Err(NoEquilibrium {
+                wind_speed,
+                reason: e.to_string(),
+            }));
+        }
+    };
+    let cable = scenario.cable();
+    let moment = scenario.coefficients().sample(phi0)?.moment.value;
+    let model = SectionModel::new(*cable, wind_speed, phi0, moment)?;
+    let steady = quasi_steady_loads(
+        cable,
+        scenario.coefficients(),
+        wind_speed,
+        0.0,
+        phi0,
+        [0.0; 3],
+    )?;
+    let rest = model.equilibrium(&AeroLoads {
+        force_x: steady.force_x,
+        force_y: steady.force_y,
+        moment: 0.0,
+    });
+    Ok(Ok(CoupledSetup {
+        wind_speed,
+        phi0,
+        model,
+        rest,
+    }))
+}
+
+impl CoupledSetup {
+    /// The state displaced from the equilibrium by `initial` (positions and rivulet angle; the
+    /// rates of the equilibrium, zero).
+    pub fn displaced(&self, initial: &Deviation) -> CableState {
+        CableState {
+            x: self.rest.x + initial.x,
+            y: self.rest.y + initial.y,
+            phi: self.phi0 + initial.phi,
+            ..self.rest
+        }
+    }
+
+    /// The deviation of `state` from the equilibrium: X - X0, Y - Y0, phi - phi0.
+    pub fn deviation(&self, state: &CableState) -> [f64; 3] {
+        [
+            state.x - self.rest.x,
+            state.y - self.rest.y,
+            state.phi - self.phi0,
+        ]
+    }
+
+    /// Peak |X - X0|, |Y - Y0|, |phi - phi0| over the last fifth of `trajectory`.
+    pub fn late_peaks(&self, trajectory: &Trajectory) -> [f64; 3] {
+        let n = trajectory.samples.len();
+        trajectory.samples[n - n / 5..]
+            .iter()
+            .fold([0.0; 3], |p, s| {
+                [
+                    p[0].max((s.state.x - self.rest.x).abs()),
+                    p[1].max((s.state.y - self.rest.y).abs()),
+                    p[2].max((s.state.phi - self.rest.phi).abs()),
+                ]
+            })
+    }
+}
+
+/// Integration settings with unlimited adhesion, recording every step.
+fn settings(duration: f64, step: f64) -> RunParams {
+    RunParams {
+        duration,
+        step,
+        record_every: 1,
+        adhesion: f64::INFINITY,
+    }
+}
+
+/// The vortex-driven run: the flow of `params` around the cable's section with its rivulet,
+/// advanced with the structure at the flow's time step, from `start` for `duration` s;
+/// `progress` receives the completed fraction.
+///
+/// # Errors
+/// Invalid vortex parameters; a failed flow or structure step.
+pub fn vortex_coupled_run(
+    scenario: &Scenario,
+    setup: &CoupledSetup,
+    params: VortexParams,
+    start: CableState,
+    duration: f64,
+    progress: impl FnMut(f64),
+) -> Result<Trajectory> {
+    let map = scenario.vortex_body(start.phi)?;
+    let simulation =
+        VortexSimulation::new(params, map, scenario.cable().air_density, setup.wind_speed)?;
+    let mut forces = VortexForces::new(simulation, setup.wind_speed);
+    let step = forces.time_step();
+    Ok(run(
+        &setup.model,
+        &mut forces,
+        start,
+        settings(duration, step),
+        progress,
+    )?)
+}
+
+/// The quasi-steady run (R_c = 0) from `start` for `duration` s in steps of `step` s.
+///
+/// # Errors
+/// A failed step (the rivulet angle leaving the coefficient table, for one).
+pub fn quasi_steady_run(
+    scenario: &Scenario,
+    setup: &CoupledSetup,
+    step: f64,
+    duration: f64,
+    start: CableState,
+) -> Result<Trajectory> {
+    let mut forces = QuasiSteady {
+        params: *scenario.cable(),
+        coefficients: scenario.coefficients(),
+        wind_speed: setup.wind_speed,
+        characteristic_radius: 0.0,
+    };
+    Ok(run(
+        &setup.model,
+        &mut forces,
+        start,
+        settings(duration, step),
+        |_| {},
+    )?)
+}
+
+/// When the normal force N on the rivulet first fell below zero, and its minimum.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NormalForceSummary {
+    /// The first time (s) with N < 0, if any.
+    pub first_negative: Option<f64>,
+    /// The smallest N, N/m.
+    pub minimum: f64,
+}
+
+impl NormalForceSummary {
+    /// The summary of a trajectory.
+    pub fn of(trajectory: &Trajectory) -> Self {
+        Self {
+            first_negative: trajectory
+                .samples
+                .iter()
+                .find(|s| s.normal_force < 0.0)
+                .map(|s| s.time),
+            minimum: trajectory
+                .samples
+                .iter()
+                .map(|s| s.normal_force)
+                .fold(f64::INFINITY, f64::min),
+        }
+    }
+}
+
+/// Figs 24-25: the vortex-driven, quasi-steady and linear responses from one initial state.
+#[derive(Debug)]
+pub struct ModelComparison {
+    /// The set-up.
+    pub setup: CoupledSetup,
+    /// The initial deviation.
+    pub initial: Deviation,
+    /// The vortex-driven run.
+    pub vortex: Trajectory,
+    /// The quasi-steady run on the vortex run's time grid, or why it stopped.
+    pub quasi: std::result::Result<Trajectory, String>,
+    /// The linear analysis at phi0 (R_c = 0).
+    pub analysis: Analysis,
+    /// The exact linear history on the same grid.
+    pub linear: TimeHistory,
+    /// The time step of the records, s.
+    pub time_step: f64,
+}
+
+impl ModelComparison {
+    /// Run the three models: the vortex run first (its time grid sets the others').
+    ///
+    /// # Errors
+    /// The vortex run failing is returned as the inner error (a finding, not a failure);
+    /// the outer error is a failed analysis or linear history.
+    pub fn run(
+        scenario: &Scenario,
+        setup: CoupledSetup,
+        vortex_params: VortexParams,
+        initial: Deviation,
+        duration: f64,
+        progress: impl FnMut(f64),
+    ) -> Result<std::result::Result<Self, String>> {
+        let start = setup.displaced(&initial);
+        let vortex =
+            match vortex_coupled_run(scenario, &setup, vortex_params, start, duration, progress) {
+                Ok(t) if t.samples.len() >= 2 => t,
+                Ok(_) => {
+                    return Ok(Err(
+                        "the vortex-driven run recorded fewer than two samples".into()
+                    ));
+                }
+                Err(e) => return Ok(Err(e.to_string())),
+            };
+        let time_step = vortex.samples[1].time - vortex.samples[0].time;
+        let length = vortex.samples.last().map_or(0.0, |x| x.time);
+        let quasi =
+            quasi_steady_run(scenario, &setup, time_step, length, start).map_err(|e| e.to_string());
+        let op = OperatingPoint {
+            wind_speed: setup.wind_speed,
+            characteristic_radius: 0.0,
+            phi0: setup.phi0,
+        };
+        let analysis =
+            StabilityProblem::new(*scenario.cable(), scenario.coefficients()).analyse(op)?;
+        let linear = linear_history(
+            &analysis,
+            scenario.cable().diameter,
+            initial,
+            length,
+            time_step,
+        )?;
+        Ok(Ok(Self {
+            setup,
+            initial,
+            vortex,
+            quasi,
+            analysis,
+            linear,
+            time_step,
+        }))
+    }
+
+    /// Whether the quasi-steady run completed.
+    pub fn quasi_completed(&self) -> bool {
+        self.quasi.as_ref().is_ok_and(|q| q.stop == Stop::Completed)
+    }
+
+    /// Peak |deviations| of the linear history over its last fifth.
+    pub fn linear_late_peaks(&self) -> [f64; 3] {
+        let n = self.linear.states.len();
+        self.linear.states[n - n / 5..]
+            .iter()
+            .fold([0.0f64; 3], |p, l| {
+                [
+                    p[0].max(l.x.abs()),
+                    p[1].max(l.y.abs()),
+                    p[2].max(l.phi.abs()),
+                ]
+            })
+    }
+
+    /// The dominant frequencies (Hz) of X, Y and phi of the vortex run over its second half.
+    pub fn vortex_frequencies(&self) -> [Option<f64>; 3] {
+        let half = &self.vortex.samples[self.vortex.samples.len() / 2..];
+        let frequency = |f: fn(&Sample) -> f64| {
+            let signal: Vec<f64> = half.iter().map(f).collect();
+            vortex2d::statistics::spectral_peak(&signal, self.time_step)
+        };
+        [
+            frequency(|x| x.state.x),
+            frequency(|x| x.state.y),
+            frequency(|x| x.state.phi),
+        ]
+    }
+}
+
+/// Loads as coefficients on 1/2 rho U^2 D (C_m on D^2), along x and y.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoadCoefficients {
+    /// C_x = f_x / (q D).
+    pub c_x: f64,
+    /// C_y = f_y / (q D).
+    pub c_y: f64,
+    /// C_m = M / (q D^2).
+    pub c_m: f64,
+}
+
+/// `loads` as coefficients for the scenario's cable in a wind of `wind_speed` m/s.
+pub fn load_coefficients(
+    scenario: &Scenario,
+    wind_speed: f64,
+    loads: &AeroLoads,
+) -> LoadCoefficients {
+    let q = 0.5 * scenario.cable().air_density * wind_speed * wind_speed;
+    let d = scenario.cable().diameter;
+    LoadCoefficients {
+        c_x: loads.force_x / (q * d),
+        c_y: loads.force_y / (q * d),
+        c_m: loads.moment / (q * d * d),
+    }
+}
+
+/// The mean load coefficients over the second half of `trajectory`.
+pub fn mean_load_coefficients(
+    scenario: &Scenario,
+    wind_speed: f64,
+    trajectory: &Trajectory,
+) -> LoadCoefficients {
+    let n = trajectory.samples.len();
+    let mean = |f: fn(&AeroLoads) -> f64| {
+        trajectory.samples[n / 2..]
+            .iter()
+            .map(|v| f(&v.loads))
+            .sum::<f64>()
+            / (n - n / 2) as f64
+    };
+    load_coefficients(
+        scenario,
+        wind_speed,
+        &AeroLoads {
+            force_x: mean(|l| l.force_x),
+            force_y: mean(|l| l.force_y),
+            moment: mean(|l| l.moment),
+        },
+    )
+}
+
+/// One speed of a limit-cycle study.
+#[derive(Debug, Clone)]
+pub struct LimitCyclePoint {
+    /// U, m/s.
+    pub wind_speed: f64,
+    /// Lambda of the linear model there.
+    pub lambda: f64,
+    /// The set-up (its equilibrium).
+    pub setup: CoupledSetup,
+    /// The quasi-steady run, or why it stopped.
+    pub run: std::result::Result<Trajectory, String>,
+}
+
+impl LimitCyclePoint {
+    /// Peak |deviations| over the last fifth of the run, if it ran.
+    pub fn amplitudes(&self) -> Option<[f64; 3]> {
+        self.run.as_ref().ok().map(|t| self.setup.late_peaks(t))
+    }
+}
+
+/// The limit-cycle study: which speeds are linearly unstable, and the runs there.
+#[derive(Debug, Clone)]
+pub struct LimitCycleStudy {
+    /// Speeds examined, m/s.
+    pub speeds: Vec<f64>,
+    /// Those where the linear model (R_c = 0) is unstable.
+    pub unstable: Vec<f64>,
+    /// One point per unstable speed with an equilibrium.
+    pub points: Vec<LimitCyclePoint>,
+}
+
+/// Quasi-steady runs (R_c = 0) from phi0 + `phi_deviation` at every speed of `speeds` where the
+/// linear model is unstable, `duration` s in steps of `step` s.
+///
+/// # Errors
+/// An analysis failing at a speed with an equilibrium.
+pub fn limit_cycles(
+    scenario: &Scenario,
+    speeds: &[f64],
+    duration: f64,
+    step: f64,
+    phi_deviation: f64,
+) -> Result<LimitCycleStudy> {
+    let problem = StabilityProblem::new(*scenario.cable(), scenario.coefficients());
+    let unstable: Vec<f64> = speeds
+        .iter()
+        .copied()
+        .filter(|&u| {
+            problem
+                .analyse_with(scenario.phi0_rule(), u, 0.0)
+                .is_ok_and(|a| a.stability_index() > 0.0)
+        })
+        .collect();
+    let mut points = Vec::new();
+    for &u in &unstable {
+        let Ok(setup) = coupled_setup(scenario, u)? else {
+            continue;
+        };
+        let lambda = problem
+            .analyse_with(scenario.phi0_rule(), u, 0.0)?
+            .stability_index();
+        let start = CableState {
+            phi: setup.phi0 + phi_deviation,
+            ..setup.rest
+        };
+        let run =
+            quasi_steady_run(scenario, &setup, step, duration, start).map_err(|e| e.to_string());
+        points.push(LimitCyclePoint {
+            wind_speed: u,
+            lambda,
+            setup,
+            run,
+        });
+    }
+    Ok(LimitCycleStudy {
+        speeds: speeds.to_vec(),
+        unstable,
+        points,
+    })
+}
+
+/// Whether a trajectory ran to its end.
+pub fn completed(trajectory: &Trajectory) -> bool {
+    matches!(trajectory.stop, Stop::Completed)
+}

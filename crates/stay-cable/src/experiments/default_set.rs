@@ -1,0 +1,157 @@
+//! The project's default coefficient set: fixed-rivulet averages over the rivulet angle, each with
+//! an interval that combines the statistical and the discretisation error.
+//!
+//! At each angle the flow runs at the scenario's Delta T (the value tabulated) and at twice that
+//! step. The statistical part of the interval is the batch-means 95 % half-width of the fine run;
+//! the discretisation part is Roache's grid convergence index for two solutions,
+//!
+//! ```text
+//! GCI = F_s |f_fine - f_coarse| / (r^p - 1),   F_s = 3, r = 2, p = 1  (so GCI = 3 |f_fine - f_coarse|),
+//! ```
+//!
+//! with p the order observed in the convergence study. They are independent, so the half-width
+//! tabulated is sqrt(ci_stat^2 + GCI^2). alpha = phi: for a fixed rivulet in a wind along +x the
+//! angle of attack is the rivulet angle.
+
+use aero_data::{CoefficientIntervals, CoefficientTable, Provenance};
+use serde::Serialize;
+use vortex2d::driver::RunDiagnostics;
+use vortex2d::{MeanEstimate, StrouhalEstimate};
+
+use super::vortex::{Averaging, FixedBody, fixed_body_runs};
+use crate::error::Result;
+use crate::scenario::Scenario;
+
+/// Roache's safety factor for a two-solution grid convergence index.
+pub const GCI_SAFETY: f64 = 3.0;
+/// The order of convergence in Delta T assumed by the GCI (observed in the convergence study).
+pub const GCI_ORDER: f64 = 1.0;
+
+/// One tabulated value: the fine-step estimate, the coarse-step mean and the interval parts.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct TabulatedValue {
+    /// At the scenario's Delta T.
+    pub fine: MeanEstimate,
+    /// The mean at twice that step.
+    pub coarse_mean: f64,
+    /// Roache's GCI of the fine value.
+    pub gci: f64,
+    /// sqrt(fine.ci95^2 + gci^2): the half-width tabulated.
+    pub ci95: f64,
+}
+
+impl TabulatedValue {
+    /// Combine the fine estimate with the coarse one.
+    pub fn new(fine: MeanEstimate, coarse: &MeanEstimate) -> Self {
+        let gci = GCI_SAFETY * (fine.mean - coarse.mean).abs() / (2f64.powf(GCI_ORDER) - 1.0);
+        Self {
+            fine,
+            coarse_mean: coarse.mean,
+            gci,
+            ci95: fine.ci95.hypot(gci),
+        }
+    }
+}
+
+/// Everything behind one angle of the set.
+#[derive(Debug, Clone, Serialize)]
+pub struct AngleRecord {
+    /// Rivulet angle, degrees.
+    pub phi_deg: f64,
+    /// C_l.
+    pub c_l: TabulatedValue,
+    /// C_d.
+    pub c_d: TabulatedValue,
+    /// C_m.
+    pub c_m: TabulatedValue,
+    /// The Strouhal number of the fine run.
+    pub strouhal: Option<StrouhalEstimate>,
+    /// The shedding diagnostics of the fine run.
+    pub diagnostics: RunDiagnostics,
+}
+
+/// Run the fine and coarse flows at every angle of `angles_deg` (all in one parallel batch).
+///
+/// # Errors
+/// The first failed run (naming its angle).
+pub fn default_set_records(
+    scenario: &Scenario,
+    angles_deg: &[f64],
+    wind_speed: f64,
+    averaging: Averaging,
+) -> Result<Vec<AngleRecord>> {
+    let fine = scenario.vortex().params;
+    let coarse = fine.with_time_step(2.0 * fine.time_step_factor);
+    let jobs: Vec<FixedBody> = angles_deg
+        .iter()
+        .flat_map(|&phi_deg| {
+            [
+                FixedBody::Rivulet {
+                    phi_deg,
+                    params: fine,
+                },
+                FixedBody::Rivulet {
+                    phi_deg,
+                    params: coarse,
+                },
+            ]
+        })
+        .collect();
+    let runs = fixed_body_runs(scenario, &jobs, wind_speed, averaging)?;
+    Ok(runs
+        .chunks_exact(2)
+        .zip(angles_deg)
+        .map(|(pair, &phi_deg)| AngleRecord {
+            phi_deg,
+            c_l: TabulatedValue::new(pair[0].lift, &pair[1].lift),
+            c_d: TabulatedValue::new(pair[0].drag, &pair[1].drag),
+            c_m: TabulatedValue::new(pair[0].moment, &pair[1].moment),
+            strouhal: pair[0].strouhal,
+            diagnostics: pair[0].diagnostics,
+        })
+        .collect())
+}
+
+/// The method line of the set's provenance: what was averaged, how long, and the interval rule.
+pub fn method_text(scenario: &Scenario, wind_speed: f64, averaging: Averaging) -> String {
+    let fine = scenario.vortex().params;
+    format!(
+        "computed; C_l, C_d, C_m time-averaged over {} s (about {:.0} shedding periods) after a \
+         {} s transient at U = {wind_speed} m/s, one start-up per angle; 95 % half-widths combine the \
+         batch-means interval and Roache's GCI from Delta T = {} and {} R/U (F_s = {GCI_SAFETY}, \
+         p = {GCI_ORDER}) in quadrature",
+        averaging.average,
+        averaging.average * 0.25 * wind_speed / scenario.cable().diameter,
+        averaging.transient,
+        fine.time_step_factor,
+        2.0 * fine.time_step_factor
+    )
+}
+
+/// The coefficient table of `records` with `provenance` and the interval columns.
+///
+/// # Errors
+/// A table `aero-data` refuses (too few angles, non-increasing angles).
+pub fn default_set_table(
+    records: &[AngleRecord],
+    provenance: Provenance,
+) -> Result<CoefficientTable> {
+    let pick = |f: fn(&AngleRecord) -> &TabulatedValue| -> (Vec<f64>, Vec<f64>) {
+        records.iter().map(|r| (f(r).fine.mean, f(r).ci95)).unzip()
+    };
+    let (lift, lift_ci) = pick(|r| &r.c_l);
+    let (drag, drag_ci) = pick(|r| &r.c_d);
+    let (moment, moment_ci) = pick(|r| &r.c_m);
+    let table = CoefficientTable::new(
+        provenance,
+        records.iter().map(|r| r.phi_deg.to_radians()).collect(),
+        lift,
+        drag,
+        moment,
+    )?;
+    Ok(table.with_intervals(CoefficientIntervals {
+        lift: lift_ci,
+        drag: drag_ci,
+        moment: moment_ci,
+    })?)
+}

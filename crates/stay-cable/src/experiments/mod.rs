@@ -1,0 +1,14 @@
+//! Every experiment of the paper, and those beyond it, as a function of a [`crate::Scenario`]
+//! returning a typed result: computation only; writing files is the caller's business.
+//!
+//! * [`linear`]: Figs 3-15 and the (U, phi0) map (eqs. 33-40);
+//! * [`vortex`]: Figs 17-23 and the plain cylinder (Section 4, eqs. 41-47);
+//! * [`coupled`]: Figs 24-25 and the quasi-steady limit cycles (eqs. 22-27);
+//! * [`convergence`]: the vortex method's convergence study;
+//! * [`default_set`]: the default coefficient set with its intervals.
+
+pub mod convergence;
+pub mod coupled;
+pub mod default_set;
+pub mod linear;
+pub mod vortex;

@@ -1,0 +1,201 @@
+//! Every claim verdict: agreeing evidence agrees, contrary evidence differs with the reason a
+//! difference is expected, missing evidence cannot be compared.
+
+use stay_cable::claims::Basis;
+use stay_cable::{Claim, Evidence, Outcome};
+
+/// Evidence that satisfies the claim, and evidence that contradicts it.
+fn cases(claim: Claim) -> (Evidence, Evidence) {
+    use Evidence as E;
+    let growth = |lambda: f64, delta: f64, oscillatory: bool| E::Growth {
+        lambda,
+        delta,
+        oscillatory,
+    };
+    match claim {
+        Claim::StableRangeLightDamping => (
+            E::StableRange {
+                widest_at_zero_radius: Some((9.35, 12.4)),
+            },
+            E::StableRange {
+                widest_at_zero_radius: Some((9.9, 16.0)),
+            },
+        ),
+        Claim::MostlyRivuletModes => (
+            E::RivuletModes {
+                fraction: Some(0.8),
+            },
+            E::RivuletModes {
+                fraction: Some(0.2),
+            },
+        ),
+        Claim::NarrowCableModeRanges => (E::CableModes { points: 3 }, E::CableModes { points: 0 }),
+        Claim::GrowthAt9254 | Claim::GrowthAt12605 => {
+            (growth(1e-3, 0.5, true), growth(-1e-3, 0.5, true))
+        }
+        Claim::MonotonicGrowthAt1268 => (growth(1e-3, 0.99, false), growth(1e-3, 0.99, true)),
+        Claim::StableAt105Rc0 | Claim::StableAt105Rc5 => {
+            (growth(-1e-3, 0.5, true), growth(1e-3, 0.5, true))
+        }
+        Claim::RivuletModeAt105Rc10 => (growth(1e-3, 0.95, true), growth(1e-3, 0.5, true)),
+        Claim::HeavyDampingRadius => (
+            E::StableLengths {
+                at_zero_radius: 3.0,
+                at_largest_radius: 1.0,
+            },
+            E::StableLengths {
+                at_zero_radius: 3.0,
+                at_largest_radius: 3.5,
+            },
+        ),
+        Claim::TorqueM1Dominates => (
+            E::TorqueRatio { m1_over_m2: 4.0 },
+            E::TorqueRatio { m1_over_m2: 0.5 },
+        ),
+        Claim::PhiStarInsensitive => (
+            E::PhiStarSensitivity {
+                lift_spread_at_40: Some(0.01),
+            },
+            E::PhiStarSensitivity {
+                lift_spread_at_40: Some(0.5),
+            },
+        ),
+        Claim::CoupledOverlap => (
+            E::CoupledModels {
+                lambda_linear: -1e-3,
+                quasi_completed: true,
+                vortex_phi_late: 0.1,
+            },
+            E::CoupledModels {
+                lambda_linear: -1e-3,
+                quasi_completed: false,
+                vortex_phi_late: 0.1,
+            },
+        ),
+    }
+}
+
+#[test]
+fn every_claim_agrees_with_agreeing_evidence_and_differs_with_contrary_evidence() {
+    for claim in Claim::ALL {
+        let (good, bad) = cases(claim);
+        let agrees = claim.verdict(&[good]);
+        assert_eq!(agrees.outcome, Outcome::Agrees, "{claim:?}: {agrees:?}");
+        assert!(agrees.reason.is_none(), "{claim:?}");
+        let differs = claim.verdict(&[bad]);
+        assert_eq!(differs.outcome, Outcome::Differs, "{claim:?}: {differs:?}");
+        assert_eq!(
+            differs.reason.as_deref(),
+            Some(claim.basis().reason()),
+            "{claim:?}"
+        );
+        assert!(!differs.ours.is_empty());
+    }
+}
+
+#[test]
+fn a_claim_without_its_evidence_cannot_be_compared() {
+    for claim in Claim::ALL {
+        // evidence of another kind only
+        let other = if matches!(claim, Claim::TorqueM1Dominates) {
+            Evidence::CableModes { points: 1 }
+        } else {
+            Evidence::TorqueRatio { m1_over_m2: 2.0 }
+        };
+        let v = claim.verdict(&[other]);
+        assert_eq!(v.outcome, Outcome::CannotBeCompared, "{claim:?}: {v:?}");
+        assert!(v.reason.unwrap_or_default().contains(claim.figure()));
+        assert_eq!(claim.verdict(&[]).outcome, Outcome::CannotBeCompared);
+    }
+}
+
+#[test]
+fn the_claim_picks_its_own_kind_among_several() {
+    let evidence = [
+        Evidence::RivuletModes {
+            fraction: Some(0.9),
+        },
+        Evidence::StableRange {
+            widest_at_zero_radius: Some((9.3, 12.5)),
+        },
+        Evidence::StableLengths {
+            at_zero_radius: 3.2,
+            at_largest_radius: 0.0,
+        },
+    ];
+    for claim in [
+        Claim::StableRangeLightDamping,
+        Claim::MostlyRivuletModes,
+        Claim::HeavyDampingRadius,
+    ] {
+        assert_eq!(
+            claim.verdict(&evidence).outcome,
+            Outcome::Agrees,
+            "{claim:?}"
+        );
+    }
+}
+
+#[test]
+fn borderline_and_absent_values_are_verdicts_not_panics() {
+    // no stable speed at all, no unstable point, fewer than two phi* series: each a difference
+    let none = [
+        (
+            Claim::StableRangeLightDamping,
+            Evidence::StableRange {
+                widest_at_zero_radius: None,
+            },
+        ),
+        (
+            Claim::MostlyRivuletModes,
+            Evidence::RivuletModes { fraction: None },
+        ),
+        (
+            Claim::PhiStarInsensitive,
+            Evidence::PhiStarSensitivity {
+                lift_spread_at_40: None,
+            },
+        ),
+    ];
+    for (claim, evidence) in none {
+        assert_eq!(
+            claim.verdict(&[evidence]).outcome,
+            Outcome::Differs,
+            "{claim:?}"
+        );
+    }
+    // Lambda exactly 0 is neither growth nor stability
+    let zero = Evidence::Growth {
+        lambda: 0.0,
+        delta: 0.5,
+        oscillatory: true,
+    };
+    assert_eq!(
+        Claim::GrowthAt9254.verdict(&[zero]).outcome,
+        Outcome::Differs
+    );
+    assert_eq!(
+        Claim::StableAt105Rc0.verdict(&[zero]).outcome,
+        Outcome::Differs
+    );
+}
+
+#[test]
+fn claims_are_listed_once_each_in_the_papers_order() {
+    let figures: Vec<u32> = Claim::ALL
+        .iter()
+        .map(|c| c.figure().parse().unwrap_or(0))
+        .collect();
+    assert!(figures.windows(2).all(|w| w[0] < w[1]), "{figures:?}");
+    let vortex = Claim::ALL
+        .iter()
+        .filter(|c| c.basis() == Basis::Vortex)
+        .count();
+    assert_eq!(vortex, 3);
+    assert!(
+        Claim::PhiStarInsensitive
+            .verdict(&[cases(Claim::PhiStarInsensitive).0])
+            .not_comparable
+            .is_some()
+    );
+}

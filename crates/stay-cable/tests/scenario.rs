@@ -1,0 +1,178 @@
+//! The scenario derives what the experiments need from one cable, and the experiments give the
+//! numbers the model crates give when called directly.
+
+use stay_cable::aero_data::{AnalyticCoefficients, Provenance};
+use stay_cable::cable_linear::StabilityProblem;
+use stay_cable::experiments::coupled::coupled_setup;
+use stay_cable::experiments::linear::{analyse, equilibrium_bracket, speed_radius_study};
+use stay_cable::grid::linspace;
+use stay_cable::{
+    AeroCoefficients, CableParams, CoefficientSet, CoefficientTable, Phi0Source, Phi0Table,
+    Scenario, StayCableError,
+};
+
+fn test_table() -> CoefficientTable {
+    let set = AnalyticCoefficients::test_set();
+    let alpha = linspace(0.0, 120f64.to_radians(), 49);
+    let s: Vec<_> = alpha.iter().map(|&a| set.sample(a).unwrap()).collect();
+    CoefficientTable::new(
+        Provenance::new("test set"),
+        alpha,
+        s.iter().map(|x| x.lift.value).collect(),
+        s.iter().map(|x| x.drag.value).collect(),
+        s.iter().map(|x| x.moment.value).collect(),
+    )
+    .unwrap()
+}
+
+fn scenario(cable: CableParams) -> Scenario {
+    Scenario::new(cable, CoefficientSet::from_table(test_table()).unwrap()).unwrap()
+}
+
+#[test]
+fn the_vortex_body_is_the_cables_own_section() {
+    let mut cable = CableParams::light();
+    cable.diameter = 0.2;
+    let s = scenario(cable);
+    let map = s.vortex_body(0.7).unwrap();
+    assert!((map.radius() - 0.1).abs() < 1e-15);
+    assert!((s.plain_body().unwrap().radius() - 0.1).abs() < 1e-15);
+}
+
+#[test]
+fn the_frictionless_phi0_balances_the_cables_own_rivulet() {
+    for mass in [0.254, 0.6] {
+        let cable = CableParams {
+            rivulet_mass: mass,
+            ..CableParams::light()
+        };
+        let s = scenario(cable);
+        let (lo, hi) = equilibrium_bracket(&s);
+        let mut found = 0;
+        for u in [9.0, 10.5, 12.0, 14.0] {
+            let Ok(phi0) = s.phi0_rule().phi0(u) else {
+                continue;
+            };
+            found += 1;
+            assert!((lo..=hi).contains(&phi0));
+            let c_m = s.coefficients().sample(phi0).unwrap().moment.value;
+            let h = mass * cable.gravity * phi0.cos()
+                + cable.air_density * cable.diameter * u * u * c_m;
+            assert!(h.abs() < 1e-8, "U = {u}: residual {h}");
+        }
+        assert!(found > 0, "no equilibrium for m_r = {mass}");
+    }
+}
+
+#[test]
+fn another_cable_moves_the_frictionless_phi0() {
+    let light = scenario(CableParams::light());
+    let heavier = light
+        .with_cable(CableParams {
+            rivulet_mass: 0.5,
+            ..CableParams::light()
+        })
+        .unwrap();
+    let u = 12.0;
+    let (a, b) = (
+        light.phi0_rule().phi0(u).unwrap(),
+        heavier.phi0_rule().phi0(u).unwrap(),
+    );
+    assert!((a - b).abs() > 1e-6, "{a} vs {b}");
+}
+
+#[test]
+fn a_phi0_table_replaces_the_equilibrium() {
+    let table = Phi0Table::new(
+        Provenance::new("test"),
+        vec![8.0, 12.0, 16.0],
+        vec![0.8, 0.9, 1.0],
+    )
+    .unwrap();
+    let s = scenario(CableParams::light())
+        .with_phi0(Phi0Source::Table(table))
+        .unwrap();
+    assert!((s.phi0_rule().phi0(12.0).unwrap() - 0.9).abs() < 1e-9);
+}
+
+#[test]
+fn invalid_input_is_a_typed_error() {
+    let bad = CableParams {
+        mass: -1.0,
+        ..CableParams::light()
+    };
+    let err = Scenario::new(bad, CoefficientSet::from_table(test_table()).unwrap()).unwrap_err();
+    assert!(matches!(err, StayCableError::Linear(_)), "{err:?}");
+    let s = scenario(CableParams::light());
+    let mut vortex = *s.vortex();
+    vortex.rivulet_height = f64::NAN;
+    let err = s.with_vortex(vortex).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            StayCableError::InvalidParameter {
+                name: "rivulet_height",
+                ..
+            }
+        ),
+        "{err:?}"
+    );
+}
+
+#[test]
+fn the_linear_experiment_is_the_linear_crate() {
+    let s = scenario(CableParams::light());
+    let via_library = analyse(&s, 10.5, 0.005).unwrap();
+    let problem = StabilityProblem::new(CableParams::light(), s.coefficients());
+    let direct = problem.analyse_with(s.phi0_rule(), 10.5, 0.005).unwrap();
+    assert_eq!(via_library.stability_index(), direct.stability_index());
+    assert_eq!(via_library.mode_character(), direct.mode_character());
+}
+
+#[test]
+fn the_speed_radius_study_is_consistent_with_its_map() {
+    let s = scenario(CableParams::light());
+    let speeds = linspace(9.0, 16.0, 29);
+    let radii = linspace(0.0, 0.012, 4);
+    let study = speed_radius_study(&s, &speeds, &radii, &[0.0, 0.012], Default::default()).unwrap();
+    let unstable = study.unstable_points();
+    assert!(unstable <= study.analysed_points());
+    assert!(study.rivulet_mode_points() <= unstable);
+    for b in &study.boundaries {
+        let stable = b.stable();
+        assert!(stable.iter().all(|(a, c)| a < c));
+        let length: f64 = stable.iter().map(|(a, c)| c - a).sum();
+        assert!((length - b.stable_length()).abs() < 1e-12);
+        if let Some((a, c)) = b.widest_stable() {
+            assert!(stable.iter().all(|(x, y)| y - x <= c - a));
+        }
+        // every analysed grid speed inside a stable interval has Lambda <= 0 (within the
+        // boundary's root tolerance)
+        let k = radii
+            .iter()
+            .position(|r| (r - b.characteristic_radius).abs() < 1e-15)
+            .unwrap();
+        for (i, &u) in speeds.iter().enumerate() {
+            let p = study.map.at(i, k);
+            if stable.iter().any(|(a, c)| u > a + 1e-6 && u < c - 1e-6) {
+                assert!(p.stability_index <= 0.0, "U = {u}: {}", p.stability_index);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_coupled_equilibrium_balances_the_steady_loads() {
+    let s = scenario(CableParams::heavy());
+    let setup = coupled_setup(&s, 10.5).unwrap().unwrap();
+    let cable = s.cable();
+    let sample = s.coefficients().sample(setup.phi0).unwrap();
+    let q = 0.5 * cable.air_density * 10.5 * 10.5 * cable.diameter;
+    assert!((setup.rest.x * cable.stiffness_x - q * sample.drag.value).abs() < 1e-9);
+    let k_y = cable.stiffness_x * cable.frequency_ratio.powi(2);
+    let weight = cable.total_mass() * cable.gravity;
+    assert!((setup.rest.y * k_y - (q * sample.lift.value - weight)).abs() < 1e-9);
+    // no equilibrium is a finding, not a failure
+    let none = coupled_setup(&s, 0.5).unwrap();
+    assert!(none.is_err());
+}
