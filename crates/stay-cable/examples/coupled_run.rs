@@ -13,6 +13,8 @@
 //! The deviations from the static equilibrium (X0, Y0, phi0) are printed every 2 s, then the
 //! peaks over the last fifth and the first time the normal force on the rivulet fell below zero.
 
+#![allow(clippy::print_stdout)] // an example prints its results
+
 use stay_cable::experiments::coupled::{NormalForceSummary, coupled_setup, quasi_steady_run};
 use stay_cable::{CableParams, Deviation, Scenario};
 

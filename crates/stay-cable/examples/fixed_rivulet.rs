@@ -8,6 +8,8 @@
 //! 10.5 m/s, at the converged time step; 0.5 s of start-up are left out. A 1.5-s average spans
 //! about 20 shedding periods; the default coefficient set uses 7 s.
 
+#![allow(clippy::print_stdout)] // an example prints its results
+
 use stay_cable::Scenario;
 use stay_cable::experiments::vortex::{
     Averaging, PAPER_WIND_SPEED, fixed_body_run, rivulet_at, torque_ratio,

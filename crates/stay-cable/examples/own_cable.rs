@@ -10,6 +10,8 @@
 //! light-damping section with a heavier rivulet and 0.3 % damping, to show that every field is
 //! yours to set. phi0(U) is the frictionless rivulet equilibrium of this cable and table.
 
+#![allow(clippy::print_stdout)] // an example prints its results
+
 use stay_cable::aero_data::roots::RootScanParams;
 use stay_cable::aero_data::{AnalyticCoefficients, Provenance};
 use stay_cable::experiments::linear::{analyse, speed_radius_study};

@@ -1,5 +1,6 @@
 //! Every claim verdict: agreeing evidence agrees, contrary evidence differs with the reason a
 //! difference is expected, missing evidence cannot be compared.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use stay_cable::claims::Basis;
 use stay_cable::{Claim, Evidence, Outcome};

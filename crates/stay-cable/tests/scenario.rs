@@ -1,5 +1,6 @@
 //! The scenario derives what the experiments need from one cable, and the experiments give the
 //! numbers the model crates give when called directly.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use stay_cable::aero_data::{AnalyticCoefficients, Provenance};
 use stay_cable::cable_linear::StabilityProblem;
@@ -125,8 +126,15 @@ fn the_linear_experiment_is_the_linear_crate() {
     let via_library = analyse(&s, 10.5, 0.005).unwrap();
     let problem = StabilityProblem::new(CableParams::light(), s.coefficients());
     let direct = problem.analyse_with(s.phi0_rule(), 10.5, 0.005).unwrap();
-    assert_eq!(via_library.stability_index(), direct.stability_index());
-    assert_eq!(via_library.mode_character(), direct.mode_character());
+    // the same computation, so the same bits
+    assert_eq!(
+        via_library.stability_index().to_bits(),
+        direct.stability_index().to_bits()
+    );
+    assert_eq!(
+        via_library.mode_character().to_bits(),
+        direct.mode_character().to_bits()
+    );
 }
 
 #[test]
