@@ -116,3 +116,159 @@ fn unsafe_code_is_confined_to_the_simd_kernels() {
         "the workspace must deny unsafe code"
     );
 }
+
+/// Calls that compute physics; xtask reaches the model only through the `stay-cable` library's
+/// experiments, which own these.
+const MODEL_CALLS: &[&str] = &[
+    "StabilityProblem::new",
+    "RivuletMap::new",
+    "VortexSimulation::new",
+    "fixed_body(",
+    "sweep_speed_",
+    "linear_history(",
+    "stability_boundaries(",
+    "quasi_steady_loads",
+    "FrictionlessEquilibrium",
+    "RivuletBalance",
+    "SectionModel::new",
+];
+
+/// Floating-point mathematics beyond formatting.
+const MATH_CALLS: &[&str] = &[
+    ".sqrt(", ".powi(", ".powf(", ".sin(", ".cos(", ".tan(", ".exp(", ".ln(", ".atan2(",
+    ".hypot(", ".sin_cos(", "f64::consts", "FRAC_PI",
+];
+
+/// xtask files that may do arithmetic of their own: the plots (axis ranges, colour scales) and the
+/// benchmark summary (throughput from measured times). Neither touches a physical quantity.
+const ARITHMETIC_ALLOWED: &[&str] = &["xtask/src/reproduce/plot.rs", "xtask/src/bench/"];
+
+#[test]
+fn xtask_holds_no_numerics() {
+    let root = root();
+    let mut files = Vec::new();
+    rust_files(&root.join("xtask/src"), &mut files);
+    assert!(files.len() > 10);
+    for file in files {
+        let text = std::fs::read_to_string(&file).unwrap();
+        let shown = file.strip_prefix(&root).unwrap().display().to_string();
+        for call in MODEL_CALLS {
+            assert!(
+                !text.contains(call),
+                "{shown} calls {call}: move the computation into a stay-cable experiment"
+            );
+        }
+        if ARITHMETIC_ALLOWED.iter().any(|a| shown.starts_with(a)) {
+            continue;
+        }
+        for call in MATH_CALLS {
+            assert!(
+                !text.contains(call),
+                "{shown} uses {call}: numerics belong in the library crates"
+            );
+        }
+    }
+    let manifest = std::fs::read_to_string(root.join("xtask/Cargo.toml")).unwrap();
+    for model in ["aero-data", "cable-linear", "vortex2d", "cable-coupled"] {
+        assert!(
+            !manifest.contains(&format!("{model}.workspace")),
+            "xtask depends on {model} directly; it uses the model through stay-cable"
+        );
+    }
+}
+
+fn markdown_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            markdown_files(&path, out);
+        } else if path.extension().is_some_and(|e| e == "md") {
+            out.push(path);
+        }
+    }
+}
+
+/// The root-relative paths a text cites: words starting with a top-level folder of the
+/// repository, up to the first character that cannot be in a path (a trailing '.' or '/' is
+/// punctuation or a folder mark).
+fn cited_paths(text: &str) -> Vec<String> {
+    const PREFIXES: &[&str] = &["docs/", "crates/", "xtask/", "examples/", ".ci/"];
+    let path_char = |c: char| c.is_ascii_alphanumeric() || "_./-".contains(c);
+    let mut out = Vec::new();
+    for prefix in PREFIXES {
+        for (at, _) in text.match_indices(prefix) {
+            let before = text[..at].chars().next_back();
+            if before.is_some_and(|c| path_char(c) || c == ':') {
+                continue;
+            }
+            let path: String = text[at..].chars().take_while(|&c| path_char(c)).collect();
+            let path = path.trim_end_matches(['.', '/']);
+            if path.contains('*') || path.ends_with('-') {
+                continue;
+            }
+            out.push(path.to_owned());
+        }
+    }
+    out
+}
+
+#[test]
+fn every_path_cited_in_docs_and_rustdoc_exists() {
+    let root = root();
+    let mut texts = vec![root.join("README.md")];
+    markdown_files(&root.join("docs"), &mut texts);
+    for dir in ["crates", "xtask", "tests"] {
+        rust_files(&root.join(dir), &mut texts);
+    }
+    for entry in std::fs::read_dir(root.join("crates")).unwrap() {
+        let readme = entry.unwrap().path().join("README.md");
+        if readme.exists() {
+            texts.push(readme);
+        }
+    }
+    let mut checked = 0;
+    for file in texts {
+        let text = std::fs::read_to_string(&file).unwrap();
+        let shown = file.strip_prefix(&root).unwrap().display().to_string();
+        for outside in [concat!("MODEL", "_NOTES"), concat!("../", "shared")] {
+            assert!(
+                !text.contains(outside),
+                "{shown} cites {outside}, which is outside the repository"
+            );
+        }
+        for path in cited_paths(&text) {
+            assert!(root.join(&path).exists(), "{shown} cites {path}, which does not exist");
+            checked += 1;
+        }
+        // relative markdown links
+        if shown.ends_with(".md") {
+            for (at, _) in text.match_indices("](") {
+                let target: String = text[at + 2..].chars().take_while(|&c| c != ')').collect();
+                let target = target.split('#').next().unwrap_or_default();
+                if target.is_empty() || target.contains("://") || target.starts_with("mailto:") {
+                    continue;
+                }
+                let base = file.parent().unwrap();
+                assert!(
+                    base.join(target).exists(),
+                    "{shown} links to {target}, which does not exist"
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 50, "only {checked} citations found: is the scanner broken?");
+}
+
+#[test]
+fn the_citation_scanner_finds_paths_and_skips_urls() {
+    // built with concat! so that this file does not cite the made-up paths itself
+    let text = concat!(
+        "see docs/model.md, and `crates/", "aero-data/x.csv`. Not https://x.org/docs/a.md nor ",
+        "mydocs/a.md; a folder crates/vortex2d/."
+    );
+    assert_eq!(
+        cited_paths(text),
+        vec!["docs/model.md", concat!("crates/", "aero-data/x.csv"), "crates/vortex2d"]
+    );
+}

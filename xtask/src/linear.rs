@@ -44,7 +44,7 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
         "stable": modes.is_stable(),
         "routh_hurwitz_stable": is_hurwitz(&analysis.system_matrix),
         "eigen_residual": modes.relative_residual(&analysis.system_matrix),
-        "growth_rate_per_s": lambda * omega,
+        "growth_rate_per_s": analysis.growth_rate(),
         "preset": case.preset,
         "U": case.operating_point.wind_speed,
         "R_c": case.operating_point.characteristic_radius,
@@ -97,7 +97,7 @@ fn summary(case: &Case, analysis: &Analysis) -> String {
     out.push_str(&format!(
         "stability index Lambda = {:+.6e} ({:+.4e} 1/s), mode character delta = {:.4}: {}",
         analysis.stability_index(),
-        analysis.stability_index() * g.omega,
+        analysis.growth_rate(),
         analysis.mode_character(),
         if analysis.modes.is_stable() {
             "STABLE"

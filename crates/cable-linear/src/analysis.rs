@@ -45,6 +45,12 @@ impl Analysis {
     pub fn mode_character(&self) -> f64 {
         self.modes.mode_character()
     }
+
+    /// Lambda in physical time: Lambda omega, 1/s (the growth rate of the leading mode's
+    /// amplitude when positive).
+    pub fn growth_rate(&self) -> f64 {
+        self.stability_index() * self.system.groups.omega
+    }
 }
 
 /// A cable with a coefficient set: the inputs that stay fixed across a sweep.

@@ -262,6 +262,12 @@ impl StartupEnsemble {
         self.runs.iter().map(|r| r.drag.std_error).sum::<f64>() / self.runs.len() as f64
     }
 
+    /// [`Self::drag_spread`] / [`Self::mean_standard_error`]: about 1 when the batch-means
+    /// error is right.
+    pub fn spread_to_error_ratio(&self) -> f64 {
+        self.drag_spread() / self.mean_standard_error()
+    }
+
     /// Relative uncertainty of a standard deviation from this many members, 1/sqrt(2 (n - 1)).
     pub fn ratio_uncertainty(&self) -> f64 {
         1.0 / (2.0 * (self.runs.len() as f64 - 1.0)).sqrt()

@@ -293,7 +293,7 @@ pub fn linear_history_of(
         duration,
         step,
     )?;
-    let growth_rate = analysis.stability_index() * scenario.cable().omega();
+    let growth_rate = analysis.growth_rate();
     let oscillatory = analysis.modes.eigenvalues[0].im.abs() > 1e-9;
     Ok(LinearHistory {
         analysis,

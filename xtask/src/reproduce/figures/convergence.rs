@@ -241,7 +241,7 @@ fn ensemble(
          deviation of their mean C_d is {spread:.4}, the mean batch-means standard error of one run \
          {error:.4} (ratio {:.2}; with {members} members the ratio itself is uncertain by about \
          +-{:.0} %)",
-        spread / error,
+        e.spread_to_error_ratio(),
         100.0 * e.ratio_uncertainty()
     );
     Ok((t.write(out, "convergence_ensemble.csv")?, finding))

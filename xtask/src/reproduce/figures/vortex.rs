@@ -176,24 +176,16 @@ fn fixed_runs(inputs: &Inputs) -> Result<&'static [FixedBodyRun], XtaskError> {
     Ok(RUNS.get_or_init(|| computed))
 }
 
-/// The fixed-rivulet run at `phi_deg` (one of [`FIXED_ANGLES`]).
-fn fixed_rivulet_run(inputs: &Inputs, phi_deg: f64) -> Result<&'static FixedBodyRun, XtaskError> {
-    let index = FIXED_ANGLES
-        .iter()
-        .position(|a| (a - phi_deg).abs() < 1e-9)
-        .unwrap_or(0);
-    Ok(&fixed_runs(inputs)?[index])
-}
-
-/// A fixed rivulet at `phi_deg` (h_r = 0.2, phi* = 35 deg): histories and averages.
+/// The fixed rivulet at `FIXED_ANGLES[index]` (h_r = 0.2, phi* = 35 deg): histories and averages.
 fn fixed_rivulet(
     inputs: &Inputs,
     out: &Path,
     id: &str,
-    phi_deg: f64,
+    index: usize,
 ) -> Result<FigureOutcome, XtaskError> {
     let averaging = durations(inputs);
-    let run = fixed_rivulet_run(inputs, phi_deg)?;
+    let phi_deg = FIXED_ANGLES[index];
+    let run = &fixed_runs(inputs)?[index];
     let mut files = vec![history_table(run).write(out, &format!("fig{id}_history.csv"))?];
     let vortex = inputs.scenario.vortex();
     let ratio = torque_ratio(run, averaging.transient);
@@ -216,19 +208,19 @@ fn fixed_rivulet(
 
 /// Fig. 18: torque components at 40 deg.
 pub fn fig18(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
-    fixed_rivulet(i, o, "18", 40.0)
+    fixed_rivulet(i, o, "18", 0)
 }
 /// Fig. 20: histories at 40 deg.
 pub fn fig20(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
-    fixed_rivulet(i, o, "20", 40.0)
+    fixed_rivulet(i, o, "20", 0)
 }
 /// Fig. 21: histories at 50 deg.
 pub fn fig21(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
-    fixed_rivulet(i, o, "21", 50.0)
+    fixed_rivulet(i, o, "21", 1)
 }
 /// Fig. 22: histories at 60 deg.
 pub fn fig22(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
-    fixed_rivulet(i, o, "22", 60.0)
+    fixed_rivulet(i, o, "22", 2)
 }
 
 fn series_text(series: &AverageSeries, source: &str) -> String {
