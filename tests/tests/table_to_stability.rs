@@ -4,9 +4,11 @@
 
 use aero_data::{
     AeroCoefficients, AnalyticCoefficients, AngleUnit, CoefficientTable, ConstantPhi0, FitMethod,
-    FrictionlessEquilibrium, Provenance, RivuletBalance,
+    Provenance,
 };
-use cable_linear::{CableParams, OperatingPoint, StabilityProblem, sweep_speed_radius};
+use cable_linear::{
+    CableParams, FrictionlessEquilibrium, OperatingPoint, StabilityProblem, sweep_speed_radius,
+};
 
 fn tabulated(points: usize) -> CoefficientTable {
     let exact = AnalyticCoefficients::test_set();
@@ -56,8 +58,7 @@ fn fitted_table_reproduces_the_closed_form_stability_index() {
 #[test]
 fn sweep_with_frictionless_equilibrium_from_a_fitted_table() {
     let fitted = tabulated(61).fit(FitMethod::default()).unwrap();
-    let rule =
-        FrictionlessEquilibrium::new(&fitted, RivuletBalance::default(), (0.3, 1.5)).unwrap();
+    let rule = FrictionlessEquilibrium::new(&fitted, CableParams::light(), (0.3, 1.5)).unwrap();
     let problem = StabilityProblem::new(CableParams::light(), &fitted);
     let speeds = [9.0, 10.5, 12.0];
     let map = sweep_speed_radius(&problem, &rule, &speeds, &[0.0, 0.01]).unwrap();
@@ -68,8 +69,7 @@ fn sweep_with_frictionless_equilibrium_from_a_fitted_table() {
     let outside = ConstantPhi0(2.5);
     assert!(sweep_speed_radius(&problem, &outside, &speeds, &[0.0]).is_err());
     // speeds where the rivulet has no equilibrium are skipped, their points NaN
-    let nowhere =
-        FrictionlessEquilibrium::new(&fitted, RivuletBalance::default(), (1.7, 1.9)).unwrap();
+    let nowhere = FrictionlessEquilibrium::new(&fitted, CableParams::light(), (1.7, 1.9)).unwrap();
     let skipped = sweep_speed_radius(&problem, &nowhere, &speeds, &[0.0]).unwrap();
     assert_eq!(skipped.skipped.len(), 3);
     assert!(

@@ -135,8 +135,19 @@ const MODEL_CALLS: &[&str] = &[
 
 /// Floating-point mathematics beyond formatting.
 const MATH_CALLS: &[&str] = &[
-    ".sqrt(", ".powi(", ".powf(", ".sin(", ".cos(", ".tan(", ".exp(", ".ln(", ".atan2(",
-    ".hypot(", ".sin_cos(", "f64::consts", "FRAC_PI",
+    ".sqrt(",
+    ".powi(",
+    ".powf(",
+    ".sin(",
+    ".cos(",
+    ".tan(",
+    ".exp(",
+    ".ln(",
+    ".atan2(",
+    ".hypot(",
+    ".sin_cos(",
+    "f64::consts",
+    "FRAC_PI",
 ];
 
 /// xtask files that may do arithmetic of their own: the plots (axis ranges, colour scales) and the
@@ -237,7 +248,10 @@ fn every_path_cited_in_docs_and_rustdoc_exists() {
             );
         }
         for path in cited_paths(&text) {
-            assert!(root.join(&path).exists(), "{shown} cites {path}, which does not exist");
+            assert!(
+                root.join(&path).exists(),
+                "{shown} cites {path}, which does not exist"
+            );
             checked += 1;
         }
         // relative markdown links
@@ -257,18 +271,26 @@ fn every_path_cited_in_docs_and_rustdoc_exists() {
             }
         }
     }
-    assert!(checked > 50, "only {checked} citations found: is the scanner broken?");
+    assert!(
+        checked > 50,
+        "only {checked} citations found: is the scanner broken?"
+    );
 }
 
 #[test]
 fn the_citation_scanner_finds_paths_and_skips_urls() {
     // built with concat! so that this file does not cite the made-up paths itself
     let text = concat!(
-        "see docs/model.md, and `crates/", "aero-data/x.csv`. Not https://x.org/docs/a.md nor ",
+        "see docs/model.md, and `crates/",
+        "aero-data/x.csv`. Not https://x.org/docs/a.md nor ",
         "mydocs/a.md; a folder crates/vortex2d/."
     );
     assert_eq!(
         cited_paths(text),
-        vec!["docs/model.md", concat!("crates/", "aero-data/x.csv"), "crates/vortex2d"]
+        vec![
+            "docs/model.md",
+            concat!("crates/", "aero-data/x.csv"),
+            "crates/vortex2d"
+        ]
     );
 }

@@ -247,16 +247,3 @@ pub enum AeroError {
 
 /// Shorthand for results of this crate.
 pub type Result<T, E = AeroError> = std::result::Result<T, E>;
-
-/// Check that `value` is finite and strictly positive.
-pub(crate) fn require_positive(name: &'static str, value: f64) -> Result<f64> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(AeroError::InvalidParameter {
-            name,
-            value,
-            requirement: "finite and > 0",
-        })
-    }
-}

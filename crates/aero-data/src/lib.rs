@@ -11,8 +11,9 @@
 //!   analytic first and second derivatives and a residual report.
 //! * [`AeroCoefficients`]: the interface the cable models consume; [`FittedCoefficients`] and
 //!   [`AnalyticCoefficients`] implement it.
-//! * [`EquilibriumAngle`]: phi0(U) from a table, a constant, or the frictionless equilibrium
-//!   m_r g cos(phi0) + rho_a D U^2 C_m(phi0) = 0.
+//! * [`EquilibriumAngle`]: phi0(U) from a table or a constant (the frictionless equilibrium of a
+//!   cable, m_r g cos(phi0) + rho_a D U^2 C_m(phi0) = 0, is `cable_linear::equilibrium`: this
+//!   crate knows no cable).
 //!
 //! * [`defaults`]: the embedded default set, computed by this project's vortex method (the
 //!   paper's wind-tunnel data are not available).
@@ -47,9 +48,7 @@ pub mod table;
 pub use coefficients::{
     AeroCoefficients, AnalyticCoefficients, CoefficientSample, FittedCoefficients,
 };
-pub use equilibrium::{
-    ConstantPhi0, EquilibriumAngle, FittedPhi0, FrictionlessEquilibrium, RivuletBalance, RootChoice,
-};
+pub use equilibrium::{ConstantPhi0, EquilibriumAngle, FittedPhi0};
 pub use error::{AeroError, Result};
 pub use fit::{Derivatives, FitMethod, FitReport, FittedCurve};
 pub use io::AngleUnit;

@@ -115,8 +115,7 @@ impl SectionModel {
                 requirement: "finite, with finite C_m(phi0)",
             });
         }
-        let static_friction = -params.rivulet_mass * params.gravity * phi0.cos()
-            - params.air_density * params.diameter * wind_speed * wind_speed * moment_coefficient;
+        let static_friction = params.static_friction(wind_speed, phi0, moment_coefficient);
         Ok(Self {
             params,
             wind_speed,

@@ -33,6 +33,7 @@
 
 pub mod analysis;
 pub mod boundary;
+pub mod equilibrium;
 pub mod error;
 pub mod groups;
 pub mod history;
@@ -45,6 +46,7 @@ pub mod sweep;
 
 pub use analysis::{Analysis, StabilityProblem};
 pub use boundary::{StabilityIntervals, stability_boundaries};
+pub use equilibrium::{FrictionlessEquilibrium, RootChoice};
 pub use error::{LinearError, Result};
 pub use groups::DimensionlessGroups;
 pub use history::{Deviation, TimeHistory, linear_history};

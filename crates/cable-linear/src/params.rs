@@ -89,6 +89,43 @@ impl CableParams {
         self.mass + self.rivulet_mass
     }
 
+    /// The rivulet's torque balance without friction, N/m: its weight against the aerodynamic
+    /// torque at phi0 in a wind U,
+    ///
+    /// h(phi0) = m_r g cos(phi0) + rho_a D U^2 C_m(phi0),
+    ///
+    /// with `moment_coefficient` = C_m(phi0). It vanishes at the frictionless equilibrium
+    /// ([`crate::equilibrium::FrictionlessEquilibrium`]); otherwise the static friction of
+    /// eq. (27) holds the rivulet there: F_0 = -h ([`Self::static_friction`]).
+    pub fn rivulet_torque_balance(
+        &self,
+        wind_speed: f64,
+        phi0: f64,
+        moment_coefficient: f64,
+    ) -> f64 {
+        self.rivulet_mass * self.gravity * phi0.cos()
+            + self.air_density * self.diameter * wind_speed * wind_speed * moment_coefficient
+    }
+
+    /// d h / d phi0 = -m_r g sin(phi0) + rho_a D U^2 C_m'(phi0), N/m per radian, with
+    /// `moment_slope` = C_m'(phi0) per radian: positive where the rivulet is statically stable
+    /// (a positive rivulet stiffness `G_k[3,3]` of eq. 34).
+    pub fn rivulet_torque_balance_slope(
+        &self,
+        wind_speed: f64,
+        phi0: f64,
+        moment_slope: f64,
+    ) -> f64 {
+        -self.rivulet_mass * self.gravity * phi0.sin()
+            + self.air_density * self.diameter * wind_speed * wind_speed * moment_slope
+    }
+
+    /// F_0 of eq. (27), N/m: the static friction that makes phi0 an equilibrium,
+    /// F_0 = -m_r g cos(phi0) - rho_a D U^2 C_m(phi0).
+    pub fn static_friction(&self, wind_speed: f64, phi0: f64, moment_coefficient: f64) -> f64 {
+        -self.rivulet_torque_balance(wind_speed, phi0, moment_coefficient)
+    }
+
     /// Check every parameter: positive masses, stiffness, diameter, density, gravity and
     /// frequency ratio; non-negative damping; finite everything.
     ///

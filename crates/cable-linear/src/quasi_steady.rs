@@ -120,8 +120,7 @@ impl<'a> QuasiSteadyModel<'a> {
         let groups = DimensionlessGroups::new(&params, &operating_point);
         let u = operating_point.wind_speed;
         let cm0 = coefficients.sample(operating_point.phi0)?.moment.value;
-        let static_friction = -params.rivulet_mass * params.gravity * operating_point.phi0.cos()
-            - params.air_density * params.diameter * u * u * cm0;
+        let static_friction = params.static_friction(u, operating_point.phi0, cm0);
         Ok(Self {
             params,
             operating_point,

@@ -2,10 +2,10 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use aero_data::roots::RootScanParams;
-use aero_data::{AnalyticCoefficients, ConstantPhi0, FrictionlessEquilibrium, RivuletBalance};
+use aero_data::{AnalyticCoefficients, ConstantPhi0};
 use cable_linear::{
-    CableParams, Deviation, LinearError, OperatingPoint, StabilityProblem, linear_history,
-    stability_boundaries, sweep_speed_angle, sweep_speed_radius,
+    CableParams, Deviation, FrictionlessEquilibrium, LinearError, OperatingPoint, StabilityProblem,
+    linear_history, stability_boundaries, sweep_speed_angle, sweep_speed_radius,
 };
 use nalgebra::Vector6;
 
@@ -98,8 +98,7 @@ fn sweeps_match_pointwise_analysis() {
 fn boundaries_are_zeros_of_the_stability_index() {
     let c = AnalyticCoefficients::test_set();
     let problem = StabilityProblem::new(CableParams::light(), &c);
-    let rule =
-        FrictionlessEquilibrium::new(c.clone(), RivuletBalance::default(), (0.2, 1.5)).unwrap();
+    let rule = FrictionlessEquilibrium::new(c.clone(), CableParams::light(), (0.2, 1.5)).unwrap();
     let scan = RootScanParams {
         samples: 60,
         ..RootScanParams::default()

@@ -12,10 +12,9 @@
 use std::sync::Arc;
 
 use aero_data::{
-    AeroCoefficients, CoefficientTable, EquilibriumAngle, FitMethod, FittedCoefficients,
-    FrictionlessEquilibrium, Phi0Table, RivuletBalance, RootChoice,
+    AeroCoefficients, CoefficientTable, EquilibriumAngle, FitMethod, FittedCoefficients, Phi0Table,
 };
-use cable_linear::CableParams;
+use cable_linear::{CableParams, FrictionlessEquilibrium, RootChoice};
 use vortex2d::{RivuletMap, UpperSeparation, VortexParams};
 
 use crate::error::{Result, require};
@@ -289,20 +288,6 @@ impl Scenario {
     pub fn plain_body(&self) -> Result<RivuletMap> {
         Ok(RivuletMap::new(self.cable.radius(), 0.0, 0.0)?)
     }
-
-    /// The constants of the rivulet torque balance, from the cable.
-    pub fn rivulet_balance(&self) -> RivuletBalance {
-        balance_of(&self.cable)
-    }
-}
-
-fn balance_of(cable: &CableParams) -> RivuletBalance {
-    RivuletBalance {
-        rivulet_mass: cable.rivulet_mass,
-        air_density: cable.air_density,
-        diameter: cable.diameter,
-        gravity: cable.gravity,
-    }
 }
 
 fn phi0_rule(
@@ -316,12 +301,8 @@ fn phi0_rule(
             let (lo, hi) = coefficients.fitted.alpha_range();
             let bracket = (lo.max(0.0), hi.min(std::f64::consts::PI));
             Arc::new(
-                FrictionlessEquilibrium::new(
-                    coefficients.fitted.clone(),
-                    balance_of(cable),
-                    bracket,
-                )?
-                .with_choice(RootChoice::StaticallyStable),
+                FrictionlessEquilibrium::new(coefficients.fitted.clone(), *cable, bracket)?
+                    .with_choice(RootChoice::StaticallyStable),
             )
         }
     })

@@ -41,7 +41,7 @@ pub mod statistics;
 pub mod surface;
 
 pub use error::{Result, VortexError};
-pub use map::RivuletMap;
+pub use map::{RivuletAngle, RivuletMap};
 pub use output::{CirculationBudget, StepBudget, StepLoads, StepOutput};
 pub use params::{NewbornStep, VortexParams};
 pub use separation::{Separation, UpperSeparation};

@@ -15,6 +15,28 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, VortexError, positive};
 
+/// The rivulet's angle in the paper's convention: phi, clockwise from the upwind direction
+/// (phi = 0 at the front stagnation point of a wind along +x, 90 degrees at the top).
+///
+/// The complex plane of the vortex method measures angles counter-clockwise from +x; the
+/// conversions between the two live here and nowhere else.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RivuletAngle(pub f64);
+
+impl RivuletAngle {
+    /// The polar angle of the rivulet's direction in the complex plane, pi - phi (radians).
+    pub fn polar(self) -> f64 {
+        std::f64::consts::PI - self.0
+    }
+
+    /// The rivulet angle relative to a wind `wind` (its complex velocity, any direction):
+    /// clockwise from that wind's upwind direction, wrapped to (-pi, pi].
+    pub fn relative_to(self, wind: Complex64) -> f64 {
+        let upwind = wind.arg() + std::f64::consts::PI;
+        crate::separation::wrap(upwind - self.polar())
+    }
+}
+
 /// The map f of eq. (41).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RivuletMap {
@@ -87,7 +109,7 @@ impl RivuletMap {
                 return Err(invalid("a zero of f'", zero));
             }
         }
-        let direction = Complex64::from_polar(1.0, std::f64::consts::PI - rivulet_angle);
+        let direction = Complex64::from_polar(1.0, RivuletAngle(rivulet_angle).polar());
         Ok(Self {
             radius,
             relative_height,

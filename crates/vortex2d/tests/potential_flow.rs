@@ -162,3 +162,24 @@ fn thwaites_separates_at_103_1_degrees_in_potential_flow() {
     };
     assert!(error(90) > error(360) && error(360) > error(1440));
 }
+
+#[test]
+fn rivulet_angle_conventions_agree_with_the_map() {
+    use vortex2d::RivuletAngle;
+    let r = 0.09;
+    for phi_deg in [0.0f64, 30.0, 90.0, 150.0] {
+        let phi = phi_deg.to_radians();
+        // the bump of the map points along the polar angle pi - phi
+        let map = RivuletMap::new(r, 0.2, phi).unwrap();
+        let polar = RivuletAngle(phi).polar();
+        assert!((map.pole().arg() - vortex2d::separation::wrap(polar)).abs() < 1e-12);
+        // in a wind along +x the relative angle is phi itself
+        let along_x = RivuletAngle(phi).relative_to(Complex64::new(10.0, 0.0));
+        assert!((along_x - phi).abs() < 1e-12, "{phi_deg}: {along_x}");
+        // a wind turned by +beta (counter-clockwise) moves its upwind side the same way, so the
+        // rivulet's clockwise angle from it grows by beta
+        let beta = 0.1;
+        let turned = RivuletAngle(phi).relative_to(Complex64::from_polar(10.0, beta));
+        assert!((turned - vortex2d::separation::wrap(phi + beta)).abs() < 1e-12);
+    }
+}

@@ -27,18 +27,16 @@
 
 mod sheets;
 
-use std::f64::consts::PI;
-
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, VortexError, positive};
 use crate::kernel::{Kernel, VortexSet};
 use crate::loads::{ContourIntegrals, contour_integrals, contour_integrals_with, impulse};
-use crate::map::RivuletMap;
+use crate::map::{RivuletAngle, RivuletMap};
 use crate::output::{CirculationBudget, StepBudget, StepLoads, StepOutput};
 use crate::params::{NewbornStep, VortexParams};
-use crate::separation::{Separation, separation_points, wrap};
+use crate::separation::{Separation, separation_points};
 use crate::surface::{Quadrature, SurfaceFlow};
 
 /// The side of the body a vortex was shed from.
@@ -314,8 +312,7 @@ impl VortexSimulation {
             incident: wind,
             vortices: &start,
         };
-        let upwind = wind.arg() + PI;
-        let rivulet = wrap(upwind - (PI - self.map.rivulet_angle()));
+        let rivulet = RivuletAngle(self.map.rivulet_angle()).relative_to(wind);
         let (separation, separation_fallback) = if self.params.shedding {
             self.find_separation(&flow, rivulet)?
         } else {

@@ -1,11 +1,9 @@
-//! The frictionless equilibrium m_r g cos(phi0) + rho_a D U^2 C_m(phi0) = 0.
+//! The frictionless equilibrium m_r g cos(phi0) + rho_a D U^2 C_m(phi0) = 0 of a cable's rivulet.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use aero_data::fit::FourierSeries;
-use aero_data::{
-    AeroError, AnalyticCoefficients, EquilibriumAngle, FrictionlessEquilibrium, Provenance,
-    RivuletBalance, RootChoice,
-};
+use aero_data::{AeroError, AnalyticCoefficients, EquilibriumAngle, Provenance};
+use cable_linear::{CableParams, FrictionlessEquilibrium, LinearError, RootChoice};
 
 /// C_m = c sin(alpha): the balance m_r g cos(phi) + rho D U^2 c sin(phi) = 0 has the closed-form
 /// root tan(phi0) = -m_r g / (rho D U^2 c).
@@ -21,7 +19,7 @@ fn sine_moment(c: f64) -> AnalyticCoefficients {
 
 #[test]
 fn root_matches_the_closed_form() {
-    let balance = RivuletBalance::default();
+    let balance = CableParams::light();
     let c = -0.2;
     let solver = FrictionlessEquilibrium::new(sine_moment(c), balance, (0.0, 3.0)).unwrap();
     for u in [8.0, 10.5, 14.0] {
@@ -36,7 +34,7 @@ fn root_matches_the_closed_form() {
 
 #[test]
 fn no_root_and_several_roots_are_errors() {
-    let balance = RivuletBalance::default();
+    let balance = CableParams::light();
     // positive c: the root lies in the second quadrant, none in (0.1, 1.5)
     let solver = FrictionlessEquilibrium::new(sine_moment(0.2), balance, (0.1, 1.5)).unwrap();
     assert!(matches!(solver.phi0(10.0), Err(AeroError::NoRoot { .. })));
@@ -60,7 +58,7 @@ fn no_root_and_several_roots_are_errors() {
 fn slope_of_the_balance_matches_finite_differences() {
     let solver = FrictionlessEquilibrium::new(
         AnalyticCoefficients::test_set(),
-        RivuletBalance::default(),
+        CableParams::light(),
         (0.0, 3.0),
     )
     .unwrap();
@@ -79,20 +77,19 @@ fn slope_of_the_balance_matches_finite_differences() {
 
 #[test]
 fn bad_constants_are_rejected() {
-    let bad = RivuletBalance {
+    let bad = CableParams {
         rivulet_mass: -1.0,
-        ..RivuletBalance::default()
+        ..CableParams::light()
     };
     assert!(matches!(
         FrictionlessEquilibrium::new(sine_moment(0.2), bad, (0.0, 1.0)),
-        Err(AeroError::InvalidParameter {
-            name: "rivulet_mass",
+        Err(LinearError::InvalidParameter {
+            name: "m_r (rivulet_mass)",
             ..
         })
     ));
     assert!(
-        FrictionlessEquilibrium::new(sine_moment(0.2), RivuletBalance::default(), (1.0, 0.0))
-            .is_err()
+        FrictionlessEquilibrium::new(sine_moment(0.2), CableParams::light(), (1.0, 0.0)).is_err()
     );
 }
 
@@ -100,7 +97,7 @@ fn bad_constants_are_rejected() {
 fn test_set_has_an_equilibrium_near_fifty_degrees_at_ten_and_a_half_metres_per_second() {
     let solver = FrictionlessEquilibrium::new(
         AnalyticCoefficients::test_set(),
-        RivuletBalance::default(),
+        CableParams::light(),
         (20f64.to_radians(), 90f64.to_radians()),
     )
     .unwrap();
