@@ -42,6 +42,12 @@ pub trait ForceModel {
     /// Whatever the model cannot evaluate (a coefficient outside its data, a flow failure).
     fn loads(&mut self, time: f64, state: &CableState) -> Result<AeroLoads>;
 
+    /// The time step (s) the model's own state advances by, if it has one (a flow): the
+    /// structure must then step with it, and [`crate::run`] refuses any other step.
+    fn own_time_step(&self) -> Option<f64> {
+        None
+    }
+
     /// Advance the model's own state over [time, time + dt] from `state` (staggered models only).
     ///
     /// # Errors
@@ -126,6 +132,9 @@ impl VortexForces {
 impl ForceModel for VortexForces {
     fn coupling(&self) -> Coupling {
         Coupling::Staggered
+    }
+    fn own_time_step(&self) -> Option<f64> {
+        Some(self.time_step())
     }
     fn loads(&mut self, _time: f64, _state: &CableState) -> Result<AeroLoads> {
         Ok(self.last)

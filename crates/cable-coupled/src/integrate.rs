@@ -119,10 +119,26 @@ pub struct RunParams {
     pub adhesion: f64,
 }
 
+impl RunParams {
+    /// Settings for driving the structure with `forces` for `duration` s, recording every step,
+    /// with unlimited adhesion: the step is the force model's own (a flow's) when it has one,
+    /// else `fallback_step`.
+    pub fn following(forces: &dyn ForceModel, duration: f64, fallback_step: f64) -> Self {
+        Self {
+            duration,
+            step: forces.own_time_step().unwrap_or(fallback_step),
+            record_every: 1,
+            adhesion: f64::INFINITY,
+        }
+    }
+}
+
 /// Integrate from `initial` and record; `progress` is called with the fraction done.
 ///
 /// # Errors
-/// [`CoupledError::InvalidParameter`] for a bad duration or step; the errors of [`step`].
+/// [`CoupledError::InvalidParameter`] for a bad duration or step, or a step other than the
+/// force model's own ([`ForceModel::own_time_step`]: the structure and the flow cannot drift
+/// apart); the errors of [`step`].
 pub fn run(
     model: &SectionModel,
     forces: &mut dyn ForceModel,
@@ -140,6 +156,15 @@ pub fn run(
     }
     if !(settings.duration.is_finite() && settings.duration > 0.0) {
         return Err(invalid("duration", settings.duration));
+    }
+    if let Some(own) = forces.own_time_step()
+        && (settings.step - own).abs() > 1e-12 * own
+    {
+        return Err(CoupledError::InvalidParameter {
+            name: "step",
+            value: settings.step,
+            requirement: "equal to the force model's own time step (the flow's Delta T)",
+        });
     }
     let steps = (settings.duration / settings.step).round() as usize;
     let every = settings.record_every.max(1);

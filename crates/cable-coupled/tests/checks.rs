@@ -4,8 +4,8 @@
 
 use aero_data::{AeroCoefficients, AnalyticCoefficients};
 use cable_coupled::{
-    AeroLoads, CableState, ForceModel, NoWind, QuasiSteady, RunParams, SectionModel, Stop,
-    VortexForces, run, step,
+    AeroLoads, CableState, CoupledError, ForceModel, NoWind, QuasiSteady, RunParams, SectionModel,
+    Stop, VortexForces, run, step,
 };
 use cable_linear::{
     CableParams, Deviation, LinearSystem, OperatingPoint, StabilityProblem, linear_history,
@@ -267,4 +267,29 @@ fn vortex_forces_on_a_fixed_cable_are_the_fixed_cylinder_loads() {
         assert_eq!(loads.force_x.to_bits(), expected.force.re.to_bits());
         assert_eq!(loads.moment.to_bits(), expected.torque.to_bits());
     }
+}
+
+#[test]
+fn a_vortex_driven_run_refuses_a_step_other_than_the_flows() {
+    let map = vortex2d::RivuletMap::new(0.09, 0.2, 0.7).unwrap();
+    let sim = vortex2d::VortexSimulation::new(vortex2d::VortexParams::default(), map, 1.293, 10.5)
+        .unwrap();
+    let mut forces = VortexForces::new(sim, 10.5);
+    let model = SectionModel::new(CableParams::light(), 10.5, 0.7, 0.0).unwrap();
+    let start = CableState {
+        phi: 0.7,
+        ..CableState::default()
+    };
+    let dt = forces.time_step();
+    let drifted = settings(10.0 * dt, 1.01 * dt);
+    let err = run(&model, &mut forces, start, drifted, |_| {}).unwrap_err();
+    assert!(
+        matches!(err, CoupledError::InvalidParameter { name: "step", .. }),
+        "{err:?}"
+    );
+    // the settings that follow the flow run
+    let following = RunParams::following(&forces, 5.0 * dt, 1.0);
+    assert_eq!(following.step.to_bits(), dt.to_bits());
+    let t = run(&model, &mut forces, start, following, |_| {}).unwrap();
+    assert_eq!(t.samples.len(), 6);
 }

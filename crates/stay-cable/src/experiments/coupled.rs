@@ -158,14 +158,8 @@ pub fn vortex_coupled_run(
     let simulation =
         VortexSimulation::new(params, map, scenario.cable().air_density, setup.wind_speed)?;
     let mut forces = VortexForces::new(simulation, setup.wind_speed);
-    let step = forces.time_step();
-    Ok(run(
-        &setup.model,
-        &mut forces,
-        start,
-        settings(duration, step),
-        progress,
-    )?)
+    let settings = RunParams::following(&forces, duration, forces.time_step());
+    Ok(run(&setup.model, &mut forces, start, settings, progress)?)
 }
 
 /// The quasi-steady run (R_c = 0) from `start` for `duration` s in steps of `step` s.

@@ -11,7 +11,7 @@
 
 use num_complex::Complex64;
 
-use super::direct::Sources;
+use super::sources::Sources;
 
 /// A reproducible stream of uniform numbers in [0, 1) (Knuth's MMIX LCG, top 53 bits).
 #[derive(Debug, Clone)]

@@ -29,6 +29,7 @@ pub mod direct;
 pub mod fmm;
 #[cfg(target_arch = "x86_64")]
 mod simd;
+pub mod sources;
 
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};

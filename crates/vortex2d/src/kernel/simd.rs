@@ -23,7 +23,7 @@ use std::arch::x86_64::{
     _mm512_reduce_add_pd, _mm512_set1_pd, _mm512_setzero_pd, _mm512_sub_pd,
 };
 
-use super::direct::{CoreModel, Kernel, SourceSlices};
+use super::sources::{CoreModel, Kernel, SourceSlices};
 
 /// True when the AVX-512F path can run on this CPU.
 pub fn has_avx512() -> bool {

@@ -32,8 +32,10 @@
 //! assert!(max_relative_error(&fast, &exact) < 1e-6);
 //! ```
 
-pub mod expansion;
-pub mod tree;
+pub(crate) mod expansion;
+#[cfg(test)]
+mod tests;
+pub(crate) mod tree;
 
 use num_complex::Complex64;
 use rayon::prelude::*;
