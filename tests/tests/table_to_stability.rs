@@ -63,19 +63,20 @@ fn sweep_with_frictionless_equilibrium_from_a_fitted_table() {
     let speeds = [9.0, 10.5, 12.0];
     let map = sweep_speed_radius(&problem, &rule, &speeds, &[0.0, 0.01]).unwrap();
     // with this test set the rivulet mode is destabilised by R_c (delta near 1)
-    assert!(map.at(1, 0).stability_index < 0.0);
-    assert!(map.at(1, 1).stability_index > 0.0 && map.at(1, 1).mode_character > 0.9);
+    assert!(map.at(1, 0).is_stable());
+    let r = map.at(1, 1).result.unwrap();
+    assert!(r.stability_index > 0.0 && r.mode_character > 0.9);
     // a constant angle outside the table is an error, not an extrapolation
     let outside = ConstantPhi0(2.5);
     assert!(sweep_speed_radius(&problem, &outside, &speeds, &[0.0]).is_err());
-    // speeds where the rivulet has no equilibrium are skipped, their points NaN
+    // speeds where the rivulet has no equilibrium are skipped, their points without a result
     let nowhere = FrictionlessEquilibrium::new(&fitted, CableParams::light(), (1.7, 1.9)).unwrap();
     let skipped = sweep_speed_radius(&problem, &nowhere, &speeds, &[0.0]).unwrap();
     assert_eq!(skipped.skipped.len(), 3);
     assert!(
-        skipped.skipped[0].1.contains("no root"),
+        skipped.skipped[0].reason.contains("no root"),
         "{}",
-        skipped.skipped[0].1
+        skipped.skipped[0].reason
     );
-    assert!(skipped.points.iter().all(|p| p.stability_index.is_nan()));
+    assert!(skipped.points.iter().all(|p| p.result.is_none()));
 }

@@ -54,4 +54,6 @@ pub use matrices::LinearSystem;
 pub use modal::ModalAnalysis;
 pub use params::{CableParams, OperatingPoint};
 pub use quasi_steady::QuasiSteadyModel;
-pub use sweep::{StabilityMap, SweepPoint, sweep_speed_angle, sweep_speed_radius};
+pub use sweep::{
+    NoEquilibrium, PointResult, StabilityMap, SweepPoint, sweep_speed_angle, sweep_speed_radius,
+};

@@ -13,15 +13,54 @@ use crate::analysis::StabilityProblem;
 use crate::error::{LinearError, Result};
 use crate::params::OperatingPoint;
 
-/// One point of a sweep.
+/// What the analysis gave at one grid point.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct SweepPoint {
-    /// U, R_c, phi0 of the point.
-    pub operating_point: OperatingPoint,
+pub struct PointResult {
+    /// phi0 of the point, radians.
+    pub phi0: f64,
     /// Lambda, dimensionless time.
     pub stability_index: f64,
     /// delta.
     pub mode_character: f64,
+}
+
+/// One point of a sweep: where it is and, if the rivulet has an equilibrium there, what the
+/// analysis gave.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SweepPoint {
+    /// U, m/s.
+    pub wind_speed: f64,
+    /// R_c, m.
+    pub characteristic_radius: f64,
+    /// The analysis, or `None` where the equilibrium rule gave no phi0 (the reason is in
+    /// [`StabilityMap::skipped`]).
+    pub result: Option<PointResult>,
+}
+
+impl SweepPoint {
+    /// Lambda, if analysed.
+    pub fn stability_index(&self) -> Option<f64> {
+        self.result.map(|r| r.stability_index)
+    }
+
+    /// Analysed and Lambda > 0.
+    pub fn is_unstable(&self) -> bool {
+        self.result.is_some_and(|r| r.stability_index > 0.0)
+    }
+
+    /// Analysed and Lambda < 0.
+    pub fn is_stable(&self) -> bool {
+        self.result.is_some_and(|r| r.stability_index < 0.0)
+    }
+}
+
+/// A speed at which the equilibrium rule gave no phi0, and its message.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct NoEquilibrium {
+    /// U, m/s.
+    pub wind_speed: f64,
+    /// Why (no root, several roots, outside the rule's range).
+    pub reason: String,
 }
 
 /// A sweep over a rectangular grid, row-major: `points[i * second.len() + j]` is at
@@ -34,9 +73,8 @@ pub struct StabilityMap {
     pub second: Vec<f64>,
     /// The grid points.
     pub points: Vec<SweepPoint>,
-    /// Speeds at which the equilibrium rule gave no angle, with its message; their points hold
-    /// NaN for phi0, Lambda and delta.
-    pub skipped: Vec<(f64, String)>,
+    /// Speeds at which the equilibrium rule gave no angle; their points have no result.
+    pub skipped: Vec<NoEquilibrium>,
 }
 
 impl StabilityMap {
@@ -83,8 +121,8 @@ fn sweep(
 /// Lambda and delta over (U, R_c), phi0 = `rule`(U) (Figs 5-7, 14-15).
 ///
 /// Speeds where `rule` has no equilibrium (no root, several roots, out of its range) are listed
-/// in [`StabilityMap::skipped`] and their points hold NaN, so a map can show where a rivulet
-/// cannot rest at all.
+/// in [`StabilityMap::skipped`] and their points have no result, so a map can show where a
+/// rivulet cannot rest at all.
 ///
 /// # Errors
 /// [`LinearError::InvalidGrid`] for empty or non-finite axes; otherwise the first error of any
@@ -104,32 +142,25 @@ pub fn sweep_speed_radius(
     let mut map = sweep(speeds, radii, |i, j| {
         let (wind_speed, characteristic_radius) = (speeds[i], radii[j]);
         match &phi0[i] {
-            Ok(phi0) => {
-                let phi0 = *phi0;
-                point(
-                    problem,
-                    OperatingPoint {
-                        wind_speed,
-                        characteristic_radius,
-                        phi0,
-                    },
-                )
-            }
-            Err(_) => Ok(SweepPoint {
-                operating_point: OperatingPoint {
+            Ok(phi0) => point(
+                problem,
+                OperatingPoint {
                     wind_speed,
                     characteristic_radius,
-                    phi0: f64::NAN,
+                    phi0: *phi0,
                 },
-                stability_index: f64::NAN,
-                mode_character: f64::NAN,
+            ),
+            Err(_) => Ok(SweepPoint {
+                wind_speed,
+                characteristic_radius,
+                result: None,
             }),
         }
     })?;
     map.skipped = speeds
         .iter()
         .zip(phi0)
-        .filter_map(|(&u, p)| p.err().map(|message| (u, message)))
+        .filter_map(|(&wind_speed, p)| p.err().map(|reason| NoEquilibrium { wind_speed, reason }))
         .collect();
     Ok(map)
 }
@@ -163,8 +194,12 @@ pub fn sweep_speed_angle(
 fn point(problem: &StabilityProblem<'_>, operating_point: OperatingPoint) -> Result<SweepPoint> {
     let analysis = problem.analyse(operating_point)?;
     Ok(SweepPoint {
-        operating_point,
-        stability_index: analysis.stability_index(),
-        mode_character: analysis.mode_character(),
+        wind_speed: operating_point.wind_speed,
+        characteristic_radius: operating_point.characteristic_radius,
+        result: Some(PointResult {
+            phi0: operating_point.phi0,
+            stability_index: analysis.stability_index(),
+            mode_character: analysis.mode_character(),
+        }),
     })
 }

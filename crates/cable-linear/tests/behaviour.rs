@@ -74,8 +74,10 @@ fn sweeps_match_pointwise_analysis() {
         for (j, &rc) in radii.iter().enumerate() {
             let a = problem.analyse_with(&rule, u, rc).unwrap();
             let p = map.at(i, j);
-            assert_eq!(p.stability_index.to_bits(), a.stability_index().to_bits());
-            assert!((p.operating_point.characteristic_radius - rc).abs() < 1e-15);
+            let lambda = p.stability_index().unwrap();
+            assert_eq!(lambda.to_bits(), a.stability_index().to_bits());
+            assert!((p.characteristic_radius - rc).abs() < 1e-15);
+            assert!((p.wind_speed - u).abs() < 1e-15);
         }
     }
     let angles = [0.6, 0.9, 1.2];
@@ -87,7 +89,9 @@ fn sweeps_match_pointwise_analysis() {
             phi0: 1.2,
         })
         .unwrap();
-    assert!((map.at(2, 2).mode_character - a.mode_character()).abs() < 1e-15);
+    let r = map.at(2, 2).result.unwrap();
+    assert!((r.mode_character - a.mode_character()).abs() < 1e-15);
+    assert!((r.phi0 - 1.2).abs() < 1e-15);
     assert!(matches!(
         sweep_speed_angle(&problem, 0.0, &[], &angles),
         Err(LinearError::InvalidGrid { axis: "U", .. })

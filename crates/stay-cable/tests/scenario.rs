@@ -163,7 +163,8 @@ fn the_speed_radius_study_is_consistent_with_its_map() {
         for (i, &u) in speeds.iter().enumerate() {
             let p = study.map.at(i, k);
             if stable.iter().any(|(a, c)| u > a + 1e-6 && u < c - 1e-6) {
-                assert!(p.stability_index <= 0.0, "U = {u}: {}", p.stability_index);
+                let lambda = p.stability_index().unwrap();
+                assert!(lambda <= 0.0, "U = {u}: {lambda}");
             }
         }
     }

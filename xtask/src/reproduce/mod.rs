@@ -110,7 +110,8 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
     if args.list {
         #[allow(clippy::print_stdout)] // the command's output
         for figure in figures::FIGURES {
-            println!("{:>4}  {}", figure.id, figure.title);
+            let files: Vec<&str> = figure.csv.iter().map(|c| c.file).collect();
+            println!("{:>5}  {} [{}]", figure.id, figure.title, files.join(", "));
         }
         return Ok(());
     }
@@ -148,9 +149,7 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
         outcome.id = figure.id;
         outcome.title = figure.title;
         if outcome.missing.is_none() {
-            outcome
-                .files
-                .extend(plot::plot_figure(&args.out, figure.id, figure.title)?);
+            outcome.files.extend(plot::plot_figure(&args.out, figure)?);
         }
         outcome.seconds = start.elapsed().as_secs_f64();
         resume::record(&args.out, &key, &outcome)?;

@@ -1,7 +1,7 @@
 //! Plots of the figures' CSV data as SVG and PNG (plotters, with the embedded DejaVu Sans font,
 //! `xtask/assets/DejaVuSans-LICENSE.txt`, so no system fontconfig is needed).
 //!
-//! Each figure's plots are described by [`specs`]: line plots of chosen columns against one
+//! Each figure's plots are described in the figure registry ([`Spec`]): line plots of chosen columns against one
 //! column, or a colour map of one column over two others (the stability maps). Fig. 3 shows the
 //! tabulated averages as points on the fitted curves the linear model uses; the (U, phi0) map
 //! carries the phi0(U) curve in use; Figs 3, 4 and the map say in their titles that the data are
@@ -13,27 +13,32 @@ use std::sync::Once;
 
 use plotters::prelude::*;
 
+use super::figures::Figure;
+use super::figures::schema::CsvSchema;
 use crate::XtaskError;
 
 const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 
-/// One plot of a figure.
+/// One plot of a figure, naming the CSV schema it reads.
 pub enum Spec {
     /// y columns against an x column, one line each.
     Lines {
         /// The CSV file.
-        csv: &'static str,
+        csv: CsvSchema,
         /// The x column.
         x: &'static str,
         /// The y columns.
         ys: &'static [&'static str],
         /// The output stem.
         stem: &'static str,
+        /// Points drawn over the lines (x column, then one column per line), when that file
+        /// exists.
+        overlay: Option<(CsvSchema, &'static [&'static str])>,
     },
     /// A colour map of `z` over (`x`, `y`).
     Map {
         /// The CSV file.
-        csv: &'static str,
+        csv: CsvSchema,
         /// The x column.
         x: &'static str,
         /// The y column.
@@ -42,162 +47,44 @@ pub enum Spec {
         z: &'static str,
         /// The output stem.
         stem: &'static str,
+        /// A curve drawn over the map (x, y columns), when that file exists.
+        overlay: Option<(CsvSchema, &'static [&'static str])>,
     },
 }
 
-/// The linear histories of Figs 8-13: (figure, CSV, displacement plot, angle plot).
-const HISTORIES: [(&str, &str, &str, &str); 6] = [
-    ("8", "fig8_history.csv", "fig8_xy", "fig8_phi"),
-    ("9", "fig9_history.csv", "fig9_xy", "fig9_phi"),
-    ("10", "fig10_history.csv", "fig10_xy", "fig10_phi"),
-    ("11", "fig11_history.csv", "fig11_xy", "fig11_phi"),
-    ("12", "fig12_history.csv", "fig12_xy", "fig12_phi"),
-    ("13", "fig13_history.csv", "fig13_xy", "fig13_phi"),
-];
+/// An overlay: the schema and the columns read from it.
+type Overlay = Option<(CsvSchema, &'static [&'static str])>;
 
-/// The plots of figure `id`.
-pub fn specs(id: &str) -> Vec<Spec> {
-    use Spec::{Lines, Map};
-    let history = |csv, stem| Lines {
-        csv,
-        x: "time_s",
-        ys: &["X_minus_X0_m", "Y_minus_Y0_m"],
-        stem,
-    };
-    let phi = |csv, stem| Lines {
-        csv,
-        x: "time_s",
-        ys: &["phi_minus_phi0_rad"],
-        stem,
-    };
-    let coefficients = |csv, stem| Lines {
-        csv,
-        x: "time_s",
-        ys: &["C_d", "C_l", "C_m"],
-        stem,
-    };
-    let map = |csv, z, stem| Map {
-        csv,
-        x: "U_mps",
-        y: "R_c_m",
-        z,
-        stem,
-    };
-    match id {
-        "3" => vec![Lines {
-            csv: "fig3_fit.csv",
-            x: "alpha_deg",
-            ys: &["C_l", "C_d", "C_m"],
-            stem: "fig3",
-        }],
-        "4" => vec![Lines {
-            csv: "fig4_phi0.csv",
-            x: "U_mps",
-            ys: &["phi0_deg"],
-            stem: "fig4",
-        }],
-        "5" => vec![map("fig5_map.csv", "Lambda", "fig5")],
-        "6" => vec![
-            map("fig6_map.csv", "Lambda", "fig6_lambda"),
-            map("fig6_map.csv", "delta", "fig6_delta"),
-        ],
-        "7" => vec![
-            map("fig7a_map.csv", "delta", "fig7a"),
-            map("fig7b_map.csv", "delta", "fig7b"),
-        ],
-        "14" => vec![map("fig14_map.csv", "Lambda", "fig14")],
-        "15" => vec![
-            map("fig15_map.csv", "Lambda", "fig15_lambda"),
-            map("fig15_map.csv", "delta", "fig15_delta"),
-        ],
-        "8" | "9" | "10" | "11" | "12" | "13" => HISTORIES
-            .iter()
-            .filter(|(figure, ..)| *figure == id)
-            .flat_map(|&(_, csv, xy, angle)| [history(csv, xy), phi(csv, angle)])
-            .collect(),
-        "17" => vec![Lines {
-            csv: "fig17_contour.csv",
-            x: "x_m",
-            ys: &["y_m"],
-            stem: "fig17",
-        }],
-        "18" => vec![Lines {
-            csv: "fig18_history.csv",
-            x: "time_s",
-            ys: &["M1_Nm_per_m", "M2_Nm_per_m"],
-            stem: "fig18",
-        }],
-        "19" => vec![Map {
-            csv: "fig19_heuristic.csv",
-            x: "zeta_T_deg",
-            y: "phi_deg",
-            z: "zeta_minus_deg",
-            stem: "fig19",
-        }],
-        "20" => vec![coefficients("fig20_history.csv", "fig20")],
-        "21" => vec![coefficients("fig21_history.csv", "fig21")],
-        "22" => vec![coefficients("fig22_history.csv", "fig22")],
-        "23" => vec![Lines {
-            csv: "fig23_averages.csv",
-            x: "phi_deg",
-            ys: &["C_l", "C_d", "C_m"],
-            stem: "fig23",
-        }],
-        "24" => vec![
-            Lines {
-                csv: "fig24_histories.csv",
-                x: "time_s",
-                ys: &[
-                    "vortex_Y_minus_Y0_m",
-                    "quasi_Y_minus_Y0_m",
-                    "linear_Y_minus_Y0_m",
-                ],
-                stem: "fig24_all",
-            },
-            Lines {
-                csv: "fig24_histories.csv",
-                x: "time_s",
-                ys: &[
-                    "vortex_X_minus_X0_m",
-                    "vortex_Y_minus_Y0_m",
-                    "quasi_X_minus_X0_m",
-                    "quasi_Y_minus_Y0_m",
-                ],
-                stem: "fig24_nonlinear",
-            },
-            Lines {
-                csv: "fig24_histories.csv",
-                x: "time_s",
-                ys: &["vortex_phi_minus_phi0_rad", "quasi_phi_minus_phi0_rad"],
-                stem: "fig24_phi",
-            },
-            Lines {
-                csv: "fig24_histories.csv",
-                x: "time_s",
-                ys: &["linear_X_minus_X0_m", "linear_Y_minus_Y0_m"],
-                stem: "fig24_linear",
-            },
-        ],
-        "25" => vec![Lines {
-            csv: "fig25_loads.csv",
-            x: "time_s",
-            ys: &["C_x", "C_y", "C_m"],
-            stem: "fig25",
-        }],
-        "plain" => vec![Lines {
-            csv: "plain_history.csv",
-            x: "time_s",
-            ys: &["C_d", "C_l"],
-            stem: "plain",
-        }],
-        "map" => vec![Map {
-            csv: "map_rc0mm.csv",
-            x: "U_mps",
-            y: "phi0_deg",
-            z: "Lambda",
-            stem: "map_rc0mm",
-        }],
-        _ => Vec::new(),
+impl Spec {
+    /// The file it reads, the columns it reads there (x first), and its overlay.
+    pub fn reads(&self) -> (CsvSchema, Vec<&'static str>, Overlay) {
+        match self {
+            Spec::Lines {
+                csv,
+                x,
+                ys,
+                overlay,
+                ..
+            } => (
+                *csv,
+                std::iter::once(*x).chain(ys.iter().copied()).collect(),
+                *overlay,
+            ),
+            Spec::Map {
+                csv,
+                x,
+                y,
+                z,
+                overlay,
+                ..
+            } => (*csv, vec![*x, *y, *z], *overlay),
+        }
+    }
+
+    fn stem(&self) -> &'static str {
+        match self {
+            Spec::Lines { stem, .. } | Spec::Map { stem, .. } => stem,
+        }
     }
 }
 
@@ -218,36 +105,40 @@ fn drawing(e: impl std::fmt::Display) -> String {
     e.to_string()
 }
 
-/// Columns of a CSV written by the figures (numbers only, a header line).
+/// Columns of a CSV written by the figures, read with the `csv` crate: a missing column or a
+/// cell that is not a number (NaN, written for points without a value, is a number) is an error
+/// naming the file, the row and the column.
 fn columns(path: &Path, names: &[&str]) -> Result<Vec<Vec<f64>>, XtaskError> {
-    let text = std::fs::read_to_string(path).map_err(|source| XtaskError::Read {
+    let incomplete = |missing: String| XtaskError::Incomplete {
         path: path.to_owned(),
-        source,
-    })?;
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
+        missing,
+    };
+    let mut reader = csv::Reader::from_path(path).map_err(|e| incomplete(e.to_string()))?;
+    let header = reader
+        .headers()
+        .map_err(|e| incomplete(e.to_string()))?
+        .clone();
     let index: Vec<usize> = names
         .iter()
         .map(|n| {
             header
                 .iter()
-                .position(|h| h == n)
-                .ok_or_else(|| XtaskError::Incomplete {
-                    path: path.to_owned(),
-                    missing: format!("no column {n}"),
-                })
+                .position(|h| h == *n)
+                .ok_or_else(|| incomplete(format!("no column {n}")))
         })
         .collect::<Result<_, _>>()?;
     let mut out = vec![Vec::new(); names.len()];
-    for line in lines {
-        let cells: Vec<&str> = line.split(',').collect();
-        for (column, &i) in out.iter_mut().zip(&index) {
-            column.push(
-                cells
-                    .get(i)
-                    .and_then(|c| c.parse().ok())
-                    .unwrap_or(f64::NAN),
-            );
+    for (row, record) in reader.records().enumerate() {
+        let record = record.map_err(|e| incomplete(e.to_string()))?;
+        for ((column, &i), name) in out.iter_mut().zip(&index).zip(names) {
+            let cell = record.get(i).unwrap_or("");
+            let value = cell.parse().map_err(|_| {
+                incomplete(format!(
+                    "row {} column {name}: {cell:?} is not a number",
+                    row + 2
+                ))
+            })?;
+            column.push(value);
         }
     }
     Ok(out)
@@ -421,51 +312,40 @@ where
     root.present().map_err(drawing)
 }
 
-/// Draw every plot of figure `id` from its CSVs in `out`; returns the files written.
-pub fn plot_figure(out: &Path, id: &str, title: &str) -> Result<Vec<String>, XtaskError> {
+/// Draw every plot of `figure` from its CSVs in `out`; returns the files written. A plotted
+/// file that is missing is an error; an overlay whose file is missing (the phi0 curve when Fig. 4
+/// was not run) is left out.
+pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, XtaskError> {
     static FONT_ONCE: Once = Once::new();
     FONT_ONCE.call_once(|| {
         let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
     });
+    let (id, title) = (figure.id, figure.title);
     let mut files = Vec::new();
-    for spec in specs(id) {
-        let (csv, names, stem): (&str, Vec<&str>, &str) = match &spec {
-            Spec::Lines { csv, x, ys, stem } => (
-                csv,
-                std::iter::once(*x).chain(ys.iter().copied()).collect(),
-                stem,
-            ),
-            Spec::Map { csv, x, y, z, stem } => (csv, vec![*x, *y, *z], stem),
-        };
-        let path = out.join(csv);
-        if !path.exists() {
-            continue;
-        }
-        let data = columns(&path, &names)?;
-        let overlay = match stem {
-            "fig3" => Some(("fig3_data.csv", vec!["alpha_deg", "C_l", "C_d", "C_m"])),
-            "map_rc0mm" => Some(("fig4_phi0.csv", vec!["U_mps", "phi0_deg"])),
-            _ => None,
-        }
-        .filter(|(file, _)| out.join(file).exists())
-        .map(|(file, names)| columns(&out.join(file), &names))
-        .transpose()?;
+    for spec in figure.plots {
+        let (csv, names, overlay) = spec.reads();
+        let data = columns(&out.join(csv.file), &names)?;
+        let overlay = overlay
+            .filter(|(o, _)| out.join(o.file).exists())
+            .map(|(o, names)| columns(&out.join(o.file), names))
+            .transpose()?;
         let caption = match id {
             "3" | "4" | "map" => {
                 format!("Fig. {id}: {title} [our data, not the paper's]")
             }
             _ => format!("Fig. {id}: {title}"),
         };
+        let stem = spec.stem();
         let svg_name = format!("{stem}.svg");
         let svg_tmp = out.join(format!(".{svg_name}.tmp"));
         let svg = SVGBackend::new(&svg_tmp, (900, 560)).into_drawing_area();
-        let drawn = draw(&svg, &spec, &data, overlay.as_deref(), &caption);
+        let drawn = draw(&svg, spec, &data, overlay.as_deref(), &caption);
         drop(svg);
         publish(drawn, &svg_tmp, &out.join(&svg_name))?;
         let png_name = format!("{stem}.png");
         let png_tmp = out.join(format!(".{stem}.tmp.png"));
         let png = BitMapBackend::new(&png_tmp, (900, 560)).into_drawing_area();
-        let drawn = draw(&png, &spec, &data, overlay.as_deref(), &caption);
+        let drawn = draw(&png, spec, &data, overlay.as_deref(), &caption);
         drop(png);
         publish(drawn, &png_tmp, &out.join(&png_name))?;
         files.push(svg_name);

@@ -98,17 +98,13 @@ impl SpeedRadiusStudy {
         self.map
             .points
             .iter()
-            .filter(|p| !p.stability_index.is_nan())
+            .filter(|p| p.result.is_some())
             .count()
     }
 
     /// Analysed points with Lambda > 0.
     pub fn unstable_points(&self) -> usize {
-        self.map
-            .points
-            .iter()
-            .filter(|p| p.stability_index > 0.0)
-            .count()
+        self.map.points.iter().filter(|p| p.is_unstable()).count()
     }
 
     /// Unstable points whose leading mode is a rivulet mode (delta > 0.9).
@@ -116,7 +112,8 @@ impl SpeedRadiusStudy {
         self.map
             .points
             .iter()
-            .filter(|p| p.stability_index > 0.0 && p.mode_character > RIVULET_MODE_CHARACTER)
+            .filter_map(|p| p.result)
+            .filter(|r| r.stability_index > 0.0 && r.mode_character > RIVULET_MODE_CHARACTER)
             .count()
     }
 
@@ -173,7 +170,7 @@ fn equilibrium_ranges(map: &StabilityMap) -> Vec<(f64, f64)> {
     let mut ranges: Vec<(f64, f64)> = Vec::new();
     let mut open = false;
     for (i, &u) in map.speeds.iter().enumerate() {
-        let valid = !map.at(i, 0).operating_point.phi0.is_nan();
+        let valid = map.at(i, 0).result.is_some();
         if valid && open {
             if let Some(last) = ranges.last_mut() {
                 last.1 = u;
@@ -205,8 +202,9 @@ pub fn narrow_range(scenario: &Scenario, speeds: &[f64], radii: &[f64]) -> Resul
     let map = sweep_speed_radius(&problem, scenario.phi0_rule(), speeds, radii)?;
     let cable_mode_speeds = (0..speeds.len())
         .filter(|&i| {
-            let p = map.at(i, 0);
-            p.stability_index > 0.0 && p.mode_character < RIVULET_MODE_CHARACTER
+            map.at(i, 0).result.is_some_and(|r| {
+                r.stability_index > 0.0 && r.mode_character < RIVULET_MODE_CHARACTER
+            })
         })
         .map(|i| speeds[i])
         .collect();

@@ -17,6 +17,7 @@ use stay_cable::experiments::convergence::{
     StudyCase, StudyLevel, StudyParameter, run_study, startup_study, study_bodies, study_cases,
 };
 
+use super::schema;
 use super::vortex::{SPEED, strouhal_text, with_ci};
 use super::{Table, sidecar};
 use crate::XtaskError;
@@ -33,7 +34,7 @@ fn level(inputs: &Inputs) -> StudyLevel {
     }
 }
 
-const HEADER: &[&str] = &[
+pub(super) const HEADER: &[&str] = &[
     "body",
     "parameter",
     "shedding_rules",
@@ -150,7 +151,7 @@ pub fn convergence(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskEr
     let bodies = study_bodies(scenario);
     let cases = study_cases(scenario, level);
     let runs = run_study(scenario, &cases, SPEED, averaging)?;
-    let mut t = Table::new(HEADER);
+    let mut t = Table::of(&schema::CONVERGENCE);
     for (case, run) in cases.iter().zip(&runs) {
         row(&mut t, bodies[case.body].name, case, run, averaging.average);
     }
@@ -188,7 +189,7 @@ pub fn convergence(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskEr
             with_ci(&r.drag, 3)
         ))
     ));
-    let mut files = vec![t.write(out, "convergence.csv")?];
+    let mut files = vec![t.write(out)?];
     if level != StudyLevel::Standard {
         let (ensemble_file, ensemble_finding) = ensemble(inputs, out, level)?;
         files.push(ensemble_file);
@@ -215,15 +216,7 @@ fn ensemble(
 ) -> Result<(String, String), XtaskError> {
     let (members, dt) = if inputs.quick { (3, 0.2) } else { (8, 0.1) };
     let e = startup_study(&inputs.scenario, members, dt, SPEED, level.averaging())?;
-    let mut t = Table::new(&[
-        "member",
-        "startup_angle_deg",
-        "C_d",
-        "C_d_std_error",
-        "C_d_ci95",
-        "C_l_rms",
-        "C_l_rms_std_error",
-    ]);
+    let mut t = Table::of(&schema::CONVERGENCE_ENSEMBLE);
     for (k, (p, r)) in e.members.iter().zip(&e.runs).enumerate() {
         t.row(&[
             k as f64,
@@ -244,5 +237,5 @@ fn ensemble(
         e.spread_to_error_ratio(),
         100.0 * e.ratio_uncertainty()
     );
-    Ok((t.write(out, "convergence_ensemble.csv")?, finding))
+    Ok((t.write(out)?, finding))
 }

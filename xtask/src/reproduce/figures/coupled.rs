@@ -21,6 +21,7 @@ use stay_cable::grid::stepped;
 use stay_cable::vortex2d::VortexParams;
 use stay_cable::{Deviation, Evidence, Trajectory, VortexConfig};
 
+use super::schema;
 use super::vortex::SPEED;
 use super::{Table, sidecar};
 use crate::XtaskError;
@@ -117,18 +118,7 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         Err(reason) => return Ok(FigureOutcome::not_computed(reason)),
     };
     let (s, vortex) = (&c.setup, &c.vortex);
-    let mut t = Table::new(&[
-        "time_s",
-        "vortex_X_minus_X0_m",
-        "vortex_Y_minus_Y0_m",
-        "vortex_phi_minus_phi0_rad",
-        "quasi_X_minus_X0_m",
-        "quasi_Y_minus_Y0_m",
-        "quasi_phi_minus_phi0_rad",
-        "linear_X_minus_X0_m",
-        "linear_Y_minus_Y0_m",
-        "linear_phi_minus_phi0_rad",
-    ]);
+    let mut t = Table::of(&schema::FIG24_HISTORIES);
     let nan = [f64::NAN; 3];
     for (k, v) in vortex.samples.iter().enumerate() {
         let q = c.quasi.as_ref().ok().and_then(|q| q.samples.get(k));
@@ -137,7 +127,7 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         let [lx, ly, lphi] = c.linear.states.get(k).map_or(nan, |l| [l.x, l.y, l.phi]);
         t.row(&[v.time, vx, vy, vphi, qx, qy, qphi, lx, ly, lphi]);
     }
-    let mut files = vec![t.write(out, "fig24_histories.csv")?];
+    let mut files = vec![t.write(out)?];
     let vp = s.late_peaks(vortex);
     let hz = |f: Option<f64>| f.map_or("-".into(), |hz| format!("{hz:.3} Hz"));
     let [fx, fy, fphi] = c.vortex_frequencies();
@@ -192,16 +182,7 @@ pub fn fig25(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         Err(reason) => return Ok(FigureOutcome::not_computed(reason)),
     };
     let scenario = inputs.heavy()?;
-    let mut t = Table::new(&[
-        "time_s",
-        "f_x_N_per_m",
-        "f_y_N_per_m",
-        "M_Nm_per_m",
-        "C_x",
-        "C_y",
-        "C_m",
-        "normal_force_N_per_m",
-    ]);
+    let mut t = Table::of(&schema::FIG25_LOADS);
     for v in &c.vortex.samples[1..] {
         let l = v.loads;
         let k = load_coefficients(&scenario, SPEED, &l);
@@ -216,7 +197,7 @@ pub fn fig25(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
             v.normal_force,
         ]);
     }
-    let mut files = vec![t.write(out, "fig25_loads.csv")?];
+    let mut files = vec![t.write(out)?];
     let mean = mean_load_coefficients(&scenario, SPEED, &c.vortex);
     files.push(sidecar(
         inputs,
@@ -245,14 +226,7 @@ pub fn limit_cycles_figure(inputs: &Inputs, out: &Path) -> Result<FigureOutcome,
     let length = if inputs.quick { 5.0 } else { 200.0 };
     let (step, deviation) = (5e-3, 1e-3);
     let study = limit_cycles(scenario, &speeds, length, step, deviation)?;
-    let mut t = Table::new(&[
-        "U_mps",
-        "Lambda",
-        "X_amplitude_m",
-        "Y_amplitude_m",
-        "phi_amplitude_rad",
-        "completed",
-    ]);
+    let mut t = Table::of(&schema::LIMIT_CYCLES);
     let mut findings = vec![format!(
         "linearly unstable (light damping, R_c = 0) at {} of {} speeds",
         study.unstable.len(),
@@ -283,7 +257,7 @@ pub fn limit_cycles_figure(inputs: &Inputs, out: &Path) -> Result<FigureOutcome,
             (Ok(_), None) => {}
         }
     }
-    let mut files = vec![t.write(out, "limit_cycles.csv")?];
+    let mut files = vec![t.write(out)?];
     files.push(sidecar(inputs, out, "limit", &files, &json!({ "cable": scenario.cable(), "duration_s": length, "step_s": step, "initial_phi_deviation_rad": deviation }))?);
     Ok(FigureOutcome::computed(files, findings))
 }

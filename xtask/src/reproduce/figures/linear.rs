@@ -2,16 +2,18 @@
 //! `stay_cable::experiments::linear` and writes the result.
 
 use std::path::Path;
+use std::sync::OnceLock;
 
 use serde_json::json;
 use stay_cable::aero_data::roots::RootScanParams;
-use stay_cable::cable_linear::StabilityMap;
+use stay_cable::cable_linear::{PointResult, StabilityMap};
 use stay_cable::experiments::linear::{
     self as experiment, RadiusBoundaries, SpeedRadiusStudy, analyse, linear_history_of,
 };
 use stay_cable::grid::{PAPER_SPEED_RANGE as SPEEDS, linspace};
-use stay_cable::{AeroCoefficients, Deviation, Evidence, Scenario};
+use stay_cable::{AeroCoefficients, Deviation, Evidence};
 
+use super::schema::{self, CsvSchema};
 use super::{Table, sidecar};
 use crate::XtaskError;
 use crate::reproduce::FigureOutcome;
@@ -21,7 +23,7 @@ use crate::reproduce::inputs::Inputs;
 pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     let set = inputs.scenario.coefficient_set();
     let (table, fit) = (set.table(), set.fitted_curves());
-    let mut points = Table::new(&["alpha_deg", "C_l", "C_d", "C_m"]);
+    let mut points = Table::of(&schema::FIG3_DATA);
     for i in 0..table.alpha().len() {
         points.row(&[
             table.alpha()[i].to_degrees(),
@@ -31,15 +33,7 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         ]);
     }
     let (lo, hi) = fit.alpha_range();
-    let mut curve = Table::new(&[
-        "alpha_deg",
-        "C_l",
-        "C_d",
-        "C_m",
-        "dC_l_per_rad",
-        "dC_d_per_rad",
-        "dC_m_per_rad",
-    ]);
+    let mut curve = Table::of(&schema::FIG3_FIT);
     let alphas = linspace(lo, hi, inputs.pick(501, 51));
     for (alpha, s) in experiment::coefficient_curve(&inputs.scenario, &alphas)? {
         curve.row(&[
@@ -52,10 +46,7 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
             s.moment.first,
         ]);
     }
-    let mut files = vec![
-        points.write(out, "fig3_data.csv")?,
-        curve.write(out, "fig3_fit.csv")?,
-    ];
+    let mut files = vec![points.write(out)?, curve.write(out)?];
     let residual =
         &json!({ "C_l": fit.lift.report, "C_d": fit.drag.report, "C_m": fit.moment.report });
     files.push(sidecar(
@@ -82,7 +73,7 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
 
 /// Fig. 4: phi0(U) in use.
 pub fn fig4(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let mut curve = Table::new(&["U_mps", "phi0_deg"]);
+    let mut curve = Table::of(&schema::FIG4_PHI0);
     let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(141, 15));
     let points = experiment::phi0_curve(&inputs.scenario, &speeds);
     for (u, phi0) in &points {
@@ -91,13 +82,13 @@ pub fn fig4(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         }
     }
     let failures = points.iter().filter(|(_, p)| p.is_none()).count();
-    let mut files = vec![curve.write(out, "fig4_phi0.csv")?];
+    let mut files = vec![curve.write(out)?];
     if let Some(table) = &inputs.phi0_table {
-        let mut points = Table::new(&["U_mps", "phi0_deg"]);
+        let mut points = Table::of(&schema::FIG4_DATA);
         for (u, p) in table.speed().iter().zip(table.phi0()) {
             points.row(&[*u, p.to_degrees()]);
         }
-        files.push(points.write(out, "fig4_data.csv")?);
+        files.push(points.write(out)?);
     }
     files.push(sidecar(
         inputs,
@@ -115,19 +106,24 @@ pub fn fig4(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     Ok(FigureOutcome::computed(files, findings))
 }
 
-fn write_map(map: &StabilityMap, out: &Path, name: &str) -> Result<String, XtaskError> {
-    let mut t = Table::new(&["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"]);
+fn write_map(map: &StabilityMap, out: &Path, csv: &CsvSchema) -> Result<String, XtaskError> {
+    let mut t = Table::of(csv);
     for p in &map.points {
-        let op = p.operating_point;
+        // a point without an equilibrium is written as NaN: the maps show where none exists
+        let r = p.result.unwrap_or(PointResult {
+            phi0: f64::NAN,
+            stability_index: f64::NAN,
+            mode_character: f64::NAN,
+        });
         t.row(&[
-            op.wind_speed,
-            op.characteristic_radius,
-            op.phi0.to_degrees(),
-            p.stability_index,
-            p.mode_character,
+            p.wind_speed,
+            p.characteristic_radius,
+            r.phi0.to_degrees(),
+            r.stability_index,
+            r.mode_character,
         ]);
     }
-    t.write(out, name)
+    t.write(out)
 }
 
 fn intervals_text(intervals: &[(f64, f64)]) -> String {
@@ -151,14 +147,31 @@ fn boundaries_json(b: &RadiusBoundaries) -> Vec<serde_json::Value> {
         .collect()
 }
 
-/// The (U, R_c) sweep behind Figs 5, 6, 14 and 15, with boundaries at a few radii.
-fn speed_radius(
-    inputs: &Inputs,
-    out: &Path,
-    id: &str,
-    scenario: &Scenario,
-    max_radius: f64,
-) -> Result<FigureOutcome, XtaskError> {
+/// The damping of a (U, R_c) study.
+#[derive(Clone, Copy)]
+enum Damping {
+    /// Figs 5-6.
+    Light,
+    /// Figs 14-15.
+    Heavy,
+}
+
+/// The (U, R_c) study of `damping`, computed once per process: Figs 5 and 6 (14 and 15) show
+/// the same sweep.
+fn study(inputs: &Inputs, damping: Damping) -> Result<&'static SpeedRadiusStudy, XtaskError> {
+    static LIGHT: OnceLock<SpeedRadiusStudy> = OnceLock::new();
+    static HEAVY: OnceLock<SpeedRadiusStudy> = OnceLock::new();
+    let (cell, max_radius) = match damping {
+        Damping::Light => (&LIGHT, LIGHT_MAX_RADIUS),
+        Damping::Heavy => (&HEAVY, HEAVY_MAX_RADIUS),
+    };
+    if let Some(done) = cell.get() {
+        return Ok(done);
+    }
+    let scenario = match damping {
+        Damping::Light => inputs.scenario.clone(),
+        Damping::Heavy => inputs.heavy()?,
+    };
     let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(281, 15));
     let radii = linspace(0.0, max_radius, inputs.pick(49, 4));
     let boundary_radii = linspace(0.0, max_radius, 3);
@@ -166,10 +179,32 @@ fn speed_radius(
         samples: inputs.pick(280, 14),
         ..RootScanParams::default()
     };
-    let study: SpeedRadiusStudy =
-        experiment::speed_radius_study(scenario, &speeds, &radii, &boundary_radii, scan)?;
+    let computed =
+        experiment::speed_radius_study(&scenario, &speeds, &radii, &boundary_radii, scan)?;
+    Ok(cell.get_or_init(|| computed))
+}
+
+/// Figs 5, 6, 14 and 15: the (U, R_c) study of `damping` with boundaries at a few radii.
+fn speed_radius(
+    inputs: &Inputs,
+    out: &Path,
+    id: &str,
+    csv: &CsvSchema,
+    damping: Damping,
+) -> Result<FigureOutcome, XtaskError> {
+    let study = study(inputs, damping)?;
+    let scenario = match damping {
+        Damping::Light => inputs.scenario.clone(),
+        Damping::Heavy => inputs.heavy()?,
+    };
+    let max_radius = match damping {
+        Damping::Light => LIGHT_MAX_RADIUS,
+        Damping::Heavy => HEAVY_MAX_RADIUS,
+    };
+    let speeds = &study.map.speeds;
+    let radii = &study.map.second;
     let map = &study.map;
-    let mut files = vec![write_map(map, out, &format!("fig{id}_map.csv"))?];
+    let mut files = vec![write_map(map, out, csv)?];
     let mut findings = Vec::new();
     if !map.skipped.is_empty() {
         findings.push(format!(
@@ -198,7 +233,7 @@ fn speed_radius(
     let parameters = json!({ "cable": scenario.cable(), "speeds_mps": [SPEEDS.0, SPEEDS.1, speeds.len()],
         "radii_m": [0.0, max_radius, radii.len()], "boundaries": boundaries, "skipped_speeds": map.skipped });
     files.push(sidecar(inputs, out, id, &files, &parameters)?);
-    Ok(FigureOutcome::computed(files, findings).with_evidence(Evidence::of_speed_radius(&study)))
+    Ok(FigureOutcome::computed(files, findings).with_evidence(Evidence::of_speed_radius(study)))
 }
 
 /// The largest R_c of the light-damping sweeps (the paper's Figs 5-6), m.
@@ -208,22 +243,22 @@ const HEAVY_MAX_RADIUS: f64 = 0.03;
 
 /// Fig. 5: stability range, light damping.
 pub fn fig5(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    speed_radius(inputs, out, "5", &inputs.scenario, LIGHT_MAX_RADIUS)
+    speed_radius(inputs, out, "5", &schema::FIG5_MAP, Damping::Light)
 }
 
 /// Fig. 6: Lambda and delta contours, light damping (the same sweep as Fig. 5).
 pub fn fig6(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    speed_radius(inputs, out, "6", &inputs.scenario, LIGHT_MAX_RADIUS)
+    speed_radius(inputs, out, "6", &schema::FIG6_MAP, Damping::Light)
 }
 
 /// Fig. 14: stability range, heavy damping.
 pub fn fig14(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    speed_radius(inputs, out, "14", &inputs.heavy()?, HEAVY_MAX_RADIUS)
+    speed_radius(inputs, out, "14", &schema::FIG14_MAP, Damping::Heavy)
 }
 
 /// Fig. 15: Lambda and delta contours, heavy damping.
 pub fn fig15(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    speed_radius(inputs, out, "15", &inputs.heavy()?, HEAVY_MAX_RADIUS)
+    speed_radius(inputs, out, "15", &schema::FIG15_MAP, Damping::Heavy)
 }
 
 /// Fig. 7: the two narrow speed ranges where the paper finds Lambda > 0 with delta < 0.9.
@@ -231,7 +266,10 @@ pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     let mut files = Vec::new();
     let mut findings = Vec::new();
     let mut flagged_total = 0;
-    for (name, lo, hi) in [("a", 9.2, 9.3), ("b", 12.55, 12.70)] {
+    for (csv, lo, hi) in [
+        (&schema::FIG7A_MAP, 9.2, 9.3),
+        (&schema::FIG7B_MAP, 12.55, 12.70),
+    ] {
         let speeds = linspace(lo, hi, inputs.pick(201, 11));
         let radii = linspace(0.0, LIGHT_MAX_RADIUS, inputs.pick(25, 3));
         let range = match experiment::narrow_range(&inputs.scenario, &speeds, &radii) {
@@ -242,7 +280,7 @@ pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
                 )));
             }
         };
-        files.push(write_map(&range.map, out, &format!("fig7{name}_map.csv"))?);
+        files.push(write_map(&range.map, out, csv)?);
         let flagged = &range.cable_mode_speeds;
         flagged_total += flagged.len();
         findings.push(match (flagged.first(), flagged.last()) {
@@ -269,6 +307,7 @@ fn history(
     inputs: &Inputs,
     out: &Path,
     id: &str,
+    csv: &CsvSchema,
     u: f64,
     rc: f64,
     initial: Deviation,
@@ -289,16 +328,11 @@ fn history(
     };
     let run = linear_history_of(scenario, analysis, initial, duration, step)?;
     let (h, analysis) = (&run.history, &run.analysis);
-    let mut t = Table::new(&[
-        "time_s",
-        "X_minus_X0_m",
-        "Y_minus_Y0_m",
-        "phi_minus_phi0_rad",
-    ]);
+    let mut t = Table::of(csv);
     for (time, s) in h.time.iter().zip(&h.states) {
         t.row(&[*time, s.x, s.y, s.phi]);
     }
-    let mut files = vec![t.write(out, &format!("fig{id}_history.csv"))?];
+    let mut files = vec![t.write(out)?];
     let (y, phi) = (run.transverse_peaks(), run.rivulet_peaks());
     let findings = vec![
         format!(
@@ -342,11 +376,11 @@ const CAPTION_11_13: Deviation = Deviation {
 
 /// Fig. 8.
 pub fn fig8(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
-    history(i, o, "8", 9.254, 0.0, PHI_ONLY)
+    history(i, o, "8", &schema::FIG8_HISTORY, 9.254, 0.0, PHI_ONLY)
 }
 /// Fig. 9.
 pub fn fig9(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
-    history(i, o, "9", 12.605, 0.0, PHI_ONLY)
+    history(i, o, "9", &schema::FIG9_HISTORY, 12.605, 0.0, PHI_ONLY)
 }
 /// Fig. 10.
 pub fn fig10(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
@@ -354,6 +388,7 @@ pub fn fig10(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
         i,
         o,
         "10",
+        &schema::FIG10_HISTORY,
         12.68,
         0.0,
         Deviation {
@@ -365,15 +400,31 @@ pub fn fig10(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
 }
 /// Fig. 11.
 pub fn fig11(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
-    history(i, o, "11", 10.5, 0.0, CAPTION_11_13)
+    history(i, o, "11", &schema::FIG11_HISTORY, 10.5, 0.0, CAPTION_11_13)
 }
 /// Fig. 12.
 pub fn fig12(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
-    history(i, o, "12", 10.5, 0.005, CAPTION_11_13)
+    history(
+        i,
+        o,
+        "12",
+        &schema::FIG12_HISTORY,
+        10.5,
+        0.005,
+        CAPTION_11_13,
+    )
 }
 /// Fig. 13.
 pub fn fig13(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
-    history(i, o, "13", 10.5, 0.01, CAPTION_11_13)
+    history(
+        i,
+        o,
+        "13",
+        &schema::FIG13_HISTORY,
+        10.5,
+        0.01,
+        CAPTION_11_13,
+    )
 }
 
 /// Beyond the paper: Lambda and delta over (U, phi0), which needs no phi0(U); the curve in use is
@@ -385,14 +436,14 @@ pub fn map(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     let angles = linspace(lo, hi, inputs.pick(181, 10));
     let mut files = Vec::new();
     let mut findings = Vec::new();
-    for (rc, name) in [(0.0, "map_rc0mm.csv"), (0.01, "map_rc10mm.csv")] {
+    for (rc, csv) in [(0.0, &schema::MAP_RC0), (0.01, &schema::MAP_RC10)] {
         let m = experiment::speed_angle_map(scenario, rc, &speeds, &angles)?;
-        let stable = m.points.iter().filter(|p| p.stability_index < 0.0).count();
+        let stable = m.points.iter().filter(|p| p.is_stable()).count();
         findings.push(format!(
             "R_c = {rc} m: {stable} of {} (U, phi0) points stable",
             m.points.len()
         ));
-        files.push(write_map(&m, out, name)?);
+        files.push(write_map(&m, out, csv)?);
     }
     files.push(sidecar(
         inputs,

@@ -11,6 +11,7 @@ use stay_cable::experiments::vortex::{
 use stay_cable::grid::stepped;
 use stay_cable::{Evidence, FixedBodyRun};
 
+use super::schema::{self, CsvSchema};
 use super::{Table, sidecar};
 use crate::XtaskError;
 use crate::reproduce::FigureOutcome;
@@ -30,16 +31,8 @@ fn durations(inputs: &Inputs) -> Averaging {
     Averaging { transient, average }
 }
 
-fn history_table(run: &FixedBodyRun) -> Table {
-    let mut t = Table::new(&[
-        "time_s",
-        "C_d",
-        "C_l",
-        "C_m",
-        "M1_Nm_per_m",
-        "M2_Nm_per_m",
-        "vortices",
-    ]);
+fn history_table(run: &FixedBodyRun, csv: &CsvSchema) -> Table {
+    let mut t = Table::of(csv);
     for r in &run.records {
         t.row(&[
             r.time,
@@ -95,19 +88,16 @@ pub fn fig17(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         45f64.to_radians(),
         inputs.pick(720, 90),
     )?;
-    let mut contour = Table::new(&["x_m", "y_m"]);
+    let mut contour = Table::of(&schema::FIG17_CONTOUR);
     for z in &figure.contour {
         contour.row(&[z.re, z.im]);
     }
-    let mut marks = Table::new(&["x_m", "y_m", "kind_0pole_1zero"]);
-    marks.row(&[figure.map.pole().re, figure.map.pole().im, 0.0]);
+    let mut marks = Table::of(&schema::FIG17_POINTS);
+    marks.labelled_row(&["pole"], &[figure.map.pole().re, figure.map.pole().im]);
     for z in figure.map.critical_points() {
-        marks.row(&[z.re, z.im, 1.0]);
+        marks.labelled_row(&["zero_of_derivative"], &[z.re, z.im]);
     }
-    let mut files = vec![
-        contour.write(out, "fig17_contour.csv")?,
-        marks.write(out, "fig17_points.csv")?,
-    ];
+    let mut files = vec![contour.write(out)?, marks.write(out)?];
     files.push(sidecar(
         inputs,
         out,
@@ -132,7 +122,7 @@ pub fn fig17(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
 
 /// Fig. 19: the heuristic (46)-(47), zeta_- = min(pi/4 + |phi* - phi|, zeta_T), phi* = 35 deg.
 pub fn fig19(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
-    let mut t = Table::new(&["phi_deg", "zeta_T_deg", "zeta_minus_deg"]);
+    let mut t = Table::of(&schema::FIG19_HEURISTIC);
     let rows = experiment::separation_heuristic_table(
         DEFAULT_PHI_STAR,
         &stepped(0.0, 5.0, 21),
@@ -141,7 +131,7 @@ pub fn fig19(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     for row in &rows {
         t.row(row);
     }
-    let mut files = vec![t.write(out, "fig19_heuristic.csv")?];
+    let mut files = vec![t.write(out)?];
     files.push(sidecar(
         inputs,
         out,
@@ -181,12 +171,13 @@ fn fixed_rivulet(
     inputs: &Inputs,
     out: &Path,
     id: &str,
+    csv: &CsvSchema,
     index: usize,
 ) -> Result<FigureOutcome, XtaskError> {
     let averaging = durations(inputs);
     let phi_deg = FIXED_ANGLES[index];
     let run = &fixed_runs(inputs)?[index];
-    let mut files = vec![history_table(run).write(out, &format!("fig{id}_history.csv"))?];
+    let mut files = vec![history_table(run, csv).write(out)?];
     let vortex = inputs.scenario.vortex();
     let ratio = torque_ratio(run, averaging.transient);
     let findings = vec![
@@ -208,19 +199,19 @@ fn fixed_rivulet(
 
 /// Fig. 18: torque components at 40 deg.
 pub fn fig18(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
-    fixed_rivulet(i, o, "18", 0)
+    fixed_rivulet(i, o, "18", &schema::FIG18_HISTORY, 0)
 }
 /// Fig. 20: histories at 40 deg.
 pub fn fig20(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
-    fixed_rivulet(i, o, "20", 0)
+    fixed_rivulet(i, o, "20", &schema::FIG20_HISTORY, 0)
 }
 /// Fig. 21: histories at 50 deg.
 pub fn fig21(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
-    fixed_rivulet(i, o, "21", 1)
+    fixed_rivulet(i, o, "21", &schema::FIG21_HISTORY, 1)
 }
 /// Fig. 22: histories at 60 deg.
 pub fn fig22(i: &Inputs, o: &Path) -> Result<FigureOutcome, XtaskError> {
-    fixed_rivulet(i, o, "22", 2)
+    fixed_rivulet(i, o, "22", &schema::FIG22_HISTORY, 2)
 }
 
 fn series_text(series: &AverageSeries, source: &str) -> String {
@@ -271,17 +262,7 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     )?;
     bar.inc(2);
     bar.finish_and_clear();
-    let mut t = Table::new(&[
-        "source",
-        "phi_star_deg",
-        "phi_deg",
-        "C_l",
-        "C_l_ci95",
-        "C_d",
-        "C_d_ci95",
-        "C_m",
-        "C_m_ci95",
-    ]);
+    let mut t = Table::of(&schema::FIG23_AVERAGES);
     let mut findings = Vec::new();
     for s in &series {
         let source = match s.source {
@@ -306,7 +287,7 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         }
         findings.push(series_text(s, source));
     }
-    let mut files = vec![t.write(out, "fig23_averages.csv")?];
+    let mut files = vec![t.write(out)?];
     files.push(sidecar(inputs, out, "23", &files, &json!({ "h_r": inputs.scenario.vortex().rivulet_height, "U_mps": SPEED, "transient_s": averaging.transient, "average_s": averaging.average, "vortex": inputs.scenario.vortex().params }))?);
     let spread = experiment::lift_spread_at(&series, 40.0);
     Ok(
@@ -319,7 +300,7 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
 /// Beyond the paper: the plain cylinder (h_r = 0), against C_d about 1.2 and St about 0.2.
 pub fn plain(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     let run = &fixed_runs(inputs)?[FIXED_ANGLES.len()];
-    let mut files = vec![history_table(run).write(out, "plain_history.csv")?];
+    let mut files = vec![history_table(run, &schema::PLAIN_HISTORY).write(out)?];
     files.push(sidecar(
         inputs,
         out,

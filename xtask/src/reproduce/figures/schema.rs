@@ -1,0 +1,296 @@
+//! The CSV files of the reproduction: each file's name and columns, declared once. The figures
+//! write with them ([`super::Table::of`]), the registry lists them per figure, and a test checks
+//! that every plot reads columns its file has.
+
+/// One CSV file: its name in the output folder and its header (units in the names).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct CsvSchema {
+    /// File name.
+    pub file: &'static str,
+    /// Column names, in order.
+    pub columns: &'static [&'static str],
+}
+
+/// The coefficient table in use, as tabulated.
+pub const FIG3_DATA: CsvSchema = CsvSchema {
+    file: "fig3_data.csv",
+    columns: &["alpha_deg", "C_l", "C_d", "C_m"],
+};
+/// Its fit with first derivatives.
+pub const FIG3_FIT: CsvSchema = CsvSchema {
+    file: "fig3_fit.csv",
+    columns: &[
+        "alpha_deg",
+        "C_l",
+        "C_d",
+        "C_m",
+        "dC_l_per_rad",
+        "dC_d_per_rad",
+        "dC_m_per_rad",
+    ],
+};
+/// phi0(U) in use.
+pub const FIG4_PHI0: CsvSchema = CsvSchema {
+    file: "fig4_phi0.csv",
+    columns: &["U_mps", "phi0_deg"],
+};
+/// The phi0 table given, as tabulated.
+pub const FIG4_DATA: CsvSchema = CsvSchema {
+    file: "fig4_data.csv",
+    columns: &["U_mps", "phi0_deg"],
+};
+/// Lambda and delta over (U, R_c), light damping.
+pub const FIG5_MAP: CsvSchema = CsvSchema {
+    file: "fig5_map.csv",
+    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+};
+/// The same sweep as Fig. 5.
+pub const FIG6_MAP: CsvSchema = CsvSchema {
+    file: "fig6_map.csv",
+    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+};
+/// The narrow range near 9.25 m/s.
+pub const FIG7A_MAP: CsvSchema = CsvSchema {
+    file: "fig7a_map.csv",
+    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+};
+/// The narrow range near 12.6 m/s.
+pub const FIG7B_MAP: CsvSchema = CsvSchema {
+    file: "fig7b_map.csv",
+    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+};
+/// Linear history, Fig. 8.
+pub const FIG8_HISTORY: CsvSchema = CsvSchema {
+    file: "fig8_history.csv",
+    columns: &[
+        "time_s",
+        "X_minus_X0_m",
+        "Y_minus_Y0_m",
+        "phi_minus_phi0_rad",
+    ],
+};
+/// Linear history, Fig. 9.
+pub const FIG9_HISTORY: CsvSchema = CsvSchema {
+    file: "fig9_history.csv",
+    columns: &[
+        "time_s",
+        "X_minus_X0_m",
+        "Y_minus_Y0_m",
+        "phi_minus_phi0_rad",
+    ],
+};
+/// Linear history, Fig. 10.
+pub const FIG10_HISTORY: CsvSchema = CsvSchema {
+    file: "fig10_history.csv",
+    columns: &[
+        "time_s",
+        "X_minus_X0_m",
+        "Y_minus_Y0_m",
+        "phi_minus_phi0_rad",
+    ],
+};
+/// Linear history, Fig. 11.
+pub const FIG11_HISTORY: CsvSchema = CsvSchema {
+    file: "fig11_history.csv",
+    columns: &[
+        "time_s",
+        "X_minus_X0_m",
+        "Y_minus_Y0_m",
+        "phi_minus_phi0_rad",
+    ],
+};
+/// Linear history, Fig. 12.
+pub const FIG12_HISTORY: CsvSchema = CsvSchema {
+    file: "fig12_history.csv",
+    columns: &[
+        "time_s",
+        "X_minus_X0_m",
+        "Y_minus_Y0_m",
+        "phi_minus_phi0_rad",
+    ],
+};
+/// Linear history, Fig. 13.
+pub const FIG13_HISTORY: CsvSchema = CsvSchema {
+    file: "fig13_history.csv",
+    columns: &[
+        "time_s",
+        "X_minus_X0_m",
+        "Y_minus_Y0_m",
+        "phi_minus_phi0_rad",
+    ],
+};
+/// Lambda and delta over (U, R_c), heavy damping.
+pub const FIG14_MAP: CsvSchema = CsvSchema {
+    file: "fig14_map.csv",
+    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+};
+/// The same sweep as Fig. 14.
+pub const FIG15_MAP: CsvSchema = CsvSchema {
+    file: "fig15_map.csv",
+    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+};
+/// The body contour f(C).
+pub const FIG17_CONTOUR: CsvSchema = CsvSchema {
+    file: "fig17_contour.csv",
+    columns: &["x_m", "y_m"],
+};
+/// The pole of f and the zeros of f', named.
+pub const FIG17_POINTS: CsvSchema = CsvSchema {
+    file: "fig17_points.csv",
+    columns: &["point", "x_m", "y_m"],
+};
+/// Fixed rivulet at 40 deg.
+pub const FIG18_HISTORY: CsvSchema = CsvSchema {
+    file: "fig18_history.csv",
+    columns: &[
+        "time_s",
+        "C_d",
+        "C_l",
+        "C_m",
+        "M1_Nm_per_m",
+        "M2_Nm_per_m",
+        "vortices",
+    ],
+};
+/// The heuristic (46)-(47).
+pub const FIG19_HEURISTIC: CsvSchema = CsvSchema {
+    file: "fig19_heuristic.csv",
+    columns: &["phi_deg", "zeta_T_deg", "zeta_minus_deg"],
+};
+/// Fixed rivulet at 40 deg.
+pub const FIG20_HISTORY: CsvSchema = CsvSchema {
+    file: "fig20_history.csv",
+    columns: &[
+        "time_s",
+        "C_d",
+        "C_l",
+        "C_m",
+        "M1_Nm_per_m",
+        "M2_Nm_per_m",
+        "vortices",
+    ],
+};
+/// Fixed rivulet at 50 deg.
+pub const FIG21_HISTORY: CsvSchema = CsvSchema {
+    file: "fig21_history.csv",
+    columns: &[
+        "time_s",
+        "C_d",
+        "C_l",
+        "C_m",
+        "M1_Nm_per_m",
+        "M2_Nm_per_m",
+        "vortices",
+    ],
+};
+/// Fixed rivulet at 60 deg.
+pub const FIG22_HISTORY: CsvSchema = CsvSchema {
+    file: "fig22_history.csv",
+    columns: &[
+        "time_s",
+        "C_d",
+        "C_l",
+        "C_m",
+        "M1_Nm_per_m",
+        "M2_Nm_per_m",
+        "vortices",
+    ],
+};
+/// Averages versus phi for three phi*.
+pub const FIG23_AVERAGES: CsvSchema = CsvSchema {
+    file: "fig23_averages.csv",
+    columns: &[
+        "source",
+        "phi_star_deg",
+        "phi_deg",
+        "C_l",
+        "C_l_ci95",
+        "C_d",
+        "C_d_ci95",
+        "C_m",
+        "C_m_ci95",
+    ],
+};
+/// The three models side by side.
+pub const FIG24_HISTORIES: CsvSchema = CsvSchema {
+    file: "fig24_histories.csv",
+    columns: &[
+        "time_s",
+        "vortex_X_minus_X0_m",
+        "vortex_Y_minus_Y0_m",
+        "vortex_phi_minus_phi0_rad",
+        "quasi_X_minus_X0_m",
+        "quasi_Y_minus_Y0_m",
+        "quasi_phi_minus_phi0_rad",
+        "linear_X_minus_X0_m",
+        "linear_Y_minus_Y0_m",
+        "linear_phi_minus_phi0_rad",
+    ],
+};
+/// The loads of the vortex-driven run.
+pub const FIG25_LOADS: CsvSchema = CsvSchema {
+    file: "fig25_loads.csv",
+    columns: &[
+        "time_s",
+        "f_x_N_per_m",
+        "f_y_N_per_m",
+        "M_Nm_per_m",
+        "C_x",
+        "C_y",
+        "C_m",
+        "normal_force_N_per_m",
+    ],
+};
+/// The plain cylinder.
+pub const PLAIN_HISTORY: CsvSchema = CsvSchema {
+    file: "plain_history.csv",
+    columns: &[
+        "time_s",
+        "C_d",
+        "C_l",
+        "C_m",
+        "M1_Nm_per_m",
+        "M2_Nm_per_m",
+        "vortices",
+    ],
+};
+/// Quasi-steady limit cycles.
+pub const LIMIT_CYCLES: CsvSchema = CsvSchema {
+    file: "limit_cycles.csv",
+    columns: &[
+        "run_end",
+        "U_mps",
+        "Lambda",
+        "X_amplitude_m",
+        "Y_amplitude_m",
+        "phi_amplitude_rad",
+    ],
+};
+/// Lambda and delta over (U, phi0), R_c = 0.
+pub const MAP_RC0: CsvSchema = CsvSchema {
+    file: "map_rc0mm.csv",
+    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+};
+/// Lambda and delta over (U, phi0), R_c = 10 mm.
+pub const MAP_RC10: CsvSchema = CsvSchema {
+    file: "map_rc10mm.csv",
+    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+};
+/// Independent start-ups of the plain cylinder.
+pub const CONVERGENCE_ENSEMBLE: CsvSchema = CsvSchema {
+    file: "convergence_ensemble.csv",
+    columns: &[
+        "member",
+        "startup_angle_deg",
+        "C_d",
+        "C_d_std_error",
+        "C_d_ci95",
+        "C_l_rms",
+        "C_l_rms_std_error",
+    ],
+};
+/// The convergence study, one row per run (columns in `convergence.rs`).
+pub const CONVERGENCE: CsvSchema = CsvSchema {
+    file: "convergence.csv",
+    columns: super::convergence::HEADER,
+};
