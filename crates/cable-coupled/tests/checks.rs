@@ -249,8 +249,12 @@ fn a_rivulet_that_must_be_pulled_onto_the_surface_detaches() {
 #[test]
 fn vortex_forces_on_a_fixed_cable_are_the_fixed_cylinder_loads() {
     let map = vortex2d::RivuletMap::new(0.09, 0.2, 0.7).unwrap();
-    let sim = vortex2d::VortexSimulation::new(vortex2d::VortexParams::default(), map, 1.293, 10.5)
-        .unwrap();
+    let sim = vortex2d::VortexSimulation::new(
+        vortex2d::VortexParams::default(),
+        map,
+        vortex2d::Flow::new(1.293, 10.5),
+    )
+    .unwrap();
     let mut reference = sim.clone();
     let mut forces = VortexForces::new(sim, 10.5);
     let held = CableState {
@@ -272,8 +276,12 @@ fn vortex_forces_on_a_fixed_cable_are_the_fixed_cylinder_loads() {
 #[test]
 fn a_vortex_driven_run_refuses_a_step_other_than_the_flows() {
     let map = vortex2d::RivuletMap::new(0.09, 0.2, 0.7).unwrap();
-    let sim = vortex2d::VortexSimulation::new(vortex2d::VortexParams::default(), map, 1.293, 10.5)
-        .unwrap();
+    let sim = vortex2d::VortexSimulation::new(
+        vortex2d::VortexParams::default(),
+        map,
+        vortex2d::Flow::new(1.293, 10.5),
+    )
+    .unwrap();
     let mut forces = VortexForces::new(sim, 10.5);
     let model = SectionModel::new(CableParams::light(), 10.5, 0.7, 0.0).unwrap();
     let start = CableState {

@@ -161,7 +161,7 @@ fn step(c: &mut Criterion) {
         ("developed_wake", VortexParams::paper_step()),
         ("developed_wake_dt0.05", VortexParams::default()),
     ] {
-        let mut sim = VortexSimulation::new(params, map, 1.293, 10.5).unwrap();
+        let mut sim = VortexSimulation::new(params, map, vortex2d::Flow::new(1.293, 10.5)).unwrap();
         while sim.time() < 1.0 {
             sim.step(Complex64::new(10.5, 0.0)).unwrap();
         }

@@ -32,7 +32,15 @@ fn main() -> Result<(), vortex2d::VortexError> {
     }
     let params = params.with_time_step(factor);
     let started = std::time::Instant::now();
-    let run = driver::fixed_body(map, params, 1.293, 10.5, 1.0, seconds - 1.0)?;
+    let run = driver::fixed_body(
+        map,
+        params,
+        vortex2d::Flow::new(1.293, 10.5),
+        vortex2d::Averaging {
+            transient: 1.0,
+            average: seconds - 1.0,
+        },
+    )?;
     let d = &run.diagnostics;
     let e = |m: &vortex2d::MeanEstimate| format!("{:.4} +- {:.4}", m.mean, m.ci95);
     println!(

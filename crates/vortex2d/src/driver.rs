@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
 use crate::output::{CirculationBudget, StepOutput};
-use crate::params::VortexParams;
+use crate::params::{Flow, VortexParams};
 use crate::simulation::VortexSimulation;
 use crate::statistics::{MeanEstimate, StrouhalEstimate, mean_estimate, rms_estimate, strouhal};
 
@@ -174,20 +174,51 @@ struct Tally {
     fallbacks: usize,
 }
 
-/// Run a fixed body in a steady wind of `speed` m/s along +x for `transient + average` seconds
-/// and average over the last `average` seconds.
+/// How long a fixed-body run is: a start-up transient left out of the averages, then the
+/// averaging interval, both in seconds.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Averaging {
+    /// Start-up left out of the averages, s (>= 0).
+    pub transient: f64,
+    /// Averaging interval after it, s (> 0).
+    pub average: f64,
+}
+
+impl Averaging {
+    /// Check both durations.
+    ///
+    /// # Errors
+    /// [`crate::VortexError::InvalidParameter`] naming the duration.
+    pub fn validate(&self) -> Result<()> {
+        if !(self.transient.is_finite() && self.transient >= 0.0) {
+            return Err(crate::VortexError::InvalidParameter {
+                name: "transient",
+                value: self.transient,
+                requirement: "finite and >= 0",
+            });
+        }
+        crate::error::positive("average", self.average).map(|_| ())
+    }
+}
+
+/// Run a fixed body in a steady wind along +x (`flow`) for `transient + average` seconds and
+/// average over the last `average` seconds.
 ///
 /// # Errors
-/// The errors of [`VortexSimulation::new`] and of the steps.
+/// Invalid durations; the errors of [`VortexSimulation::new`] and of the steps.
 pub fn fixed_body(
     map: crate::RivuletMap,
     params: VortexParams,
-    density: f64,
-    speed: f64,
-    transient: f64,
-    average_over: f64,
+    flow: Flow,
+    averaging: Averaging,
 ) -> Result<FixedBodyRun> {
-    let mut simulation = VortexSimulation::new(params, map, density, speed)?;
+    averaging.validate()?;
+    let Flow { density, speed } = flow;
+    let Averaging {
+        transient,
+        average: average_over,
+    } = averaging;
+    let mut simulation = VortexSimulation::new(params, map, flow)?;
     let dt = simulation.time_step();
     let steps = ((transient + average_over) / dt).ceil() as usize;
     let mut tally = Tally::default();
@@ -270,13 +301,11 @@ pub fn startup_ensemble(params: VortexParams, members: usize) -> Vec<VortexParam
 pub fn fixed_body_all(
     map: crate::RivuletMap,
     members: &[VortexParams],
-    density: f64,
-    speed: f64,
-    transient: f64,
-    average_over: f64,
+    flow: Flow,
+    averaging: Averaging,
 ) -> Result<Vec<FixedBodyRun>> {
     members
         .par_iter()
-        .map(|p| fixed_body(map, *p, density, speed, transient, average_over))
+        .map(|p| fixed_body(map, *p, flow, averaging))
         .collect()
 }

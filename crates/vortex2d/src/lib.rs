@@ -18,10 +18,10 @@
 //!
 //! ```
 //! use num_complex::Complex64;
-//! use vortex2d::{RivuletMap, VortexParams, VortexSimulation, driver};
+//! use vortex2d::{Flow, RivuletMap, VortexParams, VortexSimulation, driver};
 //!
 //! let map = RivuletMap::new(0.09, 0.0, 0.0)?; // the plain cylinder, R = 0.09 m
-//! let mut sim = VortexSimulation::new(VortexParams::plain_cylinder(), map, 1.293, 10.5)?;
+//! let mut sim = VortexSimulation::new(VortexParams::plain_cylinder(), map, Flow::new(1.293, 10.5))?;
 //! let records = driver::run_fixed(&mut sim, Complex64::new(10.5, 0.0), 1.293, 50, |_| {})?;
 //! assert_eq!(records.len(), 50);
 //! assert!(sim.vortices().len() > 50); // two nascent vortices a step, few removed so early
@@ -40,10 +40,11 @@ pub mod simulation;
 pub mod statistics;
 pub mod surface;
 
+pub use driver::Averaging;
 pub use error::{Result, VortexError};
 pub use map::{RivuletAngle, RivuletMap};
 pub use output::{CirculationBudget, StepBudget, StepLoads, StepOutput};
-pub use params::{NewbornStep, VortexParams};
+pub use params::{Flow, NewbornStep, VortexParams};
 pub use separation::{Separation, UpperSeparation};
 pub use simulation::{Side, Vortex, VortexKind, VortexSimulation};
 pub use statistics::{MeanEstimate, StrouhalEstimate};

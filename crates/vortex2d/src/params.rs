@@ -224,3 +224,20 @@ impl VortexParams {
         Ok(())
     }
 }
+
+/// The flow a body sits in: the air density and the free-stream speed (which also sets the time
+/// step Delta T = `time_step_factor` R / `speed`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Flow {
+    /// Air density rho, kg/m^3.
+    pub density: f64,
+    /// Free-stream (reference) speed U, m/s.
+    pub speed: f64,
+}
+
+impl Flow {
+    /// Air of `density` kg/m^3 moving at `speed` m/s.
+    pub fn new(density: f64, speed: f64) -> Self {
+        Self { density, speed }
+    }
+}

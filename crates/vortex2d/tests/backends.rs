@@ -40,7 +40,16 @@ fn every_backend_gives_the_same_averages_within_their_intervals() {
                 summation: Summation::Direct(backend),
                 ..VortexParams::plain_cylinder().with_time_step(0.2)
             };
-            driver::fixed_body(map, params, 1.293, 10.5, 0.3, 2.7).unwrap()
+            driver::fixed_body(
+                map,
+                params,
+                vortex2d::Flow::new(1.293, 10.5),
+                vortex2d::Averaging {
+                    transient: 0.3,
+                    average: 2.7,
+                },
+            )
+            .unwrap()
         })
         .collect();
     for (i, a) in runs.iter().enumerate() {

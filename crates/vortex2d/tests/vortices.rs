@@ -8,7 +8,7 @@ use vortex2d::kernel::fmm::FmmParams;
 use vortex2d::kernel::{Backend, CoreModel, Kernel, Summation, VortexSet};
 use vortex2d::loads::contour_integrals;
 use vortex2d::surface::{Quadrature, SurfaceFlow};
-use vortex2d::{RivuletMap, VortexParams, VortexSimulation, driver};
+use vortex2d::{Flow, RivuletMap, VortexParams, VortexSimulation, driver};
 
 const R: f64 = 0.09;
 const RHO: f64 = 1.293;
@@ -60,7 +60,7 @@ fn free_vortex_run(h_r: f64, steps: usize) -> (Vec<(Complex64, Complex64)>, Vort
         surface_points: 1024,
         ..VortexParams::plain_cylinder()
     };
-    let mut sim = VortexSimulation::new(params, map, RHO, 10.0).unwrap();
+    let mut sim = VortexSimulation::new(params, map, Flow::new(RHO, 10.0)).unwrap();
     sim.add_vortices([
         (Complex64::new(2.0 * R, 1.2 * R), -1.5),
         (Complex64::new(2.5 * R, -0.9 * R), 1.1),
@@ -140,7 +140,8 @@ proptest! {
 #[test]
 fn kelvin_and_the_circulation_budget_hold_through_shedding_removal_and_coalescence() {
     let map = RivuletMap::new(R, 0.2, 50f64.to_radians()).unwrap();
-    let mut sim = VortexSimulation::new(VortexParams::paper_step(), map, RHO, 10.5).unwrap();
+    let mut sim =
+        VortexSimulation::new(VortexParams::paper_step(), map, Flow::new(RHO, 10.5)).unwrap();
     let (mut cuts, mut far, mut residual_steps) = (0, 0, 0);
     let records = driver::run_fixed(&mut sim, Complex64::new(10.5, 0.0), RHO, 1500, |o| {
         cuts += o.cuts;
@@ -186,9 +187,12 @@ fn a_rankine_core_run_is_the_same_on_the_direct_sum_and_the_fmm() {
             summation,
             ..VortexParams::plain_cylinder()
         };
-        let mut sim =
-            VortexSimulation::new(params, RivuletMap::new(R, 0.0, 0.0).unwrap(), RHO, 10.5)
-                .unwrap();
+        let mut sim = VortexSimulation::new(
+            params,
+            RivuletMap::new(R, 0.0, 0.0).unwrap(),
+            Flow::new(RHO, 10.5),
+        )
+        .unwrap();
         for _ in 0..60 {
             sim.step(Complex64::new(10.5, 0.0)).unwrap();
         }

@@ -15,7 +15,7 @@ use cable_linear::quasi_steady::quasi_steady_loads;
 use cable_linear::{
     Analysis, Deviation, OperatingPoint, StabilityProblem, TimeHistory, linear_history,
 };
-use vortex2d::{VortexParams, VortexSimulation};
+use vortex2d::{Flow, VortexParams, VortexSimulation};
 
 use crate::error::Result;
 use crate::scenario::Scenario;
@@ -155,8 +155,11 @@ pub fn vortex_coupled_run(
     progress: impl FnMut(f64),
 ) -> Result<Trajectory> {
     let map = scenario.vortex_body(start.phi)?;
-    let simulation =
-        VortexSimulation::new(params, map, scenario.cable().air_density, setup.wind_speed)?;
+    let simulation = VortexSimulation::new(
+        params,
+        map,
+        Flow::new(scenario.cable().air_density, setup.wind_speed),
+    )?;
     let mut forces = VortexForces::new(simulation, setup.wind_speed);
     let settings = RunParams::following(&forces, duration, forces.time_step());
     Ok(run(&setup.model, &mut forces, start, settings, progress)?)

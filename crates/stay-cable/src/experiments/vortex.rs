@@ -8,40 +8,15 @@
 use aero_data::CoefficientTable;
 use num_complex::Complex64;
 use rayon::prelude::*;
+pub use vortex2d::Averaging;
 use vortex2d::driver::{FixedBodyRun, fixed_body};
-use vortex2d::{RivuletMap, UpperSeparation, VortexParams};
+use vortex2d::{Flow, RivuletMap, UpperSeparation, VortexParams};
 
-use crate::error::{Result, StayCableError, require};
+use crate::error::{Result, StayCableError};
 use crate::scenario::Scenario;
 
 /// The wind speed of the paper's fixed-rivulet and coupled runs (Section 4), m/s.
 pub const PAPER_WIND_SPEED: f64 = 10.5;
-
-/// How long a fixed-body run is: a start-up transient left out, then the averaging interval (s).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct Averaging {
-    /// Start-up left out of the averages, s.
-    pub transient: f64,
-    /// Averaging interval after it, s.
-    pub average: f64,
-}
-
-impl Averaging {
-    fn validate(&self) -> Result<()> {
-        require(
-            "transient",
-            self.transient,
-            self.transient.is_finite() && self.transient >= 0.0,
-            "finite and >= 0",
-        )?;
-        require(
-            "average",
-            self.average,
-            self.average.is_finite() && self.average > 0.0,
-            "finite and > 0",
-        )
-    }
-}
 
 /// A fixed body to run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -70,29 +45,16 @@ pub fn fixed_body_run(
     wind_speed: f64,
     averaging: Averaging,
 ) -> Result<FixedBodyRun> {
-    averaging.validate()?;
-    let density = scenario.cable().air_density;
+    let flow = Flow::new(scenario.cable().air_density, wind_speed);
     match body {
         FixedBody::Rivulet { phi_deg, params } => {
             let map = scenario.vortex_body(phi_deg.to_radians())?;
-            fixed_body(
-                map,
-                params,
-                density,
-                wind_speed,
-                averaging.transient,
-                averaging.average,
-            )
-            .map_err(|source| StayCableError::VortexRun { phi_deg, source })
+            fixed_body(map, params, flow, averaging)
+                .map_err(|source| StayCableError::VortexRun { phi_deg, source })
         }
-        FixedBody::Plain { params } => Ok(fixed_body(
-            scenario.plain_body()?,
-            params,
-            density,
-            wind_speed,
-            averaging.transient,
-            averaging.average,
-        )?),
+        FixedBody::Plain { params } => {
+            Ok(fixed_body(scenario.plain_body()?, params, flow, averaging)?)
+        }
     }
 }
 

@@ -35,7 +35,7 @@ use crate::kernel::{Kernel, VortexSet};
 use crate::loads::{ContourIntegrals, contour_integrals, contour_integrals_with, impulse};
 use crate::map::{RivuletAngle, RivuletMap};
 use crate::output::{CirculationBudget, StepBudget, StepLoads, StepOutput};
-use crate::params::{NewbornStep, VortexParams};
+use crate::params::{Flow, NewbornStep, VortexParams};
 use crate::separation::{Separation, separation_points};
 use crate::surface::{Quadrature, SurfaceFlow};
 
@@ -118,20 +118,15 @@ struct StepCounts {
 }
 
 impl VortexSimulation {
-    /// A flow with no vortices round the body `map`, in air of `density` (kg/m^3), with
-    /// Delta T = `time_step_factor` R / `reference_speed`.
+    /// A flow with no vortices round the body `map` in `flow` (its density, and its speed as
+    /// the reference for Delta T = `time_step_factor` R / U).
     ///
     /// # Errors
     /// [`VortexError::InvalidParameter`] for bad parameters.
-    pub fn new(
-        params: VortexParams,
-        map: RivuletMap,
-        density: f64,
-        reference_speed: f64,
-    ) -> Result<Self> {
+    pub fn new(params: VortexParams, map: RivuletMap, flow: Flow) -> Result<Self> {
         params.validate()?;
-        positive("air density", density)?;
-        positive("reference speed", reference_speed)?;
+        let density = positive("air density", flow.density)?;
+        let reference_speed = positive("reference speed", flow.speed)?;
         let time_step = params.time_step_factor * map.radius() / reference_speed;
         Ok(Self {
             params,
