@@ -155,19 +155,18 @@ impl Case {
                 });
             }
         };
-        let params = CableParams {
-            diameter: raw.D.unwrap_or(base.diameter),
-            mass: raw.m.unwrap_or(base.mass),
-            rivulet_mass: raw.m_r.unwrap_or(base.rivulet_mass),
-            air_density: raw.rho_a.unwrap_or(base.air_density),
-            stiffness_x: raw.k_x.unwrap_or(base.stiffness_x),
-            frequency_ratio: raw.gamma.unwrap_or(base.frequency_ratio),
-            damping_x: raw.c_x.unwrap_or(base.damping_x),
-            damping_y: raw.c_y.unwrap_or(base.damping_y),
-            damping_rivulet: raw.c_phi.unwrap_or(base.damping_rivulet),
-            gravity: raw.g.unwrap_or(base.gravity),
-            omega_override: raw.omega.or(base.omega_override),
-        };
+        let params = base
+            .with_diameter(raw.D.unwrap_or(base.diameter))
+            .with_mass(raw.m.unwrap_or(base.mass))
+            .with_rivulet_mass(raw.m_r.unwrap_or(base.rivulet_mass))
+            .with_air_density(raw.rho_a.unwrap_or(base.air_density))
+            .with_stiffness_x(raw.k_x.unwrap_or(base.stiffness_x))
+            .with_frequency_ratio(raw.gamma.unwrap_or(base.frequency_ratio))
+            .with_damping_x(raw.c_x.unwrap_or(base.damping_x))
+            .with_damping_y(raw.c_y.unwrap_or(base.damping_y))
+            .with_damping_rivulet(raw.c_phi.unwrap_or(base.damping_rivulet))
+            .with_gravity(raw.g.unwrap_or(base.gravity))
+            .with_omega_override(raw.omega.or(base.omega_override));
         let operating_point = OperatingPoint {
             wind_speed: raw.U,
             characteristic_radius: raw.R_c,

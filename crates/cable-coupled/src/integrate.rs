@@ -107,6 +107,7 @@ pub fn step(
 
 /// Settings of [`run`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub struct RunParams {
     /// Duration, s.
     pub duration: f64,
@@ -120,16 +121,37 @@ pub struct RunParams {
 }
 
 impl RunParams {
+    /// `duration` s in steps of `step` s, recording every step, with unlimited adhesion (the
+    /// rivulet never leaves the surface: the paper's assumption).
+    pub fn new(duration: f64, step: f64) -> Self {
+        Self {
+            duration,
+            step,
+            record_every: 1,
+            adhesion: f64::INFINITY,
+        }
+    }
+
+    /// The same, recording every `record_every` steps.
+    #[must_use]
+    pub fn with_record_every(self, record_every: usize) -> Self {
+        Self {
+            record_every,
+            ..self
+        }
+    }
+
+    /// The same with an adhesion limit (N/m): the run stops when N < -`adhesion`.
+    #[must_use]
+    pub fn with_adhesion(self, adhesion: f64) -> Self {
+        Self { adhesion, ..self }
+    }
+
     /// Settings for driving the structure with `forces` for `duration` s, recording every step,
     /// with unlimited adhesion: the step is the force model's own (a flow's) when it has one,
     /// else `fallback_step`.
     pub fn following(forces: &dyn ForceModel, duration: f64, fallback_step: f64) -> Self {
-        Self {
-            duration,
-            step: forces.own_time_step().unwrap_or(fallback_step),
-            record_every: 1,
-            adhesion: f64::INFINITY,
-        }
+        Self::new(duration, forces.own_time_step().unwrap_or(fallback_step))
     }
 }
 

@@ -14,22 +14,15 @@ use nalgebra::Matrix6;
 use num_complex::Complex64;
 
 fn settings(duration: f64, dt: f64) -> RunParams {
-    RunParams {
-        duration,
-        step: dt,
-        record_every: 1,
-        adhesion: f64::INFINITY,
-    }
+    RunParams::new(duration, dt)
 }
 
 #[test]
 fn no_wind_and_no_rivulet_mass_is_a_damped_two_degree_of_freedom_oscillator() {
     // c_phi = 0: with a vanishing rivulet mass its friction would be an infinitely stiff damper
-    let params = CableParams {
-        rivulet_mass: 1e-9,
-        damping_rivulet: 0.0,
-        ..CableParams::light()
-    };
+    let params = CableParams::light()
+        .with_rivulet_mass(1e-9)
+        .with_damping_rivulet(0.0);
     let model = SectionModel::new(params, 0.0, 1.0, 0.0).unwrap();
     let rest = model.equilibrium(&AeroLoads::default());
     let initial = CableState {
@@ -191,12 +184,10 @@ fn small_amplitudes_follow_the_linear_history_and_grow_at_the_stability_index() 
 
 #[test]
 fn energy_is_conserved_to_fourth_order_without_wind_and_damping() {
-    let params = CableParams {
-        damping_x: 0.0,
-        damping_y: 0.0,
-        damping_rivulet: 0.0,
-        ..CableParams::light()
-    };
+    let params = CableParams::light()
+        .with_damping_x(0.0)
+        .with_damping_y(0.0)
+        .with_damping_rivulet(0.0);
     let model = SectionModel::new(params, 0.0, 1.0, 0.0).unwrap();
     let rest = model.equilibrium(&AeroLoads::default());
     let initial = CableState {
@@ -231,12 +222,9 @@ fn a_rivulet_that_must_be_pulled_onto_the_surface_detaches() {
     // on the lower half at rest the surface must pull: N = m_r g sin(phi) < 0
     let model = SectionModel::new(CableParams::light(), 0.0, -0.5, 0.0).unwrap();
     let rest = model.equilibrium(&AeroLoads::default());
-    let settings = RunParams {
-        duration: 1.0,
-        step: 1e-3,
-        record_every: 10,
-        adhesion: 0.0,
-    };
+    let settings = RunParams::new(1.0, 1e-3)
+        .with_record_every(10)
+        .with_adhesion(0.0);
     let t = run(&model, &mut NoWind, rest, settings, |_| {}).unwrap();
     match t.stop {
         Stop::Detached { normal_force, time } => {

@@ -16,6 +16,7 @@ use crate::error::{LinearError, Result};
 
 /// Parameters of the cable section and rivulet, SI units.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub struct CableParams {
     /// Cable diameter D, m.
     pub diameter: f64,
@@ -70,6 +71,91 @@ impl CableParams {
             damping_y: 4.80 * light.frequency_ratio,
             damping_rivulet: 0.05,
             ..light
+        }
+    }
+
+    /// These parameters with D = `diameter` (m).
+    #[must_use]
+    pub fn with_diameter(self, diameter: f64) -> Self {
+        Self { diameter, ..self }
+    }
+
+    /// These parameters with m = `mass` (kg/m).
+    #[must_use]
+    pub fn with_mass(self, mass: f64) -> Self {
+        Self { mass, ..self }
+    }
+
+    /// These parameters with m_r = `rivulet_mass` (kg/m).
+    #[must_use]
+    pub fn with_rivulet_mass(self, rivulet_mass: f64) -> Self {
+        Self {
+            rivulet_mass,
+            ..self
+        }
+    }
+
+    /// These parameters with rho_a = `air_density` (kg/m^3).
+    #[must_use]
+    pub fn with_air_density(self, air_density: f64) -> Self {
+        Self {
+            air_density,
+            ..self
+        }
+    }
+
+    /// These parameters with k_x = `stiffness_x` (N/m^2).
+    #[must_use]
+    pub fn with_stiffness_x(self, stiffness_x: f64) -> Self {
+        Self {
+            stiffness_x,
+            ..self
+        }
+    }
+
+    /// These parameters with gamma = `frequency_ratio`.
+    #[must_use]
+    pub fn with_frequency_ratio(self, frequency_ratio: f64) -> Self {
+        Self {
+            frequency_ratio,
+            ..self
+        }
+    }
+
+    /// These parameters with c_x = `damping_x` (N s/m^2).
+    #[must_use]
+    pub fn with_damping_x(self, damping_x: f64) -> Self {
+        Self { damping_x, ..self }
+    }
+
+    /// These parameters with c_y = `damping_y` (N s/m^2).
+    #[must_use]
+    pub fn with_damping_y(self, damping_y: f64) -> Self {
+        Self { damping_y, ..self }
+    }
+
+    /// These parameters with c_phi = `damping_rivulet` (N s/m).
+    #[must_use]
+    pub fn with_damping_rivulet(self, damping_rivulet: f64) -> Self {
+        Self {
+            damping_rivulet,
+            ..self
+        }
+    }
+
+    /// These parameters with g = `gravity` (m/s^2).
+    #[must_use]
+    pub fn with_gravity(self, gravity: f64) -> Self {
+        Self { gravity, ..self }
+    }
+
+    /// These parameters with omega = `omega_override` (rad/s) in place of sqrt(k_x / (m + m_r)),
+    /// or the formula again for `None`.
+    #[must_use]
+    pub fn with_omega_override(self, omega_override: Option<f64>) -> Self {
+        Self {
+            omega_override,
+            ..self
         }
     }
 

@@ -13,10 +13,7 @@ use nalgebra::Vector6;
 fn omega_is_computed_and_can_be_overridden() {
     let p = CableParams::light();
     assert!((p.omega() - 4.8417).abs() < 5e-5, "{}", p.omega());
-    let printed = CableParams {
-        omega_override: Some(4.833),
-        ..p
-    };
+    let printed = p.with_omega_override(Some(4.833));
     assert!((printed.omega() - 4.833).abs() < 1e-15);
     let h = CableParams::heavy();
     assert!((h.damping_y - 4.80 * 2.2).abs() < 1e-12 && (h.damping_rivulet - 0.05).abs() < 1e-15);
@@ -24,10 +21,7 @@ fn omega_is_computed_and_can_be_overridden() {
 
 #[test]
 fn invalid_parameters_are_named() {
-    let bad = CableParams {
-        mass: -1.0,
-        ..CableParams::light()
-    };
+    let bad = CableParams::light().with_mass(-1.0);
     assert!(matches!(
         bad.validate(),
         Err(LinearError::InvalidParameter {
@@ -35,10 +29,7 @@ fn invalid_parameters_are_named() {
             ..
         })
     ));
-    let bad = CableParams {
-        damping_x: f64::NAN,
-        ..CableParams::light()
-    };
+    let bad = CableParams::light().with_damping_x(f64::NAN);
     assert!(matches!(
         bad.validate(),
         Err(LinearError::InvalidParameter {

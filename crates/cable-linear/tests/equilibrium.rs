@@ -77,10 +77,7 @@ fn slope_of_the_balance_matches_finite_differences() {
 
 #[test]
 fn bad_constants_are_rejected() {
-    let bad = CableParams {
-        rivulet_mass: -1.0,
-        ..CableParams::light()
-    };
+    let bad = CableParams::light().with_rivulet_mass(-1.0);
     assert!(matches!(
         FrictionlessEquilibrium::new(sine_moment(0.2), bad, (0.0, 1.0)),
         Err(LinearError::InvalidParameter {

@@ -32,10 +32,7 @@ prop_compose! {
         phi0 in 0.0f64..3.0, cl in -1.0f64..1.0, cd in 0.3f64..1.5, cm in -0.2f64..0.2,
         dcl in -2.0f64..2.0, dcd in -1.0f64..1.0, dcm in -1.0f64..1.0,
     ) -> (CableParams, OperatingPoint, CoefficientSample) {
-        let params = CableParams {
-            mass, rivulet_mass: rivulet, damping_x: c_x, damping_y: c_y, damping_rivulet: c_phi,
-            frequency_ratio: gamma, ..CableParams::light()
-        };
+        let params = CableParams::light().with_mass(mass).with_rivulet_mass(rivulet).with_damping_x(c_x).with_damping_y(c_y).with_damping_rivulet(c_phi).with_frequency_ratio(gamma);
         let op = OperatingPoint { wind_speed: u, characteristic_radius: rc, phi0 };
         (params, op, sample(cl, cd, cm, dcl, dcd, dcm))
     }

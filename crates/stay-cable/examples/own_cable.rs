@@ -42,12 +42,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         None => stand_in_table()?,
     };
     let light = CableParams::light();
-    let cable = CableParams {
-        rivulet_mass: 0.3,
-        damping_x: 2.0 * light.damping_x,
-        damping_y: 2.0 * light.damping_y,
-        ..light
-    };
+    let cable = light
+        .with_rivulet_mass(0.3)
+        .with_damping_x(2.0 * light.damping_x)
+        .with_damping_y(2.0 * light.damping_y);
     let scenario = Scenario::new(cable, CoefficientSet::from_table(table)?)?;
     println!("phi0(U): {}", scenario.phi0_rule().describe());
     for u in [9.0, 10.5, 12.0, 14.0] {

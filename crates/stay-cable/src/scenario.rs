@@ -113,23 +113,19 @@ impl Default for VortexConfig {
 impl VortexConfig {
     /// The converged default parameters with the heuristic (46)-(47) at `phi_star_deg` degrees.
     pub fn params_for_phi_star(phi_star_deg: f64) -> VortexParams {
-        VortexParams {
-            upper_separation: UpperSeparation::RivuletHeuristic {
-                phi_star: phi_star_deg.to_radians(),
-            },
-            ..VortexParams::default()
-        }
+        VortexParams::default().with_upper_separation(UpperSeparation::RivuletHeuristic {
+            phi_star: phi_star_deg.to_radians(),
+        })
     }
 
     /// The same configuration with phi* = `phi_star_deg` degrees.
     pub fn with_phi_star(self, phi_star_deg: f64) -> Self {
         Self {
-            params: VortexParams {
-                upper_separation: UpperSeparation::RivuletHeuristic {
+            params: self
+                .params
+                .with_upper_separation(UpperSeparation::RivuletHeuristic {
                     phi_star: phi_star_deg.to_radians(),
-                },
-                ..self.params
-            },
+                }),
             ..self
         }
     }

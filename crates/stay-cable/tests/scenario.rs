@@ -43,10 +43,7 @@ fn the_vortex_body_is_the_cables_own_section() {
 #[test]
 fn the_frictionless_phi0_balances_the_cables_own_rivulet() {
     for mass in [0.254, 0.6] {
-        let cable = CableParams {
-            rivulet_mass: mass,
-            ..CableParams::light()
-        };
+        let cable = CableParams::light().with_rivulet_mass(mass);
         let s = scenario(cable);
         let (lo, hi) = equilibrium_bracket(&s);
         let mut found = 0;
@@ -69,10 +66,7 @@ fn the_frictionless_phi0_balances_the_cables_own_rivulet() {
 fn another_cable_moves_the_frictionless_phi0() {
     let light = scenario(CableParams::light());
     let heavier = light
-        .with_cable(CableParams {
-            rivulet_mass: 0.5,
-            ..CableParams::light()
-        })
+        .with_cable(CableParams::light().with_rivulet_mass(0.5))
         .unwrap();
     let u = 12.0;
     let (a, b) = (
@@ -98,10 +92,7 @@ fn a_phi0_table_replaces_the_equilibrium() {
 
 #[test]
 fn invalid_input_is_a_typed_error() {
-    let bad = CableParams {
-        mass: -1.0,
-        ..CableParams::light()
-    };
+    let bad = CableParams::light().with_mass(-1.0);
     let err = Scenario::new(bad, CoefficientSet::from_table(test_table()).unwrap()).unwrap_err();
     assert!(matches!(err, StayCableError::Linear(_)), "{err:?}");
     let s = scenario(CableParams::light());

@@ -46,12 +46,10 @@ fn main() {
         out
     };
     let fmm_timed = |kernel: Kernel, tolerance: f64| {
-        let params = FmmParams {
-            tolerance,
-            leaf_size,
-            theta,
-            ..defaults
-        };
+        let params = defaults
+            .with_tolerance(tolerance)
+            .with_leaf_size(leaf_size)
+            .with_theta(theta);
         let mut out = Vec::new();
         let start = Instant::now();
         fmm::cauchy_sum(&cloud.sources, &cloud.targets, kernel, &params, &mut out);

@@ -28,6 +28,22 @@
 //! # Ok::<(), vortex2d::VortexError>(())
 //! ```
 
+/// `with_<field>` setters for a `#[non_exhaustive]` parameter struct, so code outside the crate
+/// builds variants of the defaults (`VortexParams::default().with_surface_points(1440)`).
+macro_rules! setters {
+    ($ty:ty { $($field:ident: $t:ty => $setter:ident),* $(,)? }) => {
+        impl $ty {
+            $(
+                #[doc = concat!("These parameters with `", stringify!($field), "` = `", stringify!($field), "`.")]
+                #[must_use]
+                pub fn $setter(self, $field: $t) -> Self {
+                    Self { $field, ..self }
+                }
+            )*
+        }
+    };
+}
+
 pub mod driver;
 pub mod error;
 pub mod kernel;

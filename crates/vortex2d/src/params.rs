@@ -45,6 +45,7 @@ pub enum NewbornStep {
 /// Parameters of [`crate::VortexSimulation`]. Lengths are in units of the radius R, times in
 /// units of R/|U| (U the reference speed given to [`crate::VortexSimulation::new`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub struct VortexParams {
     /// Delta T = factor R / |U_ref| (the paper: 0.2; the default: the converged 0.05).
     pub time_step_factor: f64,
@@ -241,3 +242,21 @@ impl Flow {
         Self { density, speed }
     }
 }
+
+setters!(VortexParams {
+    surface_points: usize => with_surface_points,
+    birth_offset: f64 => with_birth_offset,
+    core_radius: f64 => with_core_radius,
+    core_model: CoreModel => with_core_model,
+    lambda_separation: f64 => with_lambda_separation,
+    upper_separation: UpperSeparation => with_upper_separation,
+    far_field: f64 => with_far_field,
+    sheet_formation_time: f64 => with_sheet_formation_time,
+    newborn_step: NewbornStep => with_newborn_step,
+    max_sheet_duration: f64 => with_max_sheet_duration,
+    min_sheet_duration: f64 => with_min_sheet_duration,
+    startup_angle: f64 => with_startup_angle,
+    startup_duration: f64 => with_startup_duration,
+    shedding: bool => with_shedding,
+    summation: Summation => with_summation,
+});

@@ -36,10 +36,9 @@ fn every_backend_gives_the_same_averages_within_their_intervals() {
     let runs: Vec<_> = backends
         .iter()
         .map(|&backend| {
-            let params = VortexParams {
-                summation: Summation::Direct(backend),
-                ..VortexParams::plain_cylinder().with_time_step(0.2)
-            };
+            let params = VortexParams::plain_cylinder()
+                .with_time_step(0.2)
+                .with_summation(Summation::Direct(backend));
             driver::fixed_body(
                 map,
                 params,

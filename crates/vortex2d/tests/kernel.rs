@@ -94,7 +94,7 @@ proptest! {
         let mut exact = Vec::new();
         direct::cauchy_sum(&cloud.sources, &cloud.targets, kernel, Backend::Auto, &mut exact);
         let mut fast = Vec::new();
-        fmm::cauchy_sum(&cloud.sources, &cloud.targets, kernel, &FmmParams { tolerance, theta, leaf_size, ..FmmParams::default() }, &mut fast);
+        fmm::cauchy_sum(&cloud.sources, &cloud.targets, kernel, &FmmParams::default().with_tolerance(tolerance).with_theta(theta).with_leaf_size(leaf_size), &mut fast);
         let error = relative_error(&fast, &exact);
         prop_assert!(error <= tolerance, "error {error:e} > tolerance {tolerance:e}");
     }
@@ -157,10 +157,7 @@ fn vortex_set_sums_match_the_one_point_loop() {
         set.at_points_with(
             set.positions(),
             kernel,
-            Summation::Fmm(FmmParams {
-                leaf_size: 8,
-                ..FmmParams::default()
-            }),
+            Summation::Fmm(FmmParams::default().with_leaf_size(8)),
             &mut out,
         );
         let error = relative_error(&out, &expected);
@@ -196,10 +193,7 @@ fn fmm_error_meets_the_tolerance_and_falls_with_it() {
         };
         let mut previous = f64::INFINITY;
         for tolerance in [1e-3, 1e-6, 1e-9, 1e-12] {
-            let params = FmmParams {
-                tolerance,
-                ..FmmParams::default()
-            };
+            let params = FmmParams::default().with_tolerance(tolerance);
             let mut out = Vec::new();
             fmm::cauchy_sum(
                 &cloud.sources,
@@ -300,10 +294,7 @@ fn fmm_handles_degenerate_clouds() {
         &sources,
         &targets,
         Kernel::SINGULAR,
-        &FmmParams {
-            leaf_size: 4,
-            ..FmmParams::default()
-        },
+        &FmmParams::default().with_leaf_size(4),
         &mut out,
     );
     assert!(relative_error(&out, &expected) < 1e-9);
@@ -336,30 +327,9 @@ fn fmm_handles_degenerate_clouds() {
 #[test]
 fn fmm_parameters_are_validated() {
     assert!(FmmParams::default().validate().is_ok());
-    assert!(
-        FmmParams {
-            tolerance: 0.0,
-            ..FmmParams::default()
-        }
-        .validate()
-        .is_err()
-    );
-    assert!(
-        FmmParams {
-            theta: 1.0,
-            ..FmmParams::default()
-        }
-        .validate()
-        .is_err()
-    );
-    assert!(
-        FmmParams {
-            leaf_size: 0,
-            ..FmmParams::default()
-        }
-        .validate()
-        .is_err()
-    );
+    assert!(FmmParams::default().with_tolerance(0.0).validate().is_err());
+    assert!(FmmParams::default().with_theta(1.0).validate().is_err());
+    assert!(FmmParams::default().with_leaf_size(0).validate().is_err());
     assert_eq!(FmmParams::default().order(), 20);
 }
 

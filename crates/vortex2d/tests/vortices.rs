@@ -53,13 +53,11 @@ fn foppl_pair_stays_put_and_moves_off_when_displaced() {
 
 fn free_vortex_run(h_r: f64, steps: usize) -> (Vec<(Complex64, Complex64)>, VortexSimulation) {
     let map = RivuletMap::new(R, h_r, 0.7).unwrap();
-    let params = VortexParams {
-        shedding: false,
-        time_step_factor: 0.005,
-        startup_duration: 0.0,
-        surface_points: 1024,
-        ..VortexParams::plain_cylinder()
-    };
+    let params = VortexParams::plain_cylinder()
+        .with_shedding(false)
+        .with_time_step(0.005)
+        .with_startup_duration(0.0)
+        .with_surface_points(1024);
     let mut sim = VortexSimulation::new(params, map, Flow::new(RHO, 10.0)).unwrap();
     sim.add_vortices([
         (Complex64::new(2.0 * R, 1.2 * R), -1.5),
@@ -182,11 +180,9 @@ fn a_rankine_core_run_is_the_same_on_the_direct_sum_and_the_fmm() {
     // direct sum. The wake is chaotic: rounding-level differences grow about tenfold every ten
     // steps (1e-17 m at step 5, 3e-12 m at 50, 1e-6 m at 110), so the run is 60 steps long.
     let run = |summation: Summation| {
-        let params = VortexParams {
-            core_model: CoreModel::Rankine,
-            summation,
-            ..VortexParams::plain_cylinder()
-        };
+        let params = VortexParams::plain_cylinder()
+            .with_core_model(CoreModel::Rankine)
+            .with_summation(summation);
         let mut sim = VortexSimulation::new(
             params,
             RivuletMap::new(R, 0.0, 0.0).unwrap(),
@@ -202,11 +198,11 @@ fn a_rankine_core_run_is_the_same_on_the_direct_sum_and_the_fmm() {
             .collect::<Vec<_>>()
     };
     let direct = run(Summation::Direct(Backend::Auto));
-    let fast = run(Summation::Fmm(FmmParams {
-        tolerance: 1e-10,
-        leaf_size: 16,
-        ..FmmParams::default()
-    }));
+    let fast = run(Summation::Fmm(
+        FmmParams::default()
+            .with_tolerance(1e-10)
+            .with_leaf_size(16),
+    ));
     assert_eq!(direct.len(), fast.len());
     assert!(direct.len() > 50, "{} vortices", direct.len());
     let worst = direct

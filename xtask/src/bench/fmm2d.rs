@@ -144,10 +144,7 @@ pub fn compare(
         .map(|j| cloud.sources.position(j))
         .collect();
     let single = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
-    let params = FmmParams {
-        tolerance,
-        ..FmmParams::default()
-    };
+    let params = FmmParams::default().with_tolerance(tolerance);
     let mut out = Vec::new();
     for &kind in points {
         let at: &[Complex64] = match kind {

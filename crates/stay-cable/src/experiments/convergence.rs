@@ -186,25 +186,16 @@ pub fn study_cases(scenario: &Scenario, level: StudyLevel) -> Vec<StudyCase> {
     };
     for body in [0, 1] {
         for n in [360usize, 1440] {
-            let params = VortexParams {
-                surface_points: n,
-                ..at_fine(body)
-            };
+            let params = at_fine(body).with_surface_points(n);
             sensitivity(body, StudyParameter::SurfacePoints, n as f64, params);
         }
     }
     for tau in [0.1, 0.4] {
-        let params = VortexParams {
-            sheet_formation_time: tau,
-            ..at_fine(0)
-        };
+        let params = at_fine(0).with_sheet_formation_time(tau);
         sensitivity(0, StudyParameter::SheetFormationTime, tau, params);
     }
     for h in [0.05, 0.2] {
-        let params = VortexParams {
-            birth_offset: h,
-            ..at_fine(0)
-        };
+        let params = at_fine(0).with_birth_offset(h);
         sensitivity(0, StudyParameter::BirthOffset, h, params);
     }
     cases

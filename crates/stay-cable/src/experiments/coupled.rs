@@ -130,16 +130,6 @@ impl CoupledSetup {
     }
 }
 
-/// Integration settings with unlimited adhesion, recording every step.
-fn settings(duration: f64, step: f64) -> RunParams {
-    RunParams {
-        duration,
-        step,
-        record_every: 1,
-        adhesion: f64::INFINITY,
-    }
-}
-
 /// The vortex-driven run: the flow of `params` around the cable's section with its rivulet,
 /// advanced with the structure at the flow's time step, from `start` for `duration` s;
 /// `progress` receives the completed fraction.
@@ -186,7 +176,7 @@ pub fn quasi_steady_run(
         &setup.model,
         &mut forces,
         start,
-        settings(duration, step),
+        RunParams::new(duration, step),
         |_| {},
     )?)
 }

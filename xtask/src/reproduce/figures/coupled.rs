@@ -44,10 +44,8 @@ const INITIAL: Deviation = Deviation {
 /// minutes on 2 cores; docs/coupled.md and docs/vortex2d.md say so, and the report's sidecar
 /// records these parameters.
 fn coupled_vortex_params() -> VortexParams {
-    VortexParams {
-        upper_separation: VortexConfig::params_for_phi_star(35.0).upper_separation,
-        ..VortexParams::original()
-    }
+    VortexParams::original()
+        .with_upper_separation(VortexConfig::params_for_phi_star(35.0).upper_separation)
 }
 
 /// Simulated time of the Fig. 24 run: 60 s, two decay times 1/(xi_x omega) = 28 s of the heavily

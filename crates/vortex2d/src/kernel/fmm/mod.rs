@@ -48,6 +48,7 @@ use tree::Tree;
 
 /// Tuning of the fast multipole method.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 pub struct FmmParams {
     /// Target relative truncation error of an accepted far pair, in (0, 1).
     pub tolerance: f64,
@@ -58,6 +59,13 @@ pub struct FmmParams {
     /// The instruction set of the near-field direct sums.
     pub backend: Backend,
 }
+
+setters!(FmmParams {
+    tolerance: f64 => with_tolerance,
+    theta: f64 => with_theta,
+    leaf_size: usize => with_leaf_size,
+    backend: Backend => with_backend,
+});
 
 impl Default for FmmParams {
     fn default() -> Self {
