@@ -20,7 +20,7 @@
 //! let model = SectionModel::new(CableParams::light(), 0.0, 1.0, 0.0)?; // no wind, phi0 = 1 rad
 //! let rest = model.equilibrium(&Default::default());
 //! let initial = CableState { x: rest.x + 0.01, ..rest };
-//! let settings = RunParams { duration: 2.0, step: 1e-3, record_every: 100, adhesion: 0.0 };
+//! let settings = RunParams::new(2.0, 1e-3).with_record_every(100).with_adhesion(0.0);
 //! let trajectory = run(&model, &mut NoWind, initial, settings, |_| {})?;
 //! assert!(matches!(trajectory.stop, Stop::Detached { .. }));
 //! # Ok::<(), cable_coupled::CoupledError>(())
