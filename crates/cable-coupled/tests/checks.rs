@@ -234,15 +234,20 @@ fn a_rivulet_that_must_be_pulled_onto_the_surface_detaches() {
     }
 }
 
-#[test]
-fn vortex_forces_on_a_fixed_cable_are_the_fixed_cylinder_loads() {
+/// The flow round the cable's section with a rivulet at 0.7 rad, U = 10.5 m/s.
+fn fixed_rivulet_flow() -> vortex2d::VortexSimulation {
     let map = vortex2d::RivuletMap::new(0.09, 0.2, 0.7).unwrap();
-    let sim = vortex2d::VortexSimulation::new(
+    vortex2d::VortexSimulation::new(
         vortex2d::VortexParams::default(),
         map,
         vortex2d::Flow::new(1.293, 10.5),
     )
-    .unwrap();
+    .unwrap()
+}
+
+#[test]
+fn vortex_forces_on_a_fixed_cable_are_the_fixed_cylinder_loads() {
+    let sim = fixed_rivulet_flow();
     let mut reference = sim.clone();
     let mut forces = VortexForces::new(sim, 10.5);
     let held = CableState {
@@ -263,13 +268,7 @@ fn vortex_forces_on_a_fixed_cable_are_the_fixed_cylinder_loads() {
 
 #[test]
 fn a_vortex_driven_run_refuses_a_step_other_than_the_flows() {
-    let map = vortex2d::RivuletMap::new(0.09, 0.2, 0.7).unwrap();
-    let sim = vortex2d::VortexSimulation::new(
-        vortex2d::VortexParams::default(),
-        map,
-        vortex2d::Flow::new(1.293, 10.5),
-    )
-    .unwrap();
+    let sim = fixed_rivulet_flow();
     let mut forces = VortexForces::new(sim, 10.5);
     let model = SectionModel::new(CableParams::light(), 10.5, 0.7, 0.0).unwrap();
     let start = CableState {

@@ -2,6 +2,26 @@
 //! write with them ([`super::Table::of`]), the registry lists them per figure, and a test checks
 //! that every plot reads columns its file has.
 
+/// The columns of a stability map over (U, R_c) or (U, phi0).
+const MAP_COLUMNS: &[&str] = &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"];
+/// The columns of a linear history (deviations from the equilibrium).
+const LINEAR_HISTORY_COLUMNS: &[&str] = &[
+    "time_s",
+    "X_minus_X0_m",
+    "Y_minus_Y0_m",
+    "phi_minus_phi0_rad",
+];
+/// The columns of a fixed-body vortex run's history.
+const VORTEX_HISTORY_COLUMNS: &[&str] = &[
+    "time_s",
+    "C_d",
+    "C_l",
+    "C_m",
+    "M1_Nm_per_m",
+    "M2_Nm_per_m",
+    "vortices",
+];
+
 /// One CSV file: its name in the output folder and its header (units in the names).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct CsvSchema {
@@ -42,92 +62,62 @@ pub const FIG4_DATA: CsvSchema = CsvSchema {
 /// Lambda and delta over (U, R_c), light damping.
 pub const FIG5_MAP: CsvSchema = CsvSchema {
     file: "fig5_map.csv",
-    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+    columns: MAP_COLUMNS,
 };
 /// The same sweep as Fig. 5.
 pub const FIG6_MAP: CsvSchema = CsvSchema {
     file: "fig6_map.csv",
-    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+    columns: MAP_COLUMNS,
 };
 /// The narrow range near 9.25 m/s.
 pub const FIG7A_MAP: CsvSchema = CsvSchema {
     file: "fig7a_map.csv",
-    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+    columns: MAP_COLUMNS,
 };
 /// The narrow range near 12.6 m/s.
 pub const FIG7B_MAP: CsvSchema = CsvSchema {
     file: "fig7b_map.csv",
-    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+    columns: MAP_COLUMNS,
 };
 /// Linear history, Fig. 8.
 pub const FIG8_HISTORY: CsvSchema = CsvSchema {
     file: "fig8_history.csv",
-    columns: &[
-        "time_s",
-        "X_minus_X0_m",
-        "Y_minus_Y0_m",
-        "phi_minus_phi0_rad",
-    ],
+    columns: LINEAR_HISTORY_COLUMNS,
 };
 /// Linear history, Fig. 9.
 pub const FIG9_HISTORY: CsvSchema = CsvSchema {
     file: "fig9_history.csv",
-    columns: &[
-        "time_s",
-        "X_minus_X0_m",
-        "Y_minus_Y0_m",
-        "phi_minus_phi0_rad",
-    ],
+    columns: LINEAR_HISTORY_COLUMNS,
 };
 /// Linear history, Fig. 10.
 pub const FIG10_HISTORY: CsvSchema = CsvSchema {
     file: "fig10_history.csv",
-    columns: &[
-        "time_s",
-        "X_minus_X0_m",
-        "Y_minus_Y0_m",
-        "phi_minus_phi0_rad",
-    ],
+    columns: LINEAR_HISTORY_COLUMNS,
 };
 /// Linear history, Fig. 11.
 pub const FIG11_HISTORY: CsvSchema = CsvSchema {
     file: "fig11_history.csv",
-    columns: &[
-        "time_s",
-        "X_minus_X0_m",
-        "Y_minus_Y0_m",
-        "phi_minus_phi0_rad",
-    ],
+    columns: LINEAR_HISTORY_COLUMNS,
 };
 /// Linear history, Fig. 12.
 pub const FIG12_HISTORY: CsvSchema = CsvSchema {
     file: "fig12_history.csv",
-    columns: &[
-        "time_s",
-        "X_minus_X0_m",
-        "Y_minus_Y0_m",
-        "phi_minus_phi0_rad",
-    ],
+    columns: LINEAR_HISTORY_COLUMNS,
 };
 /// Linear history, Fig. 13.
 pub const FIG13_HISTORY: CsvSchema = CsvSchema {
     file: "fig13_history.csv",
-    columns: &[
-        "time_s",
-        "X_minus_X0_m",
-        "Y_minus_Y0_m",
-        "phi_minus_phi0_rad",
-    ],
+    columns: LINEAR_HISTORY_COLUMNS,
 };
 /// Lambda and delta over (U, R_c), heavy damping.
 pub const FIG14_MAP: CsvSchema = CsvSchema {
     file: "fig14_map.csv",
-    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+    columns: MAP_COLUMNS,
 };
 /// The same sweep as Fig. 14.
 pub const FIG15_MAP: CsvSchema = CsvSchema {
     file: "fig15_map.csv",
-    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+    columns: MAP_COLUMNS,
 };
 /// The body contour f(C).
 pub const FIG17_CONTOUR: CsvSchema = CsvSchema {
@@ -142,15 +132,7 @@ pub const FIG17_POINTS: CsvSchema = CsvSchema {
 /// Fixed rivulet at 40 deg.
 pub const FIG18_HISTORY: CsvSchema = CsvSchema {
     file: "fig18_history.csv",
-    columns: &[
-        "time_s",
-        "C_d",
-        "C_l",
-        "C_m",
-        "M1_Nm_per_m",
-        "M2_Nm_per_m",
-        "vortices",
-    ],
+    columns: VORTEX_HISTORY_COLUMNS,
 };
 /// The heuristic (46)-(47).
 pub const FIG19_HEURISTIC: CsvSchema = CsvSchema {
@@ -160,41 +142,17 @@ pub const FIG19_HEURISTIC: CsvSchema = CsvSchema {
 /// Fixed rivulet at 40 deg.
 pub const FIG20_HISTORY: CsvSchema = CsvSchema {
     file: "fig20_history.csv",
-    columns: &[
-        "time_s",
-        "C_d",
-        "C_l",
-        "C_m",
-        "M1_Nm_per_m",
-        "M2_Nm_per_m",
-        "vortices",
-    ],
+    columns: VORTEX_HISTORY_COLUMNS,
 };
 /// Fixed rivulet at 50 deg.
 pub const FIG21_HISTORY: CsvSchema = CsvSchema {
     file: "fig21_history.csv",
-    columns: &[
-        "time_s",
-        "C_d",
-        "C_l",
-        "C_m",
-        "M1_Nm_per_m",
-        "M2_Nm_per_m",
-        "vortices",
-    ],
+    columns: VORTEX_HISTORY_COLUMNS,
 };
 /// Fixed rivulet at 60 deg.
 pub const FIG22_HISTORY: CsvSchema = CsvSchema {
     file: "fig22_history.csv",
-    columns: &[
-        "time_s",
-        "C_d",
-        "C_l",
-        "C_m",
-        "M1_Nm_per_m",
-        "M2_Nm_per_m",
-        "vortices",
-    ],
+    columns: VORTEX_HISTORY_COLUMNS,
 };
 /// Averages versus phi for three phi*.
 pub const FIG23_AVERAGES: CsvSchema = CsvSchema {
@@ -244,15 +202,7 @@ pub const FIG25_LOADS: CsvSchema = CsvSchema {
 /// The plain cylinder.
 pub const PLAIN_HISTORY: CsvSchema = CsvSchema {
     file: "plain_history.csv",
-    columns: &[
-        "time_s",
-        "C_d",
-        "C_l",
-        "C_m",
-        "M1_Nm_per_m",
-        "M2_Nm_per_m",
-        "vortices",
-    ],
+    columns: VORTEX_HISTORY_COLUMNS,
 };
 /// Quasi-steady limit cycles.
 pub const LIMIT_CYCLES: CsvSchema = CsvSchema {
@@ -269,12 +219,12 @@ pub const LIMIT_CYCLES: CsvSchema = CsvSchema {
 /// Lambda and delta over (U, phi0), R_c = 0.
 pub const MAP_RC0: CsvSchema = CsvSchema {
     file: "map_rc0mm.csv",
-    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+    columns: MAP_COLUMNS,
 };
 /// Lambda and delta over (U, phi0), R_c = 10 mm.
 pub const MAP_RC10: CsvSchema = CsvSchema {
     file: "map_rc10mm.csv",
-    columns: &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"],
+    columns: MAP_COLUMNS,
 };
 /// Independent start-ups of the plain cylinder.
 pub const CONVERGENCE_ENSEMBLE: CsvSchema = CsvSchema {
