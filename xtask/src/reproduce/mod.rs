@@ -41,7 +41,7 @@ pub struct Args {
     #[arg(long)]
     quick: bool,
     /// Long vortex records (about 100 shedding periods, and Delta T down to 0.025 R/U) for the
-    /// convergence study `conv` (docs/vortex2d.md; about 15 minutes on 2 cores).
+    /// convergence study `conv` (docs/vortex2d.md, which gives its run time).
     #[arg(long, conflicts_with = "quick")]
     long: bool,
     /// A coefficient table (CSV or JSON) replacing the default set.

@@ -99,8 +99,9 @@ pub fn reference_sum(sources: &Sources, target: Complex64, kernel: Kernel) -> Co
 
 /// The portable loop: four independent lanes so the compiler can vectorise it. On the x86-64
 /// baseline LLVM packs the differences, products and sums (SSE2 `subpd`, `mulpd`, `addpd`) but
-/// keeps the division scalar (`divsd`; seen with objdump): about 1e9 interactions/s on Zen 5. It
-/// runs only where neither AVX2 nor AVX-512F is present, or when asked for.
+/// keeps the division scalar (`divsd`; seen with objdump); its measured speed beside the SIMD
+/// loops is in docs/vortex2d.md. It runs only where neither AVX2 nor AVX-512F is present, or when
+/// asked for.
 fn scalar_targets(
     src: SourceSlices<'_>,
     tx: &[f64],
