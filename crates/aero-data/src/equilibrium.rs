@@ -23,7 +23,7 @@ pub trait EquilibriumAngle: Send + Sync {
     /// phi0 at `wind_speed`.
     ///
     /// # Errors
-    /// [`AeroError::OutOfRange`] outside the speeds covered, or the root errors of the
+    /// [`crate::AeroError::OutOfRange`] outside the speeds covered, or the root errors of the
     /// frictionless equilibrium.
     fn phi0(&self, wind_speed: f64) -> Result<f64>;
 

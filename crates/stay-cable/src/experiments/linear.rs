@@ -183,7 +183,7 @@ fn equilibrium_ranges(map: &StabilityMap) -> Vec<(f64, f64)> {
     ranges
 }
 
-/// A narrow speed range of Fig. 7: the map and the speeds at R_c = radii[0] where Lambda > 0 with
+/// A narrow speed range of Fig. 7: the map and the speeds at R_c = `radii[0]` where Lambda > 0 with
 /// delta < 0.9 (a cable mode growing).
 #[derive(Debug, Clone)]
 pub struct NarrowRange {

@@ -3,7 +3,7 @@
 //!   S(t) = sum_j g_j / (t - z_j)   (far field),
 //!
 //! in O(N) work for N sources and targets: an adaptive quadtree over the sources and one over the
-//! targets ([`tree`]), multipole and local expansions of p terms ([`expansion`]), and a dual tree
+//! targets (`tree.rs`), multipole and local expansions of p terms (`expansion.rs`), and a dual tree
 //! traversal (Dehnen 2002; Yokota's exaFMM): a source cell B acts on a target cell A through an
 //! M2L translation when
 //!
