@@ -12,7 +12,7 @@
 //! code revision.
 
 use crate::error::Result;
-use crate::fit::FitMethod;
+use crate::fit::{FitMethod, Kinks, Smoothing};
 use crate::table::CoefficientTable;
 
 /// The committed CSV.
@@ -21,10 +21,22 @@ pub const VORTEX_DEFAULT_CSV: &str = include_str!("../data/vortex-hr0.2-phistar3
 /// Its name in error messages and reports.
 pub const VORTEX_DEFAULT_NAME: &str = "aero-data/data/vortex-hr0.2-phistar35.csv";
 
-/// The fit used with the default set: a least-squares Fourier series of order 3 (7 parameters for
-/// 25 averaged points), which smooths the scatter of the time averages (the paper, too, presents
-/// "smoothed results"); an interpolating spline would differentiate that scatter.
-pub const VORTEX_DEFAULT_FIT: FitMethod = FitMethod::Fourier { order: 3 };
+/// phi* of the heuristic (46)-(47) the default set was computed with, radians: the coefficients
+/// have a kink there (the separation angle follows |phi* - phi|).
+pub const VORTEX_DEFAULT_PHI_STAR: f64 = 35.0 * std::f64::consts::PI / 180.0;
+
+/// The fit used with the default set, extended to negative angles by its mirror symmetry
+/// ([`CoefficientTable::mirrored`]): a penalised cubic spline weighted by the intervals, with
+/// slope breaks at +-phi* (the kink of the separation heuristic) and its smoothing chosen by
+/// generalised cross-validation ([`crate::fit::PenalizedSpline`]). A low-order Fourier series, the
+/// fit used before, smears the kink over 20 degrees (chi^2 per degree of freedom 49 for C_l
+/// against the intervals); docs/model.md compares the two.
+pub const VORTEX_DEFAULT_FIT: FitMethod = FitMethod::PenalizedSpline {
+    smoothing: Smoothing::Gcv,
+    kinks: Kinks::Symmetric {
+        x: VORTEX_DEFAULT_PHI_STAR,
+    },
+};
 
 /// The default coefficient table.
 ///
@@ -33,4 +45,13 @@ pub const VORTEX_DEFAULT_FIT: FitMethod = FitMethod::Fourier { order: 3 };
 /// that does not validate.
 pub fn vortex_default() -> Result<CoefficientTable> {
     CoefficientTable::from_csv_str(VORTEX_DEFAULT_CSV, VORTEX_DEFAULT_NAME)
+}
+
+/// The default table extended to negative angles by its mirror symmetry (-120 to 120 degrees),
+/// as every model uses it, so that a rivulet crossing the stagnation point stays in the data.
+///
+/// # Errors
+/// As [`vortex_default`], and [`CoefficientTable::mirrored`].
+pub fn vortex_default_mirrored() -> Result<CoefficientTable> {
+    vortex_default()?.mirrored()
 }

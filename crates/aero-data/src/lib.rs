@@ -50,7 +50,7 @@ pub use coefficients::{
 };
 pub use equilibrium::{ConstantPhi0, EquilibriumAngle, FittedPhi0};
 pub use error::{AeroError, Result};
-pub use fit::{Derivatives, FitMethod, FitReport, FittedCurve};
+pub use fit::{Derivatives, FitMethod, FitReport, FittedCurve, Kinks, Smoothing};
 pub use io::AngleUnit;
 pub use provenance::Provenance;
-pub use table::{CoefficientIntervals, CoefficientTable, INTERVAL_COLUMNS, Phi0Table};
+pub use table::{CoefficientIntervals, CoefficientTable, INTERVAL_COLUMNS, Phi0Table, Z_95};

@@ -45,6 +45,10 @@ pub struct CoefficientIntervals {
     pub moment: Vec<f64>,
 }
 
+/// The 97.5 % quantile of the standard normal distribution: a 95 % half-width over it is a
+/// standard error.
+pub const Z_95: f64 = 1.959_963_984_540_054;
+
 /// The column names of the interval half-widths, in the order lift, drag, moment.
 pub const INTERVAL_COLUMNS: [&str; 3] = ["C_l_ci95", "C_d_ci95", "C_m_ci95"];
 
@@ -240,6 +244,84 @@ impl CoefficientTable {
         self.intervals.as_ref()
     }
 
+    /// The table extended to negative angles by the mirror symmetry of a single rivulet about
+    /// the wind axis: reflecting the section in the wind direction maps the rivulet at alpha to
+    /// -alpha and reverses lift and moment, so C_d(-alpha) = C_d(alpha), C_l(-alpha) = -C_l(alpha),
+    /// C_m(-alpha) = -C_m(alpha), and each interval is its mirror image's. The table must start
+    /// at alpha = 0 (the axis); there the symmetry makes C_l and C_m zero, and they are set so
+    /// (the provenance records the tabulated values, and an interval that excludes zero is
+    /// refused as data that contradict the symmetry).
+    ///
+    /// # Errors
+    /// [`AeroError::InvalidParameter`] when the first angle is not 0, or when C_l(0) or C_m(0)
+    /// lies outside its own interval of zero.
+    pub fn mirrored(&self) -> Result<Self> {
+        let first = self.alpha[0];
+        if first.abs() > 1e-12 {
+            return Err(AeroError::InvalidParameter {
+                name: "alpha[0] (the mirror axis)",
+                value: first,
+                requirement: "0: the table must start on the wind axis",
+            });
+        }
+        if let Some(ci) = &self.intervals {
+            for (name, value, half) in [
+                ("C_l(0)", self.lift[0], ci.lift[0]),
+                ("C_m(0)", self.moment[0], ci.moment[0]),
+            ] {
+                if value.abs() > half {
+                    return Err(AeroError::InvalidParameter {
+                        name,
+                        value,
+                        requirement: "zero within its 95 % interval (the mirror symmetry)",
+                    });
+                }
+            }
+        }
+        let n = self.alpha.len();
+        let order: Vec<usize> = (1..n).rev().chain(0..n).collect();
+        let mirror = |v: &[f64], odd: bool| -> Vec<f64> {
+            order
+                .iter()
+                .enumerate()
+                .map(|(k, &i)| {
+                    if k < n - 1 {
+                        if odd { -v[i] } else { v[i] }
+                    } else if i == 0 && odd {
+                        0.0
+                    } else {
+                        v[i]
+                    }
+                })
+                .collect()
+        };
+        let alpha = mirror(&self.alpha, true);
+        let mut provenance = self.provenance.clone();
+        provenance.set(
+            "mirrored",
+            format!(
+                "extended to negative angles by C_d(-a) = C_d(a), C_l(-a) = -C_l(a), C_m(-a) = -C_m(a); \
+                 C_l(0), C_m(0) set to 0 (tabulated {:e}, {:e})",
+                self.lift[0], self.moment[0]
+            ),
+        );
+        let table = Self::new(
+            provenance,
+            alpha,
+            mirror(&self.lift, true),
+            mirror(&self.drag, false),
+            mirror(&self.moment, true),
+        )?;
+        match &self.intervals {
+            Some(ci) => table.with_intervals(CoefficientIntervals {
+                lift: mirror(&ci.lift, false),
+                drag: mirror(&ci.drag, false),
+                moment: mirror(&ci.moment, false),
+            }),
+            None => Ok(table),
+        }
+    }
+
     /// Angles of attack, radians.
     pub fn alpha(&self) -> &[f64] {
         &self.alpha
@@ -257,16 +339,30 @@ impl CoefficientTable {
         &self.moment
     }
 
-    /// Fit all three coefficients with the same method.
+    /// Fit all three coefficients with the same method. With interval columns, each value's
+    /// standard error is its 95 % half-width / [`Z_95`] (a normal error model): the penalised
+    /// spline weights by it and every fit reports chi^2 per degree of freedom against it.
     ///
     /// # Errors
-    /// The fit errors of [`FittedCurve::fit`].
+    /// The fit errors of [`FittedCurve::fit_with_errors`].
     pub fn fit(&self, method: FitMethod) -> Result<FittedCoefficients> {
+        let sigma = |ci: Option<&Vec<f64>>| -> Option<Vec<f64>> {
+            ci.map(|c| c.iter().map(|h| h / Z_95).collect())
+        };
+        let intervals = self.intervals();
+        let (sl, sd, sm) = (
+            sigma(intervals.map(|c| &c.lift)),
+            sigma(intervals.map(|c| &c.drag)),
+            sigma(intervals.map(|c| &c.moment)),
+        );
+        let fit = |y: &[f64], s: &Option<Vec<f64>>| {
+            FittedCurve::fit_with_errors(&self.alpha, y, s.as_deref(), method)
+        };
         Ok(FittedCoefficients {
             provenance: self.provenance.clone(),
-            lift: FittedCurve::fit(&self.alpha, &self.lift, method)?,
-            drag: FittedCurve::fit(&self.alpha, &self.drag, method)?,
-            moment: FittedCurve::fit(&self.alpha, &self.moment, method)?,
+            lift: fit(&self.lift, &sl)?,
+            drag: fit(&self.drag, &sd)?,
+            moment: fit(&self.moment, &sm)?,
         })
     }
 }

@@ -178,10 +178,15 @@ fn the_embedded_default_set_loads_and_says_where_it_comes_from() {
     assert!(t.provenance.extra.contains_key("code_revision"));
     assert!(t.provenance.extra.contains_key("command"));
     assert!(t.alpha().len() >= 10);
-    let fitted = t.fit(aero_data::defaults::VORTEX_DEFAULT_FIT).unwrap();
-    assert!(
-        fitted.drag.report.rms_residual < 0.1,
-        "{:?}",
-        fitted.drag.report
-    );
+    // the default fit belongs to the mirrored table (its kinks at +-phi*)
+    let fitted = aero_data::defaults::vortex_default_mirrored()
+        .unwrap()
+        .fit(aero_data::defaults::VORTEX_DEFAULT_FIT)
+        .unwrap();
+    for report in [fitted.lift.report, fitted.drag.report, fitted.moment.report] {
+        assert!(report.rms_residual < 0.1, "{report:?}");
+        // weighted by the intervals, the fit follows the data within them
+        let chi2 = report.chi2_per_dof.unwrap();
+        assert!(chi2 < 2.0, "{report:?}");
+    }
 }

@@ -34,17 +34,18 @@ impl CoefficientSet {
     /// Only if the embedded file fails to parse or fit (a build defect).
     pub fn project_default() -> Result<Self> {
         Self::fitted(
-            aero_data::defaults::vortex_default()?,
+            aero_data::defaults::vortex_default_mirrored()?,
             aero_data::defaults::VORTEX_DEFAULT_FIT,
         )
     }
 
-    /// A user's table with the fit [`USER_TABLE_FIT`].
+    /// A user's table with the fit of [`user_table_fit`].
     ///
     /// # Errors
     /// When the fit fails (too few points for the method).
     pub fn from_table(table: CoefficientTable) -> Result<Self> {
-        Self::fitted(table, USER_TABLE_FIT)
+        let fit = user_table_fit(&table);
+        Self::fitted(table, fit)
     }
 
     /// A table with a chosen fit.
@@ -77,8 +78,19 @@ impl CoefficientSet {
     }
 }
 
-/// The fit applied to users' coefficient tables: an interpolating natural cubic spline.
-pub const USER_TABLE_FIT: FitMethod = FitMethod::CubicSpline { smoothing: 0.0 };
+/// The fit applied to a user's coefficient table: with interval columns, the penalised spline
+/// weighted by them with its smoothing chosen by generalised cross-validation (the data choose);
+/// without, the interpolating natural cubic spline (nothing to weigh the scatter by).
+pub fn user_table_fit(table: &CoefficientTable) -> FitMethod {
+    if table.intervals().is_some() {
+        FitMethod::PenalizedSpline {
+            smoothing: aero_data::Smoothing::Gcv,
+            kinks: aero_data::Kinks::None,
+        }
+    } else {
+        FitMethod::CubicSpline { smoothing: 0.0 }
+    }
+}
 
 /// Where phi0(U) comes from.
 #[derive(Debug, Clone)]

@@ -8,15 +8,20 @@
 //! * [`Polynomial`]: least squares in the scaled variable s = (x - c)/h on [-1, 1];
 //! * [`FourierSeries`]: least squares in a0 + sum_k (a_k cos k x + b_k sin k x), natural for angles;
 //! * [`CubicSpline`]: the natural cubic smoothing spline minimising
-//!   sum_i (y_i - g(x_i))^2 + lambda * integral g''(x)^2 dx, which interpolates for lambda = 0.
+//!   sum_i (y_i - g(x_i))^2 + lambda * integral g''(x)^2 dx, which interpolates for lambda = 0;
+//! * [`PenalizedSpline`]: the same criterion weighted by the data's standard errors, with slope
+//!   breaks where the data have kinks, and lambda chosen by generalised cross-validation.
 //!
-//! Every fit reports its residual at the data points ([`FitReport`]).
+//! Every fit reports its residual at the data points ([`FitReport`]) and, when the data carry
+//! standard errors, chi^2 per degree of freedom.
 
 mod fourier;
+mod penalized;
 mod polynomial;
 mod spline;
 
 pub use fourier::FourierSeries;
+pub use penalized::{Kinks, PenalizedSpline, Smoothing};
 pub use polynomial::Polynomial;
 pub use spline::CubicSpline;
 
@@ -54,6 +59,14 @@ pub enum FitMethod {
         /// The weight lambda of the roughness penalty, in (units of y)^2 (units of x)^3.
         smoothing: f64,
     },
+    /// Penalised cubic spline weighted by the data's standard errors, with slope breaks at
+    /// `kinks` and the smoothing chosen by `smoothing` (see [`PenalizedSpline`]).
+    PenalizedSpline {
+        /// How lambda is chosen.
+        smoothing: Smoothing,
+        /// Where the slope may jump.
+        kinks: Kinks,
+    },
 }
 
 impl Default for FitMethod {
@@ -72,6 +85,16 @@ pub struct FitReport {
     pub rms_residual: f64,
     /// Largest absolute residual.
     pub max_abs_residual: f64,
+    /// sum_i ((y_i - f(x_i)) / sigma_i)^2 / (n - p) with p the (effective) number of
+    /// parameters, when the data carry standard errors and n > p.
+    #[serde(default)]
+    pub chi2_per_dof: Option<f64>,
+    /// The effective number of parameters p (tr H for a penalised spline).
+    #[serde(default)]
+    pub effective_parameters: Option<f64>,
+    /// The smoothing weight chosen, for a penalised spline.
+    #[serde(default)]
+    pub lambda: Option<f64>,
 }
 
 /// A fitted curve of any family, defined on the interval of its data.
@@ -95,6 +118,8 @@ pub enum Curve {
     Fourier(FourierSeries),
     /// See [`CubicSpline`].
     Spline(CubicSpline),
+    /// See [`PenalizedSpline`].
+    Penalized(PenalizedSpline),
 }
 
 impl Curve {
@@ -104,6 +129,7 @@ impl Curve {
             Self::Polynomial(p) => p.eval(x),
             Self::Fourier(f) => f.eval(x),
             Self::Spline(s) => s.eval(x),
+            Self::Penalized(s) => s.eval(x),
         }
     }
 }
@@ -116,15 +142,59 @@ impl FittedCurve {
     /// [`AeroError::InvalidParameter`] for a negative smoothing weight,
     /// [`AeroError::SingularFit`] when the least-squares system is singular.
     pub fn fit(x: &[f64], y: &[f64], method: FitMethod) -> Result<Self> {
-        let curve = match method {
-            FitMethod::Polynomial { order } => Curve::Polynomial(Polynomial::fit(x, y, order)?),
-            FitMethod::Fourier { order } => Curve::Fourier(FourierSeries::fit(x, y, order)?),
-            FitMethod::CubicSpline { smoothing } => {
-                Curve::Spline(CubicSpline::fit(x, y, smoothing)?)
+        Self::fit_with_errors(x, y, None, method)
+    }
+
+    /// Fit `y(x)` whose values have standard errors `sigma`: the penalised spline weights by
+    /// them; every method reports chi^2 per degree of freedom against them.
+    ///
+    /// # Errors
+    /// Those of [`Self::fit`], and [`AeroError::InvalidParameter`] for a non-positive sigma.
+    pub fn fit_with_errors(
+        x: &[f64],
+        y: &[f64],
+        sigma: Option<&[f64]>,
+        method: FitMethod,
+    ) -> Result<Self> {
+        let n = x.len();
+        let (curve, parameters, lambda) = match method {
+            FitMethod::Polynomial { order } => (
+                Curve::Polynomial(Polynomial::fit(x, y, order)?),
+                Some((order + 1) as f64),
+                None,
+            ),
+            FitMethod::Fourier { order } => (
+                Curve::Fourier(FourierSeries::fit(x, y, order)?),
+                Some((2 * order + 1) as f64),
+                None,
+            ),
+            FitMethod::CubicSpline { smoothing } => (
+                Curve::Spline(CubicSpline::fit(x, y, smoothing)?),
+                (smoothing == 0.0).then_some(n as f64),
+                None,
+            ),
+            FitMethod::PenalizedSpline { smoothing, kinks } => {
+                let s = PenalizedSpline::fit(x, y, sigma, smoothing, kinks)?;
+                let (p, l) = (s.effective_parameters, s.lambda);
+                (Curve::Penalized(s), Some(p), Some(l))
             }
         };
-        let report = residual_report(x, y, |xi| curve.eval(xi).value);
-        let domain = (x[0], x[x.len() - 1]);
+        let mut report = residual_report(x, y, |xi| curve.eval(xi).value);
+        report.effective_parameters = parameters;
+        report.lambda = lambda;
+        if let (Some(sigma), Some(p)) = (sigma, parameters) {
+            let dof = n as f64 - p;
+            if dof > 1e-6 && sigma.len() == n {
+                let chi2: f64 = x
+                    .iter()
+                    .zip(y)
+                    .zip(sigma)
+                    .map(|((&xi, &yi), &si)| ((yi - curve.eval(xi).value) / si).powi(2))
+                    .sum();
+                report.chi2_per_dof = Some(chi2 / dof);
+            }
+        }
+        let domain = (x[0], x[n - 1]);
         Ok(Self {
             curve,
             domain,
@@ -166,6 +236,9 @@ pub(crate) fn residual_report(x: &[f64], y: &[f64], f: impl Fn(f64) -> f64) -> F
         points: x.len(),
         rms_residual: (sum_sq / x.len().max(1) as f64).sqrt(),
         max_abs_residual: max_abs,
+        chi2_per_dof: None,
+        effective_parameters: None,
+        lambda: None,
     }
 }
 

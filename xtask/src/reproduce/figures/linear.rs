@@ -56,19 +56,39 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         &files,
         &json!({ "fit": format!("{:?}", inputs.fit()), "residuals": residual }),
     )?);
-    Ok(FigureOutcome::computed(
-        files,
-        vec![format!(
-            "{} points from {:.1} to {:.1} deg, fitted by {:?}; rms residuals C_l {:.2e}, C_d {:.2e}, C_m {:.2e}",
-            table.alpha().len(),
-            lo.to_degrees(),
-            hi.to_degrees(),
-            inputs.fit(),
-            fit.lift.report.rms_residual,
-            fit.drag.report.rms_residual,
-            fit.moment.report.rms_residual
-        )],
-    ))
+    let mut findings = vec![format!(
+        "{} points from {:.1} to {:.1} deg, fitted by {:?}; rms residuals C_l {:.2e}, C_d {:.2e}, C_m {:.2e}",
+        table.alpha().len(),
+        lo.to_degrees(),
+        hi.to_degrees(),
+        inputs.fit(),
+        fit.lift.report.rms_residual,
+        fit.drag.report.rms_residual,
+        fit.moment.report.rms_residual
+    )];
+    let selection: Vec<String> = [
+        ("C_l", &fit.lift.report),
+        ("C_d", &fit.drag.report),
+        ("C_m", &fit.moment.report),
+    ]
+    .iter()
+    .filter_map(|(name, r)| {
+        r.chi2_per_dof.map(|chi2| {
+            format!(
+                "{name}: chi^2/dof {chi2:.3} against the intervals, {:.1} effective parameters{}",
+                r.effective_parameters.unwrap_or(f64::NAN),
+                r.lambda
+                    .map_or(String::new(), |l| format!(", lambda {l:.3e} (GCV)"))
+            )
+        })
+    })
+    .collect();
+    if selection.is_empty() {
+        findings.push("the table has no intervals: no chi^2 against them".into());
+    } else {
+        findings.push(selection.join("; "));
+    }
+    Ok(FigureOutcome::computed(files, findings))
 }
 
 /// Fig. 4: phi0(U) in use.
