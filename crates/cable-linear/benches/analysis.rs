@@ -1,5 +1,6 @@
-//! Benchmarks of the linear model: one full eigen-analysis (build G, eigen-decompose, delta) and a
-//! 200 x 200 (U, R_c) sweep. `cargo xtask bench` runs them and prints analyses per second.
+//! Benchmarks of the linear model: one full eigen-analysis (build G, eigen-decompose, delta), one
+//! sign-only stability decision (build G, Routh criterion) and a 200 x 200 (U, R_c) sweep.
+//! `cargo xtask bench` runs them and prints analyses per second.
 #![allow(clippy::unwrap_used, missing_docs)]
 
 use std::hint::black_box;
@@ -20,6 +21,9 @@ fn analysis(c: &mut Criterion) {
     group.throughput(Throughput::Elements(1));
     group.bench_function("analysis", |b| {
         b.iter(|| problem.analyse(black_box(point)).unwrap().stability_index());
+    });
+    group.bench_function("sign_only", |b| {
+        b.iter(|| problem.is_stable(black_box(point)).unwrap());
     });
     let speeds: Vec<f64> = (0..200).map(|i| 9.0 + 7.0 * i as f64 / 199.0).collect();
     let radii: Vec<f64> = (0..200).map(|i| 0.012 * i as f64 / 199.0).collect();

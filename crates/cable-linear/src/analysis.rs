@@ -80,6 +80,19 @@ impl<'a> StabilityProblem<'a> {
         Analysis::of(LinearSystem::new(&self.params, operating_point, sample)?)
     }
 
+    /// Whether the section is linearly stable at (U, R_c, phi0) (Lambda < 0), by the Routh
+    /// criterion without an eigen-decomposition ([`crate::hurwitz::is_stable_sign_only`]).
+    ///
+    /// # Errors
+    /// Invalid parameters, phi0 outside the coefficient set, a non-finite G.
+    pub fn is_stable(&self, operating_point: OperatingPoint) -> Result<bool> {
+        let sample = self.coefficients.sample(operating_point.phi0)?;
+        let system = LinearSystem::new(&self.params, operating_point, sample)?;
+        Ok(crate::hurwitz::is_stable_sign_only(
+            &system.system_matrix()?,
+        ))
+    }
+
     /// The analysis at (U, R_c) with phi0 from `rule`.
     ///
     /// # Errors

@@ -50,3 +50,32 @@ pub fn is_hurwitz(g: &Matrix6<f64>) -> bool {
     let column = routh_first_column(&characteristic_polynomial(g));
     column.iter().all(|&v| v > 0.0) || column.iter().all(|&v| v < 0.0)
 }
+
+/// The sign-only stability decision for the sweeps that need only the verdict: the same Routh
+/// criterion on the characteristic polynomial of the 6x6 G, with fixed-size arrays and no
+/// allocation. `true` exactly when every eigenvalue has a negative real part (Lambda < 0); a zero
+/// in the Routh column (a root on the imaginary axis, Lambda = 0) counts as not stable.
+pub fn is_stable_sign_only(g: &Matrix6<f64>) -> bool {
+    let c = characteristic_polynomial(g);
+    // Routh array of a degree-6 monic polynomial: rows of width 4
+    let mut prev = [c[6], c[4], c[2], c[0]];
+    let mut row = [c[5], c[3], c[1], 0.0];
+    // NaN compares false, so a non-finite column is never stable
+    let positive = |v: f64| v > 0.0;
+    if !(positive(prev[0]) && positive(row[0])) {
+        return false;
+    }
+    for _ in 2..7 {
+        let pivot = row[0];
+        let mut next = [0.0; 4];
+        for j in 0..3 {
+            next[j] = (pivot * prev[j + 1] - prev[0] * row[j + 1]) / pivot;
+        }
+        if !positive(next[0]) {
+            return false;
+        }
+        prev = row;
+        row = next;
+    }
+    true
+}

@@ -3,13 +3,28 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use aero_data::{AnalyticCoefficients, CoefficientSample, Derivatives};
-use cable_linear::hurwitz::{characteristic_polynomial, is_hurwitz};
+use cable_linear::hurwitz::{characteristic_polynomial, is_hurwitz, is_stable_sign_only};
 use cable_linear::{
     Analysis, CableParams, LinearSystem, ModalAnalysis, OperatingPoint, QuasiSteadyModel,
     StabilityProblem,
 };
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use proptest::prelude::*;
+
+/// The same coefficients at every angle (the random cases draw C and C' directly).
+struct FixedSample(CoefficientSample, aero_data::Provenance);
+
+impl aero_data::AeroCoefficients for FixedSample {
+    fn sample(&self, alpha: f64) -> aero_data::Result<CoefficientSample> {
+        Ok(CoefficientSample { alpha, ..self.0 })
+    }
+    fn alpha_range(&self) -> (f64, f64) {
+        (-10.0, 10.0)
+    }
+    fn provenance(&self) -> &aero_data::Provenance {
+        &self.1
+    }
+}
 
 fn sample(cl: f64, cd: f64, cm: f64, dcl: f64, dcd: f64, dcm: f64) -> CoefficientSample {
     let d = |value, first| Derivatives {
@@ -60,6 +75,11 @@ proptest! {
         let scale = analysis.modes.eigenvalues.iter().map(|e| e.norm()).fold(1.0, f64::max);
         prop_assume!(lambda.abs() > 1e-6 * scale);
         prop_assert_eq!(is_hurwitz(&analysis.system_matrix), lambda < 0.0, "Lambda = {}", lambda);
+        // the allocation-free sign-only decision the ensemble sweeps use
+        prop_assert_eq!(is_stable_sign_only(&analysis.system_matrix), lambda < 0.0, "Lambda = {}", lambda);
+        let fixed = FixedSample(s, aero_data::Provenance::new("test"));
+        let problem = StabilityProblem::new(params, &fixed);
+        prop_assert_eq!(problem.is_stable(op).unwrap(), lambda < 0.0);
     }
 }
 

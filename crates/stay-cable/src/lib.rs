@@ -38,6 +38,7 @@ pub mod error;
 pub mod experiments;
 pub mod grid;
 pub mod scenario;
+pub mod uncertainty;
 
 pub use aero_data;
 pub use cable_coupled;
@@ -54,6 +55,6 @@ pub use cable_linear::{Analysis, CableParams, Deviation, OperatingPoint, Stabili
 pub use claims::{Claim, Evidence, Outcome, Verdict};
 pub use error::{Result, StayCableError};
 pub use num_complex::Complex64;
-pub use scenario::{CoefficientSet, Phi0Source, Scenario, VortexConfig};
+pub use scenario::{CoefficientSet, Phi0Source, Preparation, Scenario, VortexConfig};
 pub use vortex2d::VortexParams;
 pub use vortex2d::driver::FixedBodyRun;

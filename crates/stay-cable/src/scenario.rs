@@ -22,9 +22,22 @@ use crate::error::{Result, require};
 /// The coefficient set of a scenario: the table, the fit chosen for it, and the fitted curves.
 #[derive(Debug, Clone)]
 pub struct CoefficientSet {
+    /// The table as measured or computed, before any extension.
+    source: CoefficientTable,
+    /// How `source` became `table`.
+    preparation: Preparation,
     table: CoefficientTable,
     fit: FitMethod,
     fitted: FittedCoefficients,
+}
+
+/// How a coefficient set's table is made from its source table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Preparation {
+    /// Used as given.
+    AsGiven,
+    /// Extended to negative angles by its mirror symmetry (`CoefficientTable::mirrored`).
+    Mirrored,
 }
 
 impl CoefficientSet {
@@ -33,8 +46,9 @@ impl CoefficientSet {
     /// # Errors
     /// Only if the embedded file fails to parse or fit (a build defect).
     pub fn project_default() -> Result<Self> {
-        Self::fitted(
-            aero_data::defaults::vortex_default_mirrored()?,
+        Self::prepared(
+            aero_data::defaults::vortex_default()?,
+            Preparation::Mirrored,
             aero_data::defaults::VORTEX_DEFAULT_FIT,
         )
     }
@@ -53,8 +67,49 @@ impl CoefficientSet {
     /// # Errors
     /// When the fit fails.
     pub fn fitted(table: CoefficientTable, fit: FitMethod) -> Result<Self> {
+        Self::prepared(table, Preparation::AsGiven, fit)
+    }
+
+    /// `source` prepared by `preparation`, then fitted.
+    ///
+    /// # Errors
+    /// When the preparation or the fit fails.
+    pub fn prepared(
+        source: CoefficientTable,
+        preparation: Preparation,
+        fit: FitMethod,
+    ) -> Result<Self> {
+        let table = match preparation {
+            Preparation::AsGiven => source.clone(),
+            Preparation::Mirrored => source.mirrored()?,
+        };
         let fitted = table.fit(fit)?;
-        Ok(Self { table, fit, fitted })
+        Ok(Self {
+            source,
+            preparation,
+            table,
+            fit,
+            fitted,
+        })
+    }
+
+    /// The same set made from another source table (a resampled one), prepared and fitted the
+    /// same way (a fit chosen by the data is chosen again).
+    ///
+    /// # Errors
+    /// When the preparation or the fit fails.
+    pub fn with_source(&self, source: CoefficientTable) -> Result<Self> {
+        Self::prepared(source, self.preparation, self.fit)
+    }
+
+    /// The table as measured or computed, before any extension.
+    pub fn source(&self) -> &CoefficientTable {
+        &self.source
+    }
+
+    /// How the table was made from the source.
+    pub fn preparation(&self) -> Preparation {
+        self.preparation
     }
 
     /// The table as loaded.
@@ -225,6 +280,19 @@ impl Scenario {
             self.cable,
             Arc::clone(&self.coefficients),
             source,
+            self.vortex,
+        )
+    }
+
+    /// The same scenario with another coefficient set (phi0 rebuilt when frictionless).
+    ///
+    /// # Errors
+    /// When the equilibrium cannot be set up for the new set.
+    pub fn with_coefficients(&self, coefficients: CoefficientSet) -> Result<Self> {
+        Self::with_parts(
+            self.cable,
+            Arc::new(coefficients),
+            self.phi0_source.clone(),
             self.vortex,
         )
     }

@@ -73,6 +73,9 @@ pub struct FigureOutcome {
     /// What the figure's experiment produced for the claims of the paper that rest on it.
     #[serde(default)]
     pub evidence: Vec<stay_cable::Evidence>,
+    /// The linear claims' verdicts across the coefficient ensemble (the `prob` figure).
+    #[serde(default)]
+    pub claim_tallies: Vec<stay_cable::experiments::probability::ClaimTally>,
     /// Wall time, s.
     pub seconds: f64,
 }

@@ -70,8 +70,29 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
             ));
         }
     }
-    md.push_str("\n## Claims of the text\n\n| figure | the paper says | ours | verdict |\n|---|---|---|---|\n");
+    md.push_str("\n## Claims of the text\n\n| figure | the paper says | ours | verdict | P(agrees) over the coefficient ensemble |\n|---|---|---|---|---|\n");
+    let tallies: Vec<_> = outcomes
+        .iter()
+        .flat_map(|o| o.claim_tallies.iter())
+        .collect();
     for claim in Claim::ALL {
+        let probability = match tallies.iter().find(|t| t.claim == claim) {
+            Some(t) => format!(
+                "{:.0} % ({} of {} sets agree{})",
+                100.0 * t.probability(),
+                t.agrees,
+                t.agrees + t.differs + t.no_evidence,
+                if t.no_evidence > 0 {
+                    format!("; {} without an equilibrium there", t.no_evidence)
+                } else {
+                    String::new()
+                }
+            ),
+            None if stay_cable::experiments::probability::is_linear(claim) => {
+                "- (the ensemble was not run: `prob` filtered out, or no intervals)".to_owned()
+            }
+            None => "- (vortex runs are not repeated per coefficient set)".to_owned(),
+        };
         let id = claim.figure();
         let ours = outcomes.iter().find(|o| o.id == id);
         let (text, verdict) = match ours {
@@ -89,7 +110,7 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
             None => ("-".to_owned(), "not run (filtered by --fig)".to_owned()),
         };
         md.push_str(&format!(
-            "| {id} | {} | {text} | {verdict} |\n",
+            "| {id} | {} | {text} | {verdict} | {probability} |\n",
             claim.text()
         ));
     }

@@ -331,11 +331,11 @@ impl PenalizedSpline {
     }
 }
 
-/// The lambda minimising V: a grid of 141 values over 1e-8 ... 1e6 times the natural scale, then
-/// golden-section search in log lambda around the best grid point.
+/// The lambda minimising V: a grid of 57 values a quarter decade apart over 1e-8 ... 1e6 times
+/// the natural scale, then golden-section search in log lambda around the best grid point.
 fn select_by_gcv(problem: &Problem) -> f64 {
     let scale = problem.lambda_scale();
-    let grid: Vec<f64> = (0..=140).map(|k| -8.0 + 0.1 * k as f64).collect();
+    let grid: Vec<f64> = (0..=56).map(|k| -8.0 + 0.25 * k as f64).collect();
     let v = |log: f64| problem.gcv(scale * 10f64.powf(log));
     let (best, _) =
         grid.iter()
@@ -343,9 +343,9 @@ fn select_by_gcv(problem: &Problem) -> f64 {
             .fold((grid[0], f64::INFINITY), |acc, (g, value)| {
                 if value < acc.1 { (g, value) } else { acc }
             });
-    let (mut a, mut b) = (best - 0.1, best + 0.1);
+    let (mut a, mut b) = (best - 0.25, best + 0.25);
     let ratio = 0.5 * (5f64.sqrt() - 1.0);
-    for _ in 0..40 {
+    for _ in 0..30 {
         let c = b - ratio * (b - a);
         let d = a + ratio * (b - a);
         if v(c) < v(d) {

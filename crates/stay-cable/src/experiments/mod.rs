@@ -5,10 +5,12 @@
 //! * [`vortex`]: Figs 17-23 and the plain cylinder (Section 4, eqs. 41-47);
 //! * [`coupled`]: Figs 24-25 and the quasi-steady limit cycles (eqs. 22-27);
 //! * [`convergence`]: the vortex method's convergence study;
-//! * [`default_set`]: the default coefficient set with its intervals.
+//! * [`default_set`]: the default coefficient set with its intervals;
+//! * [`probability`]: the linear verdicts over an ensemble of plausible coefficient sets.
 
 pub mod convergence;
 pub mod coupled;
 pub mod default_set;
 pub mod linear;
+pub mod probability;
 pub mod vortex;

@@ -235,14 +235,8 @@ pub fn limit_cycles_figure(inputs: &Inputs, out: &Path) -> Result<FigureOutcome,
         match (&point.run, point.amplitudes()) {
             (Ok(traj), Some(p)) => {
                 let done = completed(traj);
-                t.row(&[
-                    u,
-                    point.lambda,
-                    p[0],
-                    p[1],
-                    p[2],
-                    if done { 1.0 } else { 0.0 },
-                ]);
+                let end = if done { "completed" } else { "detached" };
+                t.labelled_row(&[end], &[u, point.lambda, p[0], p[1], p[2]]);
                 findings.push(format!(
                     "U = {u:.3} m/s: {}; amplitudes X {:.2e} m, Y {:.2e} m, phi {:.3} rad",
                     stop_text(traj),
@@ -251,7 +245,11 @@ pub fn limit_cycles_figure(inputs: &Inputs, out: &Path) -> Result<FigureOutcome,
                     p[2]
                 ));
             }
-            (Err(reason), _) => findings.push(format!("U = {u:.3} m/s: stopped: {reason}")),
+            (Err(reason), _) => {
+                let nan = f64::NAN;
+                t.labelled_row(&["stopped"], &[u, point.lambda, nan, nan, nan]);
+                findings.push(format!("U = {u:.3} m/s: stopped: {reason}"));
+            }
             (Ok(_), None) => {}
         }
     }

@@ -4,6 +4,7 @@
 mod convergence;
 mod coupled;
 mod linear;
+mod probability;
 mod registry;
 pub mod schema;
 mod vortex;

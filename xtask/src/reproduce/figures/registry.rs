@@ -7,7 +7,7 @@
 use std::path::Path;
 
 use super::schema::{self as s, CsvSchema};
-use super::{convergence, coupled, linear, vortex};
+use super::{convergence, coupled, linear, probability, vortex};
 use crate::XtaskError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
@@ -354,6 +354,41 @@ pub const FIGURES: &[Figure] = &[
             // the equilibrium curve phi0(U) in use, when Fig. 4 was computed
             overlay: Some((s::FIG4_PHI0, &["U_mps", "phi0_deg"])),
         }],
+    },
+    Figure {
+        id: "prob",
+        title: "Linear verdicts with their probability over coefficient sets consistent with the intervals",
+        compute: probability::probability,
+        csv: &[
+            s::PROB_SPEED_RADIUS,
+            s::PROB_SPEED_ANGLE,
+            s::PROB_EQUILIBRIUM,
+            s::PROB_CLAIMS,
+        ],
+        plots: &[
+            Spec::Map {
+                csv: s::PROB_SPEED_RADIUS,
+                x: "U_mps",
+                y: "R_c_m",
+                z: "P_unstable",
+                stem: "prob_map_rc",
+                overlay: None,
+            },
+            Spec::Map {
+                csv: s::PROB_SPEED_ANGLE,
+                x: "U_mps",
+                y: "phi0_deg",
+                z: "P_unstable",
+                stem: "prob_map_phi0",
+                overlay: Some((s::FIG4_PHI0, &["U_mps", "phi0_deg"])),
+            },
+            lines(
+                s::PROB_EQUILIBRIUM,
+                "U_mps",
+                &["P_equilibrium"],
+                "prob_equilibrium",
+            ),
+        ],
     },
 ];
 

@@ -244,3 +244,41 @@ pub const CONVERGENCE: CsvSchema = CsvSchema {
     file: "convergence.csv",
     columns: super::convergence::HEADER,
 };
+/// P(unstable), P(stable), P(no equilibrium) over (U, R_c), light damping, across the ensemble.
+pub const PROB_SPEED_RADIUS: CsvSchema = CsvSchema {
+    file: "prob_map_rc.csv",
+    columns: &[
+        "U_mps",
+        "R_c_m",
+        "P_unstable",
+        "P_stable",
+        "P_no_equilibrium",
+    ],
+};
+/// P(unstable), P(stable) over (U, phi0) at R_c = 0 across the ensemble.
+pub const PROB_SPEED_ANGLE: CsvSchema = CsvSchema {
+    file: "prob_map_phi0.csv",
+    columns: &["U_mps", "phi0_deg", "P_unstable", "P_stable"],
+};
+/// The share of members with a frictionless equilibrium, and its quantiles.
+pub const PROB_EQUILIBRIUM: CsvSchema = CsvSchema {
+    file: "prob_equilibrium.csv",
+    columns: &[
+        "U_mps",
+        "P_equilibrium",
+        "phi0_p05_deg",
+        "phi0_median_deg",
+        "phi0_p95_deg",
+    ],
+};
+/// Each linear claim's verdict across the members.
+pub const PROB_CLAIMS: CsvSchema = CsvSchema {
+    file: "prob_claims.csv",
+    columns: &[
+        "figure",
+        "P_agrees",
+        "members_agreeing",
+        "members_differing",
+        "members_without_evidence",
+    ],
+};
