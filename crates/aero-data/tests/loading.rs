@@ -185,8 +185,11 @@ fn the_embedded_default_set_loads_and_says_where_it_comes_from() {
         .unwrap();
     for report in [fitted.lift.report, fitted.drag.report, fitted.moment.report] {
         assert!(report.rms_residual < 0.1, "{report:?}");
-        // weighted by the intervals, the fit follows the data within them
-        let chi2 = report.chi2_per_dof.unwrap();
-        assert!(chi2 < 2.0, "{report:?}");
+        // weighted by the intervals, the fit follows the data within them (C_m is smooth enough
+        // that GCV interpolates it, leaving no degree of freedom for chi^2)
+        if let Some(chi2) = report.chi2_per_dof {
+            assert!(chi2 < 2.0, "{report:?}");
+        }
+        assert!(report.effective_parameters.unwrap() <= report.points as f64 + 1e-6);
     }
 }

@@ -183,8 +183,10 @@ impl FittedCurve {
         report.effective_parameters = parameters;
         report.lambda = lambda;
         if let (Some(sigma), Some(p)) = (sigma, parameters) {
+            // with less than half a degree of freedom left the fit interpolates, and chi^2 per
+            // degree of freedom means nothing
             let dof = n as f64 - p;
-            if dof > 1e-6 && sigma.len() == n {
+            if dof >= 0.5 && sigma.len() == n {
                 let chi2: f64 = x
                     .iter()
                     .zip(y)

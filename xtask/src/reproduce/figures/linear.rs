@@ -73,19 +73,24 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
     ]
     .iter()
     .filter_map(|(name, r)| {
-        r.chi2_per_dof.map(|chi2| {
-            format!(
-                "{name}: chi^2/dof {chi2:.3} against the intervals, {:.1} effective parameters{}",
-                r.effective_parameters.unwrap_or(f64::NAN),
-                r.lambda
-                    .map_or(String::new(), |l| format!(", lambda {l:.3e} (GCV)"))
-            )
+        let lambda = r
+            .lambda
+            .map_or(String::new(), |l| format!(", lambda {l:.3e} (GCV)"));
+        let p = r.effective_parameters?;
+        Some(match r.chi2_per_dof {
+            Some(chi2) => format!(
+                "{name}: chi^2/dof {chi2:.3} against the intervals, {p:.1} effective parameters{lambda}"
+            ),
+            None => format!(
+                "{name}: interpolates ({p:.1} effective parameters of {} points: no degree of freedom left for chi^2){lambda}",
+                r.points
+            ),
         })
     })
     .collect();
-    if selection.is_empty() {
+    if table.intervals().is_none() {
         findings.push("the table has no intervals: no chi^2 against them".into());
-    } else {
+    } else if !selection.is_empty() {
         findings.push(selection.join("; "));
     }
     Ok(FigureOutcome::computed(files, findings))
