@@ -158,6 +158,13 @@ fn print_linear(target: &Path) -> Result<(), XtaskError> {
         single * 1e6,
         1.0 / single
     ));
+    let sign = mean_seconds(target, "linear", "sign_only")?;
+    print_line(&format!(
+        "one sign-only decision (build G, Routh criterion): {:.3} us\n  => {:.3e} per second on one core, {:.1} x the full analysis (same run)",
+        sign * 1e6,
+        1.0 / sign,
+        single / sign
+    ));
     print_line(&format!(
         "200 x 200 (U, R_c) sweep: {sweep:.4} s on {threads} threads\n  => {sweep_rate:.3e} analyses per second; {:.2} x the single-core rate (same run)",
         sweep_rate * single

@@ -32,7 +32,7 @@ impl Inputs {
             None => CoefficientSet::project_default()?,
         };
         let phi0_table = phi0.map(Phi0Table::from_path).transpose()?;
-        let coefficient_origin = origin(aero, set.table(), set.fit());
+        let coefficient_origin = origin(aero, &set);
         let scenario = Scenario::new(CableParams::light(), set)?;
         let scenario = match &phi0_table {
             Some(t) => scenario.with_phi0(Phi0Source::Table(t.clone()))?,
@@ -69,7 +69,22 @@ impl Inputs {
     }
 }
 
-fn origin(aero: Option<&Path>, table: &CoefficientTable, fit: FitMethod) -> String {
+fn origin(aero: Option<&Path>, set: &CoefficientSet) -> String {
+    let (table, fit) = (set.table(), set.fit());
+    let curves = set.fitted_curves();
+    let chosen: Vec<String> = [
+        ("C_l", &curves.lift.report),
+        ("C_d", &curves.drag.report),
+        ("C_m", &curves.moment.report),
+    ]
+    .iter()
+    .filter_map(|(name, r)| r.lambda.map(|l| format!("{name} {l:.3e}")))
+    .collect();
+    let fit = if chosen.is_empty() {
+        format!("{fit:?}")
+    } else {
+        format!("{fit:?} (lambda chosen: {})", chosen.join(", "))
+    };
     match aero {
         Some(path) => format!(
             "user table {} (source: {}; method: {}), fitted by {fit:?}",
