@@ -87,13 +87,13 @@ fn origin(aero: Option<&Path>, set: &CoefficientSet) -> String {
     };
     match aero {
         Some(path) => format!(
-            "user table {} (source: {}; method: {}), fitted by {fit:?}",
+            "user table {} (source: {}; method: {}), fitted by {fit}",
             path.display(),
             table.provenance.source,
             table.provenance.method
         ),
         None => format!(
-            "the project's default set {} (source: {}; code revision {}), fitted by {fit:?}",
+            "the project's default set {} (source: {}; code revision {}), fitted by {fit}",
             stay_cable::aero_data::defaults::VORTEX_DEFAULT_NAME,
             table.provenance.source,
             table
