@@ -201,3 +201,24 @@ fn the_probability_maps_are_shares_that_add_up() {
         .is_err()
     );
 }
+
+#[test]
+fn the_boundary_band_is_where_the_verdict_is_uncertain() {
+    use stay_cable::experiments::probability::ProbabilityMap;
+    let speeds = vec![9.0, 9.5, 10.0, 10.5, 11.0, 11.5];
+    // one column: sure, uncertain, uncertain, sure, uncertain, sure
+    let unstable = vec![1.0, 0.5, 0.2, 0.0, 0.06, 0.97];
+    let map = ProbabilityMap {
+        speeds,
+        second: vec![0.0],
+        stable: unstable.iter().map(|p| 1.0 - p).collect(),
+        no_equilibrium: vec![0.0; 6],
+        unstable,
+        members: 100,
+    };
+    assert_eq!(
+        map.uncertain_ranges(0, 0.05, 0.95),
+        vec![(9.5, 10.0), (11.0, 11.0)]
+    );
+    assert!(map.uncertain_ranges(0, 0.0, 0.01).is_empty());
+}

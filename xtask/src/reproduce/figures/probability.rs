@@ -58,6 +58,13 @@ pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskEr
         }
     }
     let mut files = vec![t.write(out)?];
+    let mut t = Table::of(&schema::PROB_BOUNDARY);
+    for (j, &r) in rc.second.iter().enumerate() {
+        for (from, to) in rc.uncertain_ranges(j, 0.05, 0.95) {
+            t.row(&[r, from, to]);
+        }
+    }
+    files.push(t.write(out)?);
     let (lo, hi) = stay_cable::experiments::linear::equilibrium_bracket(&inputs.scenario);
     let angles = linspace(lo, hi, inputs.pick(49, 7));
     let phi = speed_angle_probability(&light, 0.0, &speeds, &angles)?;

@@ -361,6 +361,7 @@ pub const FIGURES: &[Figure] = &[
         compute: probability::probability,
         csv: &[
             s::PROB_SPEED_RADIUS,
+            s::PROB_BOUNDARY,
             s::PROB_SPEED_ANGLE,
             s::PROB_EQUILIBRIUM,
             s::PROB_CLAIMS,

@@ -282,3 +282,9 @@ pub const PROB_CLAIMS: CsvSchema = CsvSchema {
         "members_without_evidence",
     ],
 };
+/// The 90 % band of the stability boundary at each R_c: the speed ranges where
+/// 0.05 < P(unstable) < 0.95.
+pub const PROB_BOUNDARY: CsvSchema = CsvSchema {
+    file: "prob_boundary.csv",
+    columns: &["R_c_m", "band_from_mps", "band_to_mps"],
+};
