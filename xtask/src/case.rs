@@ -67,11 +67,57 @@ pub enum CaseError {
         /// What is wrong.
         source: stay_cable::cable_linear::LinearError,
     },
+    /// The output path exists and is not a folder.
+    #[error("output {path} exists and is not a folder")]
+    OutputNotFolder {
+        /// The path given.
+        path: PathBuf,
+    },
+    /// The output folder cannot be created or written.
+    #[error("output folder {path} cannot be created or written: {source}")]
+    OutputNotWritable {
+        /// The folder.
+        path: PathBuf,
+        /// The error.
+        source: std::io::Error,
+    },
+    /// Another run holds the output folder.
+    #[error(
+        "output folder {path} is in use by process {pid} (its .lock); wait for it or choose another --out"
+    )]
+    OutputLocked {
+        /// The folder.
+        path: PathBuf,
+        /// The process holding it.
+        pid: u32,
+    },
     /// `--fig` names a figure the paper does not have or that holds no results.
     #[error("unknown figure `{id}`; `cargo xtask reproduce --list` shows them")]
     UnknownFigure {
         /// The id given.
         id: String,
+    },
+    /// A number is not finite (TOML allows `nan` and `inf`).
+    #[error("case file {path}: `{key}` = {value} is not a finite number")]
+    NonFinite {
+        /// The file.
+        path: PathBuf,
+        /// The key.
+        key: &'static str,
+        /// The value found.
+        value: f64,
+    },
+    /// An angle is outside its documented range.
+    #[error("case file {path}: `{key}` = {value} is outside {range} (angles in degrees)")]
+    AngleOutOfRange {
+        /// The file.
+        path: PathBuf,
+        /// The key.
+        key: &'static str,
+        /// The value found.
+        value: f64,
+        /// The documented range.
+        range: &'static str,
     },
     /// The coefficient table is bad or does not cover phi0.
     #[error("case file {path}: coefficients_file: {source}")]
@@ -119,6 +165,61 @@ struct RawCoefficients {
     dC_m: f64,
 }
 
+impl RawCase {
+    /// Every number finite, the angle in its range: checked where the file enters, so the error
+    /// names the key rather than a matrix entry later.
+    fn check_numbers(&self, path: &Path) -> Result<(), CaseError> {
+        let optional = [
+            ("D", self.D),
+            ("m", self.m),
+            ("m_r", self.m_r),
+            ("rho_a", self.rho_a),
+            ("k_x", self.k_x),
+            ("gamma", self.gamma),
+            ("c_x", self.c_x),
+            ("c_y", self.c_y),
+            ("c_phi", self.c_phi),
+            ("g", self.g),
+            ("omega", self.omega),
+        ];
+        let mut all: Vec<(&'static str, f64)> = optional
+            .iter()
+            .filter_map(|(k, v)| v.map(|v| (*k, v)))
+            .collect();
+        all.extend([
+            ("U", self.U),
+            ("R_c", self.R_c),
+            ("phi0_deg", self.phi0_deg),
+        ]);
+        if let Some(c) = &self.coefficients {
+            all.extend([
+                ("coefficients.C_l", c.C_l),
+                ("coefficients.C_d", c.C_d),
+                ("coefficients.C_m", c.C_m),
+                ("coefficients.dC_l", c.dC_l),
+                ("coefficients.dC_d", c.dC_d),
+                ("coefficients.dC_m", c.dC_m),
+            ]);
+        }
+        if let Some((key, value)) = all.into_iter().find(|(_, v)| !v.is_finite()) {
+            return Err(CaseError::NonFinite {
+                path: path.to_owned(),
+                key,
+                value,
+            });
+        }
+        if !(-180.0..=180.0).contains(&self.phi0_deg) {
+            return Err(CaseError::AngleOutOfRange {
+                path: path.to_owned(),
+                key: "phi0_deg",
+                value: self.phi0_deg,
+                range: "[-180, 180]",
+            });
+        }
+        Ok(())
+    }
+}
+
 /// A parsed, validated case.
 pub struct Case {
     /// The preset name.
@@ -140,10 +241,17 @@ impl Case {
             path: path.to_owned(),
             source,
         })?;
-        let raw: RawCase = toml::from_str(&text).map_err(|source| CaseError::Toml {
+        Self::parse(&text, path)
+    }
+
+    /// Validate the text of a case file; `path` names it in errors and anchors
+    /// `coefficients_file`.
+    pub fn parse(text: &str, path: &Path) -> Result<Self, CaseError> {
+        let raw: RawCase = toml::from_str(text).map_err(|source| CaseError::Toml {
             path: path.to_owned(),
             source,
         })?;
+        raw.check_numbers(path)?;
         let preset = raw.preset.clone().unwrap_or_else(|| "light".into());
         let base = match preset.as_str() {
             "light" => CableParams::light(),
@@ -226,5 +334,100 @@ impl Case {
             coefficients,
             coefficient_source,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    const VALID: &str = "preset = \"light\"\nU = 10.5\nR_c = 0.005\nphi0_deg = 50.0\n\
+        [coefficients]\nC_l = 0.3\nC_d = 1.0\nC_m = -0.05\ndC_l = -1.0\ndC_d = 0.5\ndC_m = 0.3\n";
+
+    fn parse(text: &str) -> Result<Case, CaseError> {
+        Case::parse(text, Path::new("fuzz.toml"))
+    }
+
+    #[test]
+    fn non_finite_numbers_and_angles_out_of_range_name_their_key() {
+        assert!(parse(VALID).is_ok());
+        let nan = VALID.replace("C_m = -0.05", "C_m = nan");
+        assert!(
+            matches!(
+                parse(&nan),
+                Err(CaseError::NonFinite {
+                    key: "coefficients.C_m",
+                    ..
+                })
+            ),
+            "{:?}",
+            parse(&nan).err()
+        );
+        let inf = VALID.replace("U = 10.5", "U = inf");
+        assert!(matches!(
+            parse(&inf),
+            Err(CaseError::NonFinite { key: "U", .. })
+        ));
+        let far = VALID.replace("phi0_deg = 50.0", "phi0_deg = 5000.0");
+        assert!(matches!(
+            parse(&far),
+            Err(CaseError::AngleOutOfRange {
+                key: "phi0_deg",
+                ..
+            })
+        ));
+    }
+
+    fn cases() -> u32 {
+        std::env::var("FUZZ_CASES")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(64)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(cases()))]
+
+        /// Arbitrary text: a case or a typed error, never a panic.
+        #[test]
+        fn arbitrary_text_never_panics_the_case_parser(text in "[ -~\n]{0,300}") {
+            let _ = parse(&text);
+        }
+
+        /// A valid case with one value replaced by an extreme number.
+        #[test]
+        fn extreme_values_never_panic_the_case_parser(
+            key in 0usize..10,
+            value in prop_oneof![
+                Just("nan".to_owned()), Just("inf".to_owned()), Just("-inf".to_owned()),
+                Just("1e308".to_owned()), Just("-1e308".to_owned()), Just("0".to_owned()),
+                Just("-0.0".to_owned()), Just("1e-320".to_owned()), any::<f64>().prop_map(|v| format!("{v:?}")),
+            ],
+        ) {
+            let keys = ["U", "R_c", "phi0_deg", "C_l", "C_d", "C_m", "dC_l", "dC_d", "dC_m", "preset"];
+            let text: String = VALID
+                .lines()
+                .map(|line| {
+                    if line.starts_with(&format!("{} =", keys[key])) {
+                        format!("{} = {value}", keys[key])
+                    } else {
+                        line.to_owned()
+                    }
+                })
+                .collect::<Vec<_>>()
+                .join("\n");
+            if let Ok(case) = parse(&text) {
+                // what parses analyses or fails with a typed error
+                let system = stay_cable::cable_linear::LinearSystem::new(
+                    &case.params,
+                    case.operating_point,
+                    case.coefficients,
+                );
+                if let Ok(system) = system {
+                    let _ = stay_cable::cable_linear::Analysis::of(system);
+                }
+            }
+        }
     }
 }

@@ -251,3 +251,57 @@ fn an_interrupted_run_keeps_finished_figures() {
     assert!(out.join("fig5_map.csv").exists());
     assert!(!run(&["--fresh"]).contains("kept"));
 }
+
+#[test]
+fn the_output_folder_is_checked_and_locked_before_any_computation() {
+    let dir = scratch("lock");
+    // a file where the folder should be: bad input, nothing computed
+    let file = dir.join("not-a-folder");
+    std::fs::write(&file, "x").unwrap();
+    let run = xtask(&[
+        "reproduce",
+        "--quick",
+        "--fig",
+        "19",
+        "--out",
+        file.to_str().unwrap(),
+    ]);
+    assert_eq!(run.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&run.stderr).contains("is not a folder"));
+    // a folder held by a live process (this test's own) is refused, and left as it was
+    let out = dir.join("held");
+    std::fs::create_dir_all(&out).unwrap();
+    std::fs::write(out.join(".lock"), std::process::id().to_string()).unwrap();
+    let run = xtask(&[
+        "reproduce",
+        "--quick",
+        "--fig",
+        "19",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(stderr.contains("in use by process"), "{stderr}");
+    assert!(!out.join("fig19_heuristic.csv").exists());
+    assert!(out.join(".lock").exists());
+    // a stale lock (no such process) is recovered with a message, and released at the end
+    std::fs::write(out.join(".lock"), "4194303").unwrap();
+    let run = xtask(&[
+        "reproduce",
+        "--quick",
+        "--fig",
+        "19",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    assert!(String::from_utf8_lossy(&run.stderr).contains("stale lock"));
+    assert!(out.join("fig19_heuristic.csv").exists());
+    assert!(!out.join(".lock").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

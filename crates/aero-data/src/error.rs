@@ -91,6 +91,22 @@ pub enum AeroError {
         /// The value found.
         value: f64,
     },
+    /// An angle lies outside [-180, 180] degrees (a file in the wrong unit, or a typing error).
+    #[error(
+        "{data_source}, line {line}, column `{column}`: angle {value} rad ({} deg) is outside \
+         [-180, 180] deg; angles are degrees in `_deg` columns and radians in `_rad` columns",
+        value.to_degrees()
+    )]
+    AngleOutOfRange {
+        /// The data source.
+        data_source: String,
+        /// 1-based line in the file (for JSON: 1-based index in the array).
+        line: usize,
+        /// The column.
+        column: String,
+        /// The value found, radians.
+        value: f64,
+    },
     /// The abscissa (angle or speed) decreases.
     #[error(
         "{data_source}, line {line}, column `{column}`: {value} is smaller than the previous \

@@ -69,6 +69,24 @@ pub(crate) struct RawColumn<'a> {
     pub values: &'a [f64],
 }
 
+/// Every angle of `column` (radians) within [-pi, pi].
+pub(crate) fn check_angles(
+    data_source: &str,
+    column: &RawColumn<'_>,
+    lines: Option<&[usize]>,
+) -> Result<()> {
+    let limit = std::f64::consts::PI * (1.0 + 1e-12);
+    match column.values.iter().position(|v| v.abs() > limit) {
+        Some(i) => Err(AeroError::AngleOutOfRange {
+            data_source: data_source.to_owned(),
+            line: lines.map_or(i + 1, |l| l[i]),
+            column: column.name.to_owned(),
+            value: column.values[i],
+        }),
+        None => Ok(()),
+    }
+}
+
 /// Validate an abscissa and its ordinates: lengths, finiteness, strict increase, point count.
 pub(crate) fn validate(
     data_source: &str,
@@ -184,6 +202,14 @@ impl CoefficientTable {
                     values: &moment,
                 },
             ],
+            lines,
+        )?;
+        check_angles(
+            &data_source,
+            &RawColumn {
+                name: "alpha",
+                values: &alpha,
+            },
             lines,
         )?;
         Ok(Self {
@@ -393,6 +419,14 @@ impl Phi0Table {
                 name: "phi0",
                 values: &phi0,
             }],
+            lines,
+        )?;
+        check_angles(
+            &data_source,
+            &RawColumn {
+                name: "phi0",
+                values: &phi0,
+            },
             lines,
         )?;
         Ok(Self {

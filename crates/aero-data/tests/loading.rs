@@ -193,3 +193,26 @@ fn the_embedded_default_set_loads_and_says_where_it_comes_from() {
         assert!(report.effective_parameters.unwrap() <= report.points as f64 + 1e-6);
     }
 }
+
+#[test]
+fn angles_outside_a_half_turn_are_refused_where_they_enter() {
+    let csv =
+        "# source: t\nalpha_deg,C_l,C_d,C_m\n10,0.1,1.0,0.0\n20,0.1,1.0,0.0\n500,0.1,1.0,0.0\n";
+    match CoefficientTable::from_csv_str(csv, "t.csv") {
+        Err(AeroError::AngleOutOfRange { line, column, .. }) => {
+            assert_eq!(line, 5);
+            assert_eq!(column, "alpha");
+        }
+        other => panic!("{other:?}"),
+    }
+    // degrees given in a radian column are caught the same way
+    let rad =
+        "# source: t\nalpha_rad,C_l,C_d,C_m\n10,0.1,1.0,0.0\n20,0.1,1.0,0.0\n30,0.1,1.0,0.0\n";
+    assert!(matches!(
+        CoefficientTable::from_csv_str(rad, "t.csv"),
+        Err(AeroError::AngleOutOfRange { .. })
+    ));
+    let phi0 = "# source: t\nU_mps,phi0_deg\n8,50\n10,400\n12,58\n";
+    let err = Phi0Table::from_csv_str(phi0, "p.csv").unwrap_err();
+    assert!(err.to_string().contains("p.csv, line 4"), "{err}");
+}

@@ -14,6 +14,7 @@
 
 mod figures;
 mod inputs;
+mod lock;
 mod plot;
 mod report;
 mod resume;
@@ -124,6 +125,7 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
         }
     }
     let mut inputs = inputs::Inputs::load(args.aero.as_deref(), args.phi0.as_deref(), args.quick)?;
+    let _lock = lock::prepare(&args.out)?;
     inputs.long = args.long;
     let selected: Vec<_> = figures::FIGURES
         .iter()
