@@ -34,6 +34,16 @@ pub enum CoupledError {
         /// The time, s.
         time: f64,
     },
+    /// The accelerations of a state under its loads are not finite (a non-finite state or load).
+    #[error(
+        "non-finite accelerations for the state [X, Y, phi, X', Y', phi'] = {state:?} under the loads [f_x, f_y, M] = {loads:?}"
+    )]
+    NonFiniteAccelerations {
+        /// The state.
+        state: [f64; 6],
+        /// The loads, N/m and N m/m.
+        loads: [f64; 3],
+    },
 }
 
 /// Shorthand for results of this crate.

@@ -156,7 +156,8 @@ impl SectionModel {
     /// [X'', Y'', phi''] under `loads`.
     ///
     /// # Errors
-    /// [`CoupledError::NonFinite`] if the state or loads are not finite.
+    /// [`CoupledError::NonFiniteAccelerations`] (naming the state and the loads) if the state or
+    /// loads are not finite.
     pub fn accelerations(&self, state: &CableState, loads: &AeroLoads) -> Result<Vector3<f64>> {
         let p = &self.params;
         let (s, c) = state.phi.sin_cos();
@@ -181,7 +182,10 @@ impl SectionModel {
             .solve(&rhs)
             .unwrap_or_else(Vector3::zeros);
         if accel.iter().any(|a| !a.is_finite()) {
-            return Err(CoupledError::NonFinite { time: f64::NAN });
+            return Err(CoupledError::NonFiniteAccelerations {
+                state: state.to_array(),
+                loads: [loads.force_x, loads.force_y, loads.moment],
+            });
         }
         Ok(accel)
     }

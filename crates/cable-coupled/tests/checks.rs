@@ -288,3 +288,24 @@ fn a_vortex_driven_run_refuses_a_step_other_than_the_flows() {
     let t = run(&model, &mut forces, start, following, |_| {}).unwrap();
     assert_eq!(t.samples.len(), 6);
 }
+
+#[test]
+fn non_finite_loads_are_reported_with_the_state_and_the_loads() {
+    let model = SectionModel::new(CableParams::light(), 10.5, 0.9, -0.05).unwrap();
+    let state = CableState {
+        phi: 0.9,
+        ..CableState::default()
+    };
+    let loads = AeroLoads {
+        force_x: f64::NAN,
+        force_y: 1.0,
+        moment: 0.0,
+    };
+    match model.accelerations(&state, &loads) {
+        Err(CoupledError::NonFiniteAccelerations { state: s, loads: l }) => {
+            assert!((s[2] - 0.9).abs() < 1e-15);
+            assert!(l[0].is_nan() && (l[1] - 1.0).abs() < 1e-15);
+        }
+        other => panic!("{other:?}"),
+    }
+}
