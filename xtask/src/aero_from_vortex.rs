@@ -19,6 +19,7 @@ use stay_cable::experiments::vortex::Averaging;
 use stay_cable::grid::stepped;
 
 use crate::XtaskError;
+use crate::case::CaseError;
 use crate::output::{revision, write_atomic};
 
 /// The committed default coefficient file, relative to the workspace root.
@@ -51,6 +52,58 @@ pub struct Args {
     /// Averaging interval, s (7 s: about 100 shedding periods).
     #[arg(long, default_value_t = 7.0)]
     pub average: f64,
+}
+
+/// Check the flags before anything runs (bad input: exit code 2).
+fn validate(args: &Args) -> Result<(), CaseError> {
+    let check = |flag, value: f64, ok: bool, requirement| {
+        if ok {
+            Ok(())
+        } else {
+            Err(CaseError::InvalidFlag {
+                flag,
+                value,
+                requirement,
+            })
+        }
+    };
+    let angle = |v: f64| v.is_finite() && (-180.0..=180.0).contains(&v);
+    check(
+        "phi-star",
+        args.phi_star,
+        angle(args.phi_star),
+        "an angle in [-180, 180] deg",
+    )?;
+    check(
+        "from",
+        args.from,
+        angle(args.from),
+        "an angle in [-180, 180] deg",
+    )?;
+    check(
+        "to",
+        args.to,
+        angle(args.to) && args.to >= args.from,
+        "an angle in [--from, 180] deg",
+    )?;
+    check(
+        "step",
+        args.step,
+        args.step.is_finite() && args.step > 0.0 && args.step <= 180.0,
+        "in (0, 180] deg",
+    )?;
+    check(
+        "transient",
+        args.transient,
+        args.transient.is_finite() && args.transient >= 0.0,
+        "finite and >= 0 s",
+    )?;
+    check(
+        "average",
+        args.average,
+        args.average.is_finite() && args.average > 0.0,
+        "finite and > 0 s",
+    )
 }
 
 /// The angles of a sweep, degrees.
@@ -94,6 +147,7 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
         .map(Path::to_owned)
         .unwrap_or_default();
     let out = args.out.clone().unwrap_or_else(|| root.join(DEFAULT_FILE));
+    validate(args)?;
     let started = std::time::Instant::now();
     let base = Scenario::paper_light()?;
     let scenario = base.with_vortex(base.vortex().with_phi_star(args.phi_star))?;

@@ -67,6 +67,16 @@ pub enum CaseError {
         /// What is wrong.
         source: stay_cable::cable_linear::LinearError,
     },
+    /// A command-line value is outside its range.
+    #[error("--{flag} = {value}: must be {requirement}")]
+    InvalidFlag {
+        /// The flag, without dashes.
+        flag: &'static str,
+        /// The value given.
+        value: f64,
+        /// What it must satisfy.
+        requirement: &'static str,
+    },
     /// The output path exists and is not a folder.
     #[error("output {path} exists and is not a folder")]
     OutputNotFolder {

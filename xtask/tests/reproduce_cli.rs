@@ -305,3 +305,23 @@ fn the_output_folder_is_checked_and_locked_before_any_computation() {
     assert!(!out.join(".lock").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn bad_flags_of_aero_from_vortex_exit_with_code_2_before_any_run() {
+    let dir = scratch("flags");
+    let out = dir.join("set.csv");
+    for (flag, value) in [
+        ("--step", "0"),
+        ("--average", "-1"),
+        ("--to", "-10"),
+        ("--phi-star", "400"),
+    ] {
+        // `--flag=value`: clap reads a lone `-1` as an option
+        let given = format!("{flag}={value}");
+        let run = xtask(&["aero-from-vortex", &given, "--out", out.to_str().unwrap()]);
+        assert_eq!(run.status.code(), Some(2), "{flag} {value}");
+        assert!(String::from_utf8_lossy(&run.stderr).contains(flag.trim_start_matches('-')));
+        assert!(!out.exists());
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
