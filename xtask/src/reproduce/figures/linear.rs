@@ -14,10 +14,13 @@ use stay_cable::grid::{PAPER_SPEED_RANGE as SPEEDS, linspace};
 use stay_cable::{AeroCoefficients, Deviation, Evidence};
 
 use super::schema::{self, CsvSchema};
-use super::{Table, sidecar};
+use super::{Table, sidecar, speed_ranges_text};
 use crate::XtaskError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
+
+/// What an empty list of speed ranges says.
+const NO_SPEED: &str = "no speed in 9-16 m/s";
 
 /// Fig. 3: the coefficient table in use and its fit with derivatives.
 pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
@@ -151,17 +154,6 @@ fn write_map(map: &StabilityMap, out: &Path, csv: &CsvSchema) -> Result<String, 
     t.write(out)
 }
 
-fn intervals_text(intervals: &[(f64, f64)]) -> String {
-    if intervals.is_empty() {
-        return "no speed in 9-16 m/s".into();
-    }
-    intervals
-        .iter()
-        .map(|(a, b)| format!("{a:.3}-{b:.3} m/s"))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
 fn boundaries_json(b: &RadiusBoundaries) -> Vec<serde_json::Value> {
     b.ranges
         .iter()
@@ -236,14 +228,14 @@ fn speed_radius(
             "no rivulet equilibrium at {} of {} grid speeds; phi0 exists on {}",
             map.skipped.len(),
             map.speeds.len(),
-            intervals_text(&study.equilibrium_ranges)
+            speed_ranges_text(&study.equilibrium_ranges, NO_SPEED)
         ));
     }
     for b in &study.boundaries {
         findings.push(format!(
             "R_c = {:.4} m: stable for {}",
             b.characteristic_radius,
-            intervals_text(&b.stable())
+            speed_ranges_text(&b.stable(), NO_SPEED)
         ));
     }
     if let Some(fraction) = study.rivulet_mode_fraction() {

@@ -63,6 +63,18 @@ impl Table {
     }
 }
 
+/// Speed ranges as "a-b m/s, c-d m/s", or `empty` when there are none.
+pub fn speed_ranges_text(ranges: &[(f64, f64)], empty: &str) -> String {
+    if ranges.is_empty() {
+        return empty.to_owned();
+    }
+    ranges
+        .iter()
+        .map(|(a, b)| format!("{a:.3}-{b:.3} m/s"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// Write the JSON sidecar of a figure: parameters, data sources, revision, files.
 pub fn sidecar(
     inputs: &Inputs,

@@ -15,21 +15,10 @@ use stay_cable::uncertainty::{EnsembleParams, ensemble};
 use stay_cable::{CableParams, Scenario};
 
 use super::schema;
-use super::{Table, sidecar};
+use super::{Table, sidecar, speed_ranges_text};
 use crate::XtaskError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-
-fn ranges_text(ranges: &[(f64, f64)]) -> String {
-    if ranges.is_empty() {
-        return "none".into();
-    }
-    ranges
-        .iter()
-        .map(|(a, b)| format!("{a:.3}-{b:.3} m/s"))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
 
 /// The ensemble figure.
 pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
@@ -123,9 +112,9 @@ pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskEr
         ),
         format!(
             "90 % band of the stability boundary (0.05 < P(unstable) < 0.95), light damping: R_c = 0: {}; R_c = {:.3} m: {}",
-            ranges_text(&rc.uncertain_ranges(0, 0.05, 0.95)),
+            speed_ranges_text(&rc.uncertain_ranges(0, 0.05, 0.95), "none"),
             rc.second[last],
-            ranges_text(&rc.uncertain_ranges(last, 0.05, 0.95))
+            speed_ranges_text(&rc.uncertain_ranges(last, 0.05, 0.95), "none")
         ),
         format!(
             "an equilibrium exists in at least 95 % of the sets at {} of {} grid speeds{}",
