@@ -325,3 +325,27 @@ fn bad_flags_of_aero_from_vortex_exit_with_code_2_before_any_run() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_failure_of_ours_exits_with_code_1() {
+    // the output folder is fine, but a file the run must write is blocked by a folder of its
+    // name: the write fails midway, which is not the user's input
+    let out = scratch("code1");
+    std::fs::create_dir_all(out.join("fig19_heuristic.csv").join("x")).unwrap();
+    let run = xtask(&[
+        "reproduce",
+        "--quick",
+        "--fig",
+        "19",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        run.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    assert!(String::from_utf8_lossy(&run.stderr).contains("fig19_heuristic.csv"));
+    std::fs::remove_dir_all(&out).unwrap();
+}
