@@ -144,6 +144,42 @@ fn columns(path: &Path, names: &[&str]) -> Result<Vec<Vec<f64>>, XtaskError> {
     Ok(out)
 }
 
+/// An axis title with symbol and unit for a CSV column: `U_mps` -> `U (m/s)`,
+/// `vortex_Y_minus_Y0_m` -> `vortex: Y - Y0 (m)`; a name without a unit suffix is kept.
+fn axis_label(column: &str) -> String {
+    match column {
+        "U_mps" => return "U (m/s)".into(),
+        "P_unstable" => return "P(unstable)".into(),
+        "P_equilibrium" => return "P(equilibrium exists)".into(),
+        _ => {}
+    }
+    const UNITS: [(&str, &str); 7] = [
+        ("_Nm_per_m", "N m/m"),
+        ("_N_per_m", "N/m"),
+        ("_mps", "m/s"),
+        ("_deg", "deg"),
+        ("_rad", "rad"),
+        ("_m", "m"),
+        ("_s", "s"),
+    ];
+    let (stem, unit) = UNITS
+        .iter()
+        .find_map(|(suffix, unit)| column.strip_suffix(suffix).map(|stem| (stem, Some(*unit))))
+        .unwrap_or((column, None));
+    let stem = stem.replace("_minus_", " - ");
+    let stem = ["vortex_", "quasi_", "linear_"]
+        .iter()
+        .find_map(|model| {
+            stem.strip_prefix(model)
+                .map(|rest| format!("{}: {rest}", model.trim_end_matches('_')))
+        })
+        .unwrap_or(stem);
+    match unit {
+        Some(unit) => format!("{stem} ({unit})"),
+        None => stem,
+    }
+}
+
 fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
@@ -190,8 +226,13 @@ where
                 .map_err(drawing)?;
             chart
                 .configure_mesh()
-                .x_desc(*x)
-                .y_desc(ys.join(", "))
+                .x_desc(axis_label(x))
+                .y_desc(
+                    ys.iter()
+                        .map(|y| axis_label(y))
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                )
                 .label_style(("sans-serif", 14))
                 .draw()
                 .map_err(drawing)?;
@@ -206,7 +247,7 @@ where
                 chart
                     .draw_series(LineSeries::new(points, colour.stroke_width(2)))
                     .map_err(drawing)?
-                    .label(*name)
+                    .label(axis_label(name))
                     .legend(move |(x, y)| {
                         PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
                     });
@@ -245,7 +286,7 @@ where
             let dy = (yr.1 - yr.0) / (yv.len().max(2) - 1) as f64;
             let mut chart = ChartBuilder::on(root)
                 .caption(
-                    format!("{title}: {z} in [{:.3e}, {:.3e}]", zr.0, zr.1),
+                    format!("{title}: {} in [{:.3e}, {:.3e}]", axis_label(z), zr.0, zr.1),
                     ("sans-serif", 14),
                 )
                 .margin(12)
@@ -258,8 +299,8 @@ where
                 .map_err(drawing)?;
             chart
                 .configure_mesh()
-                .x_desc(*x)
-                .y_desc(*y)
+                .x_desc(axis_label(x))
+                .y_desc(axis_label(y))
                 .label_style(("sans-serif", 14))
                 .disable_mesh()
                 .draw()
@@ -352,4 +393,22 @@ pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, XtaskErro
         files.push(png_name);
     }
     Ok(files)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::axis_label;
+
+    #[test]
+    fn axis_titles_carry_symbol_and_unit() {
+        assert_eq!(axis_label("U_mps"), "U (m/s)");
+        assert_eq!(axis_label("R_c_m"), "R_c (m)");
+        assert_eq!(axis_label("phi0_deg"), "phi0 (deg)");
+        assert_eq!(axis_label("vortex_Y_minus_Y0_m"), "vortex: Y - Y0 (m)");
+        assert_eq!(axis_label("phi_minus_phi0_rad"), "phi - phi0 (rad)");
+        assert_eq!(axis_label("M1_Nm_per_m"), "M1 (N m/m)");
+        assert_eq!(axis_label("time_s"), "time (s)");
+        assert_eq!(axis_label("C_d"), "C_d");
+        assert_eq!(axis_label("Lambda"), "Lambda");
+    }
 }
