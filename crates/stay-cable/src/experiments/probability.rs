@@ -12,7 +12,7 @@ use aero_data::roots::RootScanParams;
 use rayon::prelude::*;
 
 use super::linear::{analyse, narrow_range, speed_radius_study};
-use crate::claims::{Claim, Evidence, Outcome};
+use crate::claims::{Basis, Claim, Evidence, Outcome};
 use crate::error::{Result, StayCableError};
 use crate::grid::linspace;
 use crate::scenario::Scenario;
@@ -334,12 +334,10 @@ pub fn is_equilibrium_failure(e: &StayCableError) -> bool {
     matches!(data, A::NoRoot { .. } | A::MultipleRoots { .. })
 }
 
-/// Whether a claim's probability can be estimated per member (the linear claims).
+/// Whether a claim's probability can be estimated per member: the linear claims
+/// ([`Claim::basis`]); the vortex claims rest on runs that are not repeated per member.
 pub fn is_linear(claim: Claim) -> bool {
-    !matches!(
-        claim,
-        Claim::TorqueM1Dominates | Claim::PhiStarInsensitive | Claim::CoupledOverlap
-    )
+    claim.basis() == Basis::Linear
 }
 
 /// The tally of every linear claim over the members (`heavy` are the same members with the
