@@ -25,15 +25,21 @@
 //!   k.M     = -M_1 + M_2,  M_1 = rho Re ∮ (f / 2f') V^2 dz,  M_2 = rho d/dT Re ∮ (f conj(f)/2) V_v dz.
 //!
 //! The derivation behind them assumes constant circulation. Their d/dT terms are therefore taken
-//! at constant circulation: over the vortices that existed at the start of a step, with their
-//! strengths, before and after it (births and removals excluded). For h_r = 0 this makes M_1 = 0
-//! and M_2 = 0, as the pressure on a circle passes through its centre; taken instead with the
-//! circulation fed in, M_2 would be -(rho R^2 / 2) d(sum Gamma)/dT, which no pressure on a circle
-//! can produce. With no vortices, -M_1 is the Munk moment of the mapped body.
+//! at constant circulation: over the vortices present during a step, with their strengths, at
+//! its start and its end, a vortex born in the step counted from its birth point (the creation
+//! of circulation and removals excluded). For h_r = 0 this makes M_1 = 0 and M_2 = 0, as the
+//! pressure on a circle passes through its centre; taken instead with the circulation fed in,
+//! M_2 would be -(rho R^2 / 2) d(sum Gamma)/dT, which no pressure on a circle can produce. With
+//! no vortices, -M_1 is the Munk moment of the mapped body.
+//!
+//! Why the newborns count from their birth points: every step sheds 2 vortices of strength
+//! O(Delta T) that move O(Delta T) in their birth step. Leaving that first move out of the
+//! difference loses O(Delta T^2) per vortex and 2 / Delta T vortices per unit time, a torque
+//! error of first order in Delta T (docs/vortex2d.md, "Loads").
 
 use num_complex::Complex64;
 
-use crate::kernel::{Kernel, VortexSet};
+use crate::kernel::VortexSet;
 use crate::map::RivuletMap;
 use crate::surface::{Quadrature, SurfaceFlow};
 
@@ -73,29 +79,6 @@ pub fn contour_integrals(
         out.add(map, flow, z, dz, flow.vortex_conj_velocity(z));
     }
     out
-}
-
-/// The contour integrals of `flow` and of `flow` with the vortices `extra` added, in one pass
-/// (the velocity sums are linear in the vortices, so the sum over `flow`'s vortices is taken
-/// once): the integrals over the survivors and over all vortices at the end of a step.
-pub fn contour_integrals_with(
-    map: &RivuletMap,
-    flow: &SurfaceFlow<'_>,
-    extra: &VortexSet,
-    quadrature: &Quadrature,
-) -> (ContourIntegrals, ContourIntegrals) {
-    let (mut without, mut with) = (ContourIntegrals::ZERO, ContourIntegrals::ZERO);
-    for (&z, &dz) in quadrature.points.iter().zip(&quadrature.weights) {
-        let vv = flow.vortex_conj_velocity(z);
-        without.add(map, flow, z, dz, vv);
-        let added = if extra.is_empty() {
-            vv
-        } else {
-            vv + extra.conj_velocity(z, None, Kernel::SINGULAR)
-        };
-        with.add(map, flow, z, dz, added);
-    }
-    (without, with)
 }
 
 impl ContourIntegrals {

@@ -8,23 +8,11 @@
 //! compared (family-wise 1 % at most), chosen before the runs.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod common;
+
+use common::agree;
 use vortex2d::kernel::{Backend, Summation};
-use vortex2d::{MeanEstimate, RivuletMap, VortexParams, driver};
-
-const Z_999: f64 = 3.290_526_731;
-
-fn agree(name: &str, a: &MeanEstimate, b: &MeanEstimate) {
-    let bound = Z_999 * (a.std_error.powi(2) + b.std_error.powi(2)).sqrt();
-    assert!(bound.is_finite() && bound > 0.0, "{name}: no interval");
-    assert!(
-        (a.mean - b.mean).abs() <= bound,
-        "{name}: {} +- {} against {} +- {}",
-        a.mean,
-        a.std_error,
-        b.mean,
-        b.std_error
-    );
-}
+use vortex2d::{RivuletMap, VortexParams, driver};
 
 #[test]
 fn every_backend_gives_the_same_averages_within_their_intervals() {

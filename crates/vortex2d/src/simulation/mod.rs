@@ -32,7 +32,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, VortexError, positive};
 use crate::kernel::{Kernel, VortexSet};
-use crate::loads::{ContourIntegrals, contour_integrals, contour_integrals_with, impulse};
+use crate::loads::{ContourIntegrals, contour_integrals, impulse};
 use crate::map::{RivuletAngle, RivuletMap};
 use crate::output::{CirculationBudget, StepBudget, StepLoads, StepOutput};
 use crate::params::{Flow, NewbornStep, VortexParams};
@@ -343,7 +343,20 @@ impl VortexSimulation {
                 born: self.step,
             });
         }
-        let birth_impulse = impulse(&self.set_of(self.vortices[old..].iter()));
+        let mut born = self.set_of(self.vortices[old..].iter());
+        born.central = 0.0;
+        let birth_impulse = impulse(&born);
+        // What the newborns add to the time-differentiated contour integrals at their birth
+        // points (both terms are linear in the vortex velocity, so the wind does not enter).
+        let born_at_birth = contour_integrals(
+            &self.map,
+            &SurfaceFlow {
+                radius,
+                incident: Complex64::new(0.0, 0.0),
+                vortices: &born,
+            },
+            &self.quadrature,
+        );
         // 3. Heun's method; a newborn moves half a step with NewbornStep::Half
         let newborn_dt = match self.params.newborn_step {
             NewbornStep::Full => dt,
@@ -376,27 +389,35 @@ impl VortexSimulation {
         {
             return Err(VortexError::NonFinite { step: self.step });
         }
-        // 4. loads: the survivors and all vortices at the end of the step, in one pass
-        let survivors = self.set_of(self.vortices[..old].iter());
-        let mut newborn = self.set_of(self.vortices[old..].iter());
-        newborn.central = 0.0;
-        let survivors_flow = SurfaceFlow {
-            radius,
-            incident: wind,
-            vortices: &survivors,
-        };
-        let (survivors_end, at_end) =
-            contour_integrals_with(&self.map, &survivors_flow, &newborn, &self.quadrature);
+        // 4. loads over the step; the d/dT terms over the vortices present during it, the
+        //    newborns from their birth points (births and removals themselves excluded)
+        let end = self.set_of(self.vortices.iter());
+        let at_end = contour_integrals(
+            &self.map,
+            &SurfaceFlow {
+                radius,
+                incident: wind,
+                vortices: &end,
+            },
+            &self.quadrature,
+        );
         let rho = self.density;
         // The vortices removed far away would go on carrying their impulse downstream at the
         // relative wind: the Kutta-Joukowski force of the circulation kept at the centre.
         let far_wake = -Complex64::i() * rho * self.central * wind;
-        let impulse_end = impulse(&survivors) + impulse(&newborn);
+        // (summed in two parts, survivors then newborns, as it always was: same rounding)
+        let impulse_end = impulse(&self.set_of(self.vortices[..old].iter()))
+            + impulse(&self.set_of(self.vortices[old..].iter()));
         let force = Complex64::i() * rho * (impulse_end - impulse_start) / dt + far_wake;
         let m1 = 0.5 * rho * (at_start.m1 + at_end.m1);
-        let m2 = rho * (survivors_end.m2_potential - at_start.m2_potential) / dt;
+        let m2 =
+            rho * (at_end.m2_potential - at_start.m2_potential - born_at_birth.m2_potential) / dt;
         let contour_conj = 0.5 * rho * (at_start.blasius + at_end.blasius)
-            - rho * (survivors_end.force_potential - at_start.force_potential) / dt;
+            - rho
+                * (at_end.force_potential
+                    - at_start.force_potential
+                    - born_at_birth.force_potential)
+                / dt;
         let loads = StepLoads {
             force,
             birth_force: Complex64::i() * rho * birth_impulse / dt,

@@ -1,0 +1,102 @@
+//! The torque (`-M_1 + M_2`, docs/vortex2d.md "Loads") is a time derivative at constant
+//! circulation; these tests hold the two properties that definition must have.
+//!
+//! * On a circle the pressure passes through the centre: with shedding, M_1 vanishes at every
+//!   step to rounding, and so does M_2 whenever no vortex is swept within 0.05 R of the wall
+//!   (closer, the quadrature error of its two contour integrals shows; it nearly telescopes, so
+//!   the mean of M_2 over the run is 1e-6 of the torque scale). Taking the creation of circulation into the derivative
+//!   would give M_2 = -(rho R^2 / 2) d(sum Gamma)/dT instead.
+//! * The mean torque of the rivulet body converges in the time step. Leaving out the first move
+//!   of each newborn vortex (O(Delta T) circulation moving O(Delta T), 2 / Delta T of them per
+//!   unit time) made C_m first order in Delta T: -0.0957 against -0.1057 at 40 degrees and
+//!   -0.0376 against -0.0470 at 60 degrees for Delta T = 0.2 and 0.1 R/U, ten times the interval.
+//!   Counted from their birth points the two steps agree within their intervals; the comparison is
+//!   at 99.9 % per angle (family-wise 0.2 %), chosen before the runs.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+
+use common::agree;
+use num_complex::Complex64;
+use vortex2d::{Averaging, Flow, RivuletMap, VortexParams, VortexSimulation, driver};
+
+const DENSITY: f64 = 1.293;
+const SPEED: f64 = 10.5;
+const RADIUS: f64 = 0.09;
+/// A vortex this far from the wall (in R) keeps the trapezoidal error of the 720-point contour
+/// integrals at rounding (it falls like exp(-N d / R): e^-36 at d = 0.05 R); a vortex swept
+/// closer makes the per-step M_2, a difference of two such integrals, carry that error.
+const CLEAR_OF_THE_WALL: f64 = 0.05;
+
+/// The smallest distance of a vortex from the wall, in R.
+fn closest_to_the_wall(sim: &VortexSimulation) -> f64 {
+    sim.vortices()
+        .iter()
+        .map(|v| v.position.norm() / RADIUS - 1.0)
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn shedding_from_a_circle_gives_no_torque() {
+    let map = RivuletMap::new(RADIUS, 0.0, 0.0).unwrap();
+    let params = VortexParams::plain_cylinder().with_time_step(0.2);
+    let mut sim = VortexSimulation::new(params, map, Flow::new(DENSITY, SPEED)).unwrap();
+    let scale = 0.5 * DENSITY * SPEED * SPEED * (2.0 * RADIUS).powi(2);
+    let (mut largest_drag, mut m2_sum, mut clear_steps) = (0.0_f64, 0.0, 0);
+    let steps = 400;
+    for _ in 0..steps {
+        let clear_before = closest_to_the_wall(&sim) >= CLEAR_OF_THE_WALL;
+        let out = sim.step(Complex64::new(SPEED, 0.0)).unwrap();
+        largest_drag = largest_drag.max(out.loads.force.re.abs());
+        m2_sum += out.loads.m2;
+        assert!(
+            out.loads.m1.abs() < 1e-10 * scale,
+            "M_1 = {} N m/m at t = {} s",
+            out.loads.m1,
+            out.time
+        );
+        if clear_before && closest_to_the_wall(&sim) >= CLEAR_OF_THE_WALL && out.removed_inside == 0
+        {
+            clear_steps += 1;
+            assert!(
+                out.loads.m2.abs() < 1e-10 * scale,
+                "M_2 = {} N m/m at t = {} s",
+                out.loads.m2,
+                out.time
+            );
+        }
+    }
+    // the run did shed, and most steps had no vortex near the wall
+    assert!(largest_drag > 0.1 * scale / (2.0 * RADIUS));
+    assert!(clear_steps > steps * 9 / 10, "{clear_steps} clear steps");
+    // Over the run the quadrature errors of the differenced integral nearly telescope (an event
+    // restarts the difference): the mean must stay far below the smallest C_m interval of the
+    // convergence study (about 1e-3), here by a factor 100.
+    let mean_m2 = m2_sum / f64::from(steps);
+    assert!(mean_m2.abs() < 1e-5 * scale, "mean M_2 = {mean_m2} N m/m");
+}
+
+#[test]
+fn the_rivulet_torque_converges_in_the_time_step() {
+    for rivulet_angle_deg in [40.0_f64, 60.0] {
+        let map = RivuletMap::new(RADIUS, 0.2, rivulet_angle_deg.to_radians()).unwrap();
+        let run = |factor: f64| {
+            driver::fixed_body(
+                map,
+                VortexParams::default().with_time_step(factor),
+                Flow::new(DENSITY, SPEED),
+                Averaging {
+                    transient: 0.5,
+                    average: 1.0,
+                },
+            )
+            .unwrap()
+        };
+        let (coarse, fine) = (run(0.2), run(0.1));
+        agree(
+            &format!("C_m at {rivulet_angle_deg} degrees, Delta T = 0.2 against 0.1 R/U"),
+            &coarse.moment,
+            &fine.moment,
+        );
+    }
+}
