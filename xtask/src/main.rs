@@ -3,12 +3,14 @@
 //! * `linear --case FILE.toml [--json]`: one linear stability analysis ([`linear`]);
 //! * `bench`: the criterion benchmarks, summarised as analyses per second ([`mod@bench`]);
 //! * `reproduce`: the paper's results as data and a report ([`reproduce`]);
-//! * `aero-from-vortex`: the default coefficient set from the vortex method ([`aero_from_vortex`]).
+//! * `aero-from-vortex`: the default coefficient set from the vortex method ([`aero_from_vortex`]);
+//! * `assess --cables FILE`: the rain-wind risk of a table of real cables ([`assess`]).
 //!
 //! Exit codes: 0 success, 2 bad input (unreadable or invalid files, unknown options), 1 any
 //! other failure.
 
 mod aero_from_vortex;
+mod assess;
 mod bench;
 mod case;
 mod linear;
@@ -36,6 +38,8 @@ enum Command {
     Reproduce(reproduce::Args),
     /// Compute the default coefficient set with the vortex method and write it.
     AeroFromVortex(aero_from_vortex::Args),
+    /// Assess the rain-wind risk of every cable of an inventory (CSV or TOML).
+    Assess(assess::Args),
 }
 
 /// Errors of the commands, split by exit code.
@@ -47,8 +51,8 @@ pub enum XtaskError {
     /// Bad data files: exit code 2.
     #[error(transparent)]
     Data(#[from] stay_cable::aero_data::AeroError),
-    /// An experiment of the library failed: exit code 2 for bad data (an `aero-data` error),
-    /// else 1.
+    /// An experiment of the library failed: exit code 2 for bad data (an `aero-data` error, a
+    /// refused cable or inventory row), else 1.
     #[error(transparent)]
     Model(#[from] stay_cable::StayCableError),
     /// A vortex simulation failed: exit code 1.
@@ -68,6 +72,14 @@ pub enum XtaskError {
     /// JSON (de)serialisation failed: exit code 1.
     #[error(transparent)]
     Json(#[from] serde_json::Error),
+    /// An input file named on the command line cannot be read: exit code 2.
+    #[error("cannot read {path}: {source}")]
+    InputFile {
+        /// The file.
+        path: std::path::PathBuf,
+        /// The error.
+        source: std::io::Error,
+    },
     /// Reading a file failed: exit code 1.
     #[error("cannot read {path}: {source}")]
     Read {
@@ -138,6 +150,7 @@ fn main() -> ExitCode {
         Command::Bench(args) => bench::run(&args),
         Command::Reproduce(args) => reproduce::run(&args),
         Command::AeroFromVortex(args) => aero_from_vortex::run(&args),
+        Command::Assess(args) => assess::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -146,7 +159,13 @@ fn main() -> ExitCode {
             match e {
                 XtaskError::Input(_)
                 | XtaskError::Data(_)
-                | XtaskError::Model(stay_cable::StayCableError::Aero(_)) => ExitCode::from(2),
+                | XtaskError::InputFile { .. }
+                | XtaskError::Model(
+                    stay_cable::StayCableError::Aero(_)
+                    | stay_cable::StayCableError::Inventory { .. }
+                    | stay_cable::StayCableError::InvalidCable { .. }
+                    | stay_cable::StayCableError::InvalidParameter { .. },
+                ) => ExitCode::from(2),
                 _ => ExitCode::from(1),
             }
         }

@@ -1,15 +1,11 @@
 //! The `cargo xtask linear` contract: JSON keys, exit codes, error messages.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use std::path::PathBuf;
-use std::process::Command;
+mod common;
 
-fn xtask(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_xtask"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use common::xtask;
+
+use std::path::PathBuf;
 
 fn case_file(name: &str, text: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("xtask-linear-{}", std::process::id()));

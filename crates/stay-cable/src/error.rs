@@ -38,6 +38,127 @@ pub enum StayCableError {
         /// What it must satisfy.
         requirement: &'static str,
     },
+    /// A field of a cable description is outside its range.
+    #[error("cable {cable}: {field} = {value}: must be {requirement}")]
+    InvalidCable {
+        /// The cable's name.
+        cable: String,
+        /// The field.
+        field: CableField,
+        /// The value given (a count for list fields).
+        value: f64,
+        /// What it must satisfy.
+        requirement: &'static str,
+    },
+    /// The section model of a cable's mode was refused.
+    #[error("cable {cable}: its section model was refused: {source}")]
+    CableSection {
+        /// The cable's name.
+        cable: String,
+        /// Why.
+        source: cable_linear::LinearError,
+    },
+    /// A cable inventory could not be read.
+    #[error("cable inventory, row {row}: {column}: {problem}")]
+    Inventory {
+        /// The data row (1 = the first row after the header).
+        row: usize,
+        /// The column or key.
+        column: String,
+        /// What is wrong, with the value.
+        problem: InventoryProblem,
+    },
+}
+
+/// The fields of a cable description, named as the inventory columns are.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CableField {
+    /// `diameter_m`.
+    Diameter,
+    /// `mass_kg_per_m`.
+    Mass,
+    /// `length_m`.
+    Length,
+    /// `inclination_deg`.
+    Inclination,
+    /// `wind_yaw_deg`.
+    WindYaw,
+    /// `tension_N`.
+    Tension,
+    /// `axial_stiffness_N`.
+    AxialStiffness,
+    /// `frequency_Hz` (a fundamental or a measured modal frequency).
+    Frequency,
+    /// `damping_ratio_out_of_plane` (or the logarithmic decrement behind it).
+    DampingOutOfPlane,
+    /// `damping_ratio_in_plane`.
+    DampingInPlane,
+    /// `rivulet_mass_kg_per_m`.
+    RivuletMass,
+    /// `modes`.
+    Modes,
+}
+
+impl CableField {
+    /// The inventory column of the field.
+    pub fn column(self) -> &'static str {
+        match self {
+            Self::Diameter => "diameter_m",
+            Self::Mass => "mass_kg_per_m",
+            Self::Length => "length_m",
+            Self::Inclination => "inclination_deg",
+            Self::WindYaw => "wind_yaw_deg",
+            Self::Tension => "tension_N",
+            Self::AxialStiffness => "axial_stiffness_N",
+            Self::Frequency => "frequency_Hz",
+            Self::DampingOutOfPlane => "damping_ratio_out_of_plane",
+            Self::DampingInPlane => "damping_ratio_in_plane",
+            Self::RivuletMass => "rivulet_mass_kg_per_m",
+            Self::Modes => "modes",
+        }
+    }
+}
+
+impl std::fmt::Display for CableField {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.column())
+    }
+}
+
+/// What is wrong with an inventory entry.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum InventoryProblem {
+    /// A required column or key is absent or empty.
+    #[error("missing")]
+    Missing,
+    /// A value that is not a number.
+    #[error("{value:?} is not a number")]
+    NotANumber {
+        /// The text found.
+        value: String,
+    },
+    /// A value outside its range, with the field's requirement.
+    #[error("{value} is out of range: must be {requirement}")]
+    OutOfRange {
+        /// The value (in the column's units).
+        value: f64,
+        /// What it must satisfy.
+        requirement: &'static str,
+    },
+    /// The file is not valid CSV or TOML.
+    #[error("not a valid {format} file: {detail}")]
+    Syntax {
+        /// `CSV` or `TOML`.
+        format: &'static str,
+        /// The parser's message.
+        detail: String,
+    },
+    /// Two ways of giving the frequencies (tension, fundamental) in one row, or neither.
+    #[error("give exactly one of tension_N and frequency_Hz (found {found})")]
+    FrequencySource {
+        /// How many were given.
+        found: usize,
+    },
 }
 
 /// `Result` with [`StayCableError`].

@@ -11,6 +11,9 @@
 //! * [`experiments`]: every experiment of the paper and beyond it as a function returning a typed
 //!   result (stability maps and boundaries, linear histories, fixed-rivulet averages with their
 //!   intervals, coupled runs, limit cycles, the convergence study, the default coefficient set);
+//! * [`assess`]: from a real cable (diameter, mass, length, tension or frequencies, inclination,
+//!   yaw, damping) to the wind speeds and modes at risk, the damping that suppresses them, and
+//!   the damper near an anchorage that gives it;
 //! * [`claims`]: each claim of the paper's text as a typed verdict (agrees, differs with the
 //!   reason, or cannot be compared).
 //!
@@ -33,6 +36,7 @@
 //! # Ok::<(), stay_cable::StayCableError>(())
 //! ```
 
+pub mod assess;
 pub mod claims;
 pub mod error;
 pub mod experiments;

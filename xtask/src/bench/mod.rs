@@ -104,11 +104,17 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
     if !args.no_run {
         if !args.kernel_only {
             run_criterion(&root, "cable-linear", "analysis")?;
+            run_criterion(&root, "stay-cable", "assess")?;
         }
         run_criterion(&root, "vortex2d", "kernel")?;
     }
     if !args.kernel_only {
         print_linear(&target)?;
+        let inventory = mean_seconds(&target, "assess", "inventory_200x3x60")?;
+        print_line(&format!(
+            "cable assessment, 200 cables x 3 modes x 60 speeds with the damping search: {inventory:.3} s on {} threads",
+            std::thread::available_parallelism().map_or(1, |n| n.get())
+        ));
     }
     print_kernel(&target)?;
     if args.fmm2d || args.install_fmm2d {

@@ -12,10 +12,10 @@
 //! that is interrupted and started again keeps the figures an earlier run finished with the same
 //! inputs and code revision ([`resume`]).
 
-mod figures;
+pub(crate) mod figures;
 mod inputs;
 mod lock;
-mod plot;
+pub(crate) mod plot;
 mod report;
 mod resume;
 

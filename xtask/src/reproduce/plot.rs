@@ -88,8 +88,20 @@ impl Spec {
     }
 }
 
+/// Register the embedded font as "sans-serif" (once per process).
+pub(crate) fn register_font() {
+    static FONT_ONCE: Once = Once::new();
+    FONT_ONCE.call_once(|| {
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    });
+}
+
 /// Move a drawn plot from its temporary file to `path`, or report the drawing error for it.
-fn publish(drawn: Result<(), String>, tmp: &Path, path: &Path) -> Result<(), XtaskError> {
+pub(crate) fn publish(
+    drawn: Result<(), String>,
+    tmp: &Path,
+    path: &Path,
+) -> Result<(), XtaskError> {
     drawn.map_err(|message| XtaskError::Plot {
         path: path.to_owned(),
         message,
@@ -101,7 +113,7 @@ fn publish(drawn: Result<(), String>, tmp: &Path, path: &Path) -> Result<(), Xta
 }
 
 /// The drawing backend's message (the caller names the plot file).
-fn drawing(e: impl std::fmt::Display) -> String {
+pub(crate) fn drawing(e: impl std::fmt::Display) -> String {
     e.to_string()
 }
 
@@ -195,7 +207,7 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     }
 }
 
-const COLOURS: [RGBColor; 4] = [
+pub(crate) const COLOURS: [RGBColor; 4] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
@@ -357,10 +369,7 @@ where
 /// file that is missing is an error; an overlay whose file is missing (the phi0 curve when Fig. 4
 /// was not run) is left out.
 pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, XtaskError> {
-    static FONT_ONCE: Once = Once::new();
-    FONT_ONCE.call_once(|| {
-        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
-    });
+    register_font();
     let (id, title) = (figure.id, figure.title);
     let mut files = Vec::new();
     for spec in figure.plots {

@@ -1,0 +1,243 @@
+//! A table of cables: CSV with a header row, or TOML with one `[[cable]]` table per cable, the
+//! same names either way (units in the names, angles in degrees):
+//!
+//! | column | meaning |
+//! |---|---|
+//! | `name` | the cable's name |
+//! | `diameter_m`, `mass_kg_per_m`, `length_m` | D, m, chord length L |
+//! | `inclination_deg`, `wind_yaw_deg` | theta above the horizontal; yaw beta of the wind from the cable's vertical plane |
+//! | `tension_N` or `frequency_Hz` | exactly one: the tension, or a measured fundamental f_1 |
+//! | `axial_stiffness_N` | EA (optional, with `tension_N`: Irvine's sag correction) |
+//! | `damping_ratio_out_of_plane`, `damping_ratio_in_plane` | inherent damping, fraction of critical (the second defaults to the first) |
+//! | `rivulet_mass_kg_per_m` | m_r |
+//! | `modes` | mode numbers separated by spaces or `;` (a TOML array too) |
+//! | `source` | provenance, free text (optional) |
+//!
+//! Every refusal names the data row (1 = the first cable), the column and the value
+//! ([`crate::StayCableError::Inventory`]); the cable's own checks ([`Cable::validate`]) follow.
+
+use super::cable::{Cable, Damping, Frequencies};
+use crate::error::{InventoryProblem, Result, StayCableError};
+
+/// One cable of an inventory and where its numbers come from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InventoryEntry {
+    /// The cable.
+    pub cable: Cable,
+    /// The `source` column (empty if absent).
+    pub source: String,
+}
+
+/// The columns an inventory must have.
+pub const REQUIRED_COLUMNS: [&str; 9] = [
+    "name",
+    "diameter_m",
+    "mass_kg_per_m",
+    "length_m",
+    "inclination_deg",
+    "wind_yaw_deg",
+    "damping_ratio_out_of_plane",
+    "rivulet_mass_kg_per_m",
+    "modes",
+];
+
+/// One row as text by column name.
+trait Row {
+    fn text(&self, column: &str) -> Option<String>;
+}
+
+struct CsvRow<'a> {
+    headers: &'a csv::StringRecord,
+    record: &'a csv::StringRecord,
+}
+
+impl Row for CsvRow<'_> {
+    fn text(&self, column: &str) -> Option<String> {
+        let i = self.headers.iter().position(|h| h.trim() == column)?;
+        let value = self.record.get(i)?.trim();
+        (!value.is_empty()).then(|| value.to_owned())
+    }
+}
+
+impl Row for toml::Table {
+    fn text(&self, column: &str) -> Option<String> {
+        let scalar = |v: &toml::Value| match v {
+            toml::Value::String(s) => Some(s.trim().to_owned()),
+            toml::Value::Integer(i) => Some(i.to_string()),
+            toml::Value::Float(f) => Some(f.to_string()),
+            _ => None,
+        };
+        match self.get(column)? {
+            toml::Value::Array(items) => {
+                let parts: Option<Vec<String>> = items.iter().map(scalar).collect();
+                parts.map(|p| p.join(" "))
+            }
+            v => scalar(v).filter(|s| !s.is_empty()),
+        }
+    }
+}
+
+/// Read a CSV inventory.
+///
+/// # Errors
+/// [`StayCableError::Inventory`] naming the row, column and value; the cable's own checks.
+pub fn read_csv(text: &str) -> Result<Vec<InventoryEntry>> {
+    let syntax = |row: usize, e: &csv::Error| StayCableError::Inventory {
+        row,
+        column: String::new(),
+        problem: InventoryProblem::Syntax {
+            format: "CSV",
+            detail: e.to_string(),
+        },
+    };
+    let mut reader = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let headers = reader.headers().map_err(|e| syntax(0, &e))?.clone();
+    reader
+        .records()
+        .enumerate()
+        .map(|(i, record)| {
+            let record = record.map_err(|e| syntax(i + 1, &e))?;
+            entry(
+                i + 1,
+                &CsvRow {
+                    headers: &headers,
+                    record: &record,
+                },
+            )
+        })
+        .collect()
+}
+
+/// Read a TOML inventory (`[[cable]]` tables).
+///
+/// # Errors
+/// As [`read_csv`].
+pub fn read_toml(text: &str) -> Result<Vec<InventoryEntry>> {
+    let document: toml::Table =
+        text.parse()
+            .map_err(|e: toml::de::Error| StayCableError::Inventory {
+                row: 0,
+                column: String::new(),
+                problem: InventoryProblem::Syntax {
+                    format: "TOML",
+                    detail: e.message().to_owned(),
+                },
+            })?;
+    let Some(toml::Value::Array(cables)) = document.get("cable") else {
+        return Err(StayCableError::Inventory {
+            row: 0,
+            column: "cable".to_owned(),
+            problem: InventoryProblem::Missing,
+        });
+    };
+    cables
+        .iter()
+        .enumerate()
+        .map(|(i, value)| match value {
+            toml::Value::Table(table) => entry(i + 1, table),
+            _ => Err(StayCableError::Inventory {
+                row: i + 1,
+                column: "cable".to_owned(),
+                problem: InventoryProblem::Missing,
+            }),
+        })
+        .collect()
+}
+
+fn entry(row: usize, data: &dyn Row) -> Result<InventoryEntry> {
+    let fail = |column: &str, problem| StayCableError::Inventory {
+        row,
+        column: column.to_owned(),
+        problem,
+    };
+    let optional = |column: &str| -> Result<Option<f64>> {
+        data.text(column)
+            .map(|t| {
+                t.parse::<f64>()
+                    .map_err(|_| fail(column, InventoryProblem::NotANumber { value: t }))
+            })
+            .transpose()
+    };
+    let number = |column: &str| -> Result<f64> {
+        optional(column)?.ok_or_else(|| fail(column, InventoryProblem::Missing))
+    };
+    let name = data
+        .text("name")
+        .ok_or_else(|| fail("name", InventoryProblem::Missing))?;
+    let frequencies = match (optional("tension_N")?, optional("frequency_Hz")?) {
+        (Some(tension), None) => Frequencies::Tension {
+            tension,
+            axial_stiffness: optional("axial_stiffness_N")?,
+        },
+        (None, Some(frequency)) => Frequencies::Fundamental { frequency },
+        (t, f) => {
+            let found = usize::from(t.is_some()) + usize::from(f.is_some());
+            return Err(fail(
+                "tension_N / frequency_Hz",
+                InventoryProblem::FrequencySource { found },
+            ));
+        }
+    };
+    let modes_text = data
+        .text("modes")
+        .ok_or_else(|| fail("modes", InventoryProblem::Missing))?;
+    let modes = modes_text
+        .split([' ', ';', ','])
+        .filter(|s| !s.is_empty())
+        .map(|s| {
+            s.parse::<u32>().map_err(|_| {
+                fail(
+                    "modes",
+                    InventoryProblem::NotANumber {
+                        value: s.to_owned(),
+                    },
+                )
+            })
+        })
+        .collect::<Result<Vec<u32>>>()?;
+    let out_of_plane = number("damping_ratio_out_of_plane")?;
+    let cable = Cable {
+        name,
+        diameter: number("diameter_m")?,
+        mass: number("mass_kg_per_m")?,
+        length: number("length_m")?,
+        inclination: number("inclination_deg")?.to_radians(),
+        wind_yaw: number("wind_yaw_deg")?.to_radians(),
+        frequencies,
+        damping: Damping {
+            out_of_plane,
+            in_plane: optional("damping_ratio_in_plane")?.unwrap_or(out_of_plane),
+        },
+        rivulet_mass: number("rivulet_mass_kg_per_m")?,
+        modes,
+    };
+    cable.validate().map_err(|e| match e {
+        StayCableError::InvalidCable {
+            field,
+            value,
+            requirement,
+            ..
+        } => {
+            // report angles in the inventory's degrees
+            let degrees = matches!(
+                field,
+                crate::error::CableField::Inclination | crate::error::CableField::WindYaw
+            );
+            fail(
+                field.column(),
+                InventoryProblem::OutOfRange {
+                    value: if degrees { value.to_degrees() } else { value },
+                    requirement,
+                },
+            )
+        }
+        other => other,
+    })?;
+    Ok(InventoryEntry {
+        cable,
+        source: data.text("source").unwrap_or_default(),
+    })
+}
