@@ -1,5 +1,5 @@
 //! The vortex method's convergence study: the same bodies at refined time steps, surface points,
-//! sheet formation times and birth offsets, with the original shedding rules beside them, and an
+//! sheet formation times, birth offsets and core radii, with the original shedding rules beside them, and an
 //! ensemble of independent start-ups that checks the batch-means standard error.
 //!
 //! Every run is a fixed body in the steady wind of the study; every average carries its 95 %
@@ -98,6 +98,8 @@ pub enum StudyParameter {
     SheetFormationTime,
     /// The birth offset, R.
     BirthOffset,
+    /// The core radius delta of the desingularised convection kernel, R.
+    CoreRadius,
 }
 
 impl StudyParameter {
@@ -108,6 +110,7 @@ impl StudyParameter {
             Self::SurfacePoints => "surface_points",
             Self::SheetFormationTime => "sheet_formation_time_R_over_U",
             Self::BirthOffset => "birth_offset_R",
+            Self::CoreRadius => "core_radius_R",
         }
     }
 }
@@ -197,6 +200,12 @@ pub fn study_cases(scenario: &Scenario, level: StudyLevel) -> Vec<StudyCase> {
     for h in [0.05, 0.2] {
         let params = at_fine(0).with_birth_offset(h);
         sensitivity(0, StudyParameter::BirthOffset, h, params);
+    }
+    for body in [0, 1] {
+        for delta in [0.025, 0.1] {
+            let params = at_fine(body).with_core_radius(delta);
+            sensitivity(body, StudyParameter::CoreRadius, delta, params);
+        }
     }
     cases
 }

@@ -3,7 +3,7 @@
 //! The plain cylinder and the rivulet at 40 and 60 degrees against the time step Delta T
 //! (0.4 ... 0.05 R/U, and 0.025 with `--long`) with the converged shedding rules; the plain
 //! cylinder also with the original rules (which drift); with `--long` (and `--quick`) also
-//! against surface points, the sheet formation time tau and the birth offset; every mean with its 95 % interval and the shedding
+//! against surface points, the sheet formation time tau, the birth offset and the core radius; every mean with its 95 % interval and the shedding
 //! diagnostics (separation angles, slip speeds, the circulation budget, cut frequency and impulse
 //! jumps, the birth share of the drag). With `--long` (and `--quick`) an ensemble of independent
 //! start-ups checks the batch-means interval: the spread of the ensemble's means must agree with
@@ -42,6 +42,7 @@ pub(super) const HEADER: &[&str] = &[
     "time_step_R_over_U",
     "surface_points",
     "birth_offset_R",
+    "core_radius_R",
     "sheet_formation_time_R_over_U",
     "averaged_s",
     "C_d",
@@ -88,6 +89,7 @@ fn row(t: &mut Table, name: &str, case: &StudyCase, run: &FixedBodyRun, averaged
             p.time_step_factor,
             p.surface_points as f64,
             p.birth_offset,
+            p.core_radius,
             p.sheet_formation_time,
             averaged,
             run.drag.mean,

@@ -328,7 +328,7 @@ pub const FIGURES: &[Figure] = &[
     },
     Figure {
         id: "conv",
-        title: "Vortex method: convergence in time step, surface points, sheet formation time and birth offset, with intervals and shedding diagnostics",
+        title: "Vortex method: convergence in time step, surface points, sheet formation time, birth offset and core radius, with intervals and shedding diagnostics",
         compute: convergence::convergence,
         csv: &[s::CONVERGENCE, s::CONVERGENCE_ENSEMBLE],
         plots: &[],
