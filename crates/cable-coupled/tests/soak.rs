@@ -70,8 +70,8 @@ fn coupled_runs_stay_finite_and_bounded_over_1e5_steps() {
     let q = run(&model, &mut quasi, start, settings, |_| {}).unwrap();
     check(&q, "quasi-steady");
     let quasi_seconds = t0.elapsed().as_secs_f64();
-    // vortex-driven at the paper's step (the original shedding rules, as the report's Fig. 24)
-    let vp = VortexParams::original().with_upper_separation(UpperSeparation::RivuletHeuristic {
+    // vortex-driven at the paper's step with the converged shedding rules, as the report's Fig. 24
+    let vp = VortexParams::paper_step().with_upper_separation(UpperSeparation::RivuletHeuristic {
         phi_star: 35f64.to_radians(),
     });
     let map = RivuletMap::new(0.09, 0.2, phi0).unwrap();

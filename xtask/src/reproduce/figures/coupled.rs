@@ -37,15 +37,14 @@ const INITIAL: Deviation = Deviation {
     phi_rate: 0.0,
 };
 
-/// The vortex model of the coupled run: the original model (the shedding rules before the
-/// convergence work) at the paper's Delta T = 0.2 R/U, with phi* = 35 deg. With the converged
-/// rules the coupled run stops at t = 0.19 s (no diverging stagnation point on the surface of the
-/// moving cable), and 60 s of coupled flow at the converged 0.05 R/U would take about ten
-/// minutes on 2 cores; docs/coupled.md and docs/vortex2d.md say so, and the report's sidecar
-/// records these parameters.
+/// The vortex model of the coupled run: the converged shedding rules (docs/vortex2d.md) at the
+/// paper's Delta T = 0.2 R/U, with phi* = 35 deg. At that step the fixed-rivulet C_m is within
+/// 1 % of the converged value and C_d within 2-8 %, C_l within 11 % (the `conv` figure); 60 s of
+/// coupled flow at the converged 0.05 R/U would take about ten times as long. docs/coupled.md says so, and the report's sidecar records these
+/// parameters.
 fn coupled_vortex_params() -> VortexParams {
-    VortexParams::original()
-        .with_upper_separation(VortexConfig::params_for_phi_star(35.0).upper_separation)
+    VortexConfig::params_for_phi_star(35.0)
+        .with_time_step(VortexParams::paper_step().time_step_factor)
 }
 
 /// Simulated time of the Fig. 24 run: 60 s, two decay times 1/(xi_x omega) = 28 s of the heavily
