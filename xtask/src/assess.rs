@@ -15,8 +15,9 @@ use rayon::prelude::*;
 use stay_cable::assess::inventory::{InventoryEntry, read_csv, read_toml};
 use stay_cable::assess::{
     AssessParams, CableAssessment, ModeAssessment, RequiredDamping, SCRUTON_CRITERION,
-    SpeedOutcome, assess_cable, scruton, speed_grid,
+    SpeedOutcome, assess_cable_with_ensemble, scruton, speed_grid,
 };
+use stay_cable::uncertainty::{EnsembleParams, ensemble};
 use stay_cable::{Scenario, StayCableError};
 
 use crate::XtaskError;
@@ -45,6 +46,9 @@ pub struct Args {
     /// Largest free-stream wind speed, m/s.
     #[arg(long, default_value_t = 30.0)]
     max_speed: f64,
+    /// Coefficient sets in the ensemble behind the probabilities (0: none).
+    #[arg(long, default_value_t = 200)]
+    members: usize,
 }
 
 /// Run the command.
@@ -65,9 +69,19 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
         .with_air_density(args.air_density);
     let scenario = Scenario::paper_light()?;
     let started = std::time::Instant::now();
+    let members = match args.members {
+        0 => Vec::new(),
+        n => {
+            let ensemble_params = EnsembleParams {
+                members: n,
+                ..EnsembleParams::default()
+            };
+            ensemble(&scenario, ensemble_params)?.unwrap_or_default()
+        }
+    };
     let assessments = entries
         .par_iter()
-        .map(|e| assess_cable(&scenario, &e.cable, &params))
+        .map(|e| assess_cable_with_ensemble(&scenario, &members, &e.cable, &params))
         .collect::<Result<Vec<_>, StayCableError>>()?;
     let seconds = started.elapsed().as_secs_f64();
     let out = &args.out;
@@ -80,7 +94,15 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
     for a in &assessments {
         plots.push(plot_required_damping(out, a, &params)?);
     }
-    let report = report(args, &entries, &assessments, &params, &plots, seconds);
+    let report = report(
+        args,
+        members.len(),
+        &entries,
+        &assessments,
+        &params,
+        &plots,
+        seconds,
+    );
     write_atomic(&out.join("report.md"), report.as_bytes())?;
     #[allow(clippy::print_stdout)] // the command's output
     {
@@ -146,6 +168,7 @@ fn summary_csv(
         "frequency_in_plane_Hz",
         "normal_wind_ratio",
         "at_risk",
+        "P_at_risk",
         "unstable_free_stream_speeds",
         "worst_wind_speed_mps",
         "worst_stability_index",
@@ -183,6 +206,7 @@ fn summary_csv(
                 number(m.section.frequency_in_plane),
                 number(a.normal_wind.speed_ratio),
                 yes_no(m.at_risk()).to_owned(),
+                m.probability_at_risk.map_or(String::new(), number),
                 speed_ranges_text(&m.unstable_ranges(), "none"),
                 worst.map_or(String::new(), |v| number(v.wind_speed)),
                 worst_lambda.map_or(String::new(), number),
@@ -219,6 +243,7 @@ fn speeds_csv(assessments: &[CableAssessment]) -> Result<Vec<u8>, XtaskError> {
         "mode_character",
         "required_damping",
         "required_damping_ratio",
+        "P_unstable",
     ];
     let mut rows = vec![header.iter().map(|s| (*s).to_owned()).collect()];
     for a in assessments {
@@ -262,6 +287,7 @@ fn speeds_csv(assessments: &[CableAssessment]) -> Result<Vec<u8>, XtaskError> {
                         ]);
                     }
                 }
+                row.push(v.probability_unstable.map_or(String::new(), number));
                 rows.push(row);
             }
         }
@@ -385,6 +411,7 @@ fn plot_required_damping(
 
 fn report(
     args: &Args,
+    members: usize,
     entries: &[InventoryEntry],
     assessments: &[CableAssessment],
     params: &AssessParams,
@@ -396,7 +423,8 @@ fn report(
         md,
         "# Rain-wind assessment of {}\n\nCode revision {}; {} cables, {} wind speeds from {} to {} m/s \
          (free stream), R_c = {} m, air density {} kg/m^3; the project's default coefficient set; \
-         {seconds:.2} s. Scruton number Sc = m zeta / (rho D^2) (FHWA-HRT-05-083; criterion Sc >= \
+         {members} coefficient sets behind P(at risk) (parametric bootstrap within the set's \
+         intervals, seed 2004; none if 0); {seconds:.2} s. Scruton number Sc = m zeta / (rho D^2) (FHWA-HRT-05-083; criterion Sc >= \
          {SCRUTON_CRITERION}). The model, its approximations and how to read this table: \
          docs/assess.md of the project.\n",
         args.cables.display(),
@@ -407,10 +435,11 @@ fn report(
         params.wind_speeds.last().copied().unwrap_or(f64::NAN),
         params.characteristic_radius,
         params.air_density,
+        members = members,
     );
     md.push_str(
-        "| cable | mode | f_x (Hz) | at risk | unstable at U (free stream) | worst U (m/s) | U/(f D) there | \
-         required zeta | own zeta | own Sc | damper x_d/L | source |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| cable | mode | f_x (Hz) | at risk | P(at risk) | unstable at U (free stream) | worst U (m/s) | U/(f D) there | \
+         required zeta | own zeta | own Sc | damper x_d/L | source |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for (entry, a) in entries.iter().zip(assessments) {
         let own = a.cable.damping.out_of_plane.min(a.cable.damping.in_plane);
@@ -424,11 +453,13 @@ fn report(
             };
             let _ = writeln!(
                 md,
-                "| {} | {} | {:.3} | {} | {} | {} | {} | {required} | {:.3} % | {:.2} | {} | {} |",
+                "| {} | {} | {:.3} | {} | {} | {} | {} | {} | {required} | {:.3} % | {:.2} | {} | {} |",
                 a.cable.name,
                 m.section.mode,
                 m.section.frequency_out_of_plane,
                 yes_no(m.at_risk()),
+                m.probability_at_risk
+                    .map_or("-".to_owned(), |p| format!("{:.0} %", 100.0 * p)),
                 speed_ranges_text(&m.unstable_ranges(), "none"),
                 worst.map_or("-".to_owned(), |v| format!("{:.1}", v.wind_speed)),
                 worst.map_or("-".to_owned(), |v| format!("{:.0}", v.reduced_velocity)),

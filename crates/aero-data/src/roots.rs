@@ -40,21 +40,61 @@ pub fn find_roots<E>(
     hi: f64,
     params: RootScanParams,
 ) -> Result<Vec<f64>, E> {
+    scan(&mut f, lo, hi, params, None)
+}
+
+/// The points [`find_roots`] samples on `[lo, hi]`: `params.samples + 1` of them, `lo` first.
+pub fn scan_points(lo: f64, hi: f64, params: RootScanParams) -> impl Iterator<Item = f64> {
     let n = params.samples.max(1);
-    let x_at = |i: usize| lo + (hi - lo) * i as f64 / n as f64;
+    (0..=n).map(move |i| x_at(lo, hi, n, i))
+}
+
+/// [`find_roots`] with the scan's values given: `samples[i]` is f at the i-th point of
+/// [`scan_points`] (for a function whose samples are cheap to get another way); `f` is called
+/// only to refine the brackets. With the wrong number of samples, `f` does the scan too.
+///
+/// # Errors
+/// The first error returned by `f`.
+pub fn find_roots_from_samples<E>(
+    mut f: impl FnMut(f64) -> Result<f64, E>,
+    lo: f64,
+    hi: f64,
+    params: RootScanParams,
+    samples: &[f64],
+) -> Result<Vec<f64>, E> {
+    let given = (samples.len() == params.samples.max(1) + 1).then_some(samples);
+    scan(&mut f, lo, hi, params, given)
+}
+
+fn x_at(lo: f64, hi: f64, n: usize, i: usize) -> f64 {
+    lo + (hi - lo) * i as f64 / n as f64
+}
+
+fn scan<E>(
+    f: &mut impl FnMut(f64) -> Result<f64, E>,
+    lo: f64,
+    hi: f64,
+    params: RootScanParams,
+    samples: Option<&[f64]>,
+) -> Result<Vec<f64>, E> {
+    let n = params.samples.max(1);
+    let value = |f: &mut dyn FnMut(f64) -> Result<f64, E>, i: usize, x: f64| match samples {
+        Some(s) => Ok(s[i]),
+        None => f(x),
+    };
     let mut roots = Vec::new();
     let mut x_prev = lo;
-    let mut f_prev = f(lo)?;
+    let mut f_prev = value(f, 0, lo)?;
     if f_prev == 0.0 {
         roots.push(lo);
     }
     for i in 1..=n {
-        let x = x_at(i);
-        let fx = f(x)?;
+        let x = x_at(lo, hi, n, i);
+        let fx = value(f, i, x)?;
         if fx == 0.0 {
             roots.push(x);
         } else if f_prev != 0.0 && (f_prev < 0.0) != (fx < 0.0) {
-            roots.push(refine(&mut f, x_prev, x, params)?);
+            roots.push(refine(f, x_prev, x, params)?);
         }
         x_prev = x;
         f_prev = fx;

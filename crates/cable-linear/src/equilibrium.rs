@@ -14,7 +14,7 @@
 //! It lives with the cable, not with the coefficient data, because it needs the cable's m_r, D,
 //! rho_a and g; it implements `aero_data::EquilibriumAngle` like the table and constant rules.
 
-use aero_data::roots::{RootScanParams, find_roots};
+use aero_data::roots::{RootScanParams, find_roots, find_roots_from_samples, scan_points};
 use aero_data::{AeroCoefficients, AeroError, EquilibriumAngle};
 use serde::{Deserialize, Serialize};
 
@@ -32,18 +32,20 @@ pub enum RootChoice {
 }
 
 /// The frictionless equilibrium of a cable's rivulet: the unique root of h(phi0) in a bracket.
+///
+/// C_m at the scan's sample points does not depend on U, so it is evaluated once, when the solver
+/// is built; each [`EquilibriumAngle::phi0`] then scans h = m_r g cos(phi0) + rho_a D U^2 C_m
+/// from those values (the same numbers the scan would compute) and refines only the brackets.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrictionlessEquilibrium<C> {
-    /// The coefficient set giving C_m.
-    pub coefficients: C,
-    /// The cable (its m_r, D, rho_a and g enter h).
-    pub cable: CableParams,
-    /// The bracket (radians) in which the root must be unique.
-    pub bracket: (f64, f64),
-    /// How the bracket is scanned.
-    pub scan: RootScanParams,
-    /// Which roots count.
-    pub choice: RootChoice,
+    coefficients: C,
+    cable: CableParams,
+    bracket: (f64, f64),
+    scan: RootScanParams,
+    choice: RootChoice,
+    /// cos(phi) and C_m at the scan's sample points; `None` if a sample lies outside the
+    /// coefficient set (then the scan evaluates C_m itself and reports that error).
+    scan_moments: Option<(Vec<f64>, Vec<f64>)>,
 }
 
 impl<C: AeroCoefficients> FrictionlessEquilibrium<C> {
@@ -60,18 +62,51 @@ impl<C: AeroCoefficients> FrictionlessEquilibrium<C> {
                 requirement: "finite bracket with bracket.0 < bracket.1",
             });
         }
+        let scan = RootScanParams::default();
+        let scan_moments = scan_moments(&coefficients, bracket, scan);
         Ok(Self {
             coefficients,
             cable,
             bracket,
-            scan: RootScanParams::default(),
+            scan,
             choice: RootChoice::Unique,
+            scan_moments,
         })
     }
 
     /// The same solver counting only the roots chosen by `choice`.
     pub fn with_choice(self, choice: RootChoice) -> Self {
         Self { choice, ..self }
+    }
+
+    /// The same solver scanning with `scan`.
+    pub fn with_scan(self, scan: RootScanParams) -> Self {
+        let scan_moments = scan_moments(&self.coefficients, self.bracket, scan);
+        Self {
+            scan,
+            scan_moments,
+            ..self
+        }
+    }
+
+    /// The coefficient set giving C_m.
+    pub fn coefficients(&self) -> &C {
+        &self.coefficients
+    }
+
+    /// The cable (its m_r, D, rho_a and g enter h).
+    pub fn cable(&self) -> &CableParams {
+        &self.cable
+    }
+
+    /// The bracket (radians) in which the root must be unique.
+    pub fn bracket(&self) -> (f64, f64) {
+        self.bracket
+    }
+
+    /// Which roots count.
+    pub fn choice(&self) -> RootChoice {
+        self.choice
     }
 
     /// h(phi0) of the cable, N/m.
@@ -95,15 +130,39 @@ impl<C: AeroCoefficients> FrictionlessEquilibrium<C> {
     }
 }
 
+/// The scan's sample points over `bracket` ([`scan_points`]), their cosines and C_m there.
+fn scan_moments<C: AeroCoefficients>(
+    coefficients: &C,
+    bracket: (f64, f64),
+    scan: RootScanParams,
+) -> Option<(Vec<f64>, Vec<f64>)> {
+    let points: Vec<f64> = scan_points(bracket.0, bracket.1, scan).collect();
+    let moments = points
+        .iter()
+        .map(|&phi| coefficients.sample(phi).ok().map(|s| s.moment.value))
+        .collect::<Option<Vec<f64>>>()?;
+    Some((points.iter().map(|phi| phi.cos()).collect(), moments))
+}
+
 impl<C: AeroCoefficients> EquilibriumAngle for FrictionlessEquilibrium<C> {
     fn phi0(&self, wind_speed: f64) -> aero_data::Result<f64> {
         let (lo, hi) = self.bracket;
-        let mut roots = find_roots(
-            |phi| self.torque_balance(wind_speed, phi),
-            lo,
-            hi,
-            self.scan,
-        )?;
+        let exact = |phi: f64| self.torque_balance(wind_speed, phi);
+        let mut roots = match &self.scan_moments {
+            Some((cosines, moments)) => {
+                // the scan from the cached cos(phi) and C_m, the refinement from the set
+                let samples: Vec<f64> = cosines
+                    .iter()
+                    .zip(moments)
+                    .map(|(&cos, &c_m)| {
+                        self.cable
+                            .rivulet_torque_balance_from_cos(wind_speed, cos, c_m)
+                    })
+                    .collect();
+                find_roots_from_samples(exact, lo, hi, self.scan, &samples)?
+            }
+            None => find_roots(exact, lo, hi, self.scan)?,
+        };
         if self.choice == RootChoice::StaticallyStable {
             let mut kept = Vec::with_capacity(roots.len());
             for root in roots {

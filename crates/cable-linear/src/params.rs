@@ -189,7 +189,18 @@ impl CableParams {
         phi0: f64,
         moment_coefficient: f64,
     ) -> f64 {
-        self.rivulet_mass * self.gravity * phi0.cos()
+        self.rivulet_torque_balance_from_cos(wind_speed, phi0.cos(), moment_coefficient)
+    }
+
+    /// [`Self::rivulet_torque_balance`] given cos(phi0) instead of phi0 (for scans that reuse the
+    /// cosines), N/m.
+    pub fn rivulet_torque_balance_from_cos(
+        &self,
+        wind_speed: f64,
+        cos_phi0: f64,
+        moment_coefficient: f64,
+    ) -> f64 {
+        self.rivulet_mass * self.gravity * cos_phi0
             + self.air_density * self.diameter * wind_speed * wind_speed * moment_coefficient
     }
 

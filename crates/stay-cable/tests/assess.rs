@@ -7,10 +7,13 @@ use proptest::prelude::*;
 use stay_cable::assess::inventory::{read_csv, read_toml};
 use stay_cable::assess::{
     AssessParams, Cable, DampedString, Damping, DampingSearch, Frequencies, RequiredDamping,
-    SpeedOutcome, assess_cable, damping, required_damping, scruton, smallest_damper,
+    SpeedOutcome, assess_cable, assess_cable_with_ensemble, damping, required_damping, scruton,
+    smallest_damper,
 };
 use stay_cable::cable_linear::StabilityProblem;
 use stay_cable::error::{CableField, InventoryProblem};
+use stay_cable::experiments::probability::speed_radius_probability;
+use stay_cable::uncertainty::{EnsembleParams, ensemble};
 use stay_cable::{CableParams, OperatingPoint, Scenario, StayCableError};
 
 const PAPER_DENSITY: f64 = 1.293;
@@ -361,4 +364,63 @@ fn a_bad_inventory_row_is_refused_with_its_row_column_and_value() {
             ..
         })
     ));
+}
+
+#[test]
+fn an_ensemble_of_copies_gives_the_deterministic_verdicts_as_probabilities() {
+    let scenario = light_scenario();
+    let cable = paper_equivalent(&CableParams::light());
+    let params = AssessParams::default()
+        .with_wind_speeds((36..=64).map(|k| 0.25 * f64::from(k)).collect())
+        .with_air_density(PAPER_DENSITY);
+    let copies = vec![scenario.clone(); 3];
+    let a = assess_cable_with_ensemble(&scenario, &copies, &cable, &params).unwrap();
+    let mode = &a.modes[0];
+    for v in &mode.speeds {
+        let want = if v.is_unstable() { 1.0 } else { 0.0 };
+        assert_eq!(v.probability_unstable, Some(want), "U = {}", v.wind_speed);
+    }
+    assert_eq!(
+        mode.probability_at_risk,
+        Some(if mode.at_risk() { 1.0 } else { 0.0 })
+    );
+    let none = assess_cable(&scenario, &cable, &params).unwrap();
+    assert!(
+        none.modes[0]
+            .speeds
+            .iter()
+            .all(|v| v.probability_unstable.is_none())
+    );
+}
+
+#[test]
+fn the_assessment_probabilities_match_the_probability_map_of_the_report() {
+    // two independent paths to P(unstable) over the same members: the assessment of the
+    // paper-equivalent cable, and the (U, R_c) probability map of the linear experiments
+    let scenario = light_scenario();
+    let members = ensemble(
+        &scenario,
+        EnsembleParams {
+            members: 20,
+            ..EnsembleParams::default()
+        },
+    )
+    .unwrap()
+    .unwrap();
+    let speeds: Vec<f64> = (36..=64).map(|k| 0.25 * f64::from(k)).collect();
+    let cable = paper_equivalent(&CableParams::light());
+    let params = AssessParams::default()
+        .with_wind_speeds(speeds.clone())
+        .with_air_density(PAPER_DENSITY);
+    let a = assess_cable_with_ensemble(&scenario, &members, &cable, &params).unwrap();
+    let map = speed_radius_probability(&members, &speeds, &[0.0]).unwrap();
+    for (i, v) in a.modes[0].speeds.iter().enumerate() {
+        let p = v.probability_unstable.unwrap();
+        assert!(
+            (p - map.unstable_at(i, 0)).abs() < 1e-12,
+            "U = {}: {p} against {}",
+            v.wind_speed,
+            map.unstable_at(i, 0)
+        );
+    }
 }

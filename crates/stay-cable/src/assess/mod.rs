@@ -9,7 +9,9 @@
 //!   checked against the exact complex frequency of the damped string) and the damper that meets
 //!   the requirement;
 //! * [`inventory`]: a table of cables (CSV or TOML) read with errors naming row, column and value;
-//! * [`assess_cable`]: all of it for one cable over a range of free-stream wind speeds.
+//! * [`assess_cable`]: all of it for one cable over a range of free-stream wind speeds;
+//!   [`assess_cable_with_ensemble`] adds the probability of instability over an ensemble of
+//!   coefficient sets consistent with their intervals.
 //!
 //! The stability of each mode is the linear model of Sections 2-3 (eqs. 34-40) at the normal wind
 //! speed U_N, with phi0 from the scenario's equilibrium rule for that mode's section. The
@@ -185,6 +187,10 @@ pub struct SpeedVerdict {
     pub reduced_velocity: f64,
     /// The model's answer.
     pub outcome: SpeedOutcome,
+    /// The share of an ensemble of coefficient sets (`stay_cable::uncertainty`) for which the
+    /// mode is unstable at this speed with the cable's own damping (a member without an
+    /// equilibrium here counts as not unstable); `None` without an ensemble.
+    pub probability_unstable: Option<f64>,
 }
 
 impl SpeedVerdict {
@@ -209,6 +215,9 @@ pub struct ModeAssessment {
     pub section: ModeSection,
     /// The speeds, in the order of [`AssessParams::wind_speeds`].
     pub speeds: Vec<SpeedVerdict>,
+    /// The share of the ensemble's members for which the mode is unstable at some speed (at
+    /// risk); `None` without an ensemble.
+    pub probability_at_risk: Option<f64>,
 }
 
 impl ModeAssessment {
@@ -321,12 +330,27 @@ pub fn assess_cable(
     cable: &Cable,
     params: &AssessParams,
 ) -> Result<CableAssessment> {
+    assess_cable_with_ensemble(scenario, &[], cable, params)
+}
+
+/// [`assess_cable`], and with the probability of instability at each speed and of each mode
+/// being at risk over `members`, an ensemble of scenarios that differ in their coefficient set
+/// ([`crate::uncertainty::ensemble`]); an empty `members` gives no probabilities.
+///
+/// # Errors
+/// As [`assess_cable`].
+pub fn assess_cable_with_ensemble(
+    scenario: &Scenario,
+    members: &[Scenario],
+    cable: &Cable,
+    params: &AssessParams,
+) -> Result<CableAssessment> {
     params.validate()?;
     let normal_wind = cable.normal_wind();
     let sections = cable.mode_sections(params.air_density, params.gravity)?;
     let modes = sections
         .into_par_iter()
-        .map(|section| assess_mode(scenario, cable, section, normal_wind, params))
+        .map(|section| assess_mode(scenario, members, cable, section, normal_wind, params))
         .collect::<Result<Vec<_>>>()?;
     let own = cable.damping.out_of_plane.min(cable.damping.in_plane);
     let requirements: Vec<(u32, f64, f64)> = modes
@@ -354,43 +378,100 @@ pub fn assess_cable(
     })
 }
 
-fn assess_mode(
-    scenario: &Scenario,
-    cable: &Cable,
-    section: ModeSection,
-    normal_wind: NormalWind,
-    params: &AssessParams,
-) -> Result<ModeAssessment> {
-    let mode_scenario = scenario.with_cable(section.section).map_err(|e| match e {
+/// `scenario` with the section of a mode as its cable (a refusal names the cable).
+fn with_section(scenario: &Scenario, cable: &Cable, section: &ModeSection) -> Result<Scenario> {
+    scenario.with_cable(section.section).map_err(|e| match e {
         StayCableError::Linear(source) => StayCableError::CableSection {
             cable: cable.name.clone(),
             source,
         },
         other => other,
-    })?;
+    })
+}
+
+/// phi0 at the normal speed `normal`, `None` where the rivulet has no equilibrium.
+fn equilibrium(scenario: &Scenario, normal: f64) -> Result<Option<f64>> {
+    match scenario.phi0_rule().phi0(normal) {
+        Ok(phi0) => Ok(Some(phi0)),
+        Err(e) => {
+            let e = StayCableError::from(e);
+            if is_equilibrium_failure(&e) {
+                Ok(None)
+            } else {
+                Err(e)
+            }
+        }
+    }
+}
+
+/// For each member, whether the mode is unstable at each normal speed (own damping).
+fn member_instability(
+    members: &[Scenario],
+    cable: &Cable,
+    section: &ModeSection,
+    normal_speeds: &[f64],
+    characteristic_radius: f64,
+) -> Result<Vec<Vec<bool>>> {
+    members
+        .par_iter()
+        .map(|member| {
+            let member = with_section(member, cable, section)?;
+            let problem = StabilityProblem::new(section.section, member.coefficients());
+            normal_speeds
+                .iter()
+                .map(|&normal| match equilibrium(&member, normal)? {
+                    None => Ok(false),
+                    Some(phi0) => Ok(!problem.is_stable(OperatingPoint {
+                        wind_speed: normal,
+                        characteristic_radius,
+                        phi0,
+                    })?),
+                })
+                .collect::<Result<Vec<bool>>>()
+        })
+        .collect()
+}
+
+fn assess_mode(
+    scenario: &Scenario,
+    members: &[Scenario],
+    cable: &Cable,
+    section: ModeSection,
+    normal_wind: NormalWind,
+    params: &AssessParams,
+) -> Result<ModeAssessment> {
+    let mode_scenario = with_section(scenario, cable, &section)?;
     let coefficients = mode_scenario.coefficients();
     let problem = StabilityProblem::new(section.section, coefficients);
+    let normal_speeds: Vec<f64> = params
+        .wind_speeds
+        .iter()
+        .map(|u| u * normal_wind.speed_ratio)
+        .collect();
+    let unstable = member_instability(
+        members,
+        cable,
+        &section,
+        &normal_speeds,
+        params.characteristic_radius,
+    )?;
+    let share = |count: usize| count as f64 / members.len() as f64;
     let speeds = params
         .wind_speeds
         .iter()
-        .map(|&wind_speed| {
-            let normal = wind_speed * normal_wind.speed_ratio;
+        .enumerate()
+        .map(|(k, &wind_speed)| {
+            let normal = normal_speeds[k];
             let verdict = |outcome| SpeedVerdict {
                 wind_speed,
                 normal_wind_speed: normal,
                 reduced_velocity: wind_speed / (section.frequency_out_of_plane * cable.diameter),
                 outcome,
+                probability_unstable: (!members.is_empty())
+                    .then(|| share(unstable.iter().filter(|m| m[k]).count())),
             };
-            let phi0 = match mode_scenario.phi0_rule().phi0(normal) {
-                Ok(phi0) => phi0,
-                Err(e) => {
-                    let e = StayCableError::from(e);
-                    return if is_equilibrium_failure(&e) {
-                        Ok(verdict(SpeedOutcome::NoEquilibrium))
-                    } else {
-                        Err(e)
-                    };
-                }
+            let Some(phi0) = equilibrium(&mode_scenario, normal)? else {
+                return Ok(verdict(SpeedOutcome::NoEquilibrium));
             };
             let point = OperatingPoint {
                 wind_speed: normal,
@@ -408,5 +489,11 @@ fn assess_mode(
             }))
         })
         .collect::<Result<Vec<_>>>()?;
-    Ok(ModeAssessment { section, speeds })
+    let probability_at_risk = (!members.is_empty())
+        .then(|| share(unstable.iter().filter(|m| m.iter().any(|&u| u)).count()));
+    Ok(ModeAssessment {
+        section,
+        speeds,
+        probability_at_risk,
+    })
 }
