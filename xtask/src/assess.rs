@@ -177,6 +177,7 @@ fn summary_csv(
         "required_damping",
         "required_damping_ratio",
         "required_damping_at_mps",
+        "damping_non_monotone",
         "required_scruton",
         "own_damping_ratio",
         "own_scruton",
@@ -215,6 +216,7 @@ fn summary_csv(
                 status.to_owned(),
                 number(ratio),
                 at.map_or(String::new(), number),
+                yes_no(m.damping_non_monotone()).to_owned(),
                 number(scruton(&a.cable, ratio, params.air_density)),
                 number(own),
                 number(a.scruton_number),
@@ -243,6 +245,7 @@ fn speeds_csv(assessments: &[CableAssessment]) -> Result<Vec<u8>, XtaskError> {
         "mode_character",
         "required_damping",
         "required_damping_ratio",
+        "also_stable_at_ratio",
         "P_unstable",
     ];
     let mut rows = vec![header.iter().map(|s| (*s).to_owned()).collect()];
@@ -259,7 +262,7 @@ fn speeds_csv(assessments: &[CableAssessment]) -> Result<Vec<u8>, XtaskError> {
                 match v.outcome {
                     SpeedOutcome::NoEquilibrium => {
                         row.extend(["no equilibrium".to_owned(), String::new(), String::new()]);
-                        row.extend([String::new(), String::new(), String::new()]);
+                        row.extend([String::new(), String::new(), String::new(), String::new()]);
                     }
                     SpeedOutcome::Analysed {
                         phi0,
@@ -267,10 +270,13 @@ fn speeds_csv(assessments: &[CableAssessment]) -> Result<Vec<u8>, XtaskError> {
                         mode_character,
                         required,
                     } => {
-                        let (status, ratio) = match required {
-                            RequiredDamping::None => ("none", 0.0),
-                            RequiredDamping::Ratio { ratio, .. } => ("ratio", ratio),
-                            RequiredDamping::Unreachable { .. } => ("unreachable", f64::NAN),
+                        let (status, ratio, also) = match required {
+                            RequiredDamping::None => ("none", 0.0, None),
+                            RequiredDamping::Ratio {
+                                ratio,
+                                also_stable_at,
+                            } => ("ratio", ratio, also_stable_at),
+                            RequiredDamping::Unreachable { .. } => ("unreachable", f64::NAN, None),
                         };
                         row.extend([
                             (if stability_index > 0.0 {
@@ -284,6 +290,7 @@ fn speeds_csv(assessments: &[CableAssessment]) -> Result<Vec<u8>, XtaskError> {
                             number(mode_character),
                             status.to_owned(),
                             number(ratio),
+                            also.map_or(String::new(), number),
                         ]);
                     }
                 }

@@ -11,7 +11,9 @@ type Never = std::convert::Infallible;
 fn the_roots_of_a_sine_are_found() {
     let f = |x: f64| -> Result<f64, Never> { Ok((3.0 * x).sin()) };
     let roots = find_roots(f, 0.1, 3.0, RootScanParams::default()).unwrap();
-    let want: Vec<f64> = (1..=2).map(|k| f64::from(k) * std::f64::consts::PI / 3.0).collect();
+    let want: Vec<f64> = (1..=2)
+        .map(|k| f64::from(k) * std::f64::consts::PI / 3.0)
+        .collect();
     assert_eq!(roots.len(), want.len());
     for (r, w) in roots.iter().zip(&want) {
         assert!((r - w).abs() < 1e-11, "{r} against {w}");

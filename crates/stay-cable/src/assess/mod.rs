@@ -264,6 +264,23 @@ impl ModeAssessment {
         })
     }
 
+    /// Whether at some speed a damping ratio below the required one was stable too (more damping
+    /// destabilised the point: this is a coupled system).
+    pub fn damping_non_monotone(&self) -> bool {
+        self.speeds.iter().any(|v| {
+            matches!(
+                v.outcome,
+                SpeedOutcome::Analysed {
+                    required: RequiredDamping::Ratio {
+                        also_stable_at: Some(_),
+                        ..
+                    },
+                    ..
+                }
+            )
+        })
+    }
+
     /// The ranges [U_a, U_b] of consecutive unstable free-stream speeds, m/s.
     pub fn unstable_ranges(&self) -> Vec<(f64, f64)> {
         let mut ranges: Vec<(f64, f64)> = Vec::new();
