@@ -163,6 +163,10 @@ fn axis_label(column: &str) -> String {
         "U_mps" => return "U (m/s)".into(),
         "P_unstable" => return "P(unstable)".into(),
         "P_equilibrium" => return "P(equilibrium exists)".into(),
+        // a moment coefficient, not a length in metres
+        c if c == "C_m" || c.ends_with("_C_m") => {
+            return c.replace("_C_m", ": C_m").replace("_minus_", " - ");
+        }
         _ => {}
     }
     const UNITS: [(&str, &str); 7] = [
@@ -214,10 +218,32 @@ pub(crate) const COLOURS: [RGBColor; 4] = [
     RGBColor(148, 103, 189),
 ];
 
+/// The points (x, y) in runs of increasing x, a run ending where x falls back or a value is
+/// missing (not finite).
+fn increasing_runs(x: &[f64], y: &[f64]) -> Vec<Vec<(f64, f64)>> {
+    let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+    for (&a, &b) in x.iter().zip(y) {
+        let finite = a.is_finite() && b.is_finite();
+        let falls_back = runs
+            .last()
+            .and_then(|r| r.last())
+            .is_some_and(|&(prev, _)| a < prev);
+        if (!finite || falls_back) && runs.last().is_some_and(|r| !r.is_empty()) {
+            runs.push(Vec::new());
+        }
+        if let (true, Some(run)) = (finite, runs.last_mut()) {
+            run.push((a, b));
+        }
+    }
+    runs.retain(|r| !r.is_empty());
+    runs
+}
+
 fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     spec: &Spec,
     data: &[Vec<f64>],
+    intervals: &[Option<Vec<f64>>],
     overlay: Option<&[Vec<f64>]>,
     title: &str,
 ) -> Result<(), String>
@@ -228,7 +254,13 @@ where
     match spec {
         Spec::Lines { x, ys, .. } => {
             let xr = range(data[0].iter().copied());
-            let yr = range(data[1..].iter().flatten().copied());
+            // the range holds the error bars too, so nothing is drawn outside the frame
+            let bar_ends = intervals
+                .iter()
+                .enumerate()
+                .filter_map(|(k, ci)| ci.as_ref().map(|ci| (k, ci)))
+                .flat_map(|(k, ci)| data[k + 1].iter().zip(ci).flat_map(|(y, c)| [y - c, y + c]));
+            let yr = range(data[1..].iter().flatten().copied().chain(bar_ends));
             let mut chart = ChartBuilder::on(root)
                 .caption(title, ("sans-serif", 20))
                 .margin(12)
@@ -250,19 +282,32 @@ where
                 .map_err(drawing)?;
             for (k, name) in ys.iter().enumerate() {
                 let colour = COLOURS[k % COLOURS.len()];
-                let points: Vec<(f64, f64)> = data[0]
-                    .iter()
-                    .zip(&data[k + 1])
-                    .filter(|(a, b)| a.is_finite() && b.is_finite())
-                    .map(|(a, b)| (*a, *b))
-                    .collect();
-                chart
-                    .draw_series(LineSeries::new(points, colour.stroke_width(2)))
-                    .map_err(drawing)?
-                    .label(axis_label(name))
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
-                    });
+                // one line per run of increasing x: separate series in one file (Fig. 23's
+                // phi* values, one after the other) and gaps are never joined
+                for (i, run) in increasing_runs(&data[0], &data[k + 1])
+                    .into_iter()
+                    .enumerate()
+                {
+                    let series = chart
+                        .draw_series(LineSeries::new(run, colour.stroke_width(2)))
+                        .map_err(drawing)?;
+                    if i == 0 {
+                        series.label(axis_label(name)).legend(move |(x, y)| {
+                            PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+                        });
+                    }
+                }
+                if let Some(Some(ci)) = intervals.get(k) {
+                    let bars = data[0]
+                        .iter()
+                        .zip(&data[k + 1])
+                        .zip(ci)
+                        .filter(|((a, b), c)| a.is_finite() && b.is_finite() && c.is_finite())
+                        .map(|((a, b), c)| {
+                            PathElement::new(vec![(*a, b - c), (*a, b + c)], colour.stroke_width(1))
+                        });
+                    chart.draw_series(bars).map_err(drawing)?;
+                }
             }
             if let Some(points) = overlay {
                 // the tabulated values the curves were fitted to, same colours
@@ -375,6 +420,21 @@ pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, XtaskErro
     for spec in figure.plots {
         let (csv, names, overlay) = spec.reads();
         let data = columns(&out.join(csv.file), &names)?;
+        // the 95 % half-widths of the plotted y columns, where the file has them
+        let intervals: Vec<Option<Vec<f64>>> = match spec {
+            Spec::Lines { ys, .. } => ys
+                .iter()
+                .map(|y| {
+                    let ci = format!("{y}_ci95");
+                    csv.columns
+                        .contains(&ci.as_str())
+                        .then(|| columns(&out.join(csv.file), &[ci.as_str()]))
+                        .transpose()
+                        .map(|c| c.and_then(|mut c| c.pop()))
+                })
+                .collect::<Result<_, _>>()?,
+            Spec::Map { .. } => Vec::new(),
+        };
         let overlay = overlay
             .filter(|(o, _)| out.join(o.file).exists())
             .map(|(o, names)| columns(&out.join(o.file), names))
@@ -389,13 +449,13 @@ pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, XtaskErro
         let svg_name = format!("{stem}.svg");
         let svg_tmp = out.join(format!(".{svg_name}.tmp"));
         let svg = SVGBackend::new(&svg_tmp, (900, 560)).into_drawing_area();
-        let drawn = draw(&svg, spec, &data, overlay.as_deref(), &caption);
+        let drawn = draw(&svg, spec, &data, &intervals, overlay.as_deref(), &caption);
         drop(svg);
         publish(drawn, &svg_tmp, &out.join(&svg_name))?;
         let png_name = format!("{stem}.png");
         let png_tmp = out.join(format!(".{stem}.tmp.png"));
         let png = BitMapBackend::new(&png_tmp, (900, 560)).into_drawing_area();
-        let drawn = draw(&png, spec, &data, overlay.as_deref(), &caption);
+        let drawn = draw(&png, spec, &data, &intervals, overlay.as_deref(), &caption);
         drop(png);
         publish(drawn, &png_tmp, &out.join(&png_name))?;
         files.push(svg_name);
@@ -409,9 +469,23 @@ mod tests {
     use super::axis_label;
 
     #[test]
+    fn separate_series_and_gaps_are_not_joined() {
+        let x = [1.0, 2.0, 3.0, 1.0, 2.0, f64::NAN, 3.0];
+        let y = [0.0; 7];
+        let runs = super::increasing_runs(&x, &y);
+        let xs: Vec<Vec<f64>> = runs
+            .iter()
+            .map(|r| r.iter().map(|p| p.0).collect())
+            .collect();
+        assert_eq!(xs, vec![vec![1.0, 2.0, 3.0], vec![1.0, 2.0], vec![3.0]]);
+    }
+
+    #[test]
     fn axis_titles_carry_symbol_and_unit() {
         assert_eq!(axis_label("U_mps"), "U (m/s)");
         assert_eq!(axis_label("R_c_m"), "R_c (m)");
+        assert_eq!(axis_label("C_m"), "C_m");
+        assert_eq!(axis_label("vortex_C_m"), "vortex: C_m");
         assert_eq!(axis_label("phi0_deg"), "phi0 (deg)");
         assert_eq!(axis_label("vortex_Y_minus_Y0_m"), "vortex: Y - Y0 (m)");
         assert_eq!(axis_label("phi_minus_phi0_rad"), "phi - phi0 (rad)");
