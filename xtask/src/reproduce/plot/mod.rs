@@ -13,11 +13,13 @@ use std::sync::Once;
 
 use plotters::prelude::*;
 
+mod map;
+
 use super::figures::Figure;
 use super::figures::schema::CsvSchema;
 use crate::XtaskError;
 
-const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
+const FONT: &[u8] = include_bytes!("../../../assets/DejaVuSans.ttf");
 
 /// One plot of a figure, naming the CSV schema it reads.
 pub enum Spec {
@@ -330,81 +332,7 @@ where
                 .map_err(drawing)?;
         }
         Spec::Map { x, y, z, .. } => {
-            let xr = range(data[0].iter().copied());
-            let yr = range(data[1].iter().copied());
-            let zr = range(data[2].iter().copied());
-            let mut xs: Vec<f64> = data[0].clone();
-            xs.sort_by(f64::total_cmp);
-            xs.dedup();
-            let mut yv: Vec<f64> = data[1].clone();
-            yv.sort_by(f64::total_cmp);
-            yv.dedup();
-            let dx = (xr.1 - xr.0) / (xs.len().max(2) - 1) as f64;
-            let dy = (yr.1 - yr.0) / (yv.len().max(2) - 1) as f64;
-            let mut chart = ChartBuilder::on(root)
-                .caption(
-                    format!("{title}: {} in [{:.3e}, {:.3e}]", axis_label(z), zr.0, zr.1),
-                    ("sans-serif", 14),
-                )
-                .margin(12)
-                .x_label_area_size(40)
-                .y_label_area_size(70)
-                .build_cartesian_2d(
-                    xr.0 - dx / 2.0..xr.1 + dx / 2.0,
-                    yr.0 - dy / 2.0..yr.1 + dy / 2.0,
-                )
-                .map_err(drawing)?;
-            chart
-                .configure_mesh()
-                .x_desc(axis_label(x))
-                .y_desc(axis_label(y))
-                .label_style(("sans-serif", 14))
-                .disable_mesh()
-                .draw()
-                .map_err(drawing)?;
-            let cells = (0..data[0].len()).map(|k| {
-                let (cx, cy, v) = (data[0][k], data[1][k], data[2][k]);
-                let colour = if v.is_finite() {
-                    // stability maps: blue stable (< 0), red unstable (> 0); others: a ramp
-                    if *z == "Lambda" {
-                        let s = (v / zr.0.abs().max(zr.1.abs())).clamp(-1.0, 1.0);
-                        if s < 0.0 {
-                            RGBColor((255.0 * (1.0 + s)) as u8, (255.0 * (1.0 + s)) as u8, 255)
-                        } else {
-                            RGBColor(255, (255.0 * (1.0 - s)) as u8, (255.0 * (1.0 - s)) as u8)
-                        }
-                    } else {
-                        let t = ((v - zr.0) / (zr.1 - zr.0)).clamp(0.0, 1.0);
-                        RGBColor(
-                            (255.0 * t) as u8,
-                            (80.0 + 100.0 * (1.0 - t)) as u8,
-                            (255.0 * (1.0 - t)) as u8,
-                        )
-                    }
-                } else {
-                    RGBColor(200, 200, 200)
-                };
-                Rectangle::new(
-                    [
-                        (cx - dx / 2.0, cy - dy / 2.0),
-                        (cx + dx / 2.0, cy + dy / 2.0),
-                    ],
-                    colour.filled(),
-                )
-            });
-            chart.draw_series(cells).map_err(drawing)?;
-            if let Some(curve) = overlay {
-                // the equilibrium curve phi0(U) in use
-                let line: Vec<(f64, f64)> = curve[0]
-                    .iter()
-                    .zip(&curve[1])
-                    .filter(|(a, b)| a.is_finite() && b.is_finite())
-                    .map(|(a, b)| (*a, *b))
-                    .collect();
-                chart
-                    .draw_series(LineSeries::new(line, BLACK.stroke_width(3)))
-                    .map_err(drawing)?;
-            }
+            map::draw_map(root, (x, y, z), data, overlay, title)?;
         }
     }
     root.present().map_err(drawing)
