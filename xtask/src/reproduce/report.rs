@@ -23,6 +23,74 @@ fn verdict_text(v: &Verdict) -> String {
     }
 }
 
+/// The claims of the text about figure `id`.
+fn claims_of(id: &str) -> impl Iterator<Item = Claim> + '_ {
+    Claim::ALL.into_iter().filter(move |c| c.figure() == id)
+}
+
+/// One claim of the text as the report shows it.
+struct ClaimRow {
+    /// Our findings for its figure.
+    ours: String,
+    /// The verdict as text.
+    verdict: String,
+    /// The share of coefficient sets that agree, as text.
+    probability: String,
+    /// The outcome, when the figure ran.
+    outcome: Option<Outcome>,
+}
+
+fn claim_row(claim: Claim, outcomes: &[FigureOutcome]) -> ClaimRow {
+    let tally = outcomes
+        .iter()
+        .flat_map(|o| o.claim_tallies.iter())
+        .find(|t| t.claim == claim);
+    let probability = match tally {
+        Some(t) => format!(
+            "{:.0} % ({} of {} sets agree{})",
+            100.0 * t.probability(),
+            t.agrees,
+            t.agrees + t.differs + t.no_evidence,
+            if t.no_evidence > 0 {
+                format!("; {} without an equilibrium there", t.no_evidence)
+            } else {
+                String::new()
+            }
+        ),
+        None if stay_cable::experiments::probability::is_linear(claim) => {
+            "- (the ensemble was not run: `prob` filtered out, or no intervals)".to_owned()
+        }
+        None => "- (vortex runs are not repeated per coefficient set)".to_owned(),
+    };
+    let id = claim.figure();
+    match outcomes.iter().find(|o| o.id == id) {
+        Some(o) if o.missing.is_none() => {
+            let verdict = claim.verdict(&o.evidence);
+            ClaimRow {
+                ours: o.findings.join("<br>"),
+                verdict: verdict_text(&verdict),
+                probability,
+                outcome: Some(verdict.outcome),
+            }
+        }
+        Some(o) => ClaimRow {
+            ours: "-".to_owned(),
+            verdict: format!(
+                "cannot be compared: {}",
+                o.missing.clone().unwrap_or_default()
+            ),
+            probability,
+            outcome: None,
+        },
+        None => ClaimRow {
+            ours: "-".to_owned(),
+            verdict: "not run (filtered by --fig)".to_owned(),
+            probability,
+            outcome: None,
+        },
+    }
+}
+
 /// Render the report.
 pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
     let mut md = String::from("# Reproduction report\n\n");
@@ -42,8 +110,9 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
          (docs/paper-notes.md, \"The missing data\"), so every linear result below depends on the coefficient set \
          named above and can be compared with the paper only qualitatively unless that set is the \
          paper's own. Eigenvalues and Lambda are in the dimensionless time t = omega T, with \
-         omega = sqrt(k_x/(m+m_r)) = 4.8417 rad/s (the paper prints 4.833). Plots come with the \
-         reproduction issue; this run writes data (CSV) and sidecars (JSON).\n\n## Figures\n\n",
+         omega = sqrt(k_x/(m+m_r)) = 4.8417 rad/s (the paper prints 4.833). Each figure writes its \
+         data (CSV), a sidecar (JSON) with its parameters and provenance, and its plots (SVG, PNG); \
+         report.html shows them with a table of contents and the verdicts.\n\n## Figures\n\n",
     );
     md.push_str("| figure | what | status | our results | files |\n|---|---|---|---|---|\n");
     for o in outcomes {
@@ -71,63 +140,45 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
         }
     }
     md.push_str("\n## Claims of the text\n\n| figure | the paper says | ours | verdict | P(agrees) over the coefficient ensemble |\n|---|---|---|---|---|\n");
-    let tallies: Vec<_> = outcomes
-        .iter()
-        .flat_map(|o| o.claim_tallies.iter())
-        .collect();
     for claim in Claim::ALL {
-        let probability = match tallies.iter().find(|t| t.claim == claim) {
-            Some(t) => format!(
-                "{:.0} % ({} of {} sets agree{})",
-                100.0 * t.probability(),
-                t.agrees,
-                t.agrees + t.differs + t.no_evidence,
-                if t.no_evidence > 0 {
-                    format!("; {} without an equilibrium there", t.no_evidence)
-                } else {
-                    String::new()
-                }
-            ),
-            None if stay_cable::experiments::probability::is_linear(claim) => {
-                "- (the ensemble was not run: `prob` filtered out, or no intervals)".to_owned()
-            }
-            None => "- (vortex runs are not repeated per coefficient set)".to_owned(),
-        };
-        let id = claim.figure();
-        let ours = outcomes.iter().find(|o| o.id == id);
-        let (text, verdict) = match ours {
-            Some(o) if o.missing.is_none() => (
-                o.findings.join("<br>"),
-                verdict_text(&claim.verdict(&o.evidence)),
-            ),
-            Some(o) => (
-                "-".to_owned(),
-                format!(
-                    "cannot be compared: {}",
-                    o.missing.clone().unwrap_or_default()
-                ),
-            ),
-            None => ("-".to_owned(), "not run (filtered by --fig)".to_owned()),
-        };
+        let row = claim_row(claim, outcomes);
         md.push_str(&format!(
-            "| {id} | {} | {text} | {verdict} | {probability} |\n",
-            claim.text()
+            "| {} | {} | {} | {} | {} |\n",
+            claim.figure(),
+            claim.text(),
+            row.ours,
+            row.verdict,
+            row.probability
         ));
     }
     md
 }
 
-/// The report as HTML, with the plots inline.
+/// The report as HTML: the provenance of the inputs at the top, a table of contents with each
+/// figure's verdicts, then one section per figure with its findings, the claims of the text
+/// about it (verdicts coloured), its plots and links to its data files.
 pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
     let escape = |t: &str| {
         t.replace('&', "&amp;")
             .replace('<', "&lt;")
             .replace('>', "&gt;")
+            .replace("&lt;br&gt;", "<br>")
+    };
+    let class = |o: Option<Outcome>| match o {
+        Some(Outcome::Agrees) => "agrees",
+        Some(Outcome::Differs) => "differs",
+        _ => "open",
     };
     let mut html = String::from(
-        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>Reproduction report</title>\n\
-         <style>body{font-family:sans-serif;max-width:1000px;margin:auto} img{max-width:100%} \
-         li{margin:0.2em 0}</style></head><body>\n<h1>Reproduction report</h1>\n",
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Reproduction report</title>\n\
+         <style>body{font-family:sans-serif;max-width:1000px;margin:auto;padding:0 1em} \
+         img{max-width:100%;display:block;margin:0.5em 0} li{margin:0.2em 0} \
+         .verdict{padding:0.3em 0.6em;border-left:0.4em solid #999;margin:0.4em 0} \
+         .agrees{border-color:#1a7f37;background:#eef8f0} .differs{border-color:#b31b1b;background:#fbeeee} \
+         .open{border-color:#888;background:#f3f3f3} .tag{font-size:0.85em;padding:0 0.4em;border-radius:0.3em} \
+         .tag.agrees{background:#1a7f37;color:white} .tag.differs{background:#b31b1b;color:white} \
+         .tag.open{background:#888;color:white} nav ol{columns:2}</style></head><body>\n\
+         <h1>Reproduction report</h1>\n",
     );
     html.push_str(&format!(
         "<p>Code revision <code>{}</code>{}.</p><p>Coefficients: {}.</p><p>phi0(U): {}.</p>\n",
@@ -136,8 +187,33 @@ pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
         escape(&inputs.coefficient_origin),
         escape(&inputs.phi0_text()),
     ));
+    html.push_str("<nav><h2>Contents</h2><ol>\n");
     for o in outcomes {
-        html.push_str(&format!("<h2>{}: {}</h2>\n", escape(o.id), escape(o.title)));
+        let tags: String = claims_of(o.id)
+            .map(|c| {
+                let row = claim_row(c, outcomes);
+                let word = match row.outcome {
+                    Some(Outcome::Agrees) => "agrees",
+                    Some(Outcome::Differs) => "differs",
+                    _ => "open",
+                };
+                format!(" <span class=\"tag {}\">{word}</span>", class(row.outcome))
+            })
+            .collect();
+        html.push_str(&format!(
+            "<li><a href=\"#fig-{id}\">{id}: {}</a>{tags}</li>\n",
+            escape(o.title),
+            id = escape(o.id)
+        ));
+    }
+    html.push_str("</ol></nav>\n");
+    for o in outcomes {
+        html.push_str(&format!(
+            "<section id=\"fig-{}\"><h2>{}: {}</h2>\n",
+            escape(o.id),
+            escape(o.id),
+            escape(o.title)
+        ));
         match &o.missing {
             Some(reason) => html.push_str(&format!(
                 "<p><em>Not computed:</em> {}</p>\n",
@@ -146,18 +222,44 @@ pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
             None => {
                 html.push_str("<ul>");
                 for finding in &o.findings {
-                    html.push_str(&format!(
-                        "<li>{}</li>",
-                        escape(finding).replace("&lt;br&gt;", "<br>")
-                    ));
+                    html.push_str(&format!("<li>{}</li>", escape(finding)));
                 }
                 html.push_str("</ul>\n");
             }
         }
+        for claim in claims_of(o.id) {
+            let row = claim_row(claim, outcomes);
+            html.push_str(&format!(
+                "<div class=\"verdict {}\"><b>The paper says:</b> {}<br><b>Verdict:</b> {}<br>\
+                 <b>P(agrees) over the coefficient ensemble:</b> {}</div>\n",
+                class(row.outcome),
+                escape(claim.text()),
+                escape(&row.verdict.replace("**", "")),
+                escape(&row.probability)
+            ));
+        }
         for file in o.files.iter().filter(|f| f.ends_with(".png")) {
             html.push_str(&format!("<img src=\"{file}\" alt=\"{file}\">\n"));
         }
+        let data: Vec<String> = o
+            .files
+            .iter()
+            .filter(|f| f.ends_with(".csv") || f.ends_with(".json") || f.ends_with(".svg"))
+            .map(|f| format!("<a href=\"{f}\">{f}</a>"))
+            .collect();
+        if !data.is_empty() {
+            html.push_str(&format!("<p>Files: {}</p>\n", data.join(", ")));
+        }
+        html.push_str("</section>\n");
     }
+    // a self-check read by the browser test (.ci/browser-check): after load, the body records
+    // how many images there are and which did not load
+    html.push_str(
+        "<script>window.addEventListener('load',()=>{const i=[...document.images];\
+         const b=i.filter(x=>!(x.complete&&x.naturalWidth>0)).map(x=>x.getAttribute('src'));\
+         document.body.dataset.images=i.length;document.body.dataset.brokenImages=b.join(' ');\
+         document.body.dataset.checked='yes';});</script>\n",
+    );
     html.push_str("</body></html>\n");
     html
 }
