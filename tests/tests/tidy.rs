@@ -152,7 +152,7 @@ const MATH_CALLS: &[&str] = &[
 
 /// xtask files that may do arithmetic of their own: the plots (axis ranges, colour scales) and the
 /// benchmark summary (throughput from measured times). Neither touches a physical quantity.
-const ARITHMETIC_ALLOWED: &[&str] = &["xtask/src/reproduce/plot.rs", "xtask/src/bench/"];
+const ARITHMETIC_ALLOWED: &[&str] = &["xtask/src/reproduce/plot/", "xtask/src/bench/"];
 
 #[test]
 fn xtask_holds_no_numerics() {
