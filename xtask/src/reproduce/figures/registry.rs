@@ -44,6 +44,7 @@ const fn lines(
         ys,
         stem,
         overlay: None,
+        group: None,
     }
 }
 
@@ -99,6 +100,7 @@ pub const FIGURES: &[Figure] = &[
             stem: "fig3",
             // the tabulated values the curves were fitted to
             overlay: Some((s::FIG3_DATA, &["alpha_deg", "C_l", "C_d", "C_m"])),
+            group: None,
         }],
     },
     Figure {
@@ -259,12 +261,15 @@ pub const FIGURES: &[Figure] = &[
         title: "Time-averaged C_l, C_d, C_m versus rivulet angle",
         compute: vortex::fig23,
         csv: &[s::FIG23_AVERAGES],
-        plots: &[lines(
-            s::FIG23_AVERAGES,
-            "phi_deg",
-            &["C_l", "C_d", "C_m"],
-            "fig23",
-        )],
+        plots: &[Spec::Lines {
+            csv: s::FIG23_AVERAGES,
+            x: "phi_deg",
+            ys: &["C_l", "C_d", "C_m"],
+            stem: "fig23",
+            overlay: None,
+            // one series per phi* (the runs and the committed default set)
+            group: Some("phi_star_deg"),
+        }],
     },
     Figure {
         id: "24",

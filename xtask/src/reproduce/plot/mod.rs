@@ -36,6 +36,9 @@ pub enum Spec {
         /// Points drawn over the lines (x column, then one column per line), when that file
         /// exists.
         overlay: Option<(CsvSchema, &'static [&'static str])>,
+        /// A numeric column whose values name separate series (Fig. 23's phi*): each value gets
+        /// its own line style and legend entry.
+        group: Option<&'static str>,
     },
     /// A colour map of `z` over (`x`, `y`).
     Map {
@@ -66,10 +69,14 @@ impl Spec {
                 x,
                 ys,
                 overlay,
+                group,
                 ..
             } => (
                 *csv,
-                std::iter::once(*x).chain(ys.iter().copied()).collect(),
+                std::iter::once(*x)
+                    .chain(ys.iter().copied())
+                    .chain(*group)
+                    .collect(),
                 *overlay,
             ),
             Spec::Map {
@@ -220,6 +227,25 @@ pub(crate) const COLOURS: [RGBColor; 4] = [
     RGBColor(148, 103, 189),
 ];
 
+/// The row indices of each value of the group column, in order of first appearance (one group of
+/// all rows, value `None`, without a column).
+fn group_members(column: Option<&Vec<f64>>, rows: usize) -> Vec<(Option<f64>, Vec<usize>)> {
+    let Some(values) = column else {
+        return vec![(None, (0..rows).collect())];
+    };
+    let mut groups: Vec<(Option<f64>, Vec<usize>)> = Vec::new();
+    for (i, &v) in values.iter().enumerate() {
+        match groups
+            .iter_mut()
+            .find(|(g, _)| g.is_some_and(|g| g.to_bits() == v.to_bits()))
+        {
+            Some((_, members)) => members.push(i),
+            None => groups.push((Some(v), vec![i])),
+        }
+    }
+    groups
+}
+
 /// The points (x, y) in runs of increasing x, a run ending where x falls back or a value is
 /// missing (not finite).
 fn increasing_runs(x: &[f64], y: &[f64]) -> Vec<Vec<(f64, f64)>> {
@@ -254,7 +280,7 @@ where
 {
     root.fill(&WHITE).map_err(drawing)?;
     match spec {
-        Spec::Lines { x, ys, .. } => {
+        Spec::Lines { x, ys, group, .. } => {
             let xr = range(data[0].iter().copied());
             // the range holds the error bars too, so nothing is drawn outside the frame
             let bar_ends = intervals
@@ -262,7 +288,7 @@ where
                 .enumerate()
                 .filter_map(|(k, ci)| ci.as_ref().map(|ci| (k, ci)))
                 .flat_map(|(k, ci)| data[k + 1].iter().zip(ci).flat_map(|(y, c)| [y - c, y + c]));
-            let yr = range(data[1..].iter().flatten().copied().chain(bar_ends));
+            let yr = range(data[1..=ys.len()].iter().flatten().copied().chain(bar_ends));
             let mut chart = ChartBuilder::on(root)
                 .caption(title, ("sans-serif", 20))
                 .margin(12)
@@ -284,19 +310,41 @@ where
                 .map_err(drawing)?;
             for (k, name) in ys.iter().enumerate() {
                 let colour = COLOURS[k % COLOURS.len()];
-                // one line per run of increasing x: separate series in one file (Fig. 23's
-                // phi* values, one after the other) and gaps are never joined
-                for (i, run) in increasing_runs(&data[0], &data[k + 1])
-                    .into_iter()
-                    .enumerate()
-                {
-                    let series = chart
-                        .draw_series(LineSeries::new(run, colour.stroke_width(2)))
+                // one line per group value (all one group without a group column), and within
+                // it one per run of increasing x: separate series and gaps are never joined
+                let groups = group_members(group.map(|_| &data[ys.len() + 1]), data[0].len());
+                for (gi, (value, members)) in groups.iter().enumerate() {
+                    let xs: Vec<f64> = members.iter().map(|&i| data[0][i]).collect();
+                    let yv: Vec<f64> = members.iter().map(|&i| data[k + 1][i]).collect();
+                    let label = match (group, value) {
+                        (Some(g), Some(v)) => {
+                            format!("{}, {} = {v}", axis_label(name), axis_label(g))
+                        }
+                        _ => axis_label(name),
+                    };
+                    for (i, run) in increasing_runs(&xs, &yv).into_iter().enumerate() {
+                        let style = colour.stroke_width(2);
+                        let series = if gi == 0 {
+                            chart.draw_series(LineSeries::new(run, style))
+                        } else {
+                            chart.draw_series(DashedLineSeries::new(
+                                run,
+                                4 * gi as u32 + 2,
+                                4,
+                                style,
+                            ))
+                        }
                         .map_err(drawing)?;
-                    if i == 0 {
-                        series.label(axis_label(name)).legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
-                        });
+                        if i == 0 {
+                            let dash = gi;
+                            series.label(label.clone()).legend(move |(x, y)| {
+                                if dash == 0 {
+                                    PathElement::new(vec![(x, y), (x + 20, y)], style)
+                                } else {
+                                    PathElement::new(vec![(x, y), (x + 8, y)], style)
+                                }
+                            });
+                        }
                     }
                 }
                 if let Some(Some(ci)) = intervals.get(k) {
@@ -395,6 +443,22 @@ pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, XtaskErro
 #[cfg(test)]
 mod tests {
     use super::axis_label;
+
+    #[test]
+    fn a_group_column_splits_the_rows_by_value_in_order_of_appearance() {
+        let g = vec![30.0, 30.0, 40.0, 35.0, 40.0];
+        let groups = super::group_members(Some(&g), 5);
+        let got: Vec<(Option<f64>, Vec<usize>)> = groups;
+        assert_eq!(
+            got,
+            vec![
+                (Some(30.0), vec![0, 1]),
+                (Some(40.0), vec![2, 4]),
+                (Some(35.0), vec![3])
+            ]
+        );
+        assert_eq!(super::group_members(None, 3), vec![(None, vec![0, 1, 2])]);
+    }
 
     #[test]
     fn separate_series_and_gaps_are_not_joined() {
