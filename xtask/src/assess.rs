@@ -270,14 +270,12 @@ fn speeds_csv(assessments: &[CableAssessment]) -> Result<Vec<u8>, XtaskError> {
                         mode_character,
                         required,
                     } => {
-                        let (status, ratio, also) = match required {
-                            RequiredDamping::None => ("none", 0.0, None),
-                            RequiredDamping::Ratio {
-                                ratio,
-                                also_stable_at,
-                            } => ("ratio", ratio, also_stable_at),
-                            RequiredDamping::Unreachable { .. } => ("unreachable", f64::NAN, None),
+                        let also = match required {
+                            RequiredDamping::Ratio { also_stable_at, .. } => also_stable_at,
+                            _ => None,
                         };
+                        // the status names an unreachable ratio; the number column stays empty
+                        let ratio = Some(required.ratio()).filter(|r| r.is_finite());
                         row.extend([
                             (if stability_index > 0.0 {
                                 "unstable"
@@ -288,8 +286,8 @@ fn speeds_csv(assessments: &[CableAssessment]) -> Result<Vec<u8>, XtaskError> {
                             number(phi0.to_degrees()),
                             number(stability_index),
                             number(mode_character),
-                            status.to_owned(),
-                            number(ratio),
+                            required.status().to_owned(),
+                            ratio.map_or(String::new(), number),
                             also.map_or(String::new(), number),
                         ]);
                     }

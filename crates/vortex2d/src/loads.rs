@@ -45,10 +45,15 @@ use crate::surface::{Quadrature, SurfaceFlow};
 
 /// sum_j Gamma_j (z_j - R^2 / conj z_j): the first moment of free plus bound vorticity, m^3/s.
 pub fn impulse(set: &VortexSet) -> Complex64 {
-    set.positions()
+    impulse_of(set, 0..set.positions().len())
+}
+
+/// [`impulse`] over the vortices `range` of `set` only.
+pub fn impulse_of(set: &VortexSet, range: std::ops::Range<usize>) -> Complex64 {
+    set.positions()[range.clone()]
         .iter()
-        .zip(set.images())
-        .zip(set.circulations())
+        .zip(&set.images()[range.clone()])
+        .zip(&set.circulations()[range])
         .map(|((z, zi), g)| (z - zi) * *g)
         .sum()
 }

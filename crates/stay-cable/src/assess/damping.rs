@@ -95,6 +95,15 @@ pub enum RequiredDamping {
 }
 
 impl RequiredDamping {
+    /// The kind as a word for tables: `none`, `ratio` or `unreachable`.
+    pub fn status(&self) -> &'static str {
+        match self {
+            Self::None => "none",
+            Self::Ratio { .. } => "ratio",
+            Self::Unreachable { .. } => "unreachable",
+        }
+    }
+
     /// The ratio as a number: 0, the ratio, or infinity when unreachable.
     pub fn ratio(&self) -> f64 {
         match *self {
@@ -113,17 +122,6 @@ pub fn with_damping_ratio(section: &CableParams, ratio: f64) -> CableParams {
     section
         .with_damping_x(2.0 * total * ratio * omega_x)
         .with_damping_y(2.0 * total * ratio * omega_y)
-}
-
-/// The damping ratios (zeta_x, zeta_y) of `section`.
-pub fn damping_ratios(section: &CableParams) -> (f64, f64) {
-    let total = section.total_mass();
-    let omega_x = section.omega();
-    let omega_y = omega_x * section.frequency_ratio;
-    (
-        section.damping_x / (2.0 * total * omega_x),
-        section.damping_y / (2.0 * total * omega_y),
-    )
 }
 
 /// The smallest damping ratio (both directions) making `section` stable at `point`.

@@ -316,13 +316,6 @@ pub struct CableAssessment {
     pub damper: Option<DamperDesign>,
 }
 
-impl CableAssessment {
-    /// Sc = m zeta / (rho D^2) of a damping ratio `ratio` for this cable.
-    pub fn scruton_of(&self, ratio: f64, air_density: f64) -> f64 {
-        scruton(&self.cable, ratio, air_density)
-    }
-}
-
 /// Free-stream speeds step, 2 step, ..., up to `max` (m/s).
 pub fn speed_grid(step: f64, max: f64) -> Vec<f64> {
     let count = if step > 0.0 && max >= step {

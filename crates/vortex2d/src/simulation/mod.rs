@@ -32,7 +32,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, VortexError, positive};
 use crate::kernel::{Kernel, VortexSet};
-use crate::loads::{ContourIntegrals, contour_integrals, impulse};
+use crate::loads::{ContourIntegrals, contour_integrals, impulse, impulse_of};
 use crate::map::{RivuletAngle, RivuletMap};
 use crate::output::{CirculationBudget, StepBudget, StepLoads, StepOutput};
 use crate::params::{Flow, NewbornStep, VortexParams};
@@ -406,8 +406,7 @@ impl VortexSimulation {
         // relative wind: the Kutta-Joukowski force of the circulation kept at the centre.
         let far_wake = -Complex64::i() * rho * self.central * wind;
         // (summed in two parts, survivors then newborns, as it always was: same rounding)
-        let impulse_end = impulse(&self.set_of(self.vortices[..old].iter()))
-            + impulse(&self.set_of(self.vortices[old..].iter()));
+        let impulse_end = impulse_of(&end, 0..old) + impulse_of(&end, old..end.positions().len());
         let force = Complex64::i() * rho * (impulse_end - impulse_start) / dt + far_wake;
         let m1 = 0.5 * rho * (at_start.m1 + at_end.m1);
         let m2 =
