@@ -26,10 +26,10 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// Every Rust file of the crates, xtask and the tests.
+/// Every Rust file of the crates, xtask, the tests and the Python binding.
 fn workspace_rust_files(root: &Path) -> Vec<PathBuf> {
     let mut files = Vec::new();
-    for dir in ["crates", "xtask", "tests"] {
+    for dir in ["crates", "xtask", "tests", "bindings"] {
         rust_files(&root.join(dir), &mut files);
     }
     files
@@ -52,6 +52,29 @@ fn every_crate_uses_the_workspace_lints() {
             text.contains("[lints]\nworkspace = true"),
             "{} lacks [lints] workspace = true",
             manifest.display()
+        );
+    }
+}
+
+/// The Python binding is its own workspace (it cannot inherit the lints): it must deny at least
+/// what the workspace denies.
+#[test]
+fn the_python_binding_denies_what_the_workspace_denies() {
+    let root = root();
+    let workspace = std::fs::read_to_string(root.join("Cargo.toml")).unwrap();
+    let binding = std::fs::read_to_string(root.join("bindings/python/Cargo.toml")).unwrap();
+    let denied: Vec<&str> = workspace
+        .lines()
+        .filter(|l| l.ends_with("= \"deny\""))
+        .map(|l| l.split('=').next().unwrap().trim())
+        .collect();
+    assert!(denied.contains(&"unwrap_used"), "{denied:?}");
+    for lint in denied {
+        assert!(
+            binding.lines().any(
+                |l| l.starts_with(lint) && (l.contains("\"deny\"") || l.contains("\"forbid\""))
+            ),
+            "bindings/python/Cargo.toml does not deny {lint}"
         );
     }
 }
@@ -203,7 +226,14 @@ fn markdown_files(dir: &Path, out: &mut Vec<PathBuf>) {
 /// repository, up to the first character that cannot be in a path (a trailing '.' or '/' is
 /// punctuation or a folder mark).
 fn cited_paths(text: &str) -> Vec<String> {
-    const PREFIXES: &[&str] = &["docs/", "crates/", "xtask/", "examples/", ".ci/"];
+    const PREFIXES: &[&str] = &[
+        "docs/",
+        "crates/",
+        "xtask/",
+        "examples/",
+        ".ci/",
+        "bindings/",
+    ];
     let path_char = |c: char| c.is_ascii_alphanumeric() || "_./-".contains(c);
     let mut out = Vec::new();
     for prefix in PREFIXES {
@@ -228,7 +258,8 @@ fn every_path_cited_in_docs_and_rustdoc_exists() {
     let root = root();
     let mut texts = vec![root.join("README.md")];
     markdown_files(&root.join("docs"), &mut texts);
-    for dir in ["crates", "xtask", "tests"] {
+    texts.push(root.join("bindings/python/README.md"));
+    for dir in ["crates", "xtask", "tests", "bindings"] {
         rust_files(&root.join(dir), &mut texts);
     }
     for entry in std::fs::read_dir(root.join("crates")).unwrap() {

@@ -4,7 +4,9 @@
 //! * `bench`: the criterion benchmarks, summarised as analyses per second ([`mod@bench`]);
 //! * `reproduce`: the paper's results as data and a report ([`reproduce`]);
 //! * `aero-from-vortex`: the default coefficient set from the vortex method ([`aero_from_vortex`]);
-//! * `assess --cables FILE`: the rain-wind risk of a table of real cables ([`assess`]).
+//! * `assess --cables FILE`: the rain-wind risk of a table of real cables ([`assess`]);
+//! * `sweep --grid FILE.toml [--shard K/N]`, `sweep --merge DIR`: linear sweeps as Parquet,
+//!   whole or in shards for job arrays ([`sweep`]).
 //!
 //! Exit codes: 0 success, 2 bad input (unreadable or invalid files, unknown options), 1 any
 //! other failure.
@@ -16,6 +18,7 @@ mod case;
 mod linear;
 mod output;
 mod reproduce;
+mod sweep;
 
 use std::process::ExitCode;
 
@@ -40,6 +43,8 @@ enum Command {
     AeroFromVortex(aero_from_vortex::Args),
     /// Assess the rain-wind risk of every cable of an inventory (CSV or TOML).
     Assess(assess::Args),
+    /// Sweep a grid of operating points into a Parquet table, whole or one shard; or merge shards.
+    Sweep(sweep::Args),
 }
 
 /// Errors of the commands, split by exit code.
@@ -127,6 +132,9 @@ pub enum XtaskError {
     /// An analysis failed: exit code 1.
     #[error(transparent)]
     Linear(#[from] stay_cable::cable_linear::LinearError),
+    /// A sweep's grid, shard or shards are bad (exit code 2), or writing its table failed (1).
+    #[error(transparent)]
+    Sweep(Box<sweep::SweepError>),
     /// Writing output failed: exit code 1.
     #[error("cannot write {path}: {source}")]
     Write {
@@ -135,6 +143,12 @@ pub enum XtaskError {
         /// The error.
         source: std::io::Error,
     },
+}
+
+impl From<sweep::SweepError> for XtaskError {
+    fn from(e: sweep::SweepError) -> Self {
+        Self::Sweep(Box::new(e))
+    }
 }
 
 fn main() -> ExitCode {
@@ -151,6 +165,7 @@ fn main() -> ExitCode {
         Command::Reproduce(args) => reproduce::run(&args),
         Command::AeroFromVortex(args) => aero_from_vortex::run(&args),
         Command::Assess(args) => assess::run(&args),
+        Command::Sweep(args) => sweep::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -164,8 +179,11 @@ fn main() -> ExitCode {
                     stay_cable::StayCableError::Aero(_)
                     | stay_cable::StayCableError::Inventory { .. }
                     | stay_cable::StayCableError::InvalidCable { .. }
-                    | stay_cable::StayCableError::InvalidParameter { .. },
+                    | stay_cable::StayCableError::InvalidParameter { .. }
+                    | stay_cable::StayCableError::Sweep { .. }
+                    | stay_cable::StayCableError::Shard { .. },
                 ) => ExitCode::from(2),
+                XtaskError::Sweep(e) if e.is_bad_input() => ExitCode::from(2),
                 _ => ExitCode::from(1),
             }
         }

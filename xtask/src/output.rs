@@ -1,7 +1,9 @@
 //! Atomic output: every file is written to a temporary sibling and renamed into place, so an
-//! interrupted run never leaves a truncated file behind.
+//! interrupted run never leaves a truncated file behind ([`write_atomic`] for bytes at hand,
+//! [`AtomicFile`] for a file streamed as it is computed).
 
-use std::path::Path;
+use std::io::Write;
+use std::path::{Path, PathBuf};
 
 use crate::XtaskError;
 
@@ -14,13 +16,84 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), XtaskError> {
     if let Some(parent) = path.parent() {
         std::fs::create_dir_all(parent).map_err(fail)?;
     }
+    let temporary = temporary_sibling(path);
+    std::fs::write(&temporary, contents).map_err(fail)?;
+    std::fs::rename(&temporary, path).map_err(fail)
+}
+
+/// `.NAME.PID.tmp` beside `path`.
+fn temporary_sibling(path: &Path) -> PathBuf {
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    let temporary = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-    std::fs::write(&temporary, contents).map_err(fail)?;
-    std::fs::rename(&temporary, path).map_err(fail)
+    path.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
+}
+
+/// A file written under a temporary sibling name and renamed to its own name by
+/// [`AtomicFile::commit`]; dropped without a commit, the temporary file is removed.
+pub struct AtomicFile {
+    path: PathBuf,
+    temporary: PathBuf,
+    file: Option<std::fs::File>,
+}
+
+impl AtomicFile {
+    /// Create the temporary file of `path` (its folder must exist).
+    ///
+    /// # Errors
+    /// The I/O error of creating it.
+    pub fn create(path: &Path) -> std::io::Result<Self> {
+        let temporary = temporary_sibling(path);
+        let file = std::fs::File::create(&temporary)?;
+        Ok(Self {
+            path: path.to_owned(),
+            temporary,
+            file: Some(file),
+        })
+    }
+
+    /// Close the file and rename it into place.
+    ///
+    /// # Errors
+    /// [`XtaskError::Write`] naming the file.
+    pub fn commit(mut self) -> Result<(), XtaskError> {
+        let done = match self.file.take() {
+            Some(mut file) => file.flush().and_then(|()| {
+                drop(file);
+                std::fs::rename(&self.temporary, &self.path)
+            }),
+            None => Err(std::io::ErrorKind::NotConnected.into()),
+        };
+        if done.is_err() {
+            let _ = std::fs::remove_file(&self.temporary);
+        }
+        done.map_err(|source| XtaskError::Write {
+            path: self.path.clone(),
+            source,
+        })
+    }
+}
+
+impl Write for AtomicFile {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        match &mut self.file {
+            Some(file) => file.write(buf),
+            None => Err(std::io::ErrorKind::NotConnected.into()),
+        }
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.file.as_mut().map_or(Ok(()), Write::flush)
+    }
+}
+
+impl Drop for AtomicFile {
+    fn drop(&mut self) {
+        if self.file.take().is_some() {
+            let _ = std::fs::remove_file(&self.temporary);
+        }
+    }
 }
 
 /// The code revision: `git rev-parse --short=12 HEAD`, with `-dirty` for local changes, or

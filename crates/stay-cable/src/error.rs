@@ -68,6 +68,40 @@ pub enum StayCableError {
         /// What is wrong, with the value.
         problem: InventoryProblem,
     },
+    /// A sweep description is not a valid grid.
+    #[error("sweep description: {key}: {problem}")]
+    Sweep {
+        /// The key (axis or field) at fault.
+        key: String,
+        /// What is wrong.
+        problem: crate::sweep::SweepProblem,
+    },
+    /// A shard that is not part of a split.
+    #[error("shard {index} of {count}: must satisfy 0 <= index < count")]
+    Shard {
+        /// The shard asked for (0-based).
+        index: usize,
+        /// The number of shards.
+        count: usize,
+    },
+    /// Arrays of a batch that are not the same length.
+    #[error("{name} has {len} values, expected {expected} (one per point)")]
+    LengthMismatch {
+        /// The array.
+        name: &'static str,
+        /// Its length.
+        len: usize,
+        /// The number of points.
+        expected: usize,
+    },
+    /// One point of a batch failed.
+    #[error("point {index}: {source}")]
+    BatchPoint {
+        /// Its index in the batch.
+        index: usize,
+        /// Why.
+        source: Box<StayCableError>,
+    },
 }
 
 /// The fields of a cable description, named as the inventory columns are.
@@ -179,5 +213,78 @@ pub(crate) fn require(
             value,
             requirement,
         })
+    }
+}
+
+/// What kind of failure an error is, for callers that react by kind rather than by layer (the
+/// Python package maps each kind to one exception class).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ErrorKind {
+    /// A parameter, argument or grid outside its range.
+    InvalidParameter,
+    /// Data that cannot be used: a malformed or too small table, a fit that fails on it.
+    Data,
+    /// A file that cannot be read.
+    File,
+    /// A query outside the range of the data (an angle beyond the coefficient table).
+    OutOfRange,
+    /// The rivulet has no unique equilibrium where one was asked for.
+    NoEquilibrium,
+    /// A computation that failed numerically (non-finite values, no eigen convergence, a
+    /// vortex step that found no stagnation or separation point).
+    Numerical,
+}
+
+impl StayCableError {
+    /// The kind of this error, looking through the layers (a failed batch point has the kind of
+    /// its cause).
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            Self::Aero(e) => aero_kind(e),
+            Self::Linear(e) => linear_kind(e),
+            Self::Vortex(e) | Self::VortexRun { source: e, .. } => vortex_kind(e),
+            Self::Coupled(e) => match e {
+                cable_coupled::CoupledError::Linear(e) => linear_kind(e),
+                cable_coupled::CoupledError::Vortex(e) => vortex_kind(e),
+                cable_coupled::CoupledError::InvalidParameter { .. } => ErrorKind::InvalidParameter,
+                _ => ErrorKind::Numerical,
+            },
+            Self::Inventory { .. } => ErrorKind::Data,
+            Self::BatchPoint { source, .. } => source.kind(),
+            Self::InvalidParameter { .. }
+            | Self::InvalidCable { .. }
+            | Self::CableSection { .. }
+            | Self::Sweep { .. }
+            | Self::Shard { .. }
+            | Self::LengthMismatch { .. } => ErrorKind::InvalidParameter,
+        }
+    }
+}
+
+fn aero_kind(e: &aero_data::AeroError) -> ErrorKind {
+    use aero_data::AeroError as E;
+    match e {
+        E::Io { .. } => ErrorKind::File,
+        E::OutOfRange { .. } => ErrorKind::OutOfRange,
+        E::InvalidParameter { .. } => ErrorKind::InvalidParameter,
+        E::NoRoot { .. } | E::MultipleRoots { .. } => ErrorKind::NoEquilibrium,
+        _ => ErrorKind::Data,
+    }
+}
+
+fn linear_kind(e: &cable_linear::LinearError) -> ErrorKind {
+    use cable_linear::LinearError as E;
+    match e {
+        E::Aero(e) => aero_kind(e),
+        E::InvalidParameter { .. } | E::InvalidGrid { .. } => ErrorKind::InvalidParameter,
+        _ => ErrorKind::Numerical,
+    }
+}
+
+fn vortex_kind(e: &vortex2d::VortexError) -> ErrorKind {
+    use vortex2d::VortexError as E;
+    match e {
+        E::InvalidParameter { .. } | E::InvalidMap { .. } => ErrorKind::InvalidParameter,
+        _ => ErrorKind::Numerical,
     }
 }

@@ -14,6 +14,8 @@
 //! * [`assess`]: from a real cable (diameter, mass, length, tension or frequencies, inclination,
 //!   yaw, damping) to the wind speeds and modes at risk, the damping that suppresses them, and
 //!   the damper near an anchorage that gives it;
+//! * [`sweep`]: linear sweeps over a grid described in TOML as long-format rows, split into
+//!   deterministic shards (job arrays, Dask), and the strict batch analysis of many points;
 //! * [`claims`]: each claim of the paper's text as a typed verdict (agrees, differs with the
 //!   reason, or cannot be compared).
 //!
@@ -42,6 +44,7 @@ pub mod error;
 pub mod experiments;
 pub mod grid;
 pub mod scenario;
+pub mod sweep;
 pub mod uncertainty;
 
 pub use aero_data;

@@ -1,7 +1,8 @@
-//! `cargo xtask bench`: run the criterion benchmarks and print analyses per second, vortex
-//! interactions per second by instruction set and path, the speed-ups over the scalar loop and
-//! the crossover of the direct sum and the FMM, all from this one run; with `--fmm2d`, also our
-//! FMM against Flatiron's fmm2d ([`fmm2d`]).
+//! `cargo xtask bench`: run the criterion benchmarks and print analyses per second, the time and
+//! size of a 1e6-point sweep table as Parquet and as CSV, vortex interactions per second by
+//! instruction set and path, the speed-ups over the scalar loop and the crossover of the direct
+//! sum and the FMM, all from this one run; with `--fmm2d`, also our FMM against Flatiron's fmm2d
+//! ([`fmm2d`]).
 //!
 //! Criterion writes its estimates to `target/criterion/<group>/<name>/new/estimates.json`; this
 //! command reads the mean time per iteration from there, so the printed rates are exactly
@@ -105,6 +106,7 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
         if !args.kernel_only {
             run_criterion(&root, "cable-linear", "analysis")?;
             run_criterion(&root, "stay-cable", "assess")?;
+            run_criterion(&root, "xtask", "sweep_write")?;
         }
         run_criterion(&root, "vortex2d", "kernel")?;
     }
@@ -115,6 +117,7 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
             "cable assessment, 200 cables x 3 modes x 60 speeds with the damping search: {inventory:.3} s on {} threads",
             std::thread::available_parallelism().map_or(1, |n| n.get())
         ));
+        print_sweep_write(&target)?;
     }
     print_kernel(&target)?;
     if args.fmm2d || args.install_fmm2d {
@@ -146,6 +149,26 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
             ),
         }
     }
+    Ok(())
+}
+
+/// The sweep table writers (xtask/benches/sweep_write.rs): time per write, sizes, their ratio.
+fn print_sweep_write(target: &Path) -> Result<(), XtaskError> {
+    let parquet = mean_seconds(target, "sweep_write", "parquet_1e6")?;
+    let csv = mean_seconds(target, "sweep_write", "csv_1e6")?;
+    let size = |name: &str| -> Result<f64, XtaskError> {
+        let path = target.join("tmp/sweep-bench").join(name);
+        std::fs::metadata(&path)
+            .map(|m| m.len() as f64)
+            .map_err(|source| XtaskError::Read { path, source })
+    };
+    let (parquet_size, csv_size) = (size("sweep-1e6.parquet")?, size("sweep-1e6.csv")?);
+    print_line(&format!(
+        "sweep table of 1e6 points: Parquet {parquet:.3} s per write, {:.1} MB; CSV {csv:.3} s, {:.1} MB\n  => the Parquet file is {:.2} x smaller (target: under 1 s, at least 3 x)",
+        parquet_size * 1e-6,
+        csv_size * 1e-6,
+        csv_size / parquet_size
+    ));
     Ok(())
 }
 

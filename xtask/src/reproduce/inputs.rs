@@ -27,17 +27,8 @@ pub struct Inputs {
 impl Inputs {
     /// Load the user's tables (if any).
     pub fn load(aero: Option<&Path>, phi0: Option<&Path>, quick: bool) -> Result<Self, XtaskError> {
-        let set = match aero {
-            Some(path) => CoefficientSet::from_table(CoefficientTable::from_path(path)?)?,
-            None => CoefficientSet::project_default()?,
-        };
-        let phi0_table = phi0.map(Phi0Table::from_path).transpose()?;
-        let coefficient_origin = origin(aero, &set);
-        let scenario = Scenario::new(CableParams::light(), set)?;
-        let scenario = match &phi0_table {
-            Some(t) => scenario.with_phi0(Phi0Source::Table(t.clone()))?,
-            None => scenario,
-        };
+        let (scenario, phi0_table) = load_scenario(aero, phi0)?;
+        let coefficient_origin = origin(aero, scenario.coefficient_set());
         Ok(Self {
             scenario,
             phi0_table,
@@ -67,6 +58,29 @@ impl Inputs {
     pub fn pick(&self, full: usize, quick: usize) -> usize {
         if self.quick { quick } else { full }
     }
+}
+
+/// The scenario of `--aero FILE` and `--phi0 FILE` (`reproduce`, `sweep`): the light cable, the
+/// user's coefficient table or the project's default set, the user's phi0(U) table or the
+/// frictionless equilibrium; with the phi0 table, when given.
+///
+/// # Errors
+/// An unreadable or invalid table (bad input, exit code 2).
+pub fn load_scenario(
+    aero: Option<&Path>,
+    phi0: Option<&Path>,
+) -> Result<(Scenario, Option<Phi0Table>), XtaskError> {
+    let set = match aero {
+        Some(path) => CoefficientSet::from_table(CoefficientTable::from_path(path)?)?,
+        None => CoefficientSet::project_default()?,
+    };
+    let phi0_table = phi0.map(Phi0Table::from_path).transpose()?;
+    let scenario = Scenario::new(CableParams::light(), set)?;
+    let scenario = match &phi0_table {
+        Some(t) => scenario.with_phi0(Phi0Source::Table(t.clone()))?,
+        None => scenario,
+    };
+    Ok((scenario, phi0_table))
 }
 
 fn origin(aero: Option<&Path>, set: &CoefficientSet) -> String {

@@ -13,8 +13,8 @@
 //! inputs and code revision ([`resume`]).
 
 pub(crate) mod figures;
-mod inputs;
-mod lock;
+pub(crate) mod inputs;
+pub(crate) mod lock;
 pub(crate) mod plot;
 mod report;
 mod resume;

@@ -1,0 +1,380 @@
+//! `Scenario`: one cable, one coefficient set with its fit, one phi0(U) rule and one vortex
+//! configuration (`stay_cable::Scenario`), and what can be computed from it: batch linear
+//! analysis (eqs. 33-40), the equilibrium phi0(U), the fitted coefficients, fixed-rivulet vortex
+//! runs (Section 4) and coupled runs. Flat arrays here; `stay_cable/__init__.py` broadcasts.
+
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
+use stay_cable::aero_data::{Derivatives, FitMethod};
+use stay_cable::experiments::coupled::{coupled_setup, quasi_steady_run, vortex_coupled_run};
+use stay_cable::experiments::vortex::{Averaging, FixedBody, fixed_body_run};
+use stay_cable::scenario::{CoefficientSet, Phi0Source};
+use stay_cable::sweep::analyse_batch;
+use stay_cable::{Deviation, Scenario};
+
+use crate::arrays::{compute, finite_values};
+use crate::cable::PyCableParams;
+use crate::errors::{IntoPy, invalid, raise};
+use crate::runs::{fixed_run_dict, trajectory_dict};
+use crate::tables::{PyCoefficientTable, PyPhi0Table};
+
+/// A cable with a coefficient set, a phi0(U) rule and a vortex configuration.
+#[pyclass(frozen, module = "stay_cable._stay_cable", name = "Scenario")]
+pub struct PyScenario {
+    pub(crate) inner: Scenario,
+    cable: PyCableParams,
+    coefficients: Option<PyCoefficientTable>,
+    phi0: Option<PyPhi0Table>,
+    fit: String,
+    phi_star_deg: f64,
+}
+
+/// A fit named in text: `auto`, `interpolating_spline`, `smoothing_spline:LAMBDA`,
+/// `polynomial:ORDER`, `fourier:ORDER`.
+fn parse_fit(text: &str) -> PyResult<Option<FitMethod>> {
+    let bad = || {
+        invalid(
+            "fit",
+            format!("{text:?}"),
+            "auto, interpolating_spline, smoothing_spline:LAMBDA, polynomial:ORDER or fourier:ORDER",
+        )
+    };
+    let (name, arg) = text.split_once(':').unwrap_or((text, ""));
+    let order = || arg.parse::<usize>().map_err(|_| bad());
+    Ok(Some(match name {
+        "auto" if arg.is_empty() => return Ok(None),
+        "interpolating_spline" if arg.is_empty() => FitMethod::CubicSpline { smoothing: 0.0 },
+        "smoothing_spline" => FitMethod::CubicSpline {
+            smoothing: arg.parse::<f64>().map_err(|_| bad())?,
+        },
+        "polynomial" => FitMethod::Polynomial { order: order()? },
+        "fourier" => FitMethod::Fourier { order: order()? },
+        _ => return Err(bad()),
+    }))
+}
+
+fn degrees<'py>(py: Python<'py>, radians: &[f64]) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_vec(py, radians.iter().map(|a| a.to_degrees()).collect())
+}
+
+#[pymethods]
+impl PyScenario {
+    #[new]
+    #[pyo3(signature = (cable = None, coefficients = None, phi0 = None, *, fit = "auto", phi_star_deg = 35.0))]
+    fn new(
+        cable: Option<PyCableParams>,
+        coefficients: Option<PyCoefficientTable>,
+        phi0: Option<PyPhi0Table>,
+        fit: &str,
+        phi_star_deg: f64,
+    ) -> PyResult<Self> {
+        let cable = cable.unwrap_or_else(|| PyCableParams {
+            inner: stay_cable::CableParams::light(),
+        });
+        if !phi_star_deg.is_finite() {
+            return Err(invalid("phi_star_deg", phi_star_deg, "finite"));
+        }
+        let method = parse_fit(fit)?;
+        let set = match (&coefficients, method) {
+            (None, None) => CoefficientSet::project_default(),
+            (Some(t), None) if t.is_project_default => CoefficientSet::project_default(),
+            (Some(t), None) => CoefficientSet::from_table(t.inner.clone()),
+            (None, Some(m)) => CoefficientSet::project_default()
+                .and_then(|d| CoefficientSet::fitted(d.table().clone(), m)),
+            (Some(t), Some(m)) => CoefficientSet::fitted(t.inner.clone(), m),
+        }
+        .py_err()?;
+        let mut inner = Scenario::new(cable.inner, set).py_err()?;
+        if let Some(p) = &phi0 {
+            inner = inner
+                .with_phi0(Phi0Source::Table(p.inner.clone()))
+                .py_err()?;
+        }
+        let vortex = inner.vortex().with_phi_star(phi_star_deg);
+        inner = inner.with_vortex(vortex).py_err()?;
+        Ok(Self {
+            inner,
+            cable,
+            coefficients,
+            phi0,
+            fit: fit.to_owned(),
+            phi_star_deg,
+        })
+    }
+
+    /// The cable.
+    #[getter]
+    fn cable(&self) -> PyCableParams {
+        self.cable.clone()
+    }
+
+    /// The phi0(U) rule in words.
+    #[getter]
+    fn phi0_rule(&self) -> String {
+        self.inner.phi0_rule().describe()
+    }
+
+    /// The vortex method's time step Delta T in units of R/U.
+    #[getter]
+    fn time_step_factor(&self) -> f64 {
+        self.inner.vortex().params.time_step_factor
+    }
+
+    /// The coefficient set's source.
+    #[getter]
+    fn coefficients_source(&self) -> String {
+        self.inner
+            .coefficient_set()
+            .table()
+            .provenance
+            .source
+            .clone()
+    }
+
+    /// Batch analysis of flat, equal-length arrays (use `stay_cable.analyse`, which broadcasts).
+    #[pyo3(signature = (U_mps, R_c_m, phi0_deg = None, threads = None))]
+    #[allow(non_snake_case)]
+    fn _analyse<'py>(
+        &self,
+        py: Python<'py>,
+        U_mps: PyReadonlyArray1<'py, f64>,
+        R_c_m: PyReadonlyArray1<'py, f64>,
+        phi0_deg: Option<PyReadonlyArray1<'py, f64>>,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let speeds = finite_values("U_mps", &U_mps, false)?;
+        let radii = finite_values("R_c_m", &R_c_m, false)?;
+        let phi0: Option<Vec<f64>> = match &phi0_deg {
+            Some(p) => Some(
+                finite_values("phi0_deg", p, false)?
+                    .iter()
+                    .map(|d| d.to_radians())
+                    .collect(),
+            ),
+            None => None,
+        };
+        let batch = compute(py, threads, || {
+            analyse_batch(&self.inner, &speeds, &radii, phi0.as_deref())
+        })?
+        .py_err()?;
+        let n = batch.stability_index.len();
+        let flat: Vec<_> = batch.eigenvalues.iter().flatten().copied().collect();
+        let eigenvalues = Array2::from_shape_vec((n, 6), flat)
+            .map_err(|e| invalid("eigenvalues", e, "an n x 6 array"))?;
+        let d = PyDict::new(py);
+        d.set_item("phi0_deg", degrees(py, &batch.phi0))?;
+        d.set_item("eigenvalues", eigenvalues.into_pyarray(py))?;
+        d.set_item(
+            "stability_index",
+            PyArray1::from_vec(py, batch.stability_index),
+        )?;
+        d.set_item(
+            "growth_rate_per_s",
+            PyArray1::from_vec(py, batch.growth_rate),
+        )?;
+        d.set_item(
+            "mode_character",
+            PyArray1::from_vec(py, batch.mode_character),
+        )?;
+        Ok(d)
+    }
+
+    /// phi0(U) of the scenario's rule at each speed: `phi0_deg` (NaN where there is none) and
+    /// `has_equilibrium` (False there), and the reason of each missing one in `reasons`.
+    #[pyo3(signature = (U_mps, threads = None))]
+    #[allow(non_snake_case)]
+    fn _equilibrium<'py>(
+        &self,
+        py: Python<'py>,
+        U_mps: PyReadonlyArray1<'py, f64>,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        use rayon::prelude::*;
+        let speeds = finite_values("U_mps", &U_mps, false)?;
+        let rule = self.inner.phi0_rule();
+        let found: Vec<Result<f64, String>> = compute(py, threads, || {
+            speeds
+                .par_iter()
+                .map(|&u| rule.phi0(u).map_err(|e| e.to_string()))
+                .collect()
+        })?;
+        let d = PyDict::new(py);
+        let phi0: Vec<f64> = found
+            .iter()
+            .map(|r| r.as_ref().map_or(f64::NAN, |p| p.to_degrees()))
+            .collect();
+        let has: Vec<bool> = found.iter().map(Result::is_ok).collect();
+        let reasons = PyDict::new(py);
+        for (u, r) in speeds.iter().zip(&found) {
+            if let Err(reason) = r {
+                reasons.set_item(*u, reason)?;
+            }
+        }
+        d.set_item("phi0_deg", PyArray1::from_vec(py, phi0))?;
+        d.set_item("has_equilibrium", PyArray1::from_vec(py, has))?;
+        d.set_item("reasons", reasons)?;
+        Ok(d)
+    }
+
+    /// The fitted C_l, C_d, C_m and their first derivatives (per radian) at `alpha_deg`.
+    fn coefficients<'py>(
+        &self,
+        py: Python<'py>,
+        alpha_deg: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let alpha = finite_values("alpha_deg", &alpha_deg, false)?;
+        let mut columns: [Vec<f64>; 6] = Default::default();
+        for a in &alpha {
+            let s = self.inner.coefficients().sample(a.to_radians()).py_err()?;
+            let parts: [&Derivatives; 3] = [&s.lift, &s.drag, &s.moment];
+            for (k, p) in parts.iter().enumerate() {
+                columns[k].push(p.value);
+                columns[k + 3].push(p.first);
+            }
+        }
+        let d = PyDict::new(py);
+        let names = [
+            "C_l",
+            "C_d",
+            "C_m",
+            "dC_l_dalpha_per_rad",
+            "dC_d_dalpha_per_rad",
+            "dC_m_dalpha_per_rad",
+        ];
+        for (name, column) in names.iter().zip(columns) {
+            d.set_item(name, PyArray1::from_vec(py, column))?;
+        }
+        Ok(d)
+    }
+
+    /// One fixed-rivulet vortex run (Section 4): the rivulet at `phi_deg` (None: the plain
+    /// cylinder) in a steady wind, averaged over `average_s` after `transient_s`.
+    #[pyo3(signature = (
+        phi_deg, *, U_mps = 10.5, time_step_factor = None, transient_s = 0.5, average_s = 1.0,
+        history = true, threads = None
+    ))]
+    #[allow(non_snake_case, clippy::too_many_arguments)]
+    fn fixed_rivulet_run<'py>(
+        &self,
+        py: Python<'py>,
+        phi_deg: Option<f64>,
+        U_mps: f64,
+        time_step_factor: Option<f64>,
+        transient_s: f64,
+        average_s: f64,
+        history: bool,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let mut params = self.inner.vortex().params;
+        if let Some(f) = time_step_factor {
+            params = params.with_time_step(f);
+        }
+        let body = match phi_deg {
+            Some(phi_deg) => FixedBody::Rivulet { phi_deg, params },
+            None => FixedBody::Plain { params },
+        };
+        let averaging = Averaging {
+            transient: transient_s,
+            average: average_s,
+        };
+        let run = compute(py, threads, || {
+            fixed_body_run(&self.inner, body, U_mps, averaging)
+        })?
+        .py_err()?;
+        fixed_run_dict(py, &run, history)
+    }
+
+    /// A coupled run from the static equilibrium at `U_mps` displaced by `initial` (X - X0 in m,
+    /// Y - Y0 in m, phi - phi0 in rad): `forces` = "quasi_steady" (R_c = 0, steps of `step_s`)
+    /// or "vortex" (the flow's own step).
+    #[pyo3(signature = (U_mps, duration_s, *, forces = "quasi_steady", initial = (0.0, 0.01, 0.0), step_s = 0.001, threads = None))]
+    #[allow(non_snake_case, clippy::too_many_arguments)]
+    fn coupled_run<'py>(
+        &self,
+        py: Python<'py>,
+        U_mps: f64,
+        duration_s: f64,
+        forces: &str,
+        initial: (f64, f64, f64),
+        step_s: f64,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        if !matches!(forces, "quasi_steady" | "vortex") {
+            return Err(invalid(
+                "forces",
+                format!("{forces:?}"),
+                "\"quasi_steady\" or \"vortex\"",
+            ));
+        }
+        let setup = match coupled_setup(&self.inner, U_mps).py_err()? {
+            Ok(setup) => setup,
+            Err(none) => return Err(raise("NoEquilibriumError", none.to_string(), None)),
+        };
+        let deviation = Deviation {
+            x: initial.0,
+            y: initial.1,
+            phi: initial.2,
+            ..Deviation::default()
+        };
+        let start = setup.displaced(&deviation);
+        let params = self.inner.vortex().params;
+        let trajectory = compute(py, threads, || {
+            if forces == "vortex" {
+                vortex_coupled_run(&self.inner, &setup, params, start, duration_s, |_| {})
+            } else {
+                quasi_steady_run(&self.inner, &setup, step_s, duration_s, start)
+            }
+        })?
+        .py_err()?;
+        let rest = [setup.rest.x, setup.rest.y, setup.phi0];
+        let d = trajectory_dict(py, &trajectory, rest)?;
+        d.set_item("phi0_deg", setup.phi0.to_degrees())?;
+        Ok(d)
+    }
+
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let py = slf.py();
+        let me = slf.get();
+        let coefficients = me
+            .coefficients
+            .clone()
+            .map(|t| Py::new(py, t))
+            .transpose()?;
+        let phi0 = me.phi0.clone().map(|t| Py::new(py, t)).transpose()?;
+        let rebuild = py.get_type::<Self>().getattr("_rebuild")?;
+        let args = (
+            Py::new(py, me.cable.clone())?,
+            coefficients,
+            phi0,
+            me.fit.clone(),
+            me.phi_star_deg,
+        );
+        Ok((rebuild, args.into_pyobject(py)?))
+    }
+
+    /// Rebuild a pickled scenario.
+    #[staticmethod]
+    fn _rebuild(
+        cable: PyCableParams,
+        coefficients: Option<PyCoefficientTable>,
+        phi0: Option<PyPhi0Table>,
+        fit: &str,
+        phi_star_deg: f64,
+    ) -> PyResult<Self> {
+        Self::new(Some(cable), coefficients, phi0, fit, phi_star_deg)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Scenario(coefficients={:?}, phi0={:?}, fit={:?}, phi_star_deg={})",
+            self.coefficients_source(),
+            self.phi0_rule(),
+            self.fit,
+            self.phi_star_deg
+        )
+    }
+}

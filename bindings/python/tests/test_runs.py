@@ -1,0 +1,27 @@
+"""Vortex and coupled runs: histories and averages that agree with each other."""
+
+import numpy as np
+import pytest
+
+import stay_cable as sc
+
+
+def test_a_fixed_rivulet_run_averages_its_own_history(light):
+    run = light.fixed_rivulet_run(40.0, time_step_factor=0.2, transient_s=0.2, average_s=0.4)
+    h = run["history"]
+    assert len(h["time_s"]) == len(h["C_d"]) and np.all(np.diff(h["time_s"]) > 0)
+    window = h["time_s"] > run["average_from_s"] + 1e-12
+    for name in ("C_d", "C_l", "C_m"):
+        assert np.isclose(run[name]["mean"], h[name][window].mean(), rtol=1e-9, atol=1e-12)
+        assert run[name]["ci95"] > 0.0
+    assert run["final_vortex_count"] > 0
+
+
+def test_a_coupled_quasi_steady_run_starts_at_its_displacement(light):
+    run = light.coupled_run(10.5, 0.5, forces="quasi_steady", initial=(0.0, 0.01, 0.0), step_s=0.001)
+    assert run["stop"] == "completed"
+    n = len(run["time_s"])
+    assert n == 501 and all(len(run[k]) == n for k in ("Y_minus_Y0_m", "energy_J_per_m"))
+    assert run["Y_minus_Y0_m"][0] == pytest.approx(0.01, rel=1e-12)
+    assert run["X_minus_X0_m"][0] == pytest.approx(0.0, abs=1e-15)
+    assert np.isclose(run["time_s"][-1], 0.5)
