@@ -23,7 +23,7 @@ use stay_cable::{Scenario, StayCableError};
 use crate::XtaskError;
 use crate::output::{revision, write_atomic};
 use crate::reproduce::figures::speed_ranges_text;
-use crate::reproduce::plot::{COLOURS, drawing, publish, register_font};
+use crate::reproduce::plot::{COLOURS, drawing, legend, publish, register_font};
 
 /// Arguments of `assess`.
 #[derive(clap::Args)]
@@ -401,13 +401,7 @@ fn plot_required_damping(
                     PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(1))
                 });
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 14))
-            .draw()
-            .map_err(drawing)?;
+        legend(&mut chart)?;
         root.present().map_err(drawing)
     })();
     publish(drawn, &tmp, &path)?;

@@ -63,4 +63,4 @@ pub use output::{CirculationBudget, StepBudget, StepLoads, StepOutput};
 pub use params::{Flow, NewbornStep, VortexParams};
 pub use separation::{Separation, UpperSeparation};
 pub use simulation::{Side, Vortex, VortexKind, VortexSimulation};
-pub use statistics::{MeanEstimate, StrouhalEstimate};
+pub use statistics::{AmplitudeSpectrum, MeanEstimate, StrouhalEstimate};

@@ -26,6 +26,15 @@
 //! [`MIN_SEGMENTS`]).
 //! The peak of the Welch spectrum (parabolic refinement) is reported beside it, since experiments
 //! quote the peak.
+//!
+//! **Amplitude spectrum.** For a record x_0..x_{n-1} sampled every dt, [`amplitude_spectrum`]
+//! gives, at f_k = k / (n dt) for k = 0..n/2,
+//!
+//!   A_k = 2 |sum_j w_j (x_j - xbar) e^{-2 pi i j k / n}| / sum_j w_j,   w_j = 1/2 - 1/2 cos(2 pi j / n),
+//!
+//! so a sine of amplitude a whose frequency falls on a bin reads A_k = a there (the Hann window's
+//! coherent gain, sum w / n = 1/2, divided out); off a bin the peak is lower by at most the
+//! window's scalloping loss (1.42 dB, a factor 0.85).
 
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
@@ -280,6 +289,44 @@ fn hann_power(segment: &[f64], fft: &dyn rustfft::Fft<f64>) -> Vec<f64> {
         .collect();
     fft.process(&mut buffer);
     buffer[..n / 2].iter().map(|c| c.norm_sqr()).collect()
+}
+
+/// The one-sided amplitude spectrum of a record (module docs): frequencies in Hz and amplitudes in
+/// the record's own unit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AmplitudeSpectrum {
+    /// f_k = k / (n dt), Hz, k = 0..n/2.
+    pub frequency_hz: Vec<f64>,
+    /// A_k, in the unit of the record.
+    pub amplitude: Vec<f64>,
+}
+
+/// The Hann-windowed amplitude spectrum of `signal` sampled every `dt` s (module docs), up to and
+/// including `max_frequency_hz`. None for fewer than 16 samples, a step that is not positive and
+/// finite, or a record with a value that is not finite.
+pub fn amplitude_spectrum(
+    signal: &[f64],
+    dt: f64,
+    max_frequency_hz: f64,
+) -> Option<AmplitudeSpectrum> {
+    let n = signal.len();
+    if n < 16 || !(dt.is_finite() && dt > 0.0) || signal.iter().any(|x| !x.is_finite()) {
+        return None;
+    }
+    let fft = rustfft::FftPlanner::new().plan_fft_forward(n);
+    let power = hann_power(signal, fft.as_ref());
+    // sum of the periodic Hann window = n / 2
+    let scale = 2.0 / (0.5 * n as f64);
+    let (frequency_hz, amplitude) = power
+        .iter()
+        .enumerate()
+        .map(|(k, p)| (k as f64 / (n as f64 * dt), scale * p.sqrt()))
+        .take_while(|(f, _)| *f <= max_frequency_hz)
+        .unzip();
+    Some(AmplitudeSpectrum {
+        frequency_hz,
+        amplitude,
+    })
 }
 
 /// The frequency (Hz) of the strongest non-zero bin of one Hann-windowed periodogram of `signal`

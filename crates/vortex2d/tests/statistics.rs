@@ -1,9 +1,9 @@
 //! The error bars: batch means against the exact answer of AR(1) series, the Student quantile,
-//! and the Strouhal estimate on signals of known frequency content.
+//! the Strouhal estimate and the amplitude spectrum on signals of known frequency content.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use vortex2d::statistics::{
-    autocorrelation_time, mean_estimate, rms_estimate, strouhal, student_t_975,
+    amplitude_spectrum, autocorrelation_time, mean_estimate, rms_estimate, strouhal, student_t_975,
 };
 
 /// A small deterministic generator (SplitMix64) and Box-Muller normals, so the test needs no
@@ -132,4 +132,93 @@ fn strouhal_finds_a_sine_and_the_centroid_of_two() {
         st.centroid
     );
     assert!((st.peak - 0.25).abs() < 0.1 * st.resolution);
+}
+
+/// a sin(2 pi f t) + b sin(2 pi g t) + offset, sampled n times every dt.
+fn two_sines(n: usize, dt: f64, (a, f): (f64, f64), (b, g): (f64, f64), offset: f64) -> Vec<f64> {
+    (0..n)
+        .map(|k| {
+            let t = k as f64 * dt;
+            offset
+                + a * (std::f64::consts::TAU * f * t).sin()
+                + b * (std::f64::consts::TAU * g * t).sin()
+        })
+        .collect()
+}
+
+#[test]
+fn the_amplitude_spectrum_reads_the_amplitude_of_sines_on_its_bins() {
+    let (n, dt) = (1024, 0.01);
+    let bin = 1.0 / (n as f64 * dt);
+    let x = two_sines(n, dt, (0.3, 50.0 * bin), (0.05, 120.0 * bin), 2.0);
+    let s = amplitude_spectrum(&x, dt, f64::INFINITY).unwrap();
+    assert_eq!(s.frequency_hz.len(), n / 2);
+    assert!((s.frequency_hz[50] - 50.0 * bin).abs() < 1e-12);
+    assert!((s.amplitude[50] - 0.3).abs() < 1e-12, "{}", s.amplitude[50]);
+    assert!(
+        (s.amplitude[120] - 0.05).abs() < 1e-12,
+        "{}",
+        s.amplitude[120]
+    );
+    // the Hann window puts half the amplitude in each neighbouring bin, nothing further out
+    for k in [49, 51] {
+        assert!(
+            (s.amplitude[k] - 0.15).abs() < 1e-12,
+            "bin {k}: {}",
+            s.amplitude[k]
+        );
+    }
+    for k in (0..n / 2).filter(|k| ![49, 50, 51, 119, 120, 121].contains(k)) {
+        assert!(s.amplitude[k] < 1e-12, "bin {k}: {}", s.amplitude[k]);
+    }
+    // the mean is removed; the band ends at the requested frequency
+    let cut = amplitude_spectrum(&x, dt, 60.0 * bin).unwrap();
+    assert_eq!(cut.frequency_hz.len(), 61);
+    assert_eq!(cut.amplitude[..], s.amplitude[..61]);
+}
+
+#[test]
+fn off_a_bin_the_peak_loses_at_most_the_scalloping_loss() {
+    let (n, dt) = (2048, 0.005);
+    let bin = 1.0 / (n as f64 * dt);
+    for offset in [0.1, 0.25, 0.5] {
+        let x = two_sines(n, dt, (1.0, (200.0 + offset) * bin), (0.0, 0.0), 0.0);
+        let s = amplitude_spectrum(&x, dt, f64::INFINITY).unwrap();
+        let peak = s.amplitude.iter().copied().fold(0.0, f64::max);
+        // Hann: |W(1/2)| / W(0) = 8 / (3 pi) = 0.8488 at half a bin
+        assert!(
+            (0.848..=1.0 + 1e-9).contains(&peak),
+            "offset {offset}: {peak}"
+        );
+    }
+}
+
+#[test]
+fn no_spectrum_of_a_short_or_broken_record() {
+    let x = vec![0.0; 15];
+    assert!(amplitude_spectrum(&x, 0.1, 1.0).is_none());
+    let mut y = vec![0.0; 64];
+    assert!(amplitude_spectrum(&y, 0.0, 1.0).is_none());
+    assert!(amplitude_spectrum(&y, f64::NAN, 1.0).is_none());
+    y[3] = f64::NAN;
+    assert!(amplitude_spectrum(&y, 0.1, 1.0).is_none());
+}
+
+proptest::proptest! {
+    /// The spectrum is linear in the record's scale and blind to its mean.
+    #[test]
+    fn the_spectrum_scales_with_the_record_and_ignores_its_mean(
+        c in -1e3f64..1e3, offset in -1e3f64..1e3, seed in 0u64..1000,
+    ) {
+        let mut normal = Normal(seed);
+        let x: Vec<f64> = (0..128).map(|_| normal.next()).collect();
+        let y: Vec<f64> = x.iter().map(|v| c * v + offset).collect();
+        let (sx, sy) = (
+            amplitude_spectrum(&x, 0.01, f64::INFINITY).unwrap(),
+            amplitude_spectrum(&y, 0.01, f64::INFINITY).unwrap(),
+        );
+        for (a, b) in sx.amplitude.iter().zip(&sy.amplitude) {
+            proptest::prop_assert!((c.abs() * a - b).abs() <= 1e-9 * (1.0 + c.abs() + offset.abs()));
+        }
+    }
 }

@@ -302,17 +302,67 @@ impl ModelComparison {
 
     /// The dominant frequencies (Hz) of X, Y and phi of the vortex run over its second half.
     pub fn vortex_frequencies(&self) -> [Option<f64>; 3] {
-        let half = &self.vortex.samples[self.vortex.samples.len() / 2..];
-        let frequency = |f: fn(&Sample) -> f64| {
-            let signal: Vec<f64> = half.iter().map(f).collect();
+        let half = second_half(&self.vortex);
+        COMPONENTS.map(|component| {
+            let signal: Vec<f64> = half.iter().map(component).collect();
             vortex2d::statistics::spectral_peak(&signal, self.time_step)
-        };
-        [
-            frequency(|x| x.state.x),
-            frequency(|x| x.state.y),
-            frequency(|x| x.state.phi),
-        ]
+        })
     }
+
+    /// The amplitude spectra (Hann window, [`vortex2d::statistics::amplitude_spectrum`]) of X, Y
+    /// and phi over the second half of the vortex run, and of the quasi-steady run over the same
+    /// samples where it ran to the end, up to `max_frequency_hz`. None when the half is too short
+    /// for a spectrum.
+    pub fn amplitude_spectra(&self, max_frequency_hz: f64) -> Option<CoupledSpectra> {
+        let spectra = |t: &Trajectory| -> Option<(Vec<f64>, [Vec<f64>; 3])> {
+            let half = second_half(t);
+            let mut frequency = Vec::new();
+            let mut out: [Vec<f64>; 3] = Default::default();
+            for (slot, component) in out.iter_mut().zip(COMPONENTS) {
+                let signal: Vec<f64> = half.iter().map(component).collect();
+                let s = vortex2d::statistics::amplitude_spectrum(
+                    &signal,
+                    self.time_step,
+                    max_frequency_hz,
+                )?;
+                (frequency, *slot) = (s.frequency_hz, s.amplitude);
+            }
+            Some((frequency, out))
+        };
+        let (frequency_hz, vortex) = spectra(&self.vortex)?;
+        // on the vortex run's time grid, so the same frequencies when it ran as long
+        let quasi = self
+            .quasi
+            .as_ref()
+            .ok()
+            .filter(|q| q.samples.len() == self.vortex.samples.len())
+            .and_then(spectra)
+            .map(|(_, amplitudes)| amplitudes);
+        Some(CoupledSpectra {
+            frequency_hz,
+            vortex,
+            quasi,
+        })
+    }
+}
+
+/// The state's X, Y and phi, in that order.
+const COMPONENTS: [fn(&Sample) -> f64; 3] = [|s| s.state.x, |s| s.state.y, |s| s.state.phi];
+
+/// The second half of a run's samples (the start-up transient left out).
+fn second_half(t: &Trajectory) -> &[Sample] {
+    &t.samples[t.samples.len() / 2..]
+}
+
+/// Amplitude spectra of the coupled runs on one frequency grid: X and Y in m, phi in rad.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoupledSpectra {
+    /// Frequencies f_k = k / (n dt), Hz.
+    pub frequency_hz: Vec<f64>,
+    /// The vortex-driven run's X, Y, phi amplitudes.
+    pub vortex: [Vec<f64>; 3],
+    /// The quasi-steady run's, where it covered the same samples.
+    pub quasi: Option<[Vec<f64>; 3]>,
 }
 
 /// Loads as coefficients on 1/2 rho U^2 D (C_m on D^2), along x and y.

@@ -53,6 +53,10 @@ fn duration(inputs: &Inputs) -> f64 {
     if inputs.quick { 0.2 } else { 60.0 }
 }
 
+/// The band of the Fig. 24 amplitude spectra: the cable's modes (about 0.8 and 1.7 Hz), the
+/// rivulet's (about 3 Hz) and vortex shedding (St U / D, about 13 Hz at 10.5 m/s) all lie below.
+const SPECTRUM_BAND_HZ: f64 = 25.0;
+
 /// The three-model comparison of Figs 24 and 25, computed once per process (both figures read
 /// it), or why there is none.
 fn comparison(inputs: &Inputs) -> Result<Result<Arc<ModelComparison>, String>, XtaskError> {
@@ -125,6 +129,17 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         t.row(&[v.time, vx, vy, vphi, qx, qy, qphi, lx, ly, lphi]);
     }
     let mut files = vec![t.write(out)?];
+    if let Some(spectra) = c.amplitude_spectra(SPECTRUM_BAND_HZ) {
+        let mut t = Table::of(&schema::FIG24_SPECTRA);
+        let nan = vec![f64::NAN; spectra.frequency_hz.len()];
+        let quasi = spectra.quasi.as_ref();
+        let [qx, qy, qphi] = quasi.map_or([&nan, &nan, &nan], |[x, y, phi]| [x, y, phi]);
+        let [vx, vy, vphi] = &spectra.vortex;
+        for (k, f) in spectra.frequency_hz.iter().enumerate() {
+            t.row(&[*f, vx[k], vy[k], vphi[k], qx[k], qy[k], qphi[k]]);
+        }
+        files.push(t.write(out)?);
+    }
     let vp = s.late_peaks(vortex);
     let hz = |f: Option<f64>| f.map_or("-".into(), |hz| format!("{hz:.3} Hz"));
     let [fx, fy, fphi] = c.vortex_frequencies();

@@ -30,7 +30,9 @@ pub struct Figure {
 
 const HISTORY_XY: &[&str] = &["X_minus_X0_m", "Y_minus_Y0_m"];
 const HISTORY_PHI: &[&str] = &["phi_minus_phi0_rad"];
-const COEFFICIENTS: &[&str] = &["C_d", "C_l", "C_m"];
+/// The coefficients in the order of Figs 3 and 23, so each keeps its colour in every plot
+/// (C_l blue, C_d red, C_m green).
+const COEFFICIENTS: &[&str] = &["C_l", "C_d", "C_m"];
 
 const fn lines(
     csv: CsvSchema,
@@ -45,7 +47,13 @@ const fn lines(
         stem,
         overlay: None,
         group: None,
+        plot_title: None,
     }
+}
+
+/// Amplitude spectra of the Fig. 24 runs against frequency.
+const fn spectrum(ys: &'static [&'static str], stem: &'static str) -> Spec {
+    lines(s::FIG24_SPECTRA, "frequency_Hz", ys, stem)
 }
 
 const fn speed_radius_map(csv: CsvSchema, z: &'static str, stem: &'static str) -> Spec {
@@ -56,6 +64,7 @@ const fn speed_radius_map(csv: CsvSchema, z: &'static str, stem: &'static str) -
         z,
         stem,
         overlay: None,
+        plot_title: None,
     }
 }
 
@@ -101,6 +110,7 @@ pub const FIGURES: &[Figure] = &[
             // the tabulated values the curves were fitted to
             overlay: Some((s::FIG3_DATA, &["alpha_deg", "C_l", "C_d", "C_m"])),
             group: None,
+            plot_title: None,
         }],
     },
     Figure {
@@ -233,6 +243,7 @@ pub const FIGURES: &[Figure] = &[
             z: "zeta_minus_deg",
             stem: "fig19",
             overlay: None,
+            plot_title: None,
         }],
     },
     fixed_rivulet!(
@@ -269,13 +280,14 @@ pub const FIGURES: &[Figure] = &[
             overlay: None,
             // one series per phi* (the runs and the committed default set)
             group: Some("phi_star_deg"),
+            plot_title: None,
         }],
     },
     Figure {
         id: "24",
         title: "Coupled nonlinear displacement histories, U = 10.5 m/s",
         compute: coupled::fig24,
-        csv: &[s::FIG24_HISTORIES],
+        csv: &[s::FIG24_HISTORIES, s::FIG24_SPECTRA],
         plots: &[
             lines(
                 s::FIG24_HISTORIES,
@@ -286,7 +298,8 @@ pub const FIGURES: &[Figure] = &[
                     "linear_Y_minus_Y0_m",
                 ],
                 "fig24_all",
-            ),
+            )
+            .titled("Y - Y0 of the vortex-driven, quasi-steady and linearised models"),
             lines(
                 s::FIG24_HISTORIES,
                 "time_s",
@@ -297,19 +310,46 @@ pub const FIGURES: &[Figure] = &[
                     "quasi_Y_minus_Y0_m",
                 ],
                 "fig24_nonlinear",
-            ),
+            )
+            .titled("displacements of the two nonlinear models, U = 10.5 m/s"),
             lines(
                 s::FIG24_HISTORIES,
                 "time_s",
                 &["vortex_phi_minus_phi0_rad", "quasi_phi_minus_phi0_rad"],
                 "fig24_phi",
-            ),
+            )
+            .titled("rivulet angle of the two nonlinear models, U = 10.5 m/s"),
             lines(
                 s::FIG24_HISTORIES,
                 "time_s",
                 &["linear_X_minus_X0_m", "linear_Y_minus_Y0_m"],
                 "fig24_linear",
-            ),
+            )
+            .titled("the linearised model alone, exp(G t) w(0)"),
+            Spec::Phase {
+                csv: s::FIG24_HISTORIES,
+                pairs: &[
+                    ("vortex_phi_minus_phi0_rad", "vortex_Y_minus_Y0_m"),
+                    ("quasi_phi_minus_phi0_rad", "quasi_Y_minus_Y0_m"),
+                ],
+                stem: "fig24_phase",
+                plot_title: Some("phase portrait, Y - Y0 against phi - phi0 (dot: start)"),
+            },
+            spectrum(
+                &["vortex_X_amplitude_m", "quasi_X_amplitude_m"],
+                "fig24_spectrum_x",
+            )
+            .titled("amplitude spectrum of X - X0, second half of the run"),
+            spectrum(
+                &["vortex_Y_amplitude_m", "quasi_Y_amplitude_m"],
+                "fig24_spectrum_y",
+            )
+            .titled("amplitude spectrum of Y - Y0, second half of the run"),
+            spectrum(
+                &["vortex_phi_amplitude_rad", "quasi_phi_amplitude_rad"],
+                "fig24_spectrum_phi",
+            )
+            .titled("amplitude spectrum of phi - phi0, second half of the run"),
         ],
     },
     Figure {
@@ -329,7 +369,7 @@ pub const FIGURES: &[Figure] = &[
         title: "Plain cylinder: C_d, C_l histories, mean C_d, rms C_l, Strouhal number",
         compute: vortex::plain,
         csv: &[s::PLAIN_HISTORY],
-        plots: &[lines(s::PLAIN_HISTORY, "time_s", &["C_d", "C_l"], "plain")],
+        plots: &[lines(s::PLAIN_HISTORY, "time_s", &["C_l", "C_d"], "plain")],
     },
     Figure {
         id: "conv",
@@ -358,6 +398,7 @@ pub const FIGURES: &[Figure] = &[
             stem: "map_rc0mm",
             // the equilibrium curve phi0(U) in use, when Fig. 4 was computed
             overlay: Some((s::FIG4_PHI0, &["U_mps", "phi0_deg"])),
+            plot_title: None,
         }],
     },
     Figure {
@@ -379,6 +420,7 @@ pub const FIGURES: &[Figure] = &[
                 z: "P_unstable",
                 stem: "prob_map_rc",
                 overlay: None,
+                plot_title: None,
             },
             Spec::Map {
                 csv: s::PROB_SPEED_ANGLE,
@@ -387,6 +429,7 @@ pub const FIGURES: &[Figure] = &[
                 z: "P_unstable",
                 stem: "prob_map_phi0",
                 overlay: Some((s::FIG4_PHI0, &["U_mps", "phi0_deg"])),
+                plot_title: None,
             },
             lines(
                 s::PROB_EQUILIBRIUM,

@@ -185,6 +185,20 @@ pub const FIG24_HISTORIES: CsvSchema = CsvSchema {
         "linear_phi_minus_phi0_rad",
     ],
 };
+/// Amplitude spectra of the coupled runs over their second halves (Hann window; a sine of
+/// amplitude a on a bin reads a).
+pub const FIG24_SPECTRA: CsvSchema = CsvSchema {
+    file: "fig24_spectra.csv",
+    columns: &[
+        "frequency_Hz",
+        "vortex_X_amplitude_m",
+        "vortex_Y_amplitude_m",
+        "vortex_phi_amplitude_rad",
+        "quasi_X_amplitude_m",
+        "quasi_Y_amplitude_m",
+        "quasi_phi_amplitude_rad",
+    ],
+};
 /// The loads of the vortex-driven run.
 pub const FIG25_LOADS: CsvSchema = CsvSchema {
     file: "fig25_loads.csv",

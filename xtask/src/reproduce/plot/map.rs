@@ -224,13 +224,7 @@ where
             .label("no rivulet equilibrium")
             .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 20, y + 5)], NO_VALUE.filled()));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 13))
-        .draw()
-        .map_err(drawing)?;
+    super::legend(&mut chart)?;
     colour_bar(&bar, &scale, z)
 }
 

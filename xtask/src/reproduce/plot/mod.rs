@@ -13,7 +13,10 @@ use std::sync::Once;
 
 use plotters::prelude::*;
 
+mod lines;
 mod map;
+
+pub(crate) use lines::{COLOURS, legend};
 
 use super::figures::Figure;
 use super::figures::schema::CsvSchema;
@@ -22,6 +25,7 @@ use crate::XtaskError;
 const FONT: &[u8] = include_bytes!("../../../assets/DejaVuSans.ttf");
 
 /// One plot of a figure, naming the CSV schema it reads.
+#[derive(Clone, Copy)]
 pub enum Spec {
     /// y columns against an x column, one line each.
     Lines {
@@ -39,6 +43,19 @@ pub enum Spec {
         /// A numeric column whose values name separate series (Fig. 23's phi*): each value gets
         /// its own line style and legend entry.
         group: Option<&'static str>,
+        /// The plot's own title, in place of the figure's (a figure with several plots).
+        plot_title: Option<&'static str>,
+    },
+    /// Phase portraits: for each (x, y) pair of columns, y against x in the order recorded.
+    Phase {
+        /// The CSV file.
+        csv: CsvSchema,
+        /// The (x, y) column pairs, one curve each.
+        pairs: &'static [(&'static str, &'static str)],
+        /// The output stem.
+        stem: &'static str,
+        /// The plot's own title, in place of the figure's (a figure with several plots).
+        plot_title: Option<&'static str>,
     },
     /// A colour map of `z` over (`x`, `y`).
     Map {
@@ -54,6 +71,8 @@ pub enum Spec {
         stem: &'static str,
         /// A curve drawn over the map (x, y columns), when that file exists.
         overlay: Option<(CsvSchema, &'static [&'static str])>,
+        /// The plot's own title, in place of the figure's (a figure with several plots).
+        plot_title: Option<&'static str>,
     },
 }
 
@@ -87,12 +106,35 @@ impl Spec {
                 overlay,
                 ..
             } => (*csv, vec![*x, *y, *z], *overlay),
+            Spec::Phase { csv, pairs, .. } => (
+                *csv,
+                pairs.iter().flat_map(|(x, y)| [*x, *y]).collect(),
+                None,
+            ),
         }
+    }
+
+    /// This plot with its own title `plot_title` (after "Fig. N: ") in place of the figure's.
+    pub const fn titled(mut self, plot_title: &'static str) -> Self {
+        match &mut self {
+            Spec::Lines { plot_title: s, .. }
+            | Spec::Phase { plot_title: s, .. }
+            | Spec::Map { plot_title: s, .. } => *s = Some(plot_title),
+        }
+        self
     }
 
     fn stem(&self) -> &'static str {
         match self {
-            Spec::Lines { stem, .. } | Spec::Map { stem, .. } => stem,
+            Spec::Lines { stem, .. } | Spec::Phase { stem, .. } | Spec::Map { stem, .. } => stem,
+        }
+    }
+
+    fn plot_title(&self) -> Option<&'static str> {
+        match self {
+            Spec::Lines { plot_title, .. }
+            | Spec::Phase { plot_title, .. }
+            | Spec::Map { plot_title, .. } => *plot_title,
         }
     }
 }
@@ -178,7 +220,8 @@ fn axis_label(column: &str) -> String {
         }
         _ => {}
     }
-    const UNITS: [(&str, &str); 7] = [
+    const UNITS: [(&str, &str); 8] = [
+        ("_Hz", "Hz"),
         ("_Nm_per_m", "N m/m"),
         ("_N_per_m", "N/m"),
         ("_mps", "m/s"),
@@ -191,7 +234,9 @@ fn axis_label(column: &str) -> String {
         .iter()
         .find_map(|(suffix, unit)| column.strip_suffix(suffix).map(|stem| (stem, Some(*unit))))
         .unwrap_or((column, None));
-    let stem = stem.replace("_minus_", " - ");
+    let stem = stem
+        .replace("_minus_", " - ")
+        .replace("_amplitude", " amplitude");
     let stem = ["vortex_", "quasi_", "linear_"]
         .iter()
         .find_map(|model| {
@@ -203,68 +248,6 @@ fn axis_label(column: &str) -> String {
         Some(unit) => format!("{stem} ({unit})"),
         None => stem,
     }
-}
-
-fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) = values
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-    if !lo.is_finite() {
-        (0.0, 1.0)
-    } else if hi - lo < 1e-12 * (1.0 + lo.abs()) {
-        (lo - 0.5, hi + 0.5)
-    } else {
-        (lo, hi)
-    }
-}
-
-pub(crate) const COLOURS: [RGBColor; 4] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-];
-
-/// The row indices of each value of the group column, in order of first appearance (one group of
-/// all rows, value `None`, without a column).
-fn group_members(column: Option<&Vec<f64>>, rows: usize) -> Vec<(Option<f64>, Vec<usize>)> {
-    let Some(values) = column else {
-        return vec![(None, (0..rows).collect())];
-    };
-    let mut groups: Vec<(Option<f64>, Vec<usize>)> = Vec::new();
-    for (i, &v) in values.iter().enumerate() {
-        match groups
-            .iter_mut()
-            .find(|(g, _)| g.is_some_and(|g| g.to_bits() == v.to_bits()))
-        {
-            Some((_, members)) => members.push(i),
-            None => groups.push((Some(v), vec![i])),
-        }
-    }
-    groups
-}
-
-/// The points (x, y) in runs of increasing x, a run ending where x falls back or a value is
-/// missing (not finite).
-fn increasing_runs(x: &[f64], y: &[f64]) -> Vec<Vec<(f64, f64)>> {
-    let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
-    for (&a, &b) in x.iter().zip(y) {
-        let finite = a.is_finite() && b.is_finite();
-        let falls_back = runs
-            .last()
-            .and_then(|r| r.last())
-            .is_some_and(|&(prev, _)| a < prev);
-        if (!finite || falls_back) && runs.last().is_some_and(|r| !r.is_empty()) {
-            runs.push(Vec::new());
-        }
-        if let (true, Some(run)) = (finite, runs.last_mut()) {
-            run.push((a, b));
-        }
-    }
-    runs.retain(|r| !r.is_empty());
-    runs
 }
 
 fn draw<DB: DrawingBackend>(
@@ -281,104 +264,17 @@ where
     root.fill(&WHITE).map_err(drawing)?;
     match spec {
         Spec::Lines { x, ys, group, .. } => {
-            let xr = range(data[0].iter().copied());
-            // the range holds the error bars too, so nothing is drawn outside the frame
-            let bar_ends = intervals
-                .iter()
-                .enumerate()
-                .filter_map(|(k, ci)| ci.as_ref().map(|ci| (k, ci)))
-                .flat_map(|(k, ci)| data[k + 1].iter().zip(ci).flat_map(|(y, c)| [y - c, y + c]));
-            let yr = range(data[1..=ys.len()].iter().flatten().copied().chain(bar_ends));
-            let mut chart = ChartBuilder::on(root)
-                .caption(title, ("sans-serif", 20))
-                .margin(12)
-                .x_label_area_size(40)
-                .y_label_area_size(70)
-                .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
-                .map_err(drawing)?;
-            chart
-                .configure_mesh()
-                .x_desc(axis_label(x))
-                .y_desc(
-                    ys.iter()
-                        .map(|y| axis_label(y))
-                        .collect::<Vec<_>>()
-                        .join(", "),
-                )
-                .label_style(("sans-serif", 14))
-                .draw()
-                .map_err(drawing)?;
-            for (k, name) in ys.iter().enumerate() {
-                let colour = COLOURS[k % COLOURS.len()];
-                // one line per group value (all one group without a group column), and within
-                // it one per run of increasing x: separate series and gaps are never joined
-                let groups = group_members(group.map(|_| &data[ys.len() + 1]), data[0].len());
-                for (gi, (value, members)) in groups.iter().enumerate() {
-                    let xs: Vec<f64> = members.iter().map(|&i| data[0][i]).collect();
-                    let yv: Vec<f64> = members.iter().map(|&i| data[k + 1][i]).collect();
-                    let label = match (group, value) {
-                        (Some(g), Some(v)) => {
-                            format!("{}, {} = {v}", axis_label(name), axis_label(g))
-                        }
-                        _ => axis_label(name),
-                    };
-                    for (i, run) in increasing_runs(&xs, &yv).into_iter().enumerate() {
-                        let style = colour.stroke_width(2);
-                        let series = if gi == 0 {
-                            chart.draw_series(LineSeries::new(run, style))
-                        } else {
-                            chart.draw_series(DashedLineSeries::new(
-                                run,
-                                4 * gi as u32 + 2,
-                                4,
-                                style,
-                            ))
-                        }
-                        .map_err(drawing)?;
-                        if i == 0 {
-                            let dash = gi;
-                            series.label(label.clone()).legend(move |(x, y)| {
-                                if dash == 0 {
-                                    PathElement::new(vec![(x, y), (x + 20, y)], style)
-                                } else {
-                                    PathElement::new(vec![(x, y), (x + 8, y)], style)
-                                }
-                            });
-                        }
-                    }
-                }
-                if let Some(Some(ci)) = intervals.get(k) {
-                    let bars = data[0]
-                        .iter()
-                        .zip(&data[k + 1])
-                        .zip(ci)
-                        .filter(|((a, b), c)| a.is_finite() && b.is_finite() && c.is_finite())
-                        .map(|((a, b), c)| {
-                            PathElement::new(vec![(*a, b - c), (*a, b + c)], colour.stroke_width(1))
-                        });
-                    chart.draw_series(bars).map_err(drawing)?;
-                }
-            }
-            if let Some(points) = overlay {
-                // the tabulated values the curves were fitted to, same colours
-                for k in 1..points.len() {
-                    let colour = COLOURS[(k - 1) % COLOURS.len()];
-                    let marks = points[0]
-                        .iter()
-                        .zip(&points[k])
-                        .filter(|(a, b)| a.is_finite() && b.is_finite())
-                        .map(|(a, b)| Circle::new((*a, *b), 4, colour.filled()));
-                    chart.draw_series(marks).map_err(drawing)?;
-                }
-            }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 14))
-                .draw()
-                .map_err(drawing)?;
+            let plot = lines::LinePlot {
+                x,
+                ys,
+                group: *group,
+                data,
+                intervals,
+                overlay,
+            };
+            lines::draw_lines(root, &plot, title)?;
         }
+        Spec::Phase { pairs, .. } => lines::draw_phase(root, pairs, data, title)?,
         Spec::Map { x, y, z, .. } => {
             map::draw_map(root, (x, y, z), data, overlay, title)?;
         }
@@ -409,17 +305,18 @@ pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, XtaskErro
                         .map(|c| c.and_then(|mut c| c.pop()))
                 })
                 .collect::<Result<_, _>>()?,
-            Spec::Map { .. } => Vec::new(),
+            Spec::Phase { .. } | Spec::Map { .. } => Vec::new(),
         };
         let overlay = overlay
             .filter(|(o, _)| out.join(o.file).exists())
             .map(|(o, names)| columns(&out.join(o.file), names))
             .transpose()?;
-        let caption = match id {
-            "3" | "4" | "map" => {
+        let caption = match (id, spec.plot_title()) {
+            ("3" | "4" | "map", _) => {
                 format!("Fig. {id}: {title} [our data, not the paper's]")
             }
-            _ => format!("Fig. {id}: {title}"),
+            (_, Some(plot_title)) => format!("Fig. {id}: {plot_title}"),
+            (_, None) => format!("Fig. {id}: {title}"),
         };
         let stem = spec.stem();
         let svg_name = format!("{stem}.svg");
@@ -445,34 +342,6 @@ mod tests {
     use super::axis_label;
 
     #[test]
-    fn a_group_column_splits_the_rows_by_value_in_order_of_appearance() {
-        let g = vec![30.0, 30.0, 40.0, 35.0, 40.0];
-        let groups = super::group_members(Some(&g), 5);
-        let got: Vec<(Option<f64>, Vec<usize>)> = groups;
-        assert_eq!(
-            got,
-            vec![
-                (Some(30.0), vec![0, 1]),
-                (Some(40.0), vec![2, 4]),
-                (Some(35.0), vec![3])
-            ]
-        );
-        assert_eq!(super::group_members(None, 3), vec![(None, vec![0, 1, 2])]);
-    }
-
-    #[test]
-    fn separate_series_and_gaps_are_not_joined() {
-        let x = [1.0, 2.0, 3.0, 1.0, 2.0, f64::NAN, 3.0];
-        let y = [0.0; 7];
-        let runs = super::increasing_runs(&x, &y);
-        let xs: Vec<Vec<f64>> = runs
-            .iter()
-            .map(|r| r.iter().map(|p| p.0).collect())
-            .collect();
-        assert_eq!(xs, vec![vec![1.0, 2.0, 3.0], vec![1.0, 2.0], vec![3.0]]);
-    }
-
-    #[test]
     fn axis_titles_carry_symbol_and_unit() {
         assert_eq!(axis_label("U_mps"), "U (m/s)");
         assert_eq!(axis_label("R_c_m"), "R_c (m)");
@@ -485,5 +354,10 @@ mod tests {
         assert_eq!(axis_label("time_s"), "time (s)");
         assert_eq!(axis_label("C_d"), "C_d");
         assert_eq!(axis_label("Lambda"), "Lambda");
+        assert_eq!(axis_label("frequency_Hz"), "frequency (Hz)");
+        assert_eq!(
+            axis_label("vortex_Y_amplitude_m"),
+            "vortex: Y amplitude (m)"
+        );
     }
 }

@@ -1,0 +1,407 @@
+//! Line plots: columns against one column (histories, coefficients against the angle), with 95 %
+//! error bars where the file has them, and phase portraits (one column against another, in the
+//! order the rows were recorded).
+//!
+//! Separate series are never joined: a line of a plot against x ends where x falls back or a
+//! value is missing, and a group column (Fig. 23's phi*) splits the rows into named series. The
+//! axis ranges hold every drawn point and error bar, so nothing is drawn outside the frame.
+
+use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+
+use super::{axis_label, drawing};
+
+/// The series colours (colour-blind safe, Tableau 10's first four), by position in a plot's list;
+/// the coupled plots list vortex, quasi-steady, linear in that order, so a model keeps its colour.
+pub(crate) const COLOURS: [RGBColor; 4] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+];
+
+/// The smallest and largest finite values (a unit band around one value, (0, 1) without any).
+pub(super) fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    if !lo.is_finite() {
+        (0.0, 1.0)
+    } else if hi - lo < 1e-12 * (1.0 + lo.abs()) {
+        (lo - 0.5, hi + 0.5)
+    } else {
+        (lo, hi)
+    }
+}
+
+/// The row indices of each value of the group column, in order of first appearance (one group of
+/// all rows, value `None`, without a column).
+fn group_members(column: Option<&Vec<f64>>, rows: usize) -> Vec<(Option<f64>, Vec<usize>)> {
+    let Some(values) = column else {
+        return vec![(None, (0..rows).collect())];
+    };
+    let mut groups: Vec<(Option<f64>, Vec<usize>)> = Vec::new();
+    for (i, &v) in values.iter().enumerate() {
+        match groups
+            .iter_mut()
+            .find(|(g, _)| g.is_some_and(|g| g.to_bits() == v.to_bits()))
+        {
+            Some((_, members)) => members.push(i),
+            None => groups.push((Some(v), vec![i])),
+        }
+    }
+    groups
+}
+
+/// The points (x, y) in runs, a run ending where a value is missing (not finite) and, when
+/// `increasing`, where x falls back.
+fn runs(x: &[f64], y: &[f64], increasing: bool) -> Vec<Vec<(f64, f64)>> {
+    let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+    for (&a, &b) in x.iter().zip(y) {
+        let finite = a.is_finite() && b.is_finite();
+        let falls_back = increasing
+            && runs
+                .last()
+                .and_then(|r| r.last())
+                .is_some_and(|&(prev, _)| a < prev);
+        if (!finite || falls_back) && runs.last().is_some_and(|r| !r.is_empty()) {
+            runs.push(Vec::new());
+        }
+        if let (true, Some(run)) = (finite, runs.last_mut()) {
+            run.push((a, b));
+        }
+    }
+    runs.retain(|r| !r.is_empty());
+    runs
+}
+
+/// The axis title of several columns: each quantity once, without the model the legend names
+/// (`vortex: Y - Y0 (m)`, `quasi: Y - Y0 (m)` -> `Y - Y0 (m)`).
+fn common_title(columns: &[&str]) -> String {
+    let mut titles: Vec<String> = Vec::new();
+    for column in columns {
+        let label = axis_label(column);
+        let bare = label
+            .split_once(": ")
+            .map_or(label.as_str(), |(_, rest)| rest)
+            .to_owned();
+        if !titles.contains(&bare) {
+            titles.push(bare);
+        }
+    }
+    titles.join(", ")
+}
+
+/// The legend's name of a column: the model in words where the column names one.
+fn series_name(column: &str) -> String {
+    let label = axis_label(column);
+    let model = |m: &str| match m {
+        "vortex" => Some("vortex-driven"),
+        "quasi" => Some("quasi-steady"),
+        "linear" => Some("linearised"),
+        _ => None,
+    };
+    match label.split_once(": ") {
+        Some((m, rest)) => match model(m) {
+            Some(words) => format!("{words}: {rest}"),
+            None => label,
+        },
+        None => label,
+    }
+}
+
+/// The range widened by 3 % of its span on each side, so marks at the extremes stay inside the
+/// frame.
+fn padded((lo, hi): (f64, f64)) -> (f64, f64) {
+    let pad = 0.03 * (hi - lo);
+    (lo - pad, hi + pad)
+}
+
+/// A tick label of `v` on an axis spanning `span`: rounded far below the tick spacing, trailing
+/// zeros dropped, and never "-0".
+fn tick_label(v: f64, span: f64) -> String {
+    let decimals = (6.0 - span.abs().log10().floor()).clamp(0.0, 17.0) as usize;
+    let text = format!("{v:.decimals$}");
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        &text
+    };
+    match text {
+        "-0" => "0".to_owned(),
+        t => t.to_owned(),
+    }
+}
+
+type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+fn chart<'a, DB: DrawingBackend + 'a>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    (xr, yr): ((f64, f64), (f64, f64)),
+    (x_title, y_title): (String, String),
+) -> Result<Chart<'a, DB>, String> {
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+        .map_err(drawing)?;
+    let x_tick = |v: &f64| tick_label(*v, xr.1 - xr.0);
+    let y_tick = |v: &f64| tick_label(*v, yr.1 - yr.0);
+    chart
+        .configure_mesh()
+        .x_desc(x_title)
+        .y_desc(y_title)
+        .x_label_formatter(&x_tick)
+        .y_label_formatter(&y_tick)
+        .label_style(("sans-serif", 14))
+        .draw()
+        .map_err(drawing)?;
+    Ok(chart)
+}
+
+/// The legend of a chart: its series' labels on a white, framed box (every plot uses this).
+pub(crate) fn legend<'a, DB, CT>(chart: &mut ChartContext<'a, DB, CT>) -> Result<(), String>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    CT: CoordTranslate,
+{
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .draw()
+        .map_err(drawing)
+}
+
+/// The columns `ys` of `data` (x first, then the ys, then the group column) against x.
+pub(super) struct LinePlot<'a> {
+    pub x: &'a str,
+    pub ys: &'a [&'static str],
+    pub group: Option<&'a str>,
+    pub data: &'a [Vec<f64>],
+    /// The 95 % half-widths of each y column, where the file has them.
+    pub intervals: &'a [Option<Vec<f64>>],
+    /// Points drawn over the lines: x, then one column per line.
+    pub overlay: Option<&'a [Vec<f64>]>,
+}
+
+pub(super) fn draw_lines<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    plot: &LinePlot<'_>,
+    title: &str,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let LinePlot {
+        x,
+        ys,
+        group,
+        data,
+        intervals,
+        overlay,
+    } = *plot;
+    // the ranges hold the error bars and the overlaid points too, so nothing is drawn outside
+    // the frame; with points (drawn as circles) x is padded like y
+    let marks = overlay.unwrap_or(&[]);
+    let xr = range(
+        data[0]
+            .iter()
+            .chain(marks.first().into_iter().flatten())
+            .copied(),
+    );
+    let xr = if marks.is_empty() { xr } else { padded(xr) };
+    let bar_ends = intervals
+        .iter()
+        .enumerate()
+        .filter_map(|(k, ci)| ci.as_ref().map(|ci| (k, ci)))
+        .flat_map(|(k, ci)| data[k + 1].iter().zip(ci).flat_map(|(y, c)| [y - c, y + c]));
+    let marked = marks.iter().skip(1).flatten().copied();
+    let yr = padded(range(
+        data[1..=ys.len()]
+            .iter()
+            .flatten()
+            .copied()
+            .chain(bar_ends)
+            .chain(marked),
+    ));
+    let mut chart = chart(root, title, (xr, yr), (axis_label(x), common_title(ys)))?;
+    for (k, name) in ys.iter().enumerate() {
+        let colour = COLOURS[k % COLOURS.len()];
+        // one line per group value (all one group without a group column), and within it one
+        // per run of increasing x: separate series and gaps are never joined
+        let groups = group_members(group.map(|_| &data[ys.len() + 1]), data[0].len());
+        for (gi, (value, members)) in groups.iter().enumerate() {
+            let xs: Vec<f64> = members.iter().map(|&i| data[0][i]).collect();
+            let yv: Vec<f64> = members.iter().map(|&i| data[k + 1][i]).collect();
+            let label = match (group, value) {
+                (Some(g), Some(v)) => format!("{}, {} = {v}", series_name(name), axis_label(g)),
+                _ => series_name(name),
+            };
+            for (i, run) in runs(&xs, &yv, true).into_iter().enumerate() {
+                let style = colour.stroke_width(2);
+                let series = if gi == 0 {
+                    chart.draw_series(LineSeries::new(run, style))
+                } else {
+                    chart.draw_series(DashedLineSeries::new(run, 4 * gi as u32 + 2, 4, style))
+                }
+                .map_err(drawing)?;
+                if i == 0 {
+                    let dash = gi;
+                    series.label(label.clone()).legend(move |(x, y)| {
+                        if dash == 0 {
+                            PathElement::new(vec![(x, y), (x + 20, y)], style)
+                        } else {
+                            PathElement::new(vec![(x, y), (x + 8, y)], style)
+                        }
+                    });
+                }
+            }
+        }
+        if let Some(Some(ci)) = intervals.get(k) {
+            let bars = data[0]
+                .iter()
+                .zip(&data[k + 1])
+                .zip(ci)
+                .filter(|((a, b), c)| a.is_finite() && b.is_finite() && c.is_finite())
+                .map(|((a, b), c)| {
+                    PathElement::new(vec![(*a, b - c), (*a, b + c)], colour.stroke_width(1))
+                });
+            chart.draw_series(bars).map_err(drawing)?;
+        }
+    }
+    if let Some(points) = overlay {
+        // the tabulated values the curves were fitted to, same colours
+        for k in 1..points.len() {
+            let colour = COLOURS[(k - 1) % COLOURS.len()];
+            let marks = points[0]
+                .iter()
+                .zip(&points[k])
+                .filter(|(a, b)| a.is_finite() && b.is_finite())
+                .map(|(a, b)| Circle::new((*a, *b), 4, colour.filled()));
+            chart.draw_series(marks).map_err(drawing)?;
+        }
+    }
+    legend(&mut chart)
+}
+
+/// Phase portraits: for each pair (x, y) of columns, `data[2 k]` against `data[2 k + 1]` in the
+/// order recorded, its first point marked with a circle.
+pub(super) fn draw_phase<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    pairs: &[(&str, &str)],
+    data: &[Vec<f64>],
+    title: &str,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let xs: Vec<&str> = pairs.iter().map(|p| p.0).collect();
+    let ys: Vec<&str> = pairs.iter().map(|p| p.1).collect();
+    let xr = padded(range(data.iter().step_by(2).flatten().copied()));
+    let yr = padded(range(data.iter().skip(1).step_by(2).flatten().copied()));
+    let mut chart = chart(
+        root,
+        title,
+        (xr, yr),
+        (common_title(&xs), common_title(&ys)),
+    )?;
+    for (k, (_, y)) in pairs.iter().enumerate() {
+        let colour = COLOURS[k % COLOURS.len()];
+        let style = colour.stroke_width(1);
+        let name = series_name(y);
+        let model = name.split_once(": ").map_or(name.as_str(), |(m, _)| m);
+        for (i, run) in runs(&data[2 * k], &data[2 * k + 1], false)
+            .into_iter()
+            .enumerate()
+        {
+            let start = run[0];
+            let series = chart
+                .draw_series(LineSeries::new(run, style))
+                .map_err(drawing)?;
+            if i == 0 {
+                series
+                    .label(model.to_owned())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+                chart
+                    .draw_series(std::iter::once(Circle::new(start, 5, colour.filled())))
+                    .map_err(drawing)?;
+            }
+        }
+    }
+    legend(&mut chart)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_group_column_splits_the_rows_by_value_in_order_of_appearance() {
+        let g = vec![30.0, 30.0, 40.0, 35.0, 40.0];
+        let groups = super::group_members(Some(&g), 5);
+        let got: Vec<(Option<f64>, Vec<usize>)> = groups;
+        assert_eq!(
+            got,
+            vec![
+                (Some(30.0), vec![0, 1]),
+                (Some(40.0), vec![2, 4]),
+                (Some(35.0), vec![3])
+            ]
+        );
+        assert_eq!(super::group_members(None, 3), vec![(None, vec![0, 1, 2])]);
+    }
+
+    #[test]
+    fn separate_series_and_gaps_are_not_joined() {
+        let x = [1.0, 2.0, 3.0, 1.0, 2.0, f64::NAN, 3.0];
+        let y = [0.0; 7];
+        let xs = |increasing| -> Vec<Vec<f64>> {
+            super::runs(&x, &y, increasing)
+                .iter()
+                .map(|r| r.iter().map(|p| p.0).collect())
+                .collect()
+        };
+        assert_eq!(
+            xs(true),
+            vec![vec![1.0, 2.0, 3.0], vec![1.0, 2.0], vec![3.0]]
+        );
+        // a trajectory keeps its recorded order, and ends only at a gap
+        assert_eq!(xs(false), vec![vec![1.0, 2.0, 3.0, 1.0, 2.0], vec![3.0]]);
+    }
+
+    #[test]
+    fn tick_labels_are_short_and_never_negative_zero() {
+        assert_eq!(super::tick_label(-1e-17, 1.2), "0");
+        assert_eq!(super::tick_label(0.005, 0.045), "0.005");
+        assert_eq!(super::tick_label(-0.015, 0.045), "-0.015");
+        assert_eq!(super::tick_label(10.0, 60.0), "10");
+        assert_eq!(super::tick_label(12_500.0, 2e4), "12500");
+        assert_eq!(super::tick_label(2.5e-7, 1e-6), "0.00000025");
+    }
+
+    #[test]
+    fn columns_of_one_quantity_share_an_axis_title_and_name_their_model_in_words() {
+        let ys = ["vortex_Y_minus_Y0_m", "quasi_Y_minus_Y0_m"];
+        assert_eq!(super::common_title(&ys), "Y - Y0 (m)");
+        assert_eq!(super::common_title(&["C_l", "C_d"]), "C_l, C_d");
+        let xy = [
+            "vortex_X_minus_X0_m",
+            "vortex_Y_minus_Y0_m",
+            "quasi_X_minus_X0_m",
+        ];
+        assert_eq!(super::common_title(&xy), "X - X0 (m), Y - Y0 (m)");
+        assert_eq!(super::series_name(ys[1]), "quasi-steady: Y - Y0 (m)");
+        assert_eq!(
+            super::series_name("linear_X_minus_X0_m"),
+            "linearised: X - X0 (m)"
+        );
+        assert_eq!(super::series_name("C_m"), "C_m");
+    }
+}
