@@ -48,12 +48,13 @@ const fn lines(
         overlay: None,
         group: None,
         plot_title: None,
+        log_y: false,
     }
 }
 
-/// Amplitude spectra of the Fig. 24 runs against frequency.
+/// Amplitude spectra of the Fig. 24 runs against frequency, on a logarithmic amplitude axis.
 const fn spectrum(ys: &'static [&'static str], stem: &'static str) -> Spec {
-    lines(s::FIG24_SPECTRA, "frequency_Hz", ys, stem)
+    lines(s::FIG24_SPECTRA, "frequency_Hz", ys, stem).log_y()
 }
 
 const fn speed_radius_map(csv: CsvSchema, z: &'static str, stem: &'static str) -> Spec {
@@ -111,6 +112,7 @@ pub const FIGURES: &[Figure] = &[
             overlay: Some((s::FIG3_DATA, &["alpha_deg", "C_l", "C_d", "C_m"])),
             group: None,
             plot_title: None,
+            log_y: false,
         }],
     },
     Figure {
@@ -281,6 +283,7 @@ pub const FIGURES: &[Figure] = &[
             // one series per phi* (the runs and the committed default set)
             group: Some("phi_star_deg"),
             plot_title: None,
+            log_y: false,
         }],
     },
     Figure {

@@ -4,9 +4,12 @@
 //!
 //! Separate series are never joined: a line of a plot against x ends where x falls back or a
 //! value is missing, and a group column (Fig. 23's phi*) splits the rows into named series. The
-//! axis ranges hold every drawn point and error bar, so nothing is drawn outside the frame.
+//! axis ranges hold every drawn point and error bar, so nothing is drawn outside the frame. A
+//! logarithmic y axis (the spectra) reaches [`LOG_DECADES`] below the largest value; smaller
+//! values end the line like missing ones.
 
 use plotters::coord::Shift;
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
@@ -136,37 +139,66 @@ fn tick_label(v: f64, span: f64) -> String {
     }
 }
 
-type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
-
-fn chart<'a, DB: DrawingBackend + 'a>(
+/// A chart with linear x over `xr` and the y axis `y_axis` (a linear or a logarithmic range),
+/// its mesh, axis titles and tick labels drawn.
+fn chart<'a, DB, Y>(
     root: &'a DrawingArea<DB, Shift>,
     title: &str,
-    (xr, yr): ((f64, f64), (f64, f64)),
+    (xr, y_axis): ((f64, f64), Y),
+    y_tick: &dyn Fn(&f64) -> String,
     (x_title, y_title): (String, String),
-) -> Result<Chart<'a, DB>, String> {
+) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, Y::CoordDescType>>, String>
+where
+    DB: DrawingBackend + 'a,
+    Y: AsRangedCoord<Value = f64>,
+    Y::CoordDescType: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
     let mut chart = ChartBuilder::on(root)
         .caption(title, ("sans-serif", 20))
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(70)
-        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+        .build_cartesian_2d(xr.0..xr.1, y_axis)
         .map_err(drawing)?;
     let x_tick = |v: &f64| tick_label(*v, xr.1 - xr.0);
-    let y_tick = |v: &f64| tick_label(*v, yr.1 - yr.0);
     chart
         .configure_mesh()
         .x_desc(x_title)
         .y_desc(y_title)
         .x_label_formatter(&x_tick)
-        .y_label_formatter(&y_tick)
+        .y_label_formatter(y_tick)
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(drawing)?;
     Ok(chart)
 }
 
-/// The legend of a chart: its series' labels on a white, framed box (every plot uses this).
+/// A linear chart over `xr` x `yr`.
+fn linear_chart<'a, DB: DrawingBackend + 'a>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    (xr, yr): ((f64, f64), (f64, f64)),
+    titles: (String, String),
+) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>, String> {
+    let y_tick = |v: &f64| tick_label(*v, yr.1 - yr.0);
+    chart(root, title, (xr, yr.0..yr.1), &y_tick, titles)
+}
+
+/// The legend of a chart: its series' labels on a white, framed box at the middle right (every
+/// plot uses this).
 pub(crate) fn legend<'a, DB, CT>(chart: &mut ChartContext<'a, DB, CT>) -> Result<(), String>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    CT: CoordTranslate,
+{
+    legend_at(chart, SeriesLabelPosition::MiddleRight)
+}
+
+fn legend_at<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+) -> Result<(), String>
 where
     DB: DrawingBackend + 'a,
     DB::ErrorType: 'static,
@@ -174,6 +206,7 @@ where
 {
     chart
         .configure_series_labels()
+        .position(position)
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .label_font(("sans-serif", 14))
@@ -191,7 +224,12 @@ pub(super) struct LinePlot<'a> {
     pub intervals: &'a [Option<Vec<f64>>],
     /// Points drawn over the lines: x, then one column per line.
     pub overlay: Option<&'a [Vec<f64>]>,
+    /// A logarithmic y axis (spectra).
+    pub log_y: bool,
 }
+
+/// How many decades below its largest value a logarithmic axis reaches.
+const LOG_DECADES: f64 = 6.0;
 
 pub(super) fn draw_lines<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -204,10 +242,10 @@ where
     let LinePlot {
         x,
         ys,
-        group,
         data,
         intervals,
         overlay,
+        ..
     } = *plot;
     // the ranges hold the error bars and the overlaid points too, so nothing is drawn outside
     // the frame; with points (drawn as circles) x is padded like y
@@ -225,15 +263,50 @@ where
         .filter_map(|(k, ci)| ci.as_ref().map(|ci| (k, ci)))
         .flat_map(|(k, ci)| data[k + 1].iter().zip(ci).flat_map(|(y, c)| [y - c, y + c]));
     let marked = marks.iter().skip(1).flatten().copied();
-    let yr = padded(range(
-        data[1..=ys.len()]
-            .iter()
-            .flatten()
-            .copied()
-            .chain(bar_ends)
-            .chain(marked),
-    ));
-    let mut chart = chart(root, title, (xr, yr), (axis_label(x), common_title(ys)))?;
+    let ys_drawn = data[1..=ys.len()]
+        .iter()
+        .flatten()
+        .copied()
+        .chain(bar_ends)
+        .chain(marked);
+    let titles = (axis_label(x), common_title(ys));
+    if plot.log_y {
+        // LOG_DECADES below the largest positive value, with a margin of a fifth of a decade;
+        // smaller values are not drawn (a line ends there)
+        let hi = ys_drawn.filter(|v| *v > 0.0).fold(f64::NAN, f64::max);
+        let hi = if hi.is_finite() { hi } else { 1.0 };
+        let lo = hi * 10f64.powf(-LOG_DECADES);
+        let y_axis = (lo / 10f64.powf(0.2)..hi * 10f64.powf(0.2)).log_scale();
+        let y_tick = |v: &f64| format!("{v:.0e}");
+        let mut chart = chart(root, title, (xr, y_axis), &y_tick, titles)?;
+        draw_series(&mut chart, plot, |y| y >= lo)
+    } else {
+        let yr = padded(range(ys_drawn));
+        let mut chart = linear_chart(root, title, (xr, yr), titles)?;
+        draw_series(&mut chart, plot, |_| true)
+    }
+}
+
+/// The lines, error bars, overlaid points and legend of `plot` on `chart`; a y value that fails
+/// `drawable` is left out like a missing one.
+fn draw_series<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    plot: &LinePlot<'_>,
+    drawable: impl Fn(f64) -> bool,
+) -> Result<(), String>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    CT: CoordTranslate<From = (f64, f64)>,
+{
+    let LinePlot {
+        ys,
+        group,
+        data,
+        intervals,
+        overlay,
+        ..
+    } = *plot;
     for (k, name) in ys.iter().enumerate() {
         let colour = COLOURS[k % COLOURS.len()];
         // one line per group value (all one group without a group column), and within it one
@@ -241,7 +314,11 @@ where
         let groups = group_members(group.map(|_| &data[ys.len() + 1]), data[0].len());
         for (gi, (value, members)) in groups.iter().enumerate() {
             let xs: Vec<f64> = members.iter().map(|&i| data[0][i]).collect();
-            let yv: Vec<f64> = members.iter().map(|&i| data[k + 1][i]).collect();
+            let yv: Vec<f64> = members
+                .iter()
+                .map(|&i| data[k + 1][i])
+                .map(|y| if drawable(y) { y } else { f64::NAN })
+                .collect();
             let label = match (group, value) {
                 (Some(g), Some(v)) => format!("{}, {} = {v}", series_name(name), axis_label(g)),
                 _ => series_name(name),
@@ -271,7 +348,9 @@ where
                 .iter()
                 .zip(&data[k + 1])
                 .zip(ci)
-                .filter(|((a, b), c)| a.is_finite() && b.is_finite() && c.is_finite())
+                .filter(|((a, b), c)| {
+                    a.is_finite() && b.is_finite() && c.is_finite() && drawable(*b - *c)
+                })
                 .map(|((a, b), c)| {
                     PathElement::new(vec![(*a, b - c), (*a, b + c)], colour.stroke_width(1))
                 });
@@ -285,12 +364,18 @@ where
             let marks = points[0]
                 .iter()
                 .zip(&points[k])
-                .filter(|(a, b)| a.is_finite() && b.is_finite())
+                .filter(|(a, b)| a.is_finite() && b.is_finite() && drawable(**b))
                 .map(|(a, b)| Circle::new((*a, *b), 4, colour.filled()));
             chart.draw_series(marks).map_err(drawing)?;
         }
     }
-    legend(&mut chart)
+    // a spectrum falls off to the right: its upper right corner is free
+    let position = if plot.log_y {
+        SeriesLabelPosition::UpperRight
+    } else {
+        SeriesLabelPosition::MiddleRight
+    };
+    legend_at(chart, position)
 }
 
 /// Phase portraits: for each pair (x, y) of columns, `data[2 k]` against `data[2 k + 1]` in the
@@ -308,12 +393,8 @@ where
     let ys: Vec<&str> = pairs.iter().map(|p| p.1).collect();
     let xr = padded(range(data.iter().step_by(2).flatten().copied()));
     let yr = padded(range(data.iter().skip(1).step_by(2).flatten().copied()));
-    let mut chart = chart(
-        root,
-        title,
-        (xr, yr),
-        (common_title(&xs), common_title(&ys)),
-    )?;
+    let titles = (common_title(&xs), common_title(&ys));
+    let mut chart = linear_chart(root, title, (xr, yr), titles)?;
     for (k, (_, y)) in pairs.iter().enumerate() {
         let colour = COLOURS[k % COLOURS.len()];
         let style = colour.stroke_width(1);

@@ -45,6 +45,8 @@ pub enum Spec {
         group: Option<&'static str>,
         /// The plot's own title, in place of the figure's (a figure with several plots).
         plot_title: Option<&'static str>,
+        /// A logarithmic y axis, six decades below the largest value (spectra).
+        log_y: bool,
     },
     /// Phase portraits: for each (x, y) pair of columns, y against x in the order recorded.
     Phase {
@@ -120,6 +122,14 @@ impl Spec {
             Spec::Lines { plot_title: s, .. }
             | Spec::Phase { plot_title: s, .. }
             | Spec::Map { plot_title: s, .. } => *s = Some(plot_title),
+        }
+        self
+    }
+
+    /// This line plot with a logarithmic y axis (other plots are returned as they are).
+    pub const fn log_y(mut self) -> Self {
+        if let Spec::Lines { log_y, .. } = &mut self {
+            *log_y = true;
         }
         self
     }
@@ -263,7 +273,13 @@ where
 {
     root.fill(&WHITE).map_err(drawing)?;
     match spec {
-        Spec::Lines { x, ys, group, .. } => {
+        Spec::Lines {
+            x,
+            ys,
+            group,
+            log_y,
+            ..
+        } => {
             let plot = lines::LinePlot {
                 x,
                 ys,
@@ -271,6 +287,7 @@ where
                 data,
                 intervals,
                 overlay,
+                log_y: *log_y,
             };
             lines::draw_lines(root, &plot, title)?;
         }
