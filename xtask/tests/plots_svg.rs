@@ -202,7 +202,14 @@ fn every_plot_of_the_quick_run_stays_in_its_frame_and_every_map_has_a_colour_bar
     for map in MAPS {
         assert!(names.iter().any(|n| n == map), "map {map} not drawn");
     }
-    for plot in ["fig24_phase", "fig24_spectrum_y", "fig23", "fig3"] {
+    for plot in [
+        "fig24_phase",
+        "fig24_spectrum_y",
+        "fig23",
+        "fig3",
+        "conv_time_step_C_d",
+        "conv_rules_C_d",
+    ] {
         assert!(names.iter().any(|n| n == plot), "{plot} not drawn");
     }
     assert!(svgs.len() >= 40, "{} plots", svgs.len());

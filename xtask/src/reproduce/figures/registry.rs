@@ -49,6 +49,26 @@ const fn lines(
         group: None,
         plot_title: None,
         log_y: false,
+        rows_where: &[],
+    }
+}
+
+/// One mean of the convergence study against the time step, one series per body, converged
+/// shedding rules (with its 95 % intervals).
+const fn time_step_study(ys: &'static [&'static str], stem: &'static str) -> Spec {
+    Spec::Lines {
+        csv: s::CONVERGENCE,
+        x: "time_step_R_over_U",
+        ys,
+        stem,
+        overlay: None,
+        group: Some("body"),
+        plot_title: None,
+        log_y: false,
+        rows_where: &[
+            ("parameter", "time_step_R_over_U"),
+            ("shedding_rules", "converged"),
+        ],
     }
 }
 
@@ -113,6 +133,7 @@ pub const FIGURES: &[Figure] = &[
             group: None,
             plot_title: None,
             log_y: false,
+            rows_where: &[],
         }],
     },
     Figure {
@@ -284,6 +305,7 @@ pub const FIGURES: &[Figure] = &[
             group: Some("phi_star_deg"),
             plot_title: None,
             log_y: false,
+            rows_where: &[],
         }],
     },
     Figure {
@@ -379,7 +401,29 @@ pub const FIGURES: &[Figure] = &[
         title: "Vortex method: convergence in time step, surface points, sheet formation time, birth offset and core radius, with intervals and shedding diagnostics",
         compute: convergence::convergence,
         csv: &[s::CONVERGENCE, s::CONVERGENCE_ENSEMBLE],
-        plots: &[],
+        plots: &[
+            time_step_study(&["C_d"], "conv_time_step_C_d")
+                .titled("mean C_d against the time step, converged shedding rules"),
+            time_step_study(&["C_l"], "conv_time_step_C_l")
+                .titled("mean C_l against the time step, converged shedding rules"),
+            time_step_study(&["C_m"], "conv_time_step_C_m")
+                .titled("mean C_m against the time step, converged shedding rules"),
+            Spec::Lines {
+                csv: s::CONVERGENCE,
+                x: "time_step_R_over_U",
+                ys: &["C_d"],
+                stem: "conv_rules_C_d",
+                overlay: None,
+                group: Some("shedding_rules"),
+                plot_title: None,
+                log_y: false,
+                rows_where: &[
+                    ("parameter", "time_step_R_over_U"),
+                    ("body", "plain cylinder"),
+                ],
+            }
+            .titled("plain cylinder, mean C_d against the time step: the two shedding rules"),
+        ],
     },
     Figure {
         id: "limit",
@@ -457,7 +501,10 @@ mod tests {
                 f.id
             );
             for plot in f.plots {
-                let (csv, columns, overlay) = plot.reads();
+                let (csv, mut columns, overlay) = plot.reads();
+                if let Spec::Lines { rows_where, .. } = plot {
+                    columns.extend(rows_where.iter().map(|(c, _)| *c));
+                }
                 assert!(
                     f.csv.contains(&csv),
                     "fig {}: plot of {} not in its files",

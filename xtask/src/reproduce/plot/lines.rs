@@ -24,6 +24,17 @@ pub(crate) const COLOURS: [RGBColor; 4] = [
     RGBColor(148, 103, 189),
 ];
 
+/// The colour of a quantity that several figures plot (C_l, C_d, C_m in the order of Figs 3 and
+/// 23), so it is the same wherever it appears; other columns take their position's colour.
+fn colour_of(column: &str, position: usize) -> RGBColor {
+    match column {
+        "C_l" => COLOURS[0],
+        "C_d" => COLOURS[1],
+        "C_m" => COLOURS[2],
+        _ => COLOURS[position % COLOURS.len()],
+    }
+}
+
 /// The smallest and largest finite values (a unit band around one value, (0, 1) without any).
 pub(super) fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values
@@ -42,21 +53,25 @@ pub(super) fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
 
 /// The row indices of each value of the group column, in order of first appearance (one group of
 /// all rows, value `None`, without a column).
-fn group_members(column: Option<&Vec<f64>>, rows: usize) -> Vec<(Option<f64>, Vec<usize>)> {
+fn group_members(column: Option<&[String]>, rows: usize) -> Vec<(Option<&str>, Vec<usize>)> {
     let Some(values) = column else {
         return vec![(None, (0..rows).collect())];
     };
-    let mut groups: Vec<(Option<f64>, Vec<usize>)> = Vec::new();
-    for (i, &v) in values.iter().enumerate() {
-        match groups
-            .iter_mut()
-            .find(|(g, _)| g.is_some_and(|g| g.to_bits() == v.to_bits()))
-        {
+    let mut groups: Vec<(Option<&str>, Vec<usize>)> = Vec::new();
+    for (i, v) in values.iter().enumerate() {
+        match groups.iter_mut().find(|(g, _)| *g == Some(v.as_str())) {
             Some((_, members)) => members.push(i),
-            None => groups.push((Some(v), vec![i])),
+            None => groups.push((Some(v.as_str()), vec![i])),
         }
     }
     groups
+}
+
+/// A group's value for the legend: a number as the shortest decimal that reads back the same
+/// (`3.0000000000e1` -> `30`), text as written.
+fn group_value(cell: &str) -> String {
+    cell.parse::<f64>()
+        .map_or_else(|_| cell.to_owned(), |v| v.to_string())
 }
 
 /// The points (x, y) in runs, a run ending where a value is missing (not finite) and, when
@@ -218,7 +233,10 @@ where
 pub(super) struct LinePlot<'a> {
     pub x: &'a str,
     pub ys: &'a [&'static str],
-    pub group: Option<&'a str>,
+    /// The group column's name and cells: each value is a series of its own, drawn in order of
+    /// x with a marker at each point.
+    pub group: Option<(&'a str, &'a [String])>,
+    /// The x column, then the y columns.
     pub data: &'a [Vec<f64>],
     /// The 95 % half-widths of each y column, where the file has them.
     pub intervals: &'a [Option<Vec<f64>>],
@@ -248,7 +266,7 @@ where
         ..
     } = *plot;
     // the ranges hold the error bars and the overlaid points too, so nothing is drawn outside
-    // the frame; with points (drawn as circles) x is padded like y
+    // the frame; with points drawn as circles (overlays, grouped series) x is padded like y
     let marks = overlay.unwrap_or(&[]);
     let xr = range(
         data[0]
@@ -256,7 +274,11 @@ where
             .chain(marks.first().into_iter().flatten())
             .copied(),
     );
-    let xr = if marks.is_empty() { xr } else { padded(xr) };
+    let xr = if marks.is_empty() && plot.group.is_none() {
+        xr
+    } else {
+        padded(xr)
+    };
     let bar_ends = intervals
         .iter()
         .enumerate()
@@ -308,11 +330,20 @@ where
         ..
     } = *plot;
     for (k, name) in ys.iter().enumerate() {
-        let colour = COLOURS[k % COLOURS.len()];
+        let colour = colour_of(name, k);
         // one line per group value (all one group without a group column), and within it one
         // per run of increasing x: separate series and gaps are never joined
-        let groups = group_members(group.map(|_| &data[ys.len() + 1]), data[0].len());
-        for (gi, (value, members)) in groups.iter().enumerate() {
+        let groups = group_members(group.map(|g| g.1), data[0].len());
+        for (gi, (value, mut members)) in groups.into_iter().enumerate() {
+            // one column in several series: a colour per series, the quantity is on the axis
+            let colour = if ys.len() == 1 && group.is_some() {
+                COLOURS[gi % COLOURS.len()]
+            } else {
+                colour
+            };
+            if group.is_some() {
+                members.sort_by(|&a, &b| data[0][a].total_cmp(&data[0][b]));
+            }
             let xs: Vec<f64> = members.iter().map(|&i| data[0][i]).collect();
             let yv: Vec<f64> = members
                 .iter()
@@ -320,9 +351,22 @@ where
                 .map(|y| if drawable(y) { y } else { f64::NAN })
                 .collect();
             let label = match (group, value) {
-                (Some(g), Some(v)) => format!("{}, {} = {v}", series_name(name), axis_label(g)),
+                (Some((g, _)), Some(v)) => format!(
+                    "{}, {} = {}",
+                    series_name(name),
+                    axis_label(g),
+                    group_value(v)
+                ),
                 _ => series_name(name),
             };
+            if group.is_some() {
+                let marks = xs
+                    .iter()
+                    .zip(&yv)
+                    .filter(|(a, b)| a.is_finite() && b.is_finite())
+                    .map(|(a, b)| Circle::new((*a, *b), 3, colour.filled()));
+                chart.draw_series(marks).map_err(drawing)?;
+            }
             for (i, run) in runs(&xs, &yv, true).into_iter().enumerate() {
                 let style = colour.stroke_width(2);
                 let series = if gi == 0 {
@@ -342,19 +386,19 @@ where
                     });
                 }
             }
-        }
-        if let Some(Some(ci)) = intervals.get(k) {
-            let bars = data[0]
-                .iter()
-                .zip(&data[k + 1])
-                .zip(ci)
-                .filter(|((a, b), c)| {
-                    a.is_finite() && b.is_finite() && c.is_finite() && drawable(*b - *c)
-                })
-                .map(|((a, b), c)| {
-                    PathElement::new(vec![(*a, b - c), (*a, b + c)], colour.stroke_width(1))
-                });
-            chart.draw_series(bars).map_err(drawing)?;
+            if let Some(Some(ci)) = intervals.get(k) {
+                // the error bars of this series' points, in its colour
+                let bars = members
+                    .iter()
+                    .map(|&i| (data[0][i], data[k + 1][i], ci[i]))
+                    .filter(|(a, b, c)| {
+                        a.is_finite() && b.is_finite() && c.is_finite() && drawable(b - c)
+                    })
+                    .map(|(a, b, c)| {
+                        PathElement::new(vec![(a, b - c), (a, b + c)], colour.stroke_width(1))
+                    });
+                chart.draw_series(bars).map_err(drawing)?;
+            }
         }
     }
     if let Some(points) = overlay {
@@ -425,18 +469,21 @@ where
 mod tests {
     #[test]
     fn a_group_column_splits_the_rows_by_value_in_order_of_appearance() {
-        let g = vec![30.0, 30.0, 40.0, 35.0, 40.0];
+        let g: Vec<String> = ["3e1", "3e1", "plain cylinder", "3.5e1", "plain cylinder"]
+            .map(String::from)
+            .to_vec();
         let groups = super::group_members(Some(&g), 5);
-        let got: Vec<(Option<f64>, Vec<usize>)> = groups;
         assert_eq!(
-            got,
+            groups,
             vec![
-                (Some(30.0), vec![0, 1]),
-                (Some(40.0), vec![2, 4]),
-                (Some(35.0), vec![3])
+                (Some("3e1"), vec![0, 1]),
+                (Some("plain cylinder"), vec![2, 4]),
+                (Some("3.5e1"), vec![3])
             ]
         );
         assert_eq!(super::group_members(None, 3), vec![(None, vec![0, 1, 2])]);
+        assert_eq!(super::group_value("3.0000000000e1"), "30");
+        assert_eq!(super::group_value("rivulet at 40 deg"), "rivulet at 40 deg");
     }
 
     #[test]

@@ -47,6 +47,9 @@ pub enum Spec {
         plot_title: Option<&'static str>,
         /// A logarithmic y axis, six decades below the largest value (spectra).
         log_y: bool,
+        /// Only the rows whose text columns hold these values (every row when empty): one study
+        /// of the convergence file.
+        rows_where: &'static [(&'static str, &'static str)],
     },
     /// Phase portraits: for each (x, y) pair of columns, y against x in the order recorded.
     Phase {
@@ -178,43 +181,91 @@ pub(crate) fn drawing(e: impl std::fmt::Display) -> String {
     e.to_string()
 }
 
-/// Columns of a CSV written by the figures, read with the `csv` crate: a missing column or a
-/// cell that is not a number (NaN, written for points without a value, is a number) is an error
+/// The rows of a CSV written by the figures whose text columns equal the given values (every row
+/// without a filter), read with the `csv` crate. A missing column or a cell that is not a number
+/// where one is asked for (NaN, written for points without a value, is a number) is an error
 /// naming the file, the row and the column.
-fn columns(path: &Path, names: &[&str]) -> Result<Vec<Vec<f64>>, XtaskError> {
-    let incomplete = |missing: String| XtaskError::Incomplete {
+struct Rows<'a> {
+    path: &'a Path,
+    header: csv::StringRecord,
+    /// The kept rows with their line numbers in the file.
+    records: Vec<(usize, csv::StringRecord)>,
+}
+
+impl<'a> Rows<'a> {
+    fn read(path: &'a Path, filter: &[(&str, &str)]) -> Result<Self, XtaskError> {
+        let mut reader =
+            csv::Reader::from_path(path).map_err(|e| incomplete(path, e.to_string()))?;
+        let header = reader
+            .headers()
+            .map_err(|e| incomplete(path, e.to_string()))?
+            .clone();
+        let mut rows = Self {
+            path,
+            header,
+            records: Vec::new(),
+        };
+        let filter: Vec<(usize, &str)> = filter
+            .iter()
+            .map(|(column, value)| rows.index(column).map(|i| (i, *value)))
+            .collect::<Result<_, _>>()?;
+        for (row, record) in reader.records().enumerate() {
+            let record = record.map_err(|e| incomplete(path, e.to_string()))?;
+            if filter
+                .iter()
+                .all(|(i, value)| record.get(*i) == Some(*value))
+            {
+                rows.records.push((row + 2, record));
+            }
+        }
+        Ok(rows)
+    }
+
+    fn index(&self, name: &str) -> Result<usize, XtaskError> {
+        self.header
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| incomplete(self.path, format!("no column {name}")))
+    }
+
+    /// The cells of the columns `names` as numbers.
+    fn numbers(&self, names: &[&str]) -> Result<Vec<Vec<f64>>, XtaskError> {
+        names
+            .iter()
+            .map(|name| {
+                let i = self.index(name)?;
+                self.records
+                    .iter()
+                    .map(|(line, record)| {
+                        let cell = record.get(i).unwrap_or("");
+                        cell.parse().map_err(|_| {
+                            incomplete(
+                                self.path,
+                                format!("row {line} column {name}: {cell:?} is not a number"),
+                            )
+                        })
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// The cells of the column `name` as text.
+    fn text(&self, name: &str) -> Result<Vec<String>, XtaskError> {
+        let i = self.index(name)?;
+        Ok(self
+            .records
+            .iter()
+            .map(|(_, record)| record.get(i).unwrap_or("").to_owned())
+            .collect())
+    }
+}
+
+fn incomplete(path: &Path, missing: String) -> XtaskError {
+    XtaskError::Incomplete {
         path: path.to_owned(),
         missing,
-    };
-    let mut reader = csv::Reader::from_path(path).map_err(|e| incomplete(e.to_string()))?;
-    let header = reader
-        .headers()
-        .map_err(|e| incomplete(e.to_string()))?
-        .clone();
-    let index: Vec<usize> = names
-        .iter()
-        .map(|n| {
-            header
-                .iter()
-                .position(|h| h == *n)
-                .ok_or_else(|| incomplete(format!("no column {n}")))
-        })
-        .collect::<Result<_, _>>()?;
-    let mut out = vec![Vec::new(); names.len()];
-    for (row, record) in reader.records().enumerate() {
-        let record = record.map_err(|e| incomplete(e.to_string()))?;
-        for ((column, &i), name) in out.iter_mut().zip(&index).zip(names) {
-            let cell = record.get(i).unwrap_or("");
-            let value = cell.parse().map_err(|_| {
-                incomplete(format!(
-                    "row {} column {name}: {cell:?} is not a number",
-                    row + 2
-                ))
-            })?;
-            column.push(value);
-        }
     }
-    Ok(out)
 }
 
 /// An axis title with symbol and unit for a CSV column: `U_mps` -> `U (m/s)`,
@@ -222,6 +273,8 @@ fn columns(path: &Path, names: &[&str]) -> Result<Vec<Vec<f64>>, XtaskError> {
 fn axis_label(column: &str) -> String {
     match column {
         "U_mps" => return "U (m/s)".into(),
+        "time_step_R_over_U" => return "Delta T (R/U)".into(),
+        "shedding_rules" => return "shedding rules".into(),
         "P_unstable" => return "P(unstable)".into(),
         "P_equilibrium" => return "P(equilibrium exists)".into(),
         // a moment coefficient, not a length in metres
@@ -260,18 +313,29 @@ fn axis_label(column: &str) -> String {
     }
 }
 
+/// What one plot draws, read from its files.
+struct Series<'a> {
+    /// The numeric columns the spec reads, in its order (the group column left out).
+    data: &'a [Vec<f64>],
+    /// The group column's cells, when the spec has one.
+    groups: Option<&'a [String]>,
+    /// The 95 % half-widths of each y column, where the file has them.
+    intervals: &'a [Option<Vec<f64>>],
+    /// The overlay's columns, when its file exists.
+    overlay: Option<&'a [Vec<f64>]>,
+}
+
 fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     spec: &Spec,
-    data: &[Vec<f64>],
-    intervals: &[Option<Vec<f64>>],
-    overlay: Option<&[Vec<f64>]>,
+    series: &Series<'_>,
     title: &str,
 ) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE).map_err(drawing)?;
+    let data = series.data;
     match spec {
         Spec::Lines {
             x,
@@ -283,17 +347,17 @@ where
             let plot = lines::LinePlot {
                 x,
                 ys,
-                group: *group,
+                group: group.zip(series.groups),
                 data,
-                intervals,
-                overlay,
+                intervals: series.intervals,
+                overlay: series.overlay,
                 log_y: *log_y,
             };
             lines::draw_lines(root, &plot, title)?;
         }
         Spec::Phase { pairs, .. } => lines::draw_phase(root, pairs, data, title)?,
         Spec::Map { x, y, z, .. } => {
-            map::draw_map(root, (x, y, z), data, overlay, title)?;
+            map::draw_map(root, (x, y, z), data, series.overlay, title)?;
         }
     }
     root.present().map_err(drawing)
@@ -308,7 +372,18 @@ pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, XtaskErro
     let mut files = Vec::new();
     for spec in figure.plots {
         let (csv, names, overlay) = spec.reads();
-        let data = columns(&out.join(csv.file), &names)?;
+        let path = out.join(csv.file);
+        let (filter, group) = match spec {
+            Spec::Lines {
+                rows_where, group, ..
+            } => (*rows_where, *group),
+            Spec::Phase { .. } | Spec::Map { .. } => (&[][..], None),
+        };
+        let rows = Rows::read(&path, filter)?;
+        // the group column is text (a body's name) or a number (phi*), named as written
+        let numeric: Vec<&str> = names.into_iter().filter(|n| Some(*n) != group).collect();
+        let data = rows.numbers(&numeric)?;
+        let groups = group.map(|g| rows.text(g)).transpose()?;
         // the 95 % half-widths of the plotted y columns, where the file has them
         let intervals: Vec<Option<Vec<f64>>> = match spec {
             Spec::Lines { ys, .. } => ys
@@ -317,7 +392,7 @@ pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, XtaskErro
                     let ci = format!("{y}_ci95");
                     csv.columns
                         .contains(&ci.as_str())
-                        .then(|| columns(&out.join(csv.file), &[ci.as_str()]))
+                        .then(|| rows.numbers(&[ci.as_str()]))
                         .transpose()
                         .map(|c| c.and_then(|mut c| c.pop()))
                 })
@@ -326,8 +401,17 @@ pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, XtaskErro
         };
         let overlay = overlay
             .filter(|(o, _)| out.join(o.file).exists())
-            .map(|(o, names)| columns(&out.join(o.file), names))
+            .map(|(o, names)| {
+                let path = out.join(o.file);
+                Rows::read(&path, &[])?.numbers(names)
+            })
             .transpose()?;
+        let series = Series {
+            data: &data,
+            groups: groups.as_deref(),
+            intervals: &intervals,
+            overlay: overlay.as_deref(),
+        };
         let caption = match (id, spec.plot_title()) {
             ("3" | "4" | "map", _) => {
                 format!("Fig. {id}: {title} [our data, not the paper's]")
@@ -339,13 +423,13 @@ pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, XtaskErro
         let svg_name = format!("{stem}.svg");
         let svg_tmp = out.join(format!(".{svg_name}.tmp"));
         let svg = SVGBackend::new(&svg_tmp, (900, 560)).into_drawing_area();
-        let drawn = draw(&svg, spec, &data, &intervals, overlay.as_deref(), &caption);
+        let drawn = draw(&svg, spec, &series, &caption);
         drop(svg);
         publish(drawn, &svg_tmp, &out.join(&svg_name))?;
         let png_name = format!("{stem}.png");
         let png_tmp = out.join(format!(".{stem}.tmp.png"));
         let png = BitMapBackend::new(&png_tmp, (900, 560)).into_drawing_area();
-        let drawn = draw(&png, spec, &data, &intervals, overlay.as_deref(), &caption);
+        let drawn = draw(&png, spec, &series, &caption);
         drop(png);
         publish(drawn, &png_tmp, &out.join(&png_name))?;
         files.push(svg_name);
@@ -372,6 +456,7 @@ mod tests {
         assert_eq!(axis_label("C_d"), "C_d");
         assert_eq!(axis_label("Lambda"), "Lambda");
         assert_eq!(axis_label("frequency_Hz"), "frequency (Hz)");
+        assert_eq!(axis_label("time_step_R_over_U"), "Delta T (R/U)");
         assert_eq!(
             axis_label("vortex_Y_amplitude_m"),
             "vortex: Y amplitude (m)"
