@@ -67,6 +67,17 @@ fn group_members(column: Option<&[String]>, rows: usize) -> Vec<(Option<&str>, V
     groups
 }
 
+/// `phi* = 30 deg` for the column `phi_star_deg` and the cell `3.0000000000e1`: the column's
+/// title with the value before its unit.
+fn group_label(column: &str, cell: &str) -> String {
+    let title = axis_label(column).replace("_star", "*");
+    let value = group_value(cell);
+    match title.strip_suffix(')').and_then(|t| t.rsplit_once(" (")) {
+        Some((name, unit)) => format!("{name} = {value} {unit}"),
+        None => format!("{title} = {value}"),
+    }
+}
+
 /// A group's value for the legend: a number as the shortest decimal that reads back the same
 /// (`3.0000000000e1` -> `30`), text as written.
 fn group_value(cell: &str) -> String {
@@ -351,12 +362,9 @@ where
                 .map(|y| if drawable(y) { y } else { f64::NAN })
                 .collect();
             let label = match (group, value) {
-                (Some((g, _)), Some(v)) => format!(
-                    "{}, {} = {}",
-                    series_name(name),
-                    axis_label(g),
-                    group_value(v)
-                ),
+                (Some((g, _)), Some(v)) => {
+                    format!("{}, {}", series_name(name), group_label(g, v))
+                }
                 _ => series_name(name),
             };
             if group.is_some() {
@@ -484,6 +492,14 @@ mod tests {
         assert_eq!(super::group_members(None, 3), vec![(None, vec![0, 1, 2])]);
         assert_eq!(super::group_value("3.0000000000e1"), "30");
         assert_eq!(super::group_value("rivulet at 40 deg"), "rivulet at 40 deg");
+        assert_eq!(
+            super::group_label("phi_star_deg", "3.0000000000e1"),
+            "phi* = 30 deg"
+        );
+        assert_eq!(
+            super::group_label("body", "plain cylinder"),
+            "body = plain cylinder"
+        );
     }
 
     #[test]
