@@ -23,7 +23,7 @@ use stay_cable::{Scenario, StayCableError};
 use crate::XtaskError;
 use crate::output::{revision, write_atomic};
 use crate::reproduce::figures::speed_ranges_text;
-use crate::reproduce::plot::{COLOURS, drawing, legend, publish, register_font};
+use crate::reproduce::plot::{COLOURS, drawing, legend, publish, register_font, solid_line};
 
 /// Arguments of `assess`.
 #[derive(clap::Args)]
@@ -373,7 +373,7 @@ fn plot_required_damping(
             }
             for (i, run) in runs.into_iter().filter(|r| !r.is_empty()).enumerate() {
                 let series = chart
-                    .draw_series(LineSeries::new(run, colour.stroke_width(2)))
+                    .draw_series(solid_line(run, colour, 2))
                     .map_err(drawing)?;
                 if i == 0 {
                     series

@@ -1,9 +1,11 @@
-//! Every plot of the quick run, read back from its SVG: no data point drawn outside the plotting
-//! area, a colour bar beside every map, and no raw CSV column name left in any text.
+//! Every plot of the quick run, read back from its SVG and its PNG: no data point drawn outside
+//! the plotting area, a colour bar beside every map, and no raw CSV column name left in any text.
 //!
 //! The facts come from the SVG that plotters writes: an axis is a black polyline of width 1
 //! (the frame is the leftmost vertical one and the longest horizontal one), data and contours
-//! are the other polylines and the circles, map cells and colour-bar steps are filled rects.
+//! are the other polylines and the circles, map cells and colour-bar steps are filled rects. The
+//! PNG, drawn by another backend with the same layout, must have no pixel of a series colour
+//! outside that frame (wide bitmap lines can throw spikes; plotters issue 549).
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
@@ -110,6 +112,42 @@ fn filled_rects(svg: &str, area: (f64, f64, f64, f64)) -> (usize, Vec<String>) {
     (cells, bar)
 }
 
+/// The colours of series, curves and markers (xtask's palette and the phi0 curve's orange).
+const SERIES_COLOURS: [[u8; 3]; 5] = [
+    [31, 119, 180],
+    [214, 39, 40],
+    [44, 160, 44],
+    [148, 103, 189],
+    [255, 140, 0],
+];
+
+/// The pixels of a series colour outside the frame of the PNG beside `svg` (two pixels of slack
+/// for the backends' rounding), and the PNG's size.
+fn stray_pixels(svg: &Path, area: (f64, f64, f64, f64)) -> (usize, (u32, u32)) {
+    let file = std::fs::File::open(svg.with_extension("png")).unwrap();
+    let mut reader = png::Decoder::new(file).read_info().unwrap();
+    let mut buffer = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buffer).unwrap();
+    let channels = match info.color_type {
+        png::ColorType::Rgb => 3,
+        png::ColorType::Rgba => 4,
+        other => panic!("{}: colour type {other:?}", svg.display()),
+    };
+    let (x0, x1, y0, y1) = area;
+    let mut stray = 0;
+    for (i, pixel) in buffer[..info.buffer_size()].chunks(channels).enumerate() {
+        let (x, y) = (
+            (i as u32 % info.width) as f64,
+            (i as u32 / info.width) as f64,
+        );
+        let outside = x < x0 - 2.0 || x > x1 + 2.0 || y < y0 - 2.0 || y > y1 + 2.0;
+        if outside && SERIES_COLOURS.iter().any(|c| pixel[..3] == c[..]) {
+            stray += 1;
+        }
+    }
+    (stray, (info.width, info.height))
+}
+
 fn check(path: &Path, problems: &mut Vec<String>) {
     let name = path.file_stem().unwrap().to_str().unwrap().to_owned();
     let svg = std::fs::read_to_string(path).unwrap();
@@ -167,6 +205,15 @@ fn check(path: &Path, problems: &mut Vec<String>) {
             problems.push(format!("{name}: nothing plotted"));
         }
     }
+    let (stray, size) = stray_pixels(path, area);
+    if stray > 0 {
+        problems.push(format!(
+            "{name}.png: {stray} pixels of a series colour outside the frame"
+        ));
+    }
+    if size != (900, 560) {
+        problems.push(format!("{name}.png: {size:?} pixels"));
+    }
     for raw in [
         "_minus_", "_mps", "_deg", "_rad", "_Hz", "_N_per_m", "_ci95",
     ] {
@@ -178,13 +225,21 @@ fn check(path: &Path, problems: &mut Vec<String>) {
 
 #[test]
 fn every_plot_of_the_quick_run_stays_in_its_frame_and_every_map_has_a_colour_bar() {
-    let out = common::scratch("plots", "svg");
-    let run = common::xtask(&["reproduce", "--quick", "--out", out.to_str().unwrap()]);
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    // PLOTS_DIR=DIR checks the plots of another run (a full one) instead of a fresh quick run
+    let given = std::env::var_os("PLOTS_DIR").map(std::path::PathBuf::from);
+    let out = match &given {
+        Some(dir) => dir.clone(),
+        None => {
+            let out = common::scratch("plots", "svg");
+            let run = common::xtask(&["reproduce", "--quick", "--out", out.to_str().unwrap()]);
+            assert!(
+                run.status.success(),
+                "{}",
+                String::from_utf8_lossy(&run.stderr)
+            );
+            out
+        }
+    };
     let mut svgs: Vec<_> = std::fs::read_dir(&out)
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -214,5 +269,7 @@ fn every_plot_of_the_quick_run_stays_in_its_frame_and_every_map_has_a_colour_bar
     }
     assert!(svgs.len() >= 40, "{} plots", svgs.len());
     assert!(problems.is_empty(), "{}", problems.join("\n"));
-    let _ = std::fs::remove_dir_all(&out);
+    if given.is_none() {
+        let _ = std::fs::remove_dir_all(&out);
+    }
 }

@@ -24,6 +24,28 @@ pub(crate) const COLOURS: [RGBColor; 4] = [
     RGBColor(148, 103, 189),
 ];
 
+/// Runs with more points than this are drawn one pixel wide (dense records look solid at one
+/// pixel; see [`solid_line`]).
+const DENSE: usize = 500;
+
+/// A solid line through `run` in `colour`, `width` pixels wide, as elements to draw: one
+/// segment per pair of points, so there are no joins. The bitmap backend draws wide polylines
+/// with miter joins that throw spikes far outside the frame where a record turns sharply
+/// (plotters issue 549); separate segments have no joins, and a dense run is drawn one pixel wide
+/// (plotters draws those as plain lines).
+pub(crate) fn solid_line(
+    run: Vec<(f64, f64)>,
+    colour: RGBColor,
+    width: u32,
+) -> Vec<PathElement<(f64, f64)>> {
+    if run.len() > DENSE || width <= 1 {
+        return vec![PathElement::new(run, colour.stroke_width(1))];
+    }
+    run.windows(2)
+        .map(|pair| PathElement::new(pair.to_vec(), colour.stroke_width(width)))
+        .collect()
+}
+
 /// The colour of a quantity that several figures plot (C_l, C_d, C_m in the order of Figs 3 and
 /// 23), so it is the same wherever it appears; other columns take their position's colour.
 fn colour_of(column: &str, position: usize) -> RGBColor {
@@ -378,9 +400,11 @@ where
             for (i, run) in runs(&xs, &yv, true).into_iter().enumerate() {
                 let style = colour.stroke_width(2);
                 let series = if gi == 0 {
-                    chart.draw_series(LineSeries::new(run, style))
+                    chart.draw_series(solid_line(run, colour, 2))
                 } else {
-                    chart.draw_series(DashedLineSeries::new(run, 4 * gi as u32 + 2, 4, style))
+                    let width = if run.len() > DENSE { 1 } else { 2 };
+                    let dashes = colour.stroke_width(width);
+                    chart.draw_series(DashedLineSeries::new(run, 4 * gi as u32 + 2, 4, dashes))
                 }
                 .map_err(drawing)?;
                 if i == 0 {
@@ -458,7 +482,7 @@ where
         {
             let start = run[0];
             let series = chart
-                .draw_series(LineSeries::new(run, style))
+                .draw_series(solid_line(run, colour, 1))
                 .map_err(drawing)?;
             if i == 0 {
                 series

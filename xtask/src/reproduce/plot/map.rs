@@ -212,7 +212,7 @@ where
             .collect();
         let style = RGBColor(255, 140, 0).stroke_width(3);
         chart
-            .draw_series(LineSeries::new(line, style))
+            .draw_series(super::solid_line(line, RGBColor(255, 140, 0), 3))
             .map_err(drawing)?
             .label("phi0(U) in use")
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));

@@ -16,7 +16,7 @@ use plotters::prelude::*;
 mod lines;
 mod map;
 
-pub(crate) use lines::{COLOURS, legend};
+pub(crate) use lines::{COLOURS, legend, solid_line};
 
 use super::figures::Figure;
 use super::figures::schema::CsvSchema;
