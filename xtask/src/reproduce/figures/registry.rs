@@ -11,7 +11,7 @@ use super::{convergence, coupled, linear, probability, vortex};
 use crate::XtaskError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-use crate::reproduce::plot::Spec;
+use crate::reproduce::plot::{Spec, YScale};
 
 /// One figure: its id, title, computation, files and plots.
 pub struct Figure {
@@ -30,6 +30,7 @@ pub struct Figure {
 
 const HISTORY_XY: &[&str] = &["X_minus_X0_m", "Y_minus_Y0_m"];
 const HISTORY_PHI: &[&str] = &["phi_minus_phi0_rad"];
+const HISTORY_ALL: &[&str] = &["X_minus_X0_m", "Y_minus_Y0_m", "phi_minus_phi0_rad"];
 /// The coefficients in the order of Figs 3 and 23, so each keeps its colour in every plot
 /// (C_l blue, C_d red, C_m green).
 const COEFFICIENTS: &[&str] = &["C_l", "C_d", "C_m"];
@@ -48,7 +49,7 @@ const fn lines(
         overlay: None,
         group: None,
         plot_title: None,
-        log_y: false,
+        y_scale: YScale::Linear,
         rows_where: &[],
     }
 }
@@ -64,7 +65,7 @@ const fn time_step_study(ys: &'static [&'static str], stem: &'static str) -> Spe
         overlay: None,
         group: Some("body"),
         plot_title: None,
-        log_y: false,
+        y_scale: YScale::Linear,
         rows_where: &[
             ("parameter", "time_step_R_over_U"),
             ("shedding_rules", "converged"),
@@ -74,7 +75,7 @@ const fn time_step_study(ys: &'static [&'static str], stem: &'static str) -> Spe
 
 /// Amplitude spectra of the Fig. 24 runs against frequency, on a logarithmic amplitude axis.
 const fn spectrum(ys: &'static [&'static str], stem: &'static str) -> Spec {
-    lines(s::FIG24_SPECTRA, "frequency_Hz", ys, stem).log_y()
+    lines(s::FIG24_SPECTRA, "frequency_Hz", ys, stem).with_y_scale(YScale::Log)
 }
 
 const fn speed_radius_map(csv: CsvSchema, z: &'static str, stem: &'static str) -> Spec {
@@ -99,6 +100,15 @@ macro_rules! history {
             plots: &[
                 lines($csv, "time_s", HISTORY_XY, $xy),
                 lines($csv, "time_s", HISTORY_PHI, $phi),
+                // the envelope: its slope is the growth rate Lambda omega
+                lines(
+                    $csv,
+                    "time_s",
+                    HISTORY_ALL,
+                    concat!("fig", $id, "_magnitude"),
+                )
+                .with_y_scale(YScale::LogMagnitude)
+                .titled(concat!($title, ", magnitudes on a log axis")),
             ],
         }
     };
@@ -132,7 +142,7 @@ pub const FIGURES: &[Figure] = &[
             overlay: Some((s::FIG3_DATA, &["alpha_deg", "C_l", "C_d", "C_m"])),
             group: None,
             plot_title: None,
-            log_y: false,
+            y_scale: YScale::Linear,
             rows_where: &[],
         }],
     },
@@ -304,7 +314,7 @@ pub const FIGURES: &[Figure] = &[
             // one series per phi* (the runs and the committed default set)
             group: Some("phi_star_deg"),
             plot_title: None,
-            log_y: false,
+            y_scale: YScale::Linear,
             rows_where: &[],
         }],
     },
@@ -416,7 +426,7 @@ pub const FIGURES: &[Figure] = &[
                 overlay: None,
                 group: Some("shedding_rules"),
                 plot_title: None,
-                log_y: false,
+                y_scale: YScale::Linear,
                 rows_where: &[
                     ("parameter", "time_step_R_over_U"),
                     ("body", "plain cylinder"),

@@ -5,15 +5,18 @@
 //! Separate series are never joined: a line of a plot against x ends where x falls back or a
 //! value is missing, and a group column (Fig. 23's phi*) splits the rows into named series. The
 //! axis ranges hold every drawn point and error bar, so nothing is drawn outside the frame. A
-//! logarithmic y axis (the spectra) reaches [`LOG_DECADES`] below the largest value; smaller
-//! values end the line like missing ones.
+//! logarithmic y axis (the spectra) reaches [`LOG_DECADES`] below the largest value, one of
+//! magnitudes |y| (the linear histories, whose envelope then is a line of slope Lambda omega) down
+//! to a tenth of the record's quiet end; smaller values end the line like missing ones.
 
 use plotters::coord::Shift;
-use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
-use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
-use super::{axis_label, drawing};
+use super::axes::{
+    LOG_DECADES, chart, common_title, legend, legend_at, linear_chart, magnitude_floor,
+    magnitude_title, padded, range, series_name,
+};
+use super::{YScale, axis_label, drawing};
 
 /// The series colours (colour-blind safe, Tableau 10's first four), by position in a plot's list;
 /// the coupled plots list vortex, quasi-steady, linear in that order, so a model keeps its colour.
@@ -54,22 +57,6 @@ fn colour_of(column: &str, position: usize) -> RGBColor {
         "C_d" => COLOURS[1],
         "C_m" => COLOURS[2],
         _ => COLOURS[position % COLOURS.len()],
-    }
-}
-
-/// The smallest and largest finite values (a unit band around one value, (0, 1) without any).
-pub(super) fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) = values
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-    if !lo.is_finite() {
-        (0.0, 1.0)
-    } else if hi - lo < 1e-12 * (1.0 + lo.abs()) {
-        (lo - 0.5, hi + 0.5)
-    } else {
-        (lo, hi)
     }
 }
 
@@ -129,139 +116,6 @@ fn runs(x: &[f64], y: &[f64], increasing: bool) -> Vec<Vec<(f64, f64)>> {
     runs
 }
 
-/// The axis title of several columns: each quantity once, without the model the legend names
-/// (`vortex: Y - Y0 (m)`, `quasi: Y - Y0 (m)` -> `Y - Y0 (m)`).
-fn common_title(columns: &[&str]) -> String {
-    let mut titles: Vec<String> = Vec::new();
-    for column in columns {
-        let label = axis_label(column);
-        let bare = label
-            .split_once(": ")
-            .map_or(label.as_str(), |(_, rest)| rest)
-            .to_owned();
-        if !titles.contains(&bare) {
-            titles.push(bare);
-        }
-    }
-    titles.join(", ")
-}
-
-/// The legend's name of a column: the model in words where the column names one.
-fn series_name(column: &str) -> String {
-    let label = axis_label(column);
-    let model = |m: &str| match m {
-        "vortex" => Some("vortex-driven"),
-        "quasi" => Some("quasi-steady"),
-        "linear" => Some("linearised"),
-        _ => None,
-    };
-    match label.split_once(": ") {
-        Some((m, rest)) => match model(m) {
-            Some(words) => format!("{words}: {rest}"),
-            None => label,
-        },
-        None => label,
-    }
-}
-
-/// The range widened by 3 % of its span on each side, so marks at the extremes stay inside the
-/// frame.
-fn padded((lo, hi): (f64, f64)) -> (f64, f64) {
-    let pad = 0.03 * (hi - lo);
-    (lo - pad, hi + pad)
-}
-
-/// A tick label of `v` on an axis spanning `span`: rounded far below the tick spacing, trailing
-/// zeros dropped, and never "-0".
-fn tick_label(v: f64, span: f64) -> String {
-    let decimals = (6.0 - span.abs().log10().floor()).clamp(0.0, 17.0) as usize;
-    let text = format!("{v:.decimals$}");
-    let text = if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.')
-    } else {
-        &text
-    };
-    match text {
-        "-0" => "0".to_owned(),
-        t => t.to_owned(),
-    }
-}
-
-/// A chart with linear x over `xr` and the y axis `y_axis` (a linear or a logarithmic range),
-/// its mesh, axis titles and tick labels drawn.
-fn chart<'a, DB, Y>(
-    root: &'a DrawingArea<DB, Shift>,
-    title: &str,
-    (xr, y_axis): ((f64, f64), Y),
-    y_tick: &dyn Fn(&f64) -> String,
-    (x_title, y_title): (String, String),
-) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, Y::CoordDescType>>, String>
-where
-    DB: DrawingBackend + 'a,
-    Y: AsRangedCoord<Value = f64>,
-    Y::CoordDescType: Ranged<ValueType = f64> + ValueFormatter<f64>,
-{
-    let mut chart = ChartBuilder::on(root)
-        .caption(title, ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(xr.0..xr.1, y_axis)
-        .map_err(drawing)?;
-    let x_tick = |v: &f64| tick_label(*v, xr.1 - xr.0);
-    chart
-        .configure_mesh()
-        .x_desc(x_title)
-        .y_desc(y_title)
-        .x_label_formatter(&x_tick)
-        .y_label_formatter(y_tick)
-        .label_style(("sans-serif", 14))
-        .draw()
-        .map_err(drawing)?;
-    Ok(chart)
-}
-
-/// A linear chart over `xr` x `yr`.
-fn linear_chart<'a, DB: DrawingBackend + 'a>(
-    root: &'a DrawingArea<DB, Shift>,
-    title: &str,
-    (xr, yr): ((f64, f64), (f64, f64)),
-    titles: (String, String),
-) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>, String> {
-    let y_tick = |v: &f64| tick_label(*v, yr.1 - yr.0);
-    chart(root, title, (xr, yr.0..yr.1), &y_tick, titles)
-}
-
-/// The legend of a chart: its series' labels on a white, framed box at the middle right (every
-/// plot uses this).
-pub(crate) fn legend<'a, DB, CT>(chart: &mut ChartContext<'a, DB, CT>) -> Result<(), String>
-where
-    DB: DrawingBackend + 'a,
-    DB::ErrorType: 'static,
-    CT: CoordTranslate,
-{
-    legend_at(chart, SeriesLabelPosition::MiddleRight)
-}
-
-fn legend_at<'a, DB, CT>(
-    chart: &mut ChartContext<'a, DB, CT>,
-    position: SeriesLabelPosition,
-) -> Result<(), String>
-where
-    DB: DrawingBackend + 'a,
-    DB::ErrorType: 'static,
-    CT: CoordTranslate,
-{
-    chart
-        .configure_series_labels()
-        .position(position)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 14))
-        .draw()
-        .map_err(drawing)
-}
-
 /// The columns `ys` of `data` (x first, then the ys, then the group column) against x.
 pub(super) struct LinePlot<'a> {
     pub x: &'a str,
@@ -275,17 +129,46 @@ pub(super) struct LinePlot<'a> {
     pub intervals: &'a [Option<Vec<f64>>],
     /// Points drawn over the lines: x, then one column per line.
     pub overlay: Option<&'a [Vec<f64>]>,
-    /// A logarithmic y axis (spectra).
-    pub log_y: bool,
+    /// The y axis: linear, logarithmic (spectra) or the magnitudes on a logarithmic axis
+    /// (growing histories).
+    pub y_scale: YScale,
 }
-
-/// How many decades below its largest value a logarithmic axis reaches.
-const LOG_DECADES: f64 = 6.0;
 
 pub(super) fn draw_lines<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     plot: &LinePlot<'_>,
     title: &str,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    if plot.y_scale == YScale::LogMagnitude {
+        // |y| on a logarithmic axis: x as it is, the y columns as magnitudes
+        let magnitudes: Vec<Vec<f64>> = plot
+            .data
+            .iter()
+            .enumerate()
+            .map(|(k, column)| match k {
+                0 => column.clone(),
+                _ => column.iter().map(|v| v.abs()).collect(),
+            })
+            .collect();
+        let of_magnitudes = LinePlot {
+            data: &magnitudes,
+            y_scale: YScale::Log,
+            ..*plot
+        };
+        return draw_log_or_linear(root, &of_magnitudes, title, true);
+    }
+    draw_log_or_linear(root, plot, title, false)
+}
+
+/// A line plot on a linear or logarithmic y axis; `magnitudes`: its y columns are |y|.
+fn draw_log_or_linear<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    plot: &LinePlot<'_>,
+    title: &str,
+    magnitudes: bool,
 ) -> Result<(), String>
 where
     DB::ErrorType: 'static,
@@ -324,21 +207,31 @@ where
         .copied()
         .chain(bar_ends)
         .chain(marked);
-    let titles = (axis_label(x), common_title(ys));
-    if plot.log_y {
+    let y_title = common_title(ys);
+    let y_title = if magnitudes {
+        magnitude_title(&y_title)
+    } else {
+        y_title
+    };
+    let titles = (axis_label(x), y_title);
+    if plot.y_scale == YScale::Log {
         // LOG_DECADES below the largest positive value, with a margin of a fifth of a decade;
         // smaller values are not drawn (a line ends there)
         let hi = ys_drawn.filter(|v| *v > 0.0).fold(f64::NAN, f64::max);
         let hi = if hi.is_finite() { hi } else { 1.0 };
-        let lo = hi * 10f64.powf(-LOG_DECADES);
+        let lo = if magnitudes {
+            magnitude_floor(&data[1..=ys.len()], hi)
+        } else {
+            hi * 10f64.powf(-LOG_DECADES)
+        };
         let y_axis = (lo / 10f64.powf(0.2)..hi * 10f64.powf(0.2)).log_scale();
         let y_tick = |v: &f64| format!("{v:.0e}");
         let mut chart = chart(root, title, (xr, y_axis), &y_tick, titles)?;
-        draw_series(&mut chart, plot, |y| y >= lo)
+        draw_series(&mut chart, plot, |y| y >= lo, magnitudes)
     } else {
         let yr = padded(range(ys_drawn));
         let mut chart = linear_chart(root, title, (xr, yr), titles)?;
-        draw_series(&mut chart, plot, |_| true)
+        draw_series(&mut chart, plot, |_| true, magnitudes)
     }
 }
 
@@ -348,6 +241,7 @@ fn draw_series<'a, DB, CT>(
     chart: &mut ChartContext<'a, DB, CT>,
     plot: &LinePlot<'_>,
     drawable: impl Fn(f64) -> bool,
+    magnitudes: bool,
 ) -> Result<(), String>
 where
     DB: DrawingBackend + 'a,
@@ -387,6 +281,7 @@ where
                 (Some((g, _)), Some(v)) => {
                     format!("{}, {}", series_name(name), group_label(g, v))
                 }
+                _ if magnitudes => magnitude_title(&series_name(name)),
                 _ => series_name(name),
             };
             if group.is_some() {
@@ -446,7 +341,7 @@ where
         }
     }
     // a spectrum falls off to the right: its upper right corner is free
-    let position = if plot.log_y {
+    let position = if plot.y_scale == YScale::Log {
         SeriesLabelPosition::UpperRight
     } else {
         SeriesLabelPosition::MiddleRight
@@ -542,34 +437,5 @@ mod tests {
         );
         // a trajectory keeps its recorded order, and ends only at a gap
         assert_eq!(xs(false), vec![vec![1.0, 2.0, 3.0, 1.0, 2.0], vec![3.0]]);
-    }
-
-    #[test]
-    fn tick_labels_are_short_and_never_negative_zero() {
-        assert_eq!(super::tick_label(-1e-17, 1.2), "0");
-        assert_eq!(super::tick_label(0.005, 0.045), "0.005");
-        assert_eq!(super::tick_label(-0.015, 0.045), "-0.015");
-        assert_eq!(super::tick_label(10.0, 60.0), "10");
-        assert_eq!(super::tick_label(12_500.0, 2e4), "12500");
-        assert_eq!(super::tick_label(2.5e-7, 1e-6), "0.00000025");
-    }
-
-    #[test]
-    fn columns_of_one_quantity_share_an_axis_title_and_name_their_model_in_words() {
-        let ys = ["vortex_Y_minus_Y0_m", "quasi_Y_minus_Y0_m"];
-        assert_eq!(super::common_title(&ys), "Y - Y0 (m)");
-        assert_eq!(super::common_title(&["C_l", "C_d"]), "C_l, C_d");
-        let xy = [
-            "vortex_X_minus_X0_m",
-            "vortex_Y_minus_Y0_m",
-            "quasi_X_minus_X0_m",
-        ];
-        assert_eq!(super::common_title(&xy), "X - X0 (m), Y - Y0 (m)");
-        assert_eq!(super::series_name(ys[1]), "quasi-steady: Y - Y0 (m)");
-        assert_eq!(
-            super::series_name("linear_X_minus_X0_m"),
-            "linearised: X - X0 (m)"
-        );
-        assert_eq!(super::series_name("C_m"), "C_m");
     }
 }

@@ -13,10 +13,12 @@ use std::sync::Once;
 
 use plotters::prelude::*;
 
+mod axes;
 mod lines;
 mod map;
 
-pub(crate) use lines::{COLOURS, legend, solid_line};
+pub(crate) use axes::legend;
+pub(crate) use lines::{COLOURS, solid_line};
 
 use super::figures::Figure;
 use super::figures::schema::CsvSchema;
@@ -45,8 +47,8 @@ pub enum Spec {
         group: Option<&'static str>,
         /// The plot's own title, in place of the figure's (a figure with several plots).
         plot_title: Option<&'static str>,
-        /// A logarithmic y axis, six decades below the largest value (spectra).
-        log_y: bool,
+        /// The y axis.
+        y_scale: YScale,
         /// Only the rows whose text columns hold these values (every row when empty): one study
         /// of the convergence file.
         rows_where: &'static [(&'static str, &'static str)],
@@ -79,6 +81,18 @@ pub enum Spec {
         /// The plot's own title, in place of the figure's (a figure with several plots).
         plot_title: Option<&'static str>,
     },
+}
+
+/// The y axis of a line plot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum YScale {
+    /// Linear, over the values' range with 3 % margins.
+    Linear,
+    /// Logarithmic, six decades below the largest value (spectra); smaller values end the line.
+    Log,
+    /// The magnitudes |y| on a logarithmic axis: a growing or decaying oscillation shows its
+    /// envelope as a straight line whose slope is the rate (the linear histories).
+    LogMagnitude,
 }
 
 /// An overlay: the schema and the columns read from it.
@@ -129,10 +143,10 @@ impl Spec {
         self
     }
 
-    /// This line plot with a logarithmic y axis (other plots are returned as they are).
-    pub const fn log_y(mut self) -> Self {
-        if let Spec::Lines { log_y, .. } = &mut self {
-            *log_y = true;
+    /// This line plot with the y axis `scale` (other plots are returned as they are).
+    pub const fn with_y_scale(mut self, scale: YScale) -> Self {
+        if let Spec::Lines { y_scale, .. } = &mut self {
+            *y_scale = scale;
         }
         self
     }
@@ -341,7 +355,7 @@ where
             x,
             ys,
             group,
-            log_y,
+            y_scale,
             ..
         } => {
             let plot = lines::LinePlot {
@@ -351,7 +365,7 @@ where
                 data,
                 intervals: series.intervals,
                 overlay: series.overlay,
-                log_y: *log_y,
+                y_scale: *y_scale,
             };
             lines::draw_lines(root, &plot, title)?;
         }

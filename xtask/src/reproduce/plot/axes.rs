@@ -1,0 +1,247 @@
+//! Axes of the line plots: ranges with margins, linear and logarithmic y axes (six decades for
+//! spectra; for magnitudes down to a tenth of the record's quiet end), tick labels, axis titles
+//! that name each quantity once, legend names with the model in words, and the legend box.
+
+use plotters::coord::Shift;
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+
+use super::{axis_label, drawing};
+
+/// The smallest and largest finite values (a unit band around one value, (0, 1) without any).
+pub(super) fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    if !lo.is_finite() {
+        (0.0, 1.0)
+    } else if hi - lo < 1e-12 * (1.0 + lo.abs()) {
+        (lo - 0.5, hi + 0.5)
+    } else {
+        (lo, hi)
+    }
+}
+
+/// The axis title of several columns: each quantity once, without the model the legend names
+/// (`vortex: Y - Y0 (m)`, `quasi: Y - Y0 (m)` -> `Y - Y0 (m)`).
+pub(super) fn common_title(columns: &[&str]) -> String {
+    let mut titles: Vec<String> = Vec::new();
+    for column in columns {
+        let label = axis_label(column);
+        let bare = label
+            .split_once(": ")
+            .map_or(label.as_str(), |(_, rest)| rest)
+            .to_owned();
+        if !titles.contains(&bare) {
+            titles.push(bare);
+        }
+    }
+    titles.join(", ")
+}
+
+/// The legend's name of a column: the model in words where the column names one.
+pub(super) fn series_name(column: &str) -> String {
+    let label = axis_label(column);
+    let model = |m: &str| match m {
+        "vortex" => Some("vortex-driven"),
+        "quasi" => Some("quasi-steady"),
+        "linear" => Some("linearised"),
+        _ => None,
+    };
+    match label.split_once(": ") {
+        Some((m, rest)) => match model(m) {
+            Some(words) => format!("{words}: {rest}"),
+            None => label,
+        },
+        None => label,
+    }
+}
+
+/// The range widened by 3 % of its span on each side, so marks at the extremes stay inside the
+/// frame.
+pub(super) fn padded((lo, hi): (f64, f64)) -> (f64, f64) {
+    let pad = 0.03 * (hi - lo);
+    (lo - pad, hi + pad)
+}
+
+/// A tick label of `v` on an axis spanning `span`: rounded far below the tick spacing, trailing
+/// zeros dropped, and never "-0".
+pub(super) fn tick_label(v: f64, span: f64) -> String {
+    let decimals = (6.0 - span.abs().log10().floor()).clamp(0.0, 17.0) as usize;
+    let text = format!("{v:.decimals$}");
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        &text
+    };
+    match text {
+        "-0" => "0".to_owned(),
+        t => t.to_owned(),
+    }
+}
+
+/// A chart with linear x over `xr` and the y axis `y_axis` (a linear or a logarithmic range),
+/// its mesh, axis titles and tick labels drawn.
+pub(super) fn chart<'a, DB, Y>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    (xr, y_axis): ((f64, f64), Y),
+    y_tick: &dyn Fn(&f64) -> String,
+    (x_title, y_title): (String, String),
+) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, Y::CoordDescType>>, String>
+where
+    DB: DrawingBackend + 'a,
+    Y: AsRangedCoord<Value = f64>,
+    Y::CoordDescType: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(xr.0..xr.1, y_axis)
+        .map_err(drawing)?;
+    let x_tick = |v: &f64| tick_label(*v, xr.1 - xr.0);
+    chart
+        .configure_mesh()
+        .x_desc(x_title)
+        .y_desc(y_title)
+        .x_label_formatter(&x_tick)
+        .y_label_formatter(y_tick)
+        .label_style(("sans-serif", 14))
+        .draw()
+        .map_err(drawing)?;
+    Ok(chart)
+}
+
+/// A linear chart over `xr` x `yr`.
+pub(super) fn linear_chart<'a, DB: DrawingBackend + 'a>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    (xr, yr): ((f64, f64), (f64, f64)),
+    titles: (String, String),
+) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>, String> {
+    let y_tick = |v: &f64| tick_label(*v, yr.1 - yr.0);
+    chart(root, title, (xr, yr.0..yr.1), &y_tick, titles)
+}
+
+/// The legend of a chart: its series' labels on a white, framed box at the middle right (every
+/// plot uses this).
+pub(crate) fn legend<'a, DB, CT>(chart: &mut ChartContext<'a, DB, CT>) -> Result<(), String>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    CT: CoordTranslate,
+{
+    legend_at(chart, SeriesLabelPosition::MiddleRight)
+}
+
+pub(super) fn legend_at<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+) -> Result<(), String>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    CT: CoordTranslate,
+{
+    chart
+        .configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .draw()
+        .map_err(drawing)
+}
+
+/// How many decades below its largest value a logarithmic axis reaches.
+pub(super) const LOG_DECADES: f64 = 6.0;
+
+/// The lower end of a magnitude axis: a tenth of the smallest, over the columns, of the column's
+/// peak in its first or in its last twentieth, whichever is smaller (so a growing record shows
+/// its start and a decaying one its end), and no more than 12 decades below `hi`.
+pub(super) fn magnitude_floor(columns: &[Vec<f64>], hi: f64) -> f64 {
+    let peak = |part: &[f64]| {
+        part.iter()
+            .filter(|v| v.is_finite())
+            .fold(0.0f64, |m, v| m.max(*v))
+    };
+    let floor = columns
+        .iter()
+        .map(|c| {
+            let n = (c.len() / 20).max(1).min(c.len());
+            peak(&c[..n]).min(peak(&c[c.len() - n..]))
+        })
+        .filter(|p| *p > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    let deepest = hi * 1e-12;
+    if floor.is_finite() {
+        (0.1 * floor).max(deepest)
+    } else {
+        hi * 10f64.powf(-LOG_DECADES)
+    }
+}
+
+/// `X - X0 (m), phi - phi0 (rad)` -> `|X - X0| (m), |phi - phi0| (rad)`.
+pub(super) fn magnitude_title(title: &str) -> String {
+    title
+        .split(", ")
+        .map(|part| match part.rsplit_once(" (") {
+            Some((name, unit)) => format!("|{name}| ({unit}"),
+            None => format!("|{part}|"),
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn tick_labels_are_short_and_never_negative_zero() {
+        assert_eq!(super::tick_label(-1e-17, 1.2), "0");
+        assert_eq!(super::tick_label(0.005, 0.045), "0.005");
+        assert_eq!(super::tick_label(-0.015, 0.045), "-0.015");
+        assert_eq!(super::tick_label(10.0, 60.0), "10");
+        assert_eq!(super::tick_label(12_500.0, 2e4), "12500");
+        assert_eq!(super::tick_label(2.5e-7, 1e-6), "0.00000025");
+    }
+
+    #[test]
+    fn magnitudes_are_named_with_bars() {
+        assert_eq!(
+            super::magnitude_title("X - X0 (m), phi - phi0 (rad)"),
+            "|X - X0| (m), |phi - phi0| (rad)"
+        );
+        assert_eq!(super::magnitude_title("C_l"), "|C_l|");
+        // a growing record shows its start, a decaying one its end
+        let growing = vec![(0..100).map(|k| 1e-3 * 1.2f64.powi(k)).collect::<Vec<_>>()];
+        let hi = 1e-3 * 1.2f64.powi(99);
+        let floor = super::magnitude_floor(&growing, hi);
+        assert!((floor - 1e-4 * 1.2f64.powi(4)).abs() < 1e-12, "{floor}");
+        let decaying: Vec<Vec<f64>> = vec![growing[0].iter().rev().copied().collect()];
+        assert!((super::magnitude_floor(&decaying, hi) - floor).abs() < 1e-15);
+    }
+
+    #[test]
+    fn columns_of_one_quantity_share_an_axis_title_and_name_their_model_in_words() {
+        let ys = ["vortex_Y_minus_Y0_m", "quasi_Y_minus_Y0_m"];
+        assert_eq!(super::common_title(&ys), "Y - Y0 (m)");
+        assert_eq!(super::common_title(&["C_l", "C_d"]), "C_l, C_d");
+        let xy = [
+            "vortex_X_minus_X0_m",
+            "vortex_Y_minus_Y0_m",
+            "quasi_X_minus_X0_m",
+        ];
+        assert_eq!(super::common_title(&xy), "X - X0 (m), Y - Y0 (m)");
+        assert_eq!(super::series_name(ys[1]), "quasi-steady: Y - Y0 (m)");
+        assert_eq!(
+            super::series_name("linear_X_minus_X0_m"),
+            "linearised: X - X0 (m)"
+        );
+        assert_eq!(super::series_name("C_m"), "C_m");
+    }
+}
