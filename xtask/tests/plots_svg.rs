@@ -112,14 +112,22 @@ fn filled_rects(svg: &str, area: (f64, f64, f64, f64)) -> (usize, Vec<String>) {
     (cells, bar)
 }
 
-/// The colours of series, curves and markers (xtask's palette and the phi0 curve's orange).
-const SERIES_COLOURS: [[u8; 3]; 5] = [
-    [31, 119, 180],
-    [214, 39, 40],
-    [44, 160, 44],
-    [148, 103, 189],
-    [255, 140, 0],
-];
+/// The colours of series, curves and markers: xtask's palette, its lighter shades (a second
+/// quantity of one model) and the phi0 curve's orange.
+fn series_colours() -> Vec<[u8; 3]> {
+    let palette = [
+        [31, 119, 180],
+        [214, 39, 40],
+        [44, 160, 44],
+        [148, 103, 189],
+    ];
+    let lighter = |c: [u8; 3]| c.map(|v| ((u16::from(v) + 255) / 2) as u8);
+    palette
+        .into_iter()
+        .chain(palette.map(lighter))
+        .chain([[255, 140, 0]])
+        .collect()
+}
 
 /// The pixels of a series colour outside the frame of the PNG beside `svg` (two pixels of slack
 /// for the backends' rounding), and the PNG's size.
@@ -134,6 +142,7 @@ fn stray_pixels(svg: &Path, area: (f64, f64, f64, f64)) -> (usize, (u32, u32)) {
         other => panic!("{}: colour type {other:?}", svg.display()),
     };
     let (x0, x1, y0, y1) = area;
+    let colours = series_colours();
     let mut stray = 0;
     for (i, pixel) in buffer[..info.buffer_size()].chunks(channels).enumerate() {
         let (x, y) = (
@@ -141,7 +150,7 @@ fn stray_pixels(svg: &Path, area: (f64, f64, f64, f64)) -> (usize, (u32, u32)) {
             (i as u32 / info.width) as f64,
         );
         let outside = x < x0 - 2.0 || x > x1 + 2.0 || y < y0 - 2.0 || y > y1 + 2.0;
-        if outside && SERIES_COLOURS.iter().any(|c| pixel[..3] == c[..]) {
+        if outside && colours.iter().any(|c| pixel[..3] == c[..]) {
             stray += 1;
         }
     }

@@ -28,13 +28,14 @@
 //! quote the peak.
 //!
 //! **Amplitude spectrum.** For a record x_0..x_{n-1} sampled every dt, [`amplitude_spectrum`]
-//! gives, at f_k = k / (n dt) for k = 0..n/2,
+//! gives, at f_k = k / (n dt) for 0 <= k < n/2 (no Nyquist bin),
 //!
 //!   A_k = 2 |sum_j w_j (x_j - xbar) e^{-2 pi i j k / n}| / sum_j w_j,   w_j = 1/2 - 1/2 cos(2 pi j / n),
 //!
-//! so a sine of amplitude a whose frequency falls on a bin reads A_k = a there (the Hann window's
-//! coherent gain, sum w / n = 1/2, divided out); off a bin the peak is lower by at most the
-//! window's scalloping loss (1.42 dB, a factor 0.85).
+//! (A_0 without the factor 2: one-sided, and after the mean is removed only leakage), so a sine
+//! of amplitude a whose frequency falls on a bin reads A_k = a there (the Hann window's coherent
+//! gain, sum w / n = 1/2, divided out); off a bin the peak is lower by at most the window's
+//! scalloping loss (1.42 dB, a factor 0.85).
 
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
@@ -295,22 +296,28 @@ fn hann_power(segment: &[f64], fft: &dyn rustfft::Fft<f64>) -> Vec<f64> {
 /// the record's own unit.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AmplitudeSpectrum {
-    /// f_k = k / (n dt), Hz, k = 0..n/2.
+    /// f_k = k / (n dt), Hz, 0 <= k < n/2.
     pub frequency_hz: Vec<f64>,
     /// A_k, in the unit of the record.
     pub amplitude: Vec<f64>,
 }
 
 /// The Hann-windowed amplitude spectrum of `signal` sampled every `dt` s (module docs), up to and
-/// including `max_frequency_hz`. None for fewer than 16 samples, a step that is not positive and
-/// finite, or a record with a value that is not finite.
+/// including `max_frequency_hz` (infinite: every bin). None for fewer than 16 samples, a step that
+/// is not positive and finite, a band limit that is NaN or negative, or a record with a value
+/// that is not finite.
 pub fn amplitude_spectrum(
     signal: &[f64],
     dt: f64,
     max_frequency_hz: f64,
 ) -> Option<AmplitudeSpectrum> {
     let n = signal.len();
-    if n < 16 || !(dt.is_finite() && dt > 0.0) || signal.iter().any(|x| !x.is_finite()) {
+    let valid_band = max_frequency_hz >= 0.0;
+    if n < 16
+        || !(dt.is_finite() && dt > 0.0)
+        || !valid_band
+        || signal.iter().any(|x| !x.is_finite())
+    {
         return None;
     }
     let fft = rustfft::FftPlanner::new().plan_fft_forward(n);
@@ -320,7 +327,10 @@ pub fn amplitude_spectrum(
     let (frequency_hz, amplitude) = power
         .iter()
         .enumerate()
-        .map(|(k, p)| (k as f64 / (n as f64 * dt), scale * p.sqrt()))
+        .map(|(k, p)| {
+            let one_sided = if k == 0 { 0.5 * scale } else { scale };
+            (k as f64 / (n as f64 * dt), one_sided * p.sqrt())
+        })
         .take_while(|(f, _)| *f <= max_frequency_hz)
         .unzip();
     Some(AmplitudeSpectrum {

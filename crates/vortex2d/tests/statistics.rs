@@ -172,7 +172,7 @@ fn the_amplitude_spectrum_reads_the_amplitude_of_sines_on_its_bins() {
         assert!(s.amplitude[k] < 1e-12, "bin {k}: {}", s.amplitude[k]);
     }
     // the mean is removed; the band ends at the requested frequency
-    let cut = amplitude_spectrum(&x, dt, 60.0 * bin).unwrap();
+    let cut = amplitude_spectrum(&x, dt, 60.5 * bin).unwrap();
     assert_eq!(cut.frequency_hz.len(), 61);
     assert_eq!(cut.amplitude[..], s.amplitude[..61]);
 }
@@ -184,7 +184,18 @@ fn off_a_bin_the_peak_loses_at_most_the_scalloping_loss() {
     for offset in [0.1, 0.25, 0.5] {
         let x = two_sines(n, dt, (1.0, (200.0 + offset) * bin), (0.0, 0.0), 0.0);
         let s = amplitude_spectrum(&x, dt, f64::INFINITY).unwrap();
-        let peak = s.amplitude.iter().copied().fold(0.0, f64::max);
+        let (at, peak) = s
+            .amplitude
+            .iter()
+            .copied()
+            .enumerate()
+            .fold(
+                (0, 0.0),
+                |best, (k, a)| if a > best.1 { (k, a) } else { best },
+            );
+        // the peak is the bin nearest the sine's frequency
+        let nearest: &[usize] = if offset < 0.4 { &[200] } else { &[200, 201] };
+        assert!(nearest.contains(&at), "offset {offset}: bin {at}");
         // Hann: |W(1/2)| / W(0) = 8 / (3 pi) = 0.8488 at half a bin
         assert!(
             (0.848..=1.0 + 1e-9).contains(&peak),
@@ -200,6 +211,8 @@ fn no_spectrum_of_a_short_or_broken_record() {
     let mut y = vec![0.0; 64];
     assert!(amplitude_spectrum(&y, 0.0, 1.0).is_none());
     assert!(amplitude_spectrum(&y, f64::NAN, 1.0).is_none());
+    assert!(amplitude_spectrum(&y, 0.1, f64::NAN).is_none());
+    assert!(amplitude_spectrum(&y, 0.1, -1.0).is_none());
     y[3] = f64::NAN;
     assert!(amplitude_spectrum(&y, 0.1, 1.0).is_none());
 }

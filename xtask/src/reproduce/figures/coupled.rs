@@ -54,7 +54,8 @@ fn duration(inputs: &Inputs) -> f64 {
 }
 
 /// The band of the Fig. 24 amplitude spectra: the cable's modes (about 0.8 and 1.7 Hz), the
-/// rivulet's (about 3 Hz) and vortex shedding (St U / D, about 13 Hz at 10.5 m/s) all lie below.
+/// rivulet's (about 3 Hz) and vortex shedding (St U / D = 15 Hz for the model's St of 0.26 at
+/// 10.5 m/s, D = 0.18 m) all lie below.
 const SPECTRUM_BAND_HZ: f64 = 25.0;
 
 /// The three-model comparison of Figs 24 and 25, computed once per process (both figures read
@@ -129,8 +130,11 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         t.row(&[v.time, vx, vy, vphi, qx, qy, qphi, lx, ly, lphi]);
     }
     let mut files = vec![t.write(out)?];
-    if let Some(spectra) = c.amplitude_spectra(SPECTRUM_BAND_HZ) {
-        let mut t = Table::of(&schema::FIG24_SPECTRA);
+    // written always (without rows when the record is too short for a spectrum), so a stale
+    // file of an earlier run is never plotted
+    let mut t = Table::of(&schema::FIG24_SPECTRA);
+    let spectra = c.amplitude_spectra(SPECTRUM_BAND_HZ);
+    if let Some(spectra) = &spectra {
         let nan = vec![f64::NAN; spectra.frequency_hz.len()];
         let quasi = spectra.quasi.as_ref();
         let [qx, qy, qphi] = quasi.map_or([&nan, &nan, &nan], |[x, y, phi]| [x, y, phi]);
@@ -138,8 +142,8 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
         for (k, f) in spectra.frequency_hz.iter().enumerate() {
             t.row(&[*f, vx[k], vy[k], vphi[k], qx[k], qy[k], qphi[k]]);
         }
-        files.push(t.write(out)?);
     }
+    files.push(t.write(out)?);
     let vp = s.late_peaks(vortex);
     let hz = |f: Option<f64>| f.map_or("-".into(), |hz| format!("{hz:.3} Hz"));
     let [fx, fy, fphi] = c.vortex_frequencies();
@@ -164,6 +168,9 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, XtaskError> {
             hz(fphi)
         ),
     ];
+    if spectra.is_none() {
+        findings.push("no amplitude spectra: the second half of the run is too short".into());
+    }
     match &c.quasi {
         Ok(q) => {
             let qp = s.late_peaks(q);

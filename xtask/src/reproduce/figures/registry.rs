@@ -57,19 +57,35 @@ const fn lines(
 /// One mean of the convergence study against the time step, one series per body, converged
 /// shedding rules (with its 95 % intervals).
 const fn time_step_study(ys: &'static [&'static str], stem: &'static str) -> Spec {
+    convergence_study(
+        ys,
+        stem,
+        "body",
+        &[
+            ("parameter", "time_step_R_over_U"),
+            ("shedding_rules", "converged"),
+        ],
+    )
+}
+
+/// Means of the convergence file against the time step, one series per value of `group`, of the
+/// rows the filter keeps.
+const fn convergence_study(
+    ys: &'static [&'static str],
+    stem: &'static str,
+    group: &'static str,
+    rows_where: &'static [(&'static str, &'static str)],
+) -> Spec {
     Spec::Lines {
         csv: s::CONVERGENCE,
         x: "time_step_R_over_U",
         ys,
         stem,
         overlay: None,
-        group: Some("body"),
+        group: Some(group),
         plot_title: None,
         y_scale: YScale::Linear,
-        rows_where: &[
-            ("parameter", "time_step_R_over_U"),
-            ("shedding_rules", "converged"),
-        ],
+        rows_where,
     }
 }
 
@@ -418,20 +434,15 @@ pub const FIGURES: &[Figure] = &[
                 .titled("mean C_l against the time step, converged shedding rules"),
             time_step_study(&["C_m"], "conv_time_step_C_m")
                 .titled("mean C_m against the time step, converged shedding rules"),
-            Spec::Lines {
-                csv: s::CONVERGENCE,
-                x: "time_step_R_over_U",
-                ys: &["C_d"],
-                stem: "conv_rules_C_d",
-                overlay: None,
-                group: Some("shedding_rules"),
-                plot_title: None,
-                y_scale: YScale::Linear,
-                rows_where: &[
+            convergence_study(
+                &["C_d"],
+                "conv_rules_C_d",
+                "shedding_rules",
+                &[
                     ("parameter", "time_step_R_over_U"),
                     ("body", "plain cylinder"),
                 ],
-            }
+            )
             .titled("plain cylinder, mean C_d against the time step: the two shedding rules"),
         ],
     },

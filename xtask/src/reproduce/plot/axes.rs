@@ -217,7 +217,10 @@ mod tests {
             "|X - X0| (m), |phi - phi0| (rad)"
         );
         assert_eq!(super::magnitude_title("C_l"), "|C_l|");
-        // a growing record shows its start, a decaying one its end
+    }
+
+    #[test]
+    fn a_magnitude_axis_shows_the_start_of_a_growing_record_and_the_end_of_a_decaying_one() {
         let growing = vec![(0..100).map(|k| 1e-3 * 1.2f64.powi(k)).collect::<Vec<_>>()];
         let hi = 1e-3 * 1.2f64.powi(99);
         let floor = super::magnitude_floor(&growing, hi);

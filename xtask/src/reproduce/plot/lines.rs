@@ -49,15 +49,36 @@ pub(crate) fn solid_line(
         .collect()
 }
 
-/// The colour of a quantity that several figures plot (C_l, C_d, C_m in the order of Figs 3 and
-/// 23), so it is the same wherever it appears; other columns take their position's colour.
-fn colour_of(column: &str, position: usize) -> RGBColor {
+/// The colour of column `k` of `columns`, the same for a quantity or a model wherever it
+/// appears: C_l, C_d, C_m in the order of Figs 3 and 23; a coupled model (`vortex_`, `quasi_`,
+/// `linear_`) in that order, a second quantity of the same model in a lighter shade of its
+/// colour; any other column by its position.
+fn colour_of(columns: &[&str], k: usize) -> RGBColor {
+    const MODELS: [&str; 3] = ["vortex_", "quasi_", "linear_"];
+    let column = columns[k];
     match column {
-        "C_l" => COLOURS[0],
-        "C_d" => COLOURS[1],
-        "C_m" => COLOURS[2],
-        _ => COLOURS[position % COLOURS.len()],
+        "C_l" => return COLOURS[0],
+        "C_d" => return COLOURS[1],
+        "C_m" => return COLOURS[2],
+        _ => {}
     }
+    match MODELS.iter().position(|m| column.starts_with(m)) {
+        Some(model) => {
+            let earlier = columns[..k].iter().any(|c| c.starts_with(MODELS[model]));
+            if earlier {
+                lighter(COLOURS[model])
+            } else {
+                COLOURS[model]
+            }
+        }
+        None => COLOURS[k % COLOURS.len()],
+    }
+}
+
+/// Half way from `c` to white.
+pub(crate) fn lighter(c: RGBColor) -> RGBColor {
+    let half = |v: u8| ((u16::from(v) + 255) / 2) as u8;
+    RGBColor(half(c.0), half(c.1), half(c.2))
 }
 
 /// The row indices of each value of the group column, in order of first appearance (one group of
@@ -116,7 +137,7 @@ fn runs(x: &[f64], y: &[f64], increasing: bool) -> Vec<Vec<(f64, f64)>> {
     runs
 }
 
-/// The columns `ys` of `data` (x first, then the ys, then the group column) against x.
+/// The columns `ys` of `data` (x first, then the ys) against x.
 pub(super) struct LinePlot<'a> {
     pub x: &'a str,
     pub ys: &'a [&'static str],
@@ -217,7 +238,9 @@ where
     if plot.y_scale == YScale::Log {
         // LOG_DECADES below the largest positive value, with a margin of a fifth of a decade;
         // smaller values are not drawn (a line ends there)
-        let hi = ys_drawn.filter(|v| *v > 0.0).fold(f64::NAN, f64::max);
+        let hi = ys_drawn
+            .filter(|v| v.is_finite() && *v > 0.0)
+            .fold(f64::NAN, f64::max);
         let hi = if hi.is_finite() { hi } else { 1.0 };
         let lo = if magnitudes {
             magnitude_floor(&data[1..=ys.len()], hi)
@@ -227,7 +250,7 @@ where
         let y_axis = (lo / 10f64.powf(0.2)..hi * 10f64.powf(0.2)).log_scale();
         let y_tick = |v: &f64| format!("{v:.0e}");
         let mut chart = chart(root, title, (xr, y_axis), &y_tick, titles)?;
-        draw_series(&mut chart, plot, |y| y >= lo, magnitudes)
+        draw_series(&mut chart, plot, |y| y >= lo && y <= hi, magnitudes)
     } else {
         let yr = padded(range(ys_drawn));
         let mut chart = linear_chart(root, title, (xr, yr), titles)?;
@@ -257,7 +280,7 @@ where
         ..
     } = *plot;
     for (k, name) in ys.iter().enumerate() {
-        let colour = colour_of(name, k);
+        let colour = colour_of(ys, k);
         // one line per group value (all one group without a group column), and within it one
         // per run of increasing x: separate series and gaps are never joined
         let groups = group_members(group.map(|g| g.1), data[0].len());
@@ -367,7 +390,7 @@ where
     let titles = (common_title(&xs), common_title(&ys));
     let mut chart = linear_chart(root, title, (xr, yr), titles)?;
     for (k, (_, y)) in pairs.iter().enumerate() {
-        let colour = COLOURS[k % COLOURS.len()];
+        let colour = colour_of(&ys, k);
         let style = colour.stroke_width(1);
         let name = series_name(y);
         let model = name.split_once(": ").map_or(name.as_str(), |(m, _)| m);
@@ -419,6 +442,29 @@ mod tests {
             super::group_label("body", "plain cylinder"),
             "body = plain cylinder"
         );
+    }
+
+    #[test]
+    fn a_model_keeps_its_colour_and_a_quantity_its_colour_in_every_plot() {
+        use super::{COLOURS, colour_of, lighter};
+        let nonlinear = [
+            "vortex_X_minus_X0_m",
+            "vortex_Y_minus_Y0_m",
+            "quasi_X_minus_X0_m",
+            "quasi_Y_minus_Y0_m",
+        ];
+        let got: Vec<_> = (0..4).map(|k| colour_of(&nonlinear, k)).collect();
+        let (blue, red) = (COLOURS[0], COLOURS[1]);
+        assert_eq!(got, vec![blue, lighter(blue), red, lighter(red)]);
+        let all = [
+            "vortex_Y_minus_Y0_m",
+            "quasi_Y_minus_Y0_m",
+            "linear_Y_minus_Y0_m",
+        ];
+        assert_eq!(colour_of(&all, 2), COLOURS[2]);
+        assert_eq!(colour_of(&["linear_X_minus_X0_m"], 0), COLOURS[2]);
+        assert_eq!(colour_of(&["C_l", "C_d"], 1), colour_of(&["C_d"], 0));
+        assert_eq!(colour_of(&["M1_Nm_per_m", "M2_Nm_per_m"], 1), COLOURS[1]);
     }
 
     #[test]

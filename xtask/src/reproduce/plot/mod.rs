@@ -42,8 +42,8 @@ pub enum Spec {
         /// Points drawn over the lines (x column, then one column per line), when that file
         /// exists.
         overlay: Option<(CsvSchema, &'static [&'static str])>,
-        /// A numeric column whose values name separate series (Fig. 23's phi*): each value gets
-        /// its own line style and legend entry.
+        /// A column whose values (numbers such as Fig. 23's phi*, or text such as a body's name)
+        /// name separate series: each value gets its own line style and legend entry.
         group: Option<&'static str>,
         /// The plot's own title, in place of the figure's (a figure with several plots).
         plot_title: Option<&'static str>,
