@@ -130,6 +130,8 @@ pub struct RunDiagnostics {
     pub slip: [MeanEstimate; 2],
     /// |circulation| shed per unit time / U^2, per side.
     pub shed_rate: [f64; 2],
+    /// |circulation| cancelled by the shear-layer model per unit time / U^2, per side.
+    pub cancelled_rate: [f64; 2],
     /// |circulation| absorbed by the body per unit time / U^2.
     pub absorbed_rate: f64,
     /// |circulation| leaving through the far field per unit time / U^2.
@@ -180,6 +182,7 @@ pub struct FixedBodyRun {
 #[derive(Default)]
 struct Tally {
     shed: [f64; 2],
+    cancelled: [f64; 2],
     absorbed: f64,
     far_field: f64,
     lost: f64,
@@ -264,6 +267,8 @@ pub fn fixed_body_sampled(
                 let b = &o.budget;
                 tally.shed[0] += b.shed[0].abs();
                 tally.shed[1] += b.shed[1].abs();
+                tally.cancelled[0] += b.cancelled[0].abs();
+                tally.cancelled[1] += b.cancelled[1].abs();
                 tally.absorbed += b.absorbed_absolute;
                 tally.far_field += b.far_field_absolute;
                 tally.lost += b.lost_at_cuts.abs();
@@ -284,6 +289,7 @@ pub fn fixed_body_sampled(
         zeta: [0, 1].map(|s| average(&records, from, |r| r.zeta[s])),
         slip: [0, 1].map(|s| average(&records, from, |r| r.slip[s])),
         shed_rate: tally.shed.map(rate),
+        cancelled_rate: tally.cancelled.map(rate),
         absorbed_rate: rate(tally.absorbed),
         far_field_rate: rate(tally.far_field),
         lost_at_cuts_rate: rate(tally.lost),

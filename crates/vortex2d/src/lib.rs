@@ -11,8 +11,10 @@
 //! * [`kernel`]: the velocity sums (singular on the surface, desingularised for convection):
 //!   a SIMD direct sum with runtime CPU detection and a fast multipole method;
 //! * [`separation`]: stagnation point, Thwaites, the upper-point heuristic;
+//! * [`boundary_layer`]: Thwaites' momentum thickness and wall shear upstream of separation;
 //! * [`loads`]: the impulse force, the contour integrals M_1, M_2, the Munk moment;
-//! * [`pressure`]: the time-averaged surface pressure C_p(phi) with intervals, and its force;
+//! * [`pressure`]: the time-averaged surface pressure C_p(phi) and wall shear with intervals, and
+//!   the force of the pressure;
 //! * [`VortexSimulation::step`]: one step, separate from the [`driver`] that runs and averages.
 //!
 //! Everything is SI: R in m, velocities in m/s, time in s, loads per unit length.
@@ -45,6 +47,7 @@ macro_rules! setters {
     };
 }
 
+pub mod boundary_layer;
 pub mod driver;
 pub mod error;
 pub mod kernel;
@@ -62,7 +65,7 @@ pub use driver::Averaging;
 pub use error::{Result, VortexError};
 pub use map::{RivuletAngle, RivuletMap};
 pub use output::{CirculationBudget, StepBudget, StepLoads, StepOutput};
-pub use params::{Flow, NewbornStep, VortexParams};
+pub use params::{Flow, NewbornStep, ShearLayer, VortexParams};
 pub use separation::{Separation, UpperSeparation};
 pub use simulation::{Side, Vortex, VortexKind, VortexSimulation};
 pub use statistics::{AmplitudeSpectrum, MeanEstimate, StrouhalEstimate};

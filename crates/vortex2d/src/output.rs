@@ -9,7 +9,9 @@
 //!
 //!   shed = in wake + absorbed + far field + lost at cuts,
 //!
-//! which [`CirculationBudget::residual`] checks to rounding.
+//! which [`CirculationBudget::residual`] checks to rounding. What the boundary layers discharged
+//! is what was shed and what the shear-layer model cancelled before shedding
+//! ([`crate::params::ShearLayer`]): discharged = shed + cancelled.
 
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
@@ -39,6 +41,8 @@ pub struct StepLoads {
 pub struct StepBudget {
     /// Shed at the upper and lower separation points.
     pub shed: [f64; 2],
+    /// Discharged by the boundary layer but cancelled by the shear-layer model, per side.
+    pub cancelled: [f64; 2],
     /// Absorbed by the body (vortices inside |z| < R, removed with their images).
     pub absorbed: f64,
     /// The same, sum of |Gamma|.
@@ -103,6 +107,8 @@ pub struct StepOutput {
 pub struct CirculationBudget {
     /// Shed at both separation points.
     pub shed: f64,
+    /// Cancelled before shedding by the shear-layer model (not in `shed`).
+    pub cancelled: f64,
     /// In the free vortices now.
     pub in_wake: f64,
     /// Absorbed by the body.

@@ -42,6 +42,37 @@ pub enum NewbornStep {
     Half,
 }
 
+/// What becomes of the vorticity the boundary layer discharges at a separation point, the flux
+/// 1/2 u_s |u_s| of eq. (44).
+///
+/// In sub-critical wakes only part of the vorticity the separating layers carry is found in the
+/// shed vortices; the rest is cancelled by the opposite-sign vorticity of the rear surface, which
+/// the reversed flow under the near wake generates and the forming shear layer entrains, and by
+/// diffusion. The model represents neither, so [`ShearLayer::Survival`] takes that loss as a
+/// constant fraction of the flux, the form discrete-vortex methods have used for it (a
+/// circulation-reduction factor on the flux); the cancelled circulation is reported in the
+/// circulation budget. docs/vortex2d.md ("The shear-layer model") gives the study of the fraction.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum ShearLayer {
+    /// All of the flux is shed (the paper's model).
+    Lossless,
+    /// The fraction `survival` (0 < survival <= 1) of the flux is shed; the rest is cancelled.
+    Survival {
+        /// The surviving fraction of the flux.
+        survival: f64,
+    },
+}
+
+impl ShearLayer {
+    /// The fraction of the flux shed.
+    pub fn survival(&self) -> f64 {
+        match *self {
+            Self::Lossless => 1.0,
+            Self::Survival { survival } => survival,
+        }
+    }
+}
+
 /// Parameters of [`crate::VortexSimulation`]. Lengths are in units of the radius R, times in
 /// units of R/|U| (U the reference speed given to [`crate::VortexSimulation::new`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -70,6 +101,8 @@ pub struct VortexParams {
     pub sheet_formation_time: f64,
     /// How far a nascent vortex moves in its birth step (module docs).
     pub newborn_step: NewbornStep,
+    /// How much of the boundary layer's vorticity flux is shed ([`ShearLayer`]).
+    pub shear_layer: ShearLayer,
     /// An attached sheet fed for this long (R/U; its vortex count times Delta T) is cut
     /// regardless of the crossing criterion (30 R/U: 150 vortices at Delta T = 0.2 R/U).
     pub max_sheet_duration: f64,
@@ -103,6 +136,7 @@ impl Default for VortexParams {
             far_field: 60.0,
             sheet_formation_time: 0.2,
             newborn_step: NewbornStep::Half,
+            shear_layer: ShearLayer::Lossless,
             max_sheet_duration: 30.0,
             min_sheet_duration: 1.0,
             startup_angle: 5f64.to_radians(),
@@ -219,6 +253,15 @@ impl VortexParams {
                 requirement: "finite",
             });
         }
+        if let ShearLayer::Survival { survival } = self.shear_layer
+            && !(survival.is_finite() && survival > 0.0 && survival <= 1.0)
+        {
+            return Err(VortexError::InvalidParameter {
+                name: "shear_layer survival",
+                value: survival,
+                requirement: "finite, > 0 and <= 1",
+            });
+        }
         if let Summation::Fmm(fmm) = self.summation {
             fmm.validate()?;
         }
@@ -253,6 +296,7 @@ setters!(VortexParams {
     far_field: f64 => with_far_field,
     sheet_formation_time: f64 => with_sheet_formation_time,
     newborn_step: NewbornStep => with_newborn_step,
+    shear_layer: ShearLayer => with_shear_layer,
     max_sheet_duration: f64 => with_max_sheet_duration,
     min_sheet_duration: f64 => with_min_sheet_duration,
     startup_angle: f64 => with_startup_angle,

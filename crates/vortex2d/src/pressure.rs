@@ -1,5 +1,5 @@
-//! The time-averaged surface pressure of a fixed body, C_p(phi), with its 95 % intervals, and
-//! the force it integrates to.
+//! The time-averaged surface pressure of a fixed body, C_p(phi), and its laminar wall shear,
+//! with their 95 % intervals, and the force the pressure integrates to.
 //!
 //! On the body the flow is potential (the vortices are off the wall), so the unsteady Bernoulli
 //! equation holds at each surface point,
@@ -36,6 +36,18 @@
 //!
 //! by the trapezoidal rule on the sample points (spectrally accurate for a smooth C_p). For the
 //! circle without vortices, C_p = 1 - 4 sin^2(phi) and C_F = 0 (d'Alembert).
+//!
+//! **Wall shear.** At each sampled step, Thwaites' profile ([`crate::boundary_layer`]) is marched
+//! from the front stagnation point along both sides on the boundary layer's outer flow (the flow
+//! the model's separation search uses: without the forming sheet), up to that step's separation
+//! points; the wall shear is zero beyond them (the separated region's reversed, much weaker shear
+//! is not modelled). It is reported as c_f sqrt(Re_D) (independent of the Reynolds number, see
+//! [`crate::boundary_layer::wall_shear`] for pascals), signed towards increasing phi: positive on
+//! the upper side, where the flow runs from the front over the top, negative on the lower. Like
+//! the model's separation search, the layer is marched in the circle plane (exact for the plain
+//! cylinder; on a rivulet body it neglects the map's stretching |f'|).
+
+use std::f64::consts::TAU;
 
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
@@ -62,6 +74,12 @@ pub struct SurfacePressure {
     pub drag_difference: MeanEstimate,
     /// Mean drag coefficient of the forces on the vortices ([`PressureSampler::vortex_force`]).
     pub vortex_drag: MeanEstimate,
+    /// Mean wall shear c_f sqrt(Re_D) at each angle, towards increasing phi (module docs), with
+    /// its 95 % interval.
+    pub wall_shear: Vec<MeanEstimate>,
+    /// Sampled steps at which the wall shear could not be computed (no separation point found
+    /// on the outer flow): left out of its means.
+    pub wall_shear_failures: usize,
 }
 
 /// Samples the surface pressure of a running simulation.
@@ -79,6 +97,9 @@ pub struct PressureSampler {
     lift: Vec<f64>,
     /// Drag coefficient of the forces on the vortices, i rho Gamma_j (dz_j/dt - w_j), per step.
     vortex_drag: Vec<f64>,
+    /// c_f sqrt(Re_D) per step, per angle.
+    shear: Vec<Vec<f64>>,
+    shear_failures: usize,
     scratch: Vec<f64>,
 }
 
@@ -103,7 +124,7 @@ impl PressureSampler {
             });
         }
         let angles: Vec<f64> = (0..points)
-            .map(|k| std::f64::consts::TAU * k as f64 / points as f64)
+            .map(|k| TAU * k as f64 / points as f64)
             .collect();
         let circle_angles: Vec<f64> = angles.iter().map(|p| std::f64::consts::PI - p).collect();
         let weights = circle_angles
@@ -123,6 +144,8 @@ impl PressureSampler {
             drag: Vec::new(),
             lift: Vec::new(),
             vortex_drag: Vec::new(),
+            shear: Vec::new(),
+            shear_failures: 0,
             scratch: Vec::new(),
         })
     }
@@ -151,7 +174,7 @@ impl PressureSampler {
             .collect();
         // C_F = -(1/D) closed-integral C_p f'(z) z dtheta: the trapezoidal rule over a whole
         // period, 2 pi / N times the sum, whatever the order of the points
-        let step = std::f64::consts::TAU / cp.len() as f64;
+        let step = TAU / cp.len() as f64;
         let force: Complex64 = cp
             .iter()
             .zip(&self.weights)
@@ -171,7 +194,7 @@ impl PressureSampler {
             .map(|(v, dz)| {
                 let image = r2 / v.position.conj();
                 let d_image = -r2 * dz.conj() / (v.position.conj() * v.position.conj());
-                let strength = v.circulation / std::f64::consts::TAU;
+                let strength = v.circulation / TAU;
                 (v.position, *dz, image, d_image, strength)
             })
             .collect();
@@ -183,7 +206,7 @@ impl PressureSampler {
             .filter(|v| matches!(v.kind, VortexKind::Sheet { .. }) && Some(v.born) == last)
             .map(|v| {
                 let image = r2 / v.position.conj();
-                (v.position, image, v.circulation / std::f64::consts::TAU)
+                (v.position, image, v.circulation / TAU)
             })
             .collect();
         let dt = simulation.time_step();
@@ -216,6 +239,48 @@ impl PressureSampler {
         self.lift.push(force.im);
         self.vortex_drag
             .push(self.vortex_force_with(simulation, &velocities).re);
+        match self.wall_shear_now(simulation) {
+            Ok(shear) => self.shear.push(shear),
+            Err(_) => self.shear_failures += 1,
+        }
+    }
+
+    /// c_f sqrt(Re_D) at every sample angle now, towards increasing phi (module docs).
+    ///
+    /// # Errors
+    /// The separation errors of the outer flow.
+    pub fn wall_shear_now(&self, simulation: &VortexSimulation) -> Result<Vec<f64>> {
+        use crate::boundary_layer::{shear_at, thwaites_profile};
+        use crate::separation::wrap;
+        let wind = Complex64::new(self.speed, 0.0);
+        let (set, separation) = simulation.boundary_layer_flow(wind)?;
+        let flow = crate::surface::SurfaceFlow {
+            radius: simulation.map().radius(),
+            incident: wind,
+            vortices: &set,
+        };
+        let points = simulation.params().surface_points;
+        let stagnation = separation.stagnation;
+        let side = |direction: f64, separation_angle: f64| {
+            let until = wrap(direction * (separation_angle - stagnation)).rem_euclid(TAU);
+            thwaites_profile(&flow, stagnation, direction, points, until, self.speed)
+        };
+        // the lower side runs towards increasing polar angle (decreasing phi), the upper side
+        // towards decreasing polar angle (increasing phi)
+        let lower = side(1.0, separation.lower);
+        let upper = side(-1.0, separation.upper);
+        Ok(self
+            .circle_angles
+            .iter()
+            .map(|&theta| {
+                let offset = wrap(theta - stagnation);
+                if offset >= 0.0 {
+                    -shear_at(&lower, offset)
+                } else {
+                    shear_at(&upper, -offset)
+                }
+            })
+            .collect())
     }
 
     /// The force coefficient of the fluid on the vortices, sum_j i Gamma_j (dz_j/dt - w_j) on
@@ -269,7 +334,15 @@ impl PressureSampler {
             .map(|r| r.c_d)
             .collect();
         let difference: Vec<f64> = self.drag.iter().zip(&impulse).map(|(p, i)| p - i).collect();
+        let wall_shear = (0..n)
+            .map(|k| {
+                let values: Vec<f64> = self.shear.iter().map(|row| row[k]).collect();
+                mean_estimate(&values)
+            })
+            .collect();
         SurfacePressure {
+            wall_shear,
+            wall_shear_failures: self.shear_failures,
             angles: self.angles,
             pressure,
             pressure_drag: mean_estimate(&self.drag),
@@ -280,8 +353,8 @@ impl PressureSampler {
     }
 }
 
-/// A fixed-body run ([`crate::driver::fixed_body`]) that also averages the surface pressure at
-/// `points` angles.
+/// A fixed-body run ([`crate::driver::fixed_body`]) that also averages the surface pressure and
+/// the wall shear at `points` angles.
 ///
 /// # Errors
 /// As [`crate::driver::fixed_body`], and [`PressureSampler::new`]'s.

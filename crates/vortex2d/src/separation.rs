@@ -1,8 +1,8 @@
 //! Boundary-layer separation on the circle: the front stagnation point, Thwaites' method on each
 //! side, and the rivulet heuristic of eqs. (46)-(47) for the upper point.
 //!
-//! **Thwaites' method.** Marching from the front stagnation point along a side with edge velocity
-//! u_e(s) = |u_theta| and arc length s,
+//! **Thwaites' method** ([`crate::boundary_layer`]). Marching from the front stagnation point along
+//! a side with edge velocity u_e(s) = |u_theta| and arc length s,
 //!
 //!   theta_m^2 = 0.45 nu u_e^-6 integral_0^s u_e^5 ds,   lambda = theta_m^2 (du_e/ds) / nu,
 //!
@@ -31,6 +31,7 @@ use std::f64::consts::{FRAC_PI_4, PI, TAU};
 
 use serde::{Deserialize, Serialize};
 
+use crate::boundary_layer::{STAGNATION_LAMBDA, ThwaitesMarch};
 use crate::error::{Result, VortexError};
 use crate::surface::SurfaceFlow;
 
@@ -145,9 +146,10 @@ pub fn thwaites_march(
         let (u, du) = flow.tangential(stagnation + direction * psi);
         (direction * u, du)
     };
-    let mut integral = 0.0;
-    let (mut u_prev, _) = edge(0.0);
-    let mut lambda_prev = 0.075;
+    let (u0, du0) = edge(0.0);
+    let mut march = ThwaitesMarch::new(h, u0, du0);
+    let mut u_prev = u0;
+    let mut lambda_prev = STAGNATION_LAMBDA;
     for k in 1..=points / 2 {
         let psi = h * k as f64;
         let (u, du) = edge(psi);
@@ -155,8 +157,7 @@ pub fn thwaites_march(
             // the edge velocity falls back to zero: the layer separates at that stagnation point
             return Some(psi - h * u / (u - u_prev));
         }
-        integral += 0.5 * h * (u_prev.powi(5) + u.powi(5));
-        let lambda = 0.45 * integral * du / u.powi(6);
+        let lambda = march.advance(u, du);
         if lambda < lambda_separation {
             let t = (lambda_prev - lambda_separation) / (lambda_prev - lambda);
             return Some(psi - h + t * h);

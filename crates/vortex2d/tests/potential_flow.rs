@@ -105,11 +105,15 @@ fn surface_velocity_of_the_plain_cylinder() {
     }
 }
 
+/// I(psi) = integral_0^psi sin^5 = 8/15 - cos + (2/3) cos^3 - (1/5) cos^5.
+fn sine_fifth_integral(psi: f64) -> f64 {
+    let c = psi.cos();
+    -c + 2.0 / 3.0 * c.powi(3) - c.powi(5) / 5.0 + 8.0 / 15.0
+}
+
 /// lambda(psi) for u_e = 2 U sin(psi), in closed form: 0.45 cos(psi) I(psi) / sin^6(psi).
 fn exact_lambda(psi: f64) -> f64 {
-    let c = psi.cos();
-    let integral = -c + 2.0 / 3.0 * c.powi(3) - c.powi(5) / 5.0 + 8.0 / 15.0;
-    0.45 * c * integral / psi.sin().powi(6)
+    0.45 * psi.cos() * sine_fifth_integral(psi) / psi.sin().powi(6)
 }
 
 #[test]
@@ -182,4 +186,76 @@ fn rivulet_angle_conventions_agree_with_the_map() {
         let turned = RivuletAngle(phi).relative_to(Complex64::from_polar(10.0, beta));
         assert!((turned - vortex2d::separation::wrap(phi + beta)).abs() < 1e-12);
     }
+}
+
+/// theta~^2 = theta_m^2 U / (nu R) for u_e = 2 U sin(psi), in closed form: 0.225 I(psi) / sin^6.
+fn exact_scaled_thickness_squared(psi: f64) -> f64 {
+    0.225 * sine_fifth_integral(psi) / psi.sin().powi(6)
+}
+
+/// c_f sqrt(Re_D) of Thwaites' method for u_e = 2 U sin(psi), from the closed forms.
+fn exact_shear_parameter(psi: f64) -> f64 {
+    let correlation = (exact_lambda(psi) + 0.09).max(0.0).powf(0.62);
+    2.0 * std::f64::consts::SQRT_2 * 2.0 * psi.sin() * correlation
+        / exact_scaled_thickness_squared(psi).sqrt()
+}
+
+#[test]
+fn thwaites_wall_shear_matches_its_closed_form_and_the_hiemenz_solution() {
+    use vortex2d::boundary_layer::{
+        STAGNATION_LAMBDA, shear_at, shear_correlation, thwaites_profile, wall_shear,
+    };
+    let none = VortexSet::default();
+    let speed = 10.0;
+    let flow = SurfaceFlow {
+        radius: R,
+        incident: Complex64::new(speed, 0.0),
+        vortices: &none,
+    };
+    let worst = |n: usize| {
+        let profile = thwaites_profile(&flow, PI, 1.0, n, PI, speed);
+        // the profile ends at separation (103.1 degrees), within one step
+        let end = profile.last().unwrap().psi.to_degrees();
+        assert!(
+            end <= 103.1 && end > 103.1 - 360.0 / n as f64 - 0.05,
+            "{end}"
+        );
+        (10..=100)
+            .step_by(5)
+            .map(|degrees| {
+                let psi = f64::from(degrees).to_radians();
+                let exact = exact_shear_parameter(psi);
+                (shear_at(&profile, psi) - exact).abs() / exact
+            })
+            .fold(0.0, f64::max)
+    };
+    // the angles are grid points at 720 and 1440 points (every 0.5 and 0.25 degrees): the error
+    // is the end-corrected trapezoidal rule's, fourth order
+    let (coarse, fine) = (worst(720), worst(1440));
+    assert!(coarse < 1e-4, "{coarse}");
+    assert!(fine < 0.15 * coarse, "{coarse} -> {fine}");
+    // at the stagnation point, against the exact (Hiemenz) solution: for u_e = a x,
+    // tau_w = 1.232588 mu a x sqrt(a / nu), so with a = 2 U / R, c_f sqrt(Re_D) = 9.8607 psi,
+    // where Thwaites (lambda = 0.075, theta~^2 = 0.075 U / a) gives
+    // 2 sqrt(2) 2 l(0.075) / sqrt(0.0375) psi = 9.5587 psi: 3.1 % low, the method's known
+    // accuracy there
+    let thwaites = 2.0 * std::f64::consts::SQRT_2 * 2.0 * shear_correlation(STAGNATION_LAMBDA)
+        / 0.0375f64.sqrt();
+    let hiemenz = 8.0 * 1.232_588;
+    assert!(
+        (thwaites / hiemenz - 0.96937).abs() < 1e-4,
+        "{}",
+        thwaites / hiemenz
+    );
+    let profile = thwaites_profile(&flow, PI, 1.0, 2880, PI, speed);
+    let psi = 3f64.to_radians();
+    let slope = shear_at(&profile, psi) / psi.sin();
+    assert!(
+        (slope / thwaites - 1.0).abs() < 2e-3,
+        "{slope} vs {thwaites}"
+    );
+    // pascals: c_f sqrt(Re_D) q / sqrt(Re_D)
+    let tau = wall_shear(2.0, 1.2, 1.5e-5, 10.0, 0.2);
+    let expected = 2.0 * 0.5 * 1.2 * 100.0 / (10.0f64 * 0.2 / 1.5e-5).sqrt();
+    assert!((tau - expected).abs() < 1e-12 * expected);
 }

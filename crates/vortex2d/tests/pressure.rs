@@ -31,6 +31,23 @@ fn without_vortices_the_pressure_is_the_potential_flows_and_exerts_no_force() {
         );
     }
     assert!(force.norm() < 1e-12, "{force}");
+    // the wall shear: towards the rear on both sides (positive phi on the upper side), mirror
+    // images of each other, zero past Thwaites' separation at 103.1 degrees
+    let shear = sampler.wall_shear_now(&simulation).unwrap();
+    assert!(shear[0].abs() < 1e-12, "{}", shear[0]);
+    for k in 1..36 {
+        let degrees = 5 * k;
+        let (upper, lower) = (shear[k], shear[72 - k]);
+        assert!(
+            (upper + lower).abs() <= 1e-9 * upper.abs(),
+            "{degrees}: {upper} {lower}"
+        );
+        if degrees <= 100 {
+            assert!(upper > 0.0, "{degrees}: {upper}");
+        } else {
+            assert!(upper.abs() < 1e-300, "{degrees}: {upper}");
+        }
+    }
     // the body with a rivulet: still no force without vortices (d'Alembert), and the
     // stagnation pressure upwind
     let body = RivuletMap::new(RADIUS, 0.2, 0.7).unwrap();
@@ -78,6 +95,26 @@ fn the_mean_pressure_of_a_shedding_cylinder_is_symmetric_and_lifts_nothing() {
     }
     let lift = &pressure.pressure_lift;
     assert!(lift.mean.abs() <= Z_999 * lift.std_error, "{lift:?}");
+    // the mean wall shear: every sampled step had its separation points, the two sides are
+    // mirror images (opposite signs), and the layer runs rearwards from the front
+    assert_eq!(pressure.wall_shear_failures, 0);
+    for k in 1..n / 2 {
+        let (a, b) = (&pressure.wall_shear[k], &pressure.wall_shear[n - k]);
+        let bound = Z_999 * (a.std_error.powi(2) + b.std_error.powi(2)).sqrt();
+        assert!(
+            (a.mean + b.mean).abs() <= bound.max(1e-12),
+            "wall shear, phi index {k}: {a:?} {b:?}"
+        );
+        if 10 * k <= 60 {
+            assert!(a.mean > 0.0, "wall shear, phi index {k}: {a:?}");
+        }
+    }
+    let row: Vec<String> = pressure
+        .wall_shear
+        .iter()
+        .map(|m| format!("{:.2}", m.mean))
+        .collect();
+    eprintln!("mean c_f sqrt(Re_D) every 10 degrees: {}", row.join(" "));
     // the unsteady term makes the base pressure: without it C_p(180 deg) reads about +0.93
     let base = &pressure.pressure[n / 2];
     assert!(base.mean < -0.5, "{base:?}");

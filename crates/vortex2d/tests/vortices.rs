@@ -174,6 +174,60 @@ fn kelvin_and_the_circulation_budget_hold_through_shedding_removal_and_coalescen
     );
 }
 
+/// The shear-layer model sheds the surviving fraction of the flux 1/2 u |u| Delta T and books
+/// the rest as cancelled: per step and side, shed = s (shed + cancelled); the budget still closes;
+/// a surviving fraction of 1 is the lossless model bit for bit; bad fractions are refused.
+#[test]
+fn the_shear_layer_model_sheds_its_surviving_fraction_and_books_the_rest() {
+    use vortex2d::ShearLayer;
+    let map = RivuletMap::new(R, 0.0, 0.0).unwrap();
+    let wind = Complex64::new(10.5, 0.0);
+    let run = |layer: ShearLayer| {
+        let params = VortexParams::paper_step()
+            .with_plain_cylinder()
+            .with_shear_layer(layer);
+        let mut sim = VortexSimulation::new(params, map, Flow::new(RHO, 10.5)).unwrap();
+        let mut steps = Vec::new();
+        driver::run_fixed(&mut sim, wind, RHO, 400, |o| steps.push(*o)).unwrap();
+        (steps, sim.circulation_budget())
+    };
+    let survival = 0.6;
+    let (steps, budget) = run(ShearLayer::Survival { survival });
+    for o in &steps {
+        for side in 0..2 {
+            let (shed, cancelled) = (o.shed[side], o.budget.cancelled[side]);
+            let discharged = 0.5 * o.slip[side] * o.slip[side].abs() * 0.2 * R / 10.5;
+            assert!((shed + cancelled - discharged).abs() <= 1e-12 * discharged.abs());
+            assert!((shed - survival * discharged).abs() <= 1e-12 * discharged.abs());
+        }
+    }
+    let booked: f64 = steps
+        .iter()
+        .map(|o| o.budget.cancelled.iter().sum::<f64>())
+        .sum();
+    assert!((budget.cancelled - booked).abs() <= 1e-12 * booked.abs().max(1e-3));
+    assert!(
+        budget.residual().abs() < 1e-9 * budget.shed.abs().max(1.0),
+        "{budget:?}"
+    );
+    // survival 1 is the lossless model, step for step
+    let (lossless, _) = run(ShearLayer::Lossless);
+    let (unit, unit_budget) = run(ShearLayer::Survival { survival: 1.0 });
+    assert_eq!(lossless, unit);
+    assert_eq!(unit_budget.cancelled.to_bits(), 0.0f64.to_bits());
+    for bad in [0.0, -0.1, 1.5, f64::NAN] {
+        let params =
+            VortexParams::default().with_shear_layer(ShearLayer::Survival { survival: bad });
+        assert!(
+            matches!(
+                VortexSimulation::new(params, map, Flow::new(RHO, 10.5)),
+                Err(vortex2d::VortexError::InvalidParameter { .. })
+            ),
+            "survival {bad} accepted"
+        );
+    }
+}
+
 #[test]
 fn a_rankine_core_run_is_the_same_on_the_direct_sum_and_the_fmm() {
     // the paper's shedding with a Rankine core; forcing the FMM (tolerance 1e-10) must track the

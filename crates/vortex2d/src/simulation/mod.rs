@@ -8,7 +8,8 @@
 //! 2. a nascent vortex at each, `birth_offset` R off the surface (on |z| = R it would cancel its
 //!    own image), with strength Gamma = 1/2 u_theta |u_theta| Delta T (eq. 44: the vorticity flux
 //!    of the boundary layer, its sign that of the slip velocity u_theta of the full flow: positive
-//!    from the lower side for wind along +x);
+//!    from the lower side for wind along +x), times the surviving fraction of
+//!    [`crate::params::ShearLayer`] (1 in the paper's model);
 //! 3. every vortex convected by eq. (45) (the velocity without its self term, its own image
 //!    included, desingularised kernel of core `core_radius` R) with Heun's method (explicit
 //!    trapezoidal rule, second order), a nascent vortex for Delta T / 2 with
@@ -265,10 +266,7 @@ impl VortexSimulation {
                 self.time,
             )
         };
-        let forming = self.counts.formation_steps > 0
-            && self.vortices.iter().any(|v| self.is_forming_sheet(v));
-        if forming {
-            let outer = self.set_of(self.vortices.iter().filter(|v| !self.is_forming_sheet(v)));
+        if let Some(outer) = self.outer_set() {
             let flow = SurfaceFlow {
                 vortices: &outer,
                 ..*full
@@ -279,6 +277,36 @@ impl VortexSimulation {
             return search(full).map(|found| (found, true));
         }
         search(full).map(|found| (found, false))
+    }
+
+    /// The vortices without the forming sheet, if there is one: the outer flow of the boundary
+    /// layer (see [`crate::params`], `sheet_formation_time`).
+    fn outer_set(&self) -> Option<VortexSet> {
+        let forming = self.counts.formation_steps > 0
+            && self.vortices.iter().any(|v| self.is_forming_sheet(v));
+        forming.then(|| self.set_of(self.vortices.iter().filter(|v| !self.is_forming_sheet(v))))
+    }
+
+    /// The boundary layer's outer flow now, for the relative wind `incident`: the vortex set the
+    /// next step's separation search would use (without the forming sheet, or all vortices if
+    /// there is none or that search fails) and the separation points found on it.
+    ///
+    /// # Errors
+    /// The separation errors.
+    pub fn boundary_layer_flow(&self, incident: Complex64) -> Result<(VortexSet, Separation)> {
+        let all = self.set_of(self.vortices.iter());
+        let full = SurfaceFlow {
+            radius: self.map.radius(),
+            incident,
+            vortices: &all,
+        };
+        let rivulet = RivuletAngle(self.map.rivulet_angle()).relative_to(incident);
+        let (separation, fell_back) = self.find_separation(&full, rivulet)?;
+        let set = match self.outer_set() {
+            Some(outer) if !fell_back => outer,
+            _ => all,
+        };
+        Ok((set, separation))
     }
 
     /// The circulation kept at the centre for vortices removed in the far field, m^2/s.
@@ -366,14 +394,18 @@ impl VortexSimulation {
         let impulse_start = impulse(&start);
         // 2. nascent vortices
         let old = self.vortices.len();
-        let (mut shed, mut slip) = ([0.0; 2], [0.0; 2]);
+        let (mut shed, mut slip, mut cancelled) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+        let survival = self.params.shear_layer.survival();
         let sites = [
             (Side::Upper, separation.upper),
             (Side::Lower, separation.lower),
         ];
         for (side, theta) in sites.into_iter().filter(|_| self.params.shedding) {
             let (u, _) = flow.tangential(theta);
-            let circulation = 0.5 * u * u.abs() * dt;
+            let flux = 0.5 * u * u.abs() * dt;
+            let circulation = survival * flux;
+            cancelled[side.index()] = flux - circulation;
+            self.budget.cancelled += flux - circulation;
             shed[side.index()] = circulation;
             slip[side.index()] = u;
             self.budget.shed += circulation;
@@ -474,6 +506,7 @@ impl VortexSimulation {
         let (mut removed_inside, mut removed_far) = (0, 0);
         let mut budget = StepBudget {
             shed,
+            cancelled,
             ..StepBudget::default()
         };
         self.vortices.retain(|v| {
