@@ -95,10 +95,10 @@ fn dev_profile(manifest: &str) -> String {
         .join("\n")
 }
 
-/// CI builds the wheel in the root's target directory in the test profile (which inherits the
-/// dev profile), on the artifacts of the test build: the binding's own workspace must repeat the
-/// root's dev profile exactly, or every shared crate is compiled twice (the features must agree
-/// too: `.ci/check-feature-alignment`, run by CI).
+/// CI builds the wheel in the root's target directory with the dev profile, on the artifacts of
+/// the test build: the binding's own workspace must repeat the root's dev profile exactly, or
+/// every shared dependency is compiled twice (the features must agree too:
+/// `.ci/check-feature-alignment`, run by CI).
 #[test]
 fn the_python_binding_builds_with_the_test_profile() {
     let root = root();
@@ -108,7 +108,7 @@ fn the_python_binding_builds_with_the_test_profile() {
     assert!(ours.contains("opt-level"), "{ours}");
     assert_eq!(ours, dev_profile(&binding));
     let ci = std::fs::read_to_string(root.join(".ci/run")).unwrap();
-    assert!(ci.contains("maturin\" build --profile test"));
+    assert!(ci.contains("maturin\" build --profile dev"));
     assert!(ci.contains(".ci/check-feature-alignment"));
 }
 
