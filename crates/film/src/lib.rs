@@ -30,7 +30,8 @@
 //! g cos(inclination) ([`FilmParams::inclined`]).
 //!
 //! In two dimensions no water enters or leaves: the film's water is an input (a uniform h0 at the
-//! start), and the model says where it goes.
+//! start), and the model says where it goes. [`supply`] derives it from the rain: the axial
+//! (Nusselt) film that carries the rain caught upstream down the inclined cable.
 //!
 //! # Modules
 //!
@@ -39,6 +40,7 @@
 //!   mirror images, and [`FourierLoading`], a C_p(theta) table fitted by a Fourier series);
 //! * [`mod@rivulets`]: the rivulets of a profile ([`Rivulet`]: angle, peak, width, water);
 //! * [`solver`]: the implicit step and its drivers ([`FilmSolver`], [`FilmState`]);
+//! * [`supply`]: the water a section holds from a rain intensity ([`RainSupply`], [`FilmSupply`]);
 //! * `discrete` (private): the finite-volume fluxes and their Jacobian; `banded` (private): the
 //!   cyclic pentadiagonal solver.
 //!
@@ -66,6 +68,7 @@ pub mod loading;
 pub mod params;
 pub mod rivulets;
 pub mod solver;
+pub mod supply;
 
 pub use error::{FilmError, Result};
 pub use loading::{
@@ -74,3 +77,4 @@ pub use loading::{
 pub use params::{FilmParams, NumericsParams, STANDARD_GRAVITY};
 pub use rivulets::{Rivulet, rivulets};
 pub use solver::{FilmSolver, FilmState, StepReport};
+pub use supply::{FilmSupply, RainSupply};

@@ -307,3 +307,76 @@ fn a_fitted_pressure_table_loads_the_film_as_its_analytic_flow() {
     holes[3] = f64::NAN;
     assert!(film::FourierLoading::fit(&angles, &holes, None, q, 4).is_err());
 }
+
+/// The rain supply: the Nusselt film carries exactly the rain caught upstream (its flux computed
+/// here independently, by integrating the velocity profile across the film with Gauss-Legendre
+/// quadrature), scales as (I s)^(1/3) and not with D, and bad input is refused with its value.
+#[test]
+fn the_rain_supplys_film_carries_the_rain_caught_upstream() {
+    use film::RainSupply;
+    let water = FilmParams::default();
+    let alpha = 30f64.to_radians();
+    let supply = RainSupply::new(10.0, alpha, 100.0).unwrap();
+    let film = supply.film(&water).unwrap();
+    // 10 mm/h on 100 m of a 0.18 m cable at 30 degrees
+    let caught = 10.0 / 3.6e6 * 0.18 * alpha.cos();
+    assert!((film.caught_per_length - caught).abs() <= 1e-15 * caught);
+    assert!((film.axial_flux - 100.0 * caught).abs() <= 1e-15 * film.axial_flux);
+    // the film's flux from its velocity profile u(y) = (g sin(alpha) / nu) (h y - y^2 / 2),
+    // three-point Gauss-Legendre (exact for the quadratic), times the perimeter pi D
+    let h = film.mean_thickness;
+    let nu = water.viscosity / water.water_density;
+    let g = film::STANDARD_GRAVITY * alpha.sin();
+    let u = |y: f64| g / nu * (h * y - 0.5 * y * y);
+    let (a, w) = ((0.6f64).sqrt(), [5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0]);
+    let per_width: f64 = [-a, 0.0, a]
+        .iter()
+        .zip(w)
+        .map(|(x, w)| w * u(0.5 * h * (1.0 + x)))
+        .sum::<f64>()
+        * 0.5
+        * h;
+    let carried = per_width * PI * 2.0 * water.radius;
+    assert!(
+        (carried - film.axial_flux).abs() <= 1e-12 * film.axial_flux,
+        "{carried} vs {}",
+        film.axial_flux
+    );
+    assert!((film.water_per_length - water.water_density * PI * 0.18 * h).abs() < 1e-15);
+    // a third of a millimetre, 0.2 kg/m; the film Reynolds number 4 Q / (pi D nu), about 305
+    assert!(h > 3e-4 && h < 4e-4, "{h}");
+    let reynolds = 4.0 * film.axial_flux / (PI * 0.18 * nu);
+    assert!((film.film_reynolds_number - reynolds).abs() <= 1e-12 * reynolds);
+    // eight times the rain or the station: twice the thickness; another diameter: the same
+    for other in [
+        RainSupply::new(80.0, alpha, 100.0).unwrap(),
+        RainSupply::new(10.0, alpha, 800.0).unwrap(),
+    ] {
+        let doubled = other.film(&water).unwrap().mean_thickness;
+        assert!((doubled / h - 2.0).abs() < 1e-12, "{}", doubled / h);
+    }
+    let wide = FilmParams {
+        radius: 0.16,
+        ..water
+    };
+    let same = supply.film(&wide).unwrap();
+    assert!((same.mean_thickness / h - 1.0).abs() < 1e-12);
+    assert!(
+        RainSupply::new(0.0, alpha, 100.0)
+            .unwrap()
+            .film(&water)
+            .unwrap()
+            .water_per_length
+            == 0.0
+    );
+    for (intensity, inclination, station, name) in [
+        (-1.0, alpha, 10.0, "rain intensity"),
+        (f64::NAN, alpha, 10.0, "rain intensity"),
+        (5.0, 0.0, 10.0, "inclination"),
+        (5.0, FRAC_PI_2, 10.0, "inclination"),
+        (5.0, alpha, -3.0, "station"),
+    ] {
+        let error = RainSupply::new(intensity, inclination, station).unwrap_err();
+        assert!(error.to_string().contains(name), "{error}");
+    }
+}

@@ -1,14 +1,22 @@
-//! The water film under the vortex method's mean surface pressure (no shear yet): a plain
-//! cylinder's C_p(phi) from a fixed-body run, fitted by a Fourier series, scaled to several wind
-//! speeds (C_p taken as independent of the speed, as the inviscid model has it) and a 0.1 mm film
-//! run to its steady state at each. Prints the mean C_p table and the rivulets.
+//! The water film under the vortex method's mean surface pressure and wall shear: a plain
+//! cylinder's C_p(phi) and c_f sqrt(Re_D)(phi) from one fixed-body run, fitted by Fourier series,
+//! scaled to several wind speeds (C_p independent of the speed, as the inviscid model has it;
+//! the laminar shear as U^2 / sqrt(U D / nu)), and the film the rain supplies (10 mm/h on the
+//! 100 m above the section of a cable inclined at 30 degrees: the Nusselt drainage film of
+//! `film::supply`) run to its steady state at each speed, without and with the shear. Prints
+//! the mean tables and the rivulets.
 //!
 //! `cargo run --release -p stay-cable --example film_on_vortex_pressure -- [average_s] [time_step_factor]`
 #![allow(clippy::unwrap_used, clippy::print_stdout)]
 
-use stay_cable::film::{FilmParams, FilmSolver, FourierLoading, NumericsParams, rivulets};
+use stay_cable::film::{
+    FilmParams, FilmSolver, FourierLoading, NumericsParams, RainSupply, rivulets,
+};
 use stay_cable::vortex2d::pressure::fixed_body_with_pressure;
 use stay_cable::vortex2d::{Averaging, Flow, RivuletMap, VortexParams};
+
+/// Kinematic viscosity of air, m^2/s (20 degrees C).
+const AIR_VISCOSITY: f64 = 1.5e-5;
 
 fn main() {
     let args: Vec<f64> = std::env::args()
@@ -44,38 +52,71 @@ fn main() {
         pressure.drag_difference.mean,
         pressure.drag_difference.ci95
     );
-    println!("phi_deg,C_p,C_p_ci95");
-    for (phi, c) in pressure.angles.iter().zip(&pressure.pressure) {
-        println!("{:.1},{:.4},{:.4}", phi.to_degrees(), c.mean, c.ci95);
+    println!("phi_deg,C_p,C_p_ci95,cf_sqrt_Re,cf_sqrt_Re_ci95");
+    for ((phi, c), f) in pressure
+        .angles
+        .iter()
+        .zip(&pressure.pressure)
+        .zip(&pressure.wall_shear)
+    {
+        println!(
+            "{:.1},{:.4},{:.4},{:.3},{:.3}",
+            phi.to_degrees(),
+            c.mean,
+            c.ci95,
+            f.mean,
+            f.ci95
+        );
     }
     let cp: Vec<f64> = pressure.pressure.iter().map(|c| c.mean).collect();
     let params = FilmParams {
         radius,
         ..FilmParams::default()
-    };
+    }
+    .inclined(30f64.to_radians());
+    let supply = RainSupply::new(10.0, 30f64.to_radians(), 100.0)
+        .unwrap()
+        .film(&params)
+        .unwrap();
+    println!(
+        "rain 10 mm/h, 100 m along a cable at 30 degrees: Nusselt film {:.3} mm, {:.4} kg/m (film Re {:.0})",
+        1e3 * supply.mean_thickness,
+        supply.water_per_length,
+        supply.film_reynolds_number
+    );
     for wind in [6.0, 8.0, 10.0, 12.0, 14.0, 16.0] {
         let q = 0.5 * density * wind * wind;
-        let loading = FourierLoading::fit(&pressure.angles, &cp, None, q, 12).unwrap();
-        let numerics = NumericsParams {
-            cells: 256,
-            ..NumericsParams::default()
-        };
-        let solver = FilmSolver::new(params, numerics, &loading).unwrap();
-        let (state, steady) = solver
-            .run_to_steady(solver.uniform(1e-4).unwrap(), 1e-4, 1200.0)
-            .unwrap();
+        let reynolds = wind * 2.0 * radius / AIR_VISCOSITY;
+        let cf: Vec<f64> = pressure
+            .wall_shear
+            .iter()
+            .map(|m| m.mean / reynolds.sqrt())
+            .collect();
         let froude = density * wind * wind / (params.water_density * params.gravity * radius);
-        println!(
-            "U = {wind} m/s (Fr = {froude:.3}): steady {steady} at {:.0} s",
-            state.time
-        );
-        for r in rivulets(&state, params.water_density, radius, 2.0) {
+        for (label, shear) in [
+            ("pressure only", None),
+            ("pressure and shear", Some(&cf[..])),
+        ] {
+            let loading = FourierLoading::fit(&pressure.angles, &cp, shear, q, 12).unwrap();
+            let numerics = NumericsParams {
+                cells: 256,
+                ..NumericsParams::default()
+            };
+            let solver = FilmSolver::new(params, numerics, &loading).unwrap();
+            let start = solver.uniform(supply.mean_thickness).unwrap();
+            let (state, steady) = solver.run_to_steady(start, 1e-4, 1200.0).unwrap();
             println!(
-                "    rivulet at {:.1} deg: peak {:.3} mm, {:.4} kg/m",
-                r.angle.to_degrees(),
-                1e3 * r.peak_thickness,
-                r.mass_per_length
+                "U = {wind} m/s (Fr = {froude:.3}), {label}: steady {steady} at {:.0} s",
+                state.time
             );
+            for r in rivulets(&state, params.water_density, radius, 2.0) {
+                println!(
+                    "    rivulet at {:.1} deg: peak {:.3} mm, {:.4} kg/m",
+                    r.angle.to_degrees(),
+                    1e3 * r.peak_thickness,
+                    r.mass_per_length
+                );
+            }
         }
     }
 }
