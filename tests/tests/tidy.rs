@@ -206,16 +206,24 @@ const MATH_CALLS: &[&str] = &[
     "FRAC_PI",
 ];
 
-/// xtask files that may do arithmetic of their own: the plots (axis ranges, colour scales) and the
-/// benchmark summary (throughput from measured times). Neither touches a physical quantity.
-const ARITHMETIC_ALLOWED: &[&str] = &["xtask/src/reproduce/plot/", "xtask/src/bench/"];
+/// Command-crate files that may do arithmetic of their own: the plots (axis ranges, colour scales)
+/// and the benchmark summary (throughput from measured times). Neither touches a physical quantity.
+const ARITHMETIC_ALLOWED: &[&str] = &[
+    "crates/stay-cable-report/src/reproduce/plot/",
+    "xtask/src/bench/",
+];
+
+/// The crates that parse, write and draw but compute nothing (docs/architecture.md).
+const COMMAND_CRATES: &[&str] = &["xtask", "crates/stay-cable-report", "crates/stay-cable-cli"];
 
 #[test]
 fn xtask_holds_no_numerics() {
     let root = root();
     let mut files = Vec::new();
-    rust_files(&root.join("xtask/src"), &mut files);
-    assert!(files.len() > 10);
+    for krate in COMMAND_CRATES {
+        rust_files(&root.join(krate).join("src"), &mut files);
+    }
+    assert!(files.len() > 30);
     for file in files {
         let text = std::fs::read_to_string(&file).unwrap();
         let shown = file.strip_prefix(&root).unwrap().display().to_string();
@@ -235,12 +243,20 @@ fn xtask_holds_no_numerics() {
             );
         }
     }
-    let manifest = std::fs::read_to_string(root.join("xtask/Cargo.toml")).unwrap();
-    for model in ["aero-data", "cable-linear", "vortex2d", "cable-coupled"] {
-        assert!(
-            !manifest.contains(&format!("{model}.workspace")),
-            "xtask depends on {model} directly; it uses the model through stay-cable"
-        );
+    for krate in COMMAND_CRATES {
+        let manifest = std::fs::read_to_string(root.join(krate).join("Cargo.toml")).unwrap();
+        for model in [
+            "aero-data",
+            "cable-linear",
+            "vortex2d",
+            "cable-coupled",
+            "film",
+        ] {
+            assert!(
+                !manifest.contains(&format!("\n{model}.workspace")),
+                "{krate} depends on {model} directly; it uses the model through stay-cable"
+            );
+        }
     }
 }
 

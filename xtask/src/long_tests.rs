@@ -15,8 +15,8 @@ use std::process::Command;
 
 use clap::Parser;
 
-use crate::XtaskError;
 use crate::bench::{run_tool, workspace_root};
+use stay_cable_report::ReportError;
 
 /// Options of `cargo xtask long-tests`.
 #[derive(Parser)]
@@ -33,7 +33,7 @@ pub struct Args {
 }
 
 /// Run the command.
-pub fn run(args: &Args) -> Result<(), XtaskError> {
+pub fn run(args: &Args) -> Result<(), ReportError> {
     let root = workspace_root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     if !args.no_soak {

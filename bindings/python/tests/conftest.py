@@ -18,16 +18,17 @@ def light():
 
 
 @pytest.fixture(scope="session")
-def xtask():
-    """Run `cargo xtask ...` in the repository (skipped where cargo is absent).
+def stay_cable_cli():
+    """Run the `stay-cable` command in the repository (skipped where cargo is absent).
 
-    STAY_CABLE_XTASK names an xtask binary already built to run instead (CI sets it to the test
-    build's, which `cargo xtask` would rebuild with other features: minutes on 2 cores)."""
-    built = os.environ.get("STAY_CABLE_XTASK")
+    STAY_CABLE_CLI names a `stay-cable` binary already built to run (CI sets it to the test
+    build's, which `cargo run` would rebuild with other features: minutes on 2 cores); else it
+    is `cargo run -p stay-cable-cli`."""
+    built = os.environ.get("STAY_CABLE_CLI")
     if built:
         command = [built]
     elif shutil.which("cargo") is not None:
-        command = ["cargo", "xtask"]
+        command = ["cargo", "run", "--quiet", "-p", "stay-cable-cli", "--"]
     else:
         pytest.skip("cargo not installed")
 

@@ -46,8 +46,8 @@ def test_thread_count_does_not_change_a_number(light):
     assert np.array_equal(one.eigenvalues, two.eigenvalues)
 
 
-def test_python_agrees_with_the_command_line(xtask, tmp_path):
-    """The same case through `cargo xtask linear` (its own case loader) and through Python."""
+def test_python_agrees_with_the_command_line(stay_cable_cli, tmp_path):
+    """The same case through `stay-cable linear` (its own case loader) and through Python."""
     from conftest import REPO
 
     table = REPO / "crates/aero-data/data/vortex-hr0.2-phistar35.csv"
@@ -55,7 +55,7 @@ def test_python_agrees_with_the_command_line(xtask, tmp_path):
     case.write_text(
         f'preset = "light"\nU = 11.0\nR_c = 0.005\nphi0_deg = 62.0\ncoefficients_file = "{table}"\n'
     )
-    cli = json.loads(xtask("linear", "--case", str(case), "--json").stdout)
+    cli = json.loads(stay_cable_cli("linear", "--case", str(case), "--json").stdout)
     scenario = sc.Scenario(
         sc.CableParams.light(), sc.CoefficientTable.from_file(table), fit="interpolating_spline"
     )

@@ -45,12 +45,12 @@ def test_the_dataset_carries_units_and_provenance(light):
     assert np.array_equal(ds["stability_index"].values[0], direct.stability_index)
 
 
-def test_the_rust_command_line_sweep_is_the_same_grid(tmp_path, xtask, light):
+def test_the_rust_command_line_sweep_is_the_same_grid(tmp_path, stay_cable_cli, light):
     pq = pytest.importorskip("pyarrow.parquet")
     spec = tmp_path / "grid.toml"
     spec.write_text(SPEC)
     out = tmp_path / "out"
-    xtask("sweep", "--grid", str(spec), "--out", str(out))
+    stay_cable_cli("sweep", "--grid", str(spec), "--out", str(out))
     table = pq.read_table(out / "sweep.parquet").to_pydict()
     grid = sc.SweepGrid(light, SPEC)
     mine = grid.evaluate(0, len(grid))

@@ -17,7 +17,7 @@ use stay_cable::vortex2d::kernel::direct::{self, Backend, Kernel};
 use stay_cable::vortex2d::kernel::fmm::{self, FmmParams};
 
 use super::run_tool;
-use crate::XtaskError;
+use stay_cable_report::ReportError;
 
 /// Targets on which both results are checked against the direct sum.
 const CHECKED_TARGETS: usize = 2000;
@@ -81,7 +81,7 @@ fn python(target: &Path) -> PathBuf {
 ///
 /// # Errors
 /// When python3, venv or pip fail.
-pub fn install(target: &Path) -> Result<(), XtaskError> {
+pub fn install(target: &Path) -> Result<(), ReportError> {
     run_tool(
         Command::new("python3")
             .arg("-m")
@@ -94,13 +94,13 @@ pub fn install(target: &Path) -> Result<(), XtaskError> {
     )
 }
 
-fn write_f64(path: &Path, values: impl Iterator<Item = f64>) -> Result<(), XtaskError> {
+fn write_f64(path: &Path, values: impl Iterator<Item = f64>) -> Result<(), ReportError> {
     let bytes: Vec<u8> = values.flat_map(f64::to_le_bytes).collect();
-    crate::output::write_atomic(path, &bytes)
+    stay_cable_report::output::write_atomic(path, &bytes)
 }
 
-fn read_f64(path: &Path) -> Result<Vec<f64>, XtaskError> {
-    let bytes = std::fs::read(path).map_err(|source| XtaskError::Read {
+fn read_f64(path: &Path) -> Result<Vec<f64>, ReportError> {
+    let bytes = std::fs::read(path).map_err(|source| ReportError::Read {
         path: path.to_owned(),
         source,
     })?;
@@ -121,13 +121,13 @@ pub fn compare(
     vortices: usize,
     tolerance: f64,
     points: &[Points],
-) -> Result<Option<Vec<Comparison>>, XtaskError> {
+) -> Result<Option<Vec<Comparison>>, ReportError> {
     if !python(target).exists() {
         return Ok(None);
     }
     let cloud = clouds::annulus_with_images(vortices, 0.09, 7);
     let folder = target.join("fmm2d-compare");
-    std::fs::create_dir_all(&folder).map_err(|source| XtaskError::Write {
+    std::fs::create_dir_all(&folder).map_err(|source| ReportError::Write {
         path: folder.clone(),
         source,
     })?;
@@ -170,14 +170,14 @@ pub fn compare(
                 .arg(kind.mode()),
         )?;
         let json_path = folder.join(format!("fmm2d-{}.json", kind.mode()));
-        let text = std::fs::read_to_string(&json_path).map_err(|source| XtaskError::Read {
+        let text = std::fs::read_to_string(&json_path).map_err(|source| ReportError::Read {
             path: json_path.clone(),
             source,
         })?;
         let json: serde_json::Value = serde_json::from_str(&text)?;
         let theirs_seconds = json["seconds"]
             .as_f64()
-            .ok_or_else(|| XtaskError::Incomplete {
+            .ok_or_else(|| ReportError::Incomplete {
                 path: json_path.clone(),
                 missing: "no \"seconds\"".into(),
             })?;
@@ -187,7 +187,7 @@ pub fn compare(
             .map(|c| Complex64::new(c[0], c[1]))
             .collect();
         if theirs.len() != at.len() {
-            return Err(XtaskError::Incomplete {
+            return Err(ReportError::Incomplete {
                 path: values_path,
                 missing: format!("{} values for {} points", theirs.len(), at.len()),
             });

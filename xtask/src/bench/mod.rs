@@ -13,7 +13,7 @@ pub mod fmm2d;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::XtaskError;
+use stay_cable_report::ReportError;
 
 /// Vortex counts of the `direct` and `fmm` groups (as in crates/vortex2d/benches/kernel.rs).
 const SIZES: [usize; 12] = [
@@ -51,13 +51,13 @@ pub(crate) fn workspace_root() -> PathBuf {
 }
 
 /// Mean time per iteration in seconds from a criterion estimates file.
-fn mean_seconds(target: &Path, group: &str, name: &str) -> Result<f64, XtaskError> {
+fn mean_seconds(target: &Path, group: &str, name: &str) -> Result<f64, ReportError> {
     let path = target
         .join("criterion")
         .join(group)
         .join(name)
         .join("new/estimates.json");
-    let text = std::fs::read_to_string(&path).map_err(|source| XtaskError::Read {
+    let text = std::fs::read_to_string(&path).map_err(|source| ReportError::Read {
         path: path.clone(),
         source,
     })?;
@@ -65,27 +65,27 @@ fn mean_seconds(target: &Path, group: &str, name: &str) -> Result<f64, XtaskErro
     json["mean"]["point_estimate"]
         .as_f64()
         .map(|ns| ns * 1e-9)
-        .ok_or(XtaskError::Incomplete {
+        .ok_or(ReportError::Incomplete {
             path,
             missing: "no mean estimate".into(),
         })
 }
 
 /// Run `command`, failing with its command line when it cannot start or exits with failure.
-pub(crate) fn run_tool(command: &mut Command) -> Result<(), XtaskError> {
+pub(crate) fn run_tool(command: &mut Command) -> Result<(), ReportError> {
     let program = format!("{command:?}");
-    let status = command.status().map_err(|source| XtaskError::Spawn {
+    let status = command.status().map_err(|source| ReportError::Spawn {
         program: program.clone(),
         source,
     })?;
     if status.success() {
         Ok(())
     } else {
-        Err(XtaskError::Tool { program, status })
+        Err(ReportError::Tool { program, status })
     }
 }
 
-fn run_criterion(root: &Path, package: &str, bench: &str) -> Result<(), XtaskError> {
+fn run_criterion(root: &Path, package: &str, bench: &str) -> Result<(), ReportError> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     run_tool(
         Command::new(&cargo)
@@ -95,7 +95,7 @@ fn run_criterion(root: &Path, package: &str, bench: &str) -> Result<(), XtaskErr
 }
 
 /// Run the command.
-pub fn run(args: &Args) -> Result<(), XtaskError> {
+pub fn run(args: &Args) -> Result<(), ReportError> {
     let root = workspace_root();
     let target =
         std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
@@ -106,7 +106,7 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
         if !args.kernel_only {
             run_criterion(&root, "cable-linear", "analysis")?;
             run_criterion(&root, "stay-cable", "assess")?;
-            run_criterion(&root, "xtask", "sweep_write")?;
+            run_criterion(&root, "stay-cable-report", "sweep_write")?;
         }
         run_criterion(&root, "vortex2d", "kernel")?;
     }
@@ -152,15 +152,15 @@ pub fn run(args: &Args) -> Result<(), XtaskError> {
     Ok(())
 }
 
-/// The sweep table writers (xtask/benches/sweep_write.rs): time per write, sizes, their ratio.
-fn print_sweep_write(target: &Path) -> Result<(), XtaskError> {
+/// The sweep table writers (crates/stay-cable-report/benches/sweep_write.rs): time per write, sizes, their ratio.
+fn print_sweep_write(target: &Path) -> Result<(), ReportError> {
     let parquet = mean_seconds(target, "sweep_write", "parquet_1e6")?;
     let csv = mean_seconds(target, "sweep_write", "csv_1e6")?;
-    let size = |name: &str| -> Result<f64, XtaskError> {
+    let size = |name: &str| -> Result<f64, ReportError> {
         let path = target.join("tmp/sweep-bench").join(name);
         std::fs::metadata(&path)
             .map(|m| m.len() as f64)
-            .map_err(|source| XtaskError::Read { path, source })
+            .map_err(|source| ReportError::Read { path, source })
     };
     let (parquet_size, csv_size) = (size("sweep-1e6.parquet")?, size("sweep-1e6.csv")?);
     print_line(&format!(
@@ -177,7 +177,7 @@ fn print_line(line: &str) {
     println!("{line}");
 }
 
-fn print_linear(target: &Path) -> Result<(), XtaskError> {
+fn print_linear(target: &Path) -> Result<(), ReportError> {
     let single = mean_seconds(target, "linear", "analysis")?;
     let sweep = mean_seconds(target, "linear", "sweep_200x200")?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
@@ -202,7 +202,7 @@ fn print_linear(target: &Path) -> Result<(), XtaskError> {
 }
 
 /// Full-sum time of the direct path at `n` (the capped sizes scaled by N / targets).
-fn direct_full_seconds(target: &Path, n: usize) -> Result<f64, XtaskError> {
+fn direct_full_seconds(target: &Path, n: usize) -> Result<f64, ReportError> {
     let t = mean_seconds(target, "direct", &n.to_string())?;
     Ok(if n > 10_000 {
         t * n as f64 / DIRECT_TARGET_CAP as f64
@@ -224,7 +224,7 @@ fn crossover(direct: &[(usize, f64)], fmm: &[(usize, f64)]) -> Option<f64> {
         .map(|w| (w[0].0 + (w[1].0 - w[0].0) * w[0].1 / (w[0].1 - w[1].1)).exp())
 }
 
-fn print_kernel(target: &Path) -> Result<(), XtaskError> {
+fn print_kernel(target: &Path) -> Result<(), ReportError> {
     let n = 4000.0f64;
     let pairs = 2.0 * n * n;
     let scalar = mean_seconds(target, "direct_backends", "scalar")?;

@@ -5,7 +5,7 @@ only the ``Client`` differs (see ``docs/scaling.md``). Every task calls the Rust
 GIL released on ``threads_per_task`` threads (one by default, so that workers with one thread
 per core do not oversubscribe), and a point's numbers do not depend on which task computed it:
 a sweep gathered here equals the same grid evaluated whole or in shards by
-``cargo xtask sweep``.
+``stay-cable sweep``.
 """
 
 from __future__ import annotations

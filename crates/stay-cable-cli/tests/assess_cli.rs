@@ -1,0 +1,130 @@
+//! The `cargo xtask assess` contract: the example inventory runs and writes its tables, plots and
+//! report; a bad inventory is refused with exit code 2 and a message naming row, column, value.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+
+use common::xtask;
+
+use std::path::{Path, PathBuf};
+
+fn scratch(name: &str) -> PathBuf {
+    common::scratch("assess", name)
+}
+
+fn example() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/cables.csv")
+}
+
+#[test]
+fn the_example_inventory_is_assessed() {
+    let out_dir = scratch("example");
+    let out = xtask(&[
+        "assess",
+        "--cables",
+        example().to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--speed-step",
+        "0.5",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary = std::fs::read_to_string(out_dir.join("assessment.csv")).unwrap();
+    let mut reader = csv::Reader::from_reader(summary.as_bytes());
+    let headers = reader.headers().unwrap().clone();
+    for column in [
+        "cable",
+        "mode",
+        "at_risk",
+        "required_damping_ratio",
+        "own_scruton",
+    ] {
+        assert!(headers.iter().any(|h| h == column), "{column}");
+    }
+    let at_risk = headers.iter().position(|h| h == "at_risk").unwrap();
+    let rows: Vec<_> = reader.records().map(Result::unwrap).collect();
+    // 2 Stavanger + 12 Fred Hartman stays x 3 modes, the negative control x 5 modes
+    assert_eq!(rows.len(), 14 * 3 + 5);
+    assert!(
+        rows.iter()
+            .all(|r| r[at_risk] == *"yes" || r[at_risk] == *"no")
+    );
+    assert!(out_dir.join("speeds.csv").exists());
+    assert!(out_dir.join("required_damping_Stavanger_C1.svg").exists());
+    let report = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
+    assert!(report.contains("Fred Hartman 24S") && report.contains("Sc = m zeta / (rho D^2)"));
+}
+
+#[test]
+fn a_bad_inventory_is_refused_with_exit_code_2_naming_row_column_and_value() {
+    let dir = scratch("bad");
+    let text = std::fs::read_to_string(example()).unwrap();
+    let bad = dir.join("bad.csv");
+    // the third cable (Fred Hartman 13S) gets a negative length
+    std::fs::write(&bad, text.replace(",32.5,59.523,", ",32.5,-59.523,")).unwrap();
+    let out = xtask(&[
+        "assess",
+        "--cables",
+        bad.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let message = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        message.contains("row 3") && message.contains("length_m") && message.contains("-59.523"),
+        "{message}"
+    );
+    let missing = dir.join("no-such-file.csv");
+    let out = xtask(&["assess", "--cables", missing.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn a_file_that_is_not_an_inventory_is_refused_with_exit_code_2() {
+    let dir = scratch("not-inventories");
+    let header = std::fs::read_to_string(example())
+        .unwrap()
+        .lines()
+        .find(|l| !l.starts_with('#'))
+        .unwrap()
+        .to_owned();
+    let binary: Vec<u8> = (0..=255u8).cycle().take(3000).collect();
+    let cases: [(&str, Vec<u8>, &str); 5] = [
+        ("empty.csv", Vec::new(), "no cable"),
+        ("header.csv", format!("{header}\n").into_bytes(), "no cable"),
+        (
+            "other.csv",
+            b"U_mps,phi0_deg\n8,50\n".to_vec(),
+            "lacks the columns",
+        ),
+        ("binary.csv", binary, "cannot read"),
+        (
+            "empty.toml",
+            b"title = \"x\"\ncable = []\n".to_vec(),
+            "no cable",
+        ),
+    ];
+    for (name, bytes, words) in cases {
+        let path = dir.join(name);
+        std::fs::write(&path, bytes).unwrap();
+        let out = xtask(&[
+            "assess",
+            "--cables",
+            path.to_str().unwrap(),
+            "--out",
+            dir.join("out").to_str().unwrap(),
+        ]);
+        let message = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{name}: {message}");
+        assert!(message.contains(words), "{name}: {message}");
+        assert!(
+            !dir.join("out/report.md").exists(),
+            "{name}: a report was written"
+        );
+    }
+}

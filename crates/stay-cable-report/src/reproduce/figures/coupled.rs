@@ -1,0 +1,280 @@
+//! The coupled nonlinear figures (24, 25), the three models side by side, and limit cycles: each
+//! calls its experiment in `stay_cable::experiments::coupled` and writes the result.
+//!
+//! The run of Figs 24-25: U = 10.5 m/s, heavy damping, X - X0 = 0.02 m, Y - Y0 = 0.03 m,
+//! phi(0) = 0.5 rad, rates zero. As for Figs 8-13 we read phi(0) as the deviation phi - phi0 (the
+//! paper's phi in the linear model); phi0 is the frictionless equilibrium of the default set.
+//! X0, Y0 are the quasi-steady equilibrium (36) with that set. The paper's equations keep the
+//! rivulet on the surface whatever the normal force; so do these runs (unlimited adhesion), and
+//! the findings say when N first fell below zero, where a rivulet without adhesion would leave.
+
+use std::path::Path;
+use std::sync::{Arc, OnceLock};
+
+use serde_json::json;
+use stay_cable::cable_coupled::Stop;
+use stay_cable::experiments::coupled::{
+    ModelComparison, NormalForceSummary, completed, coupled_setup, limit_cycles, load_coefficients,
+    mean_load_coefficients,
+};
+use stay_cable::grid::stepped;
+use stay_cable::vortex2d::VortexParams;
+use stay_cable::{Deviation, Evidence, Trajectory, VortexConfig};
+
+use super::schema;
+use super::vortex::SPEED;
+use super::{Table, sidecar};
+use crate::ReportError;
+use crate::reproduce::FigureOutcome;
+use crate::reproduce::inputs::Inputs;
+
+const INITIAL: Deviation = Deviation {
+    x: 0.02,
+    y: 0.03,
+    phi: 0.5,
+    x_rate: 0.0,
+    y_rate: 0.0,
+    phi_rate: 0.0,
+};
+
+/// The vortex model of the coupled run: the converged shedding rules (docs/vortex2d.md) at the
+/// paper's Delta T = 0.2 R/U, with phi* = 35 deg. At that step the fixed-rivulet C_m is within
+/// 1 % of the converged value and C_d within 2-8 %, C_l within 11 % (the `conv` figure); 60 s of
+/// coupled flow at the converged 0.05 R/U would take about ten times as long. docs/coupled.md says so, and the report's sidecar records these
+/// parameters.
+fn coupled_vortex_params() -> VortexParams {
+    VortexConfig::params_for_phi_star(35.0)
+        .with_time_step(VortexParams::paper_step().time_step_factor)
+}
+
+/// Simulated time of the Fig. 24 run: 60 s, two decay times 1/(xi_x omega) = 28 s of the heavily
+/// damped cable and about 300 periods of the rivulet mode, enough to see whether it settles.
+fn duration(inputs: &Inputs) -> f64 {
+    if inputs.quick { 0.2 } else { 60.0 }
+}
+
+/// The band of the Fig. 24 amplitude spectra: the cable's modes (about 0.8 and 1.7 Hz), the
+/// rivulet's (about 3 Hz) and vortex shedding (St U / D = 15 Hz for the model's St of 0.26 at
+/// 10.5 m/s, D = 0.18 m) all lie below.
+const SPECTRUM_BAND_HZ: f64 = 25.0;
+
+/// The three-model comparison of Figs 24 and 25, computed once per process (both figures read
+/// it), or why there is none.
+fn comparison(inputs: &Inputs) -> Result<Result<Arc<ModelComparison>, String>, ReportError> {
+    static RUN: OnceLock<Result<Arc<ModelComparison>, String>> = OnceLock::new();
+    if let Some(done) = RUN.get() {
+        return Ok(done.clone());
+    }
+    let scenario = inputs.heavy()?;
+    let result = match coupled_setup(&scenario, SPEED)? {
+        Err(no_equilibrium) => Err(no_equilibrium.to_string()),
+        Ok(setup) => {
+            let bar =
+                indicatif::ProgressBar::new(1000).with_message("vortex-driven run (Figs 24-25)");
+            bar.set_style(
+                indicatif::ProgressStyle::with_template(
+                    "      {msg} [{bar:40}] {percent}% ({elapsed}, eta {eta})",
+                )
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            );
+            let run = ModelComparison::run(
+                &scenario,
+                setup,
+                coupled_vortex_params(),
+                INITIAL,
+                duration(inputs),
+                |f| bar.set_position((f * 1000.0) as u64),
+            )?;
+            bar.finish_and_clear();
+            run.map(Arc::new)
+                .map_err(|reason| format!("the vortex-driven run failed: {reason}"))
+        }
+    };
+    Ok(RUN.get_or_init(|| result).clone())
+}
+
+fn stop_text(t: &Trajectory) -> String {
+    let n = NormalForceSummary::of(t);
+    let minimum = n.minimum;
+    let normal = match n.first_negative {
+        Some(time) => format!(
+            "N < 0 first at {time:.3} s (min N {minimum:.3} N/m): without adhesion the rivulet would leave there"
+        ),
+        None => format!("N > 0 throughout (min {minimum:.3} N/m)"),
+    };
+    match t.stop {
+        Stop::Completed => format!(
+            "ran {:.2} s; {normal}",
+            t.samples.last().map_or(0.0, |s| s.time)
+        ),
+        Stop::Detached { time, normal_force } => {
+            format!("rivulet left the surface at {time:.3} s (N = {normal_force:.3} N/m)")
+        }
+    }
+}
+
+/// Fig. 24 (and the comparison beyond the paper): vortex-driven, quasi-steady and linear.
+pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    let c = match comparison(inputs)? {
+        Ok(c) => c,
+        Err(reason) => return Ok(FigureOutcome::not_computed(reason)),
+    };
+    let (s, vortex) = (&c.setup, &c.vortex);
+    let mut t = Table::of(&schema::FIG24_HISTORIES);
+    let nan = [f64::NAN; 3];
+    for (k, v) in vortex.samples.iter().enumerate() {
+        let q = c.quasi.as_ref().ok().and_then(|q| q.samples.get(k));
+        let [vx, vy, vphi] = s.deviation(&v.state);
+        let [qx, qy, qphi] = q.map_or(nan, |q| s.deviation(&q.state));
+        let [lx, ly, lphi] = c.linear.states.get(k).map_or(nan, |l| [l.x, l.y, l.phi]);
+        t.row(&[v.time, vx, vy, vphi, qx, qy, qphi, lx, ly, lphi]);
+    }
+    let mut files = vec![t.write(out)?];
+    // written always (without rows when the record is too short for a spectrum), so a stale
+    // file of an earlier run is never plotted
+    let mut t = Table::of(&schema::FIG24_SPECTRA);
+    let spectra = c.amplitude_spectra(SPECTRUM_BAND_HZ);
+    if let Some(spectra) = &spectra {
+        let nan = vec![f64::NAN; spectra.frequency_hz.len()];
+        let quasi = spectra.quasi.as_ref();
+        let [qx, qy, qphi] = quasi.map_or([&nan, &nan, &nan], |[x, y, phi]| [x, y, phi]);
+        let [vx, vy, vphi] = &spectra.vortex;
+        for (k, f) in spectra.frequency_hz.iter().enumerate() {
+            t.row(&[*f, vx[k], vy[k], vphi[k], qx[k], qy[k], qphi[k]]);
+        }
+    }
+    files.push(t.write(out)?);
+    let vp = s.late_peaks(vortex);
+    let hz = |f: Option<f64>| f.map_or("-".into(), |hz| format!("{hz:.3} Hz"));
+    let [fx, fy, fphi] = c.vortex_frequencies();
+    let mut findings = vec![
+        format!(
+            "phi0 = {:.2} deg (frictionless, default set); linear: Lambda = {:+.3e}, delta = {:.3}",
+            s.phi0.to_degrees(),
+            c.analysis.stability_index(),
+            c.analysis.mode_character()
+        ),
+        format!(
+            "vortex-driven: {}; last fifth: max abs(X - X0) {:.2e} m, (Y - Y0) {:.2e} m, (phi - phi0) {:.3} rad",
+            stop_text(vortex),
+            vp[0],
+            vp[1],
+            vp[2]
+        ),
+        format!(
+            "dominant frequencies (second half): X {}, Y {}, phi {}",
+            hz(fx),
+            hz(fy),
+            hz(fphi)
+        ),
+    ];
+    if spectra.is_none() {
+        findings.push("no amplitude spectra: the second half of the run is too short".into());
+    }
+    match &c.quasi {
+        Ok(q) => {
+            let qp = s.late_peaks(q);
+            findings.push(format!(
+                "quasi-steady: {}; last fifth: {:.2e} m, {:.2e} m, {:.3} rad",
+                stop_text(q),
+                qp[0],
+                qp[1],
+                qp[2]
+            ));
+        }
+        Err(reason) => findings.push(format!("quasi-steady run stopped: {reason}")),
+    }
+    let lp = c.linear_late_peaks();
+    findings.push(format!(
+        "linear: last fifth: {:.2e} m, {:.2e} m, {:.3} rad",
+        lp[0], lp[1], lp[2]
+    ));
+    let length = vortex.samples.last().map_or(0.0, |x| x.time);
+    files.push(sidecar(inputs, out, "24", &files, &json!({ "cable": s.model.params, "U_mps": SPEED, "initial": INITIAL, "phi0_rad": s.phi0, "step_s": c.time_step, "duration_s": length, "vortex": coupled_vortex_params() }))?);
+    Ok(FigureOutcome::computed(files, findings).with_evidence([Evidence::of_coupled(&c)]))
+}
+
+/// Fig. 25: the dynamic loads of the vortex-driven run.
+pub fn fig25(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    let c = match comparison(inputs)? {
+        Ok(c) => c,
+        Err(reason) => return Ok(FigureOutcome::not_computed(reason)),
+    };
+    let scenario = inputs.heavy()?;
+    let mut t = Table::of(&schema::FIG25_LOADS);
+    for v in &c.vortex.samples[1..] {
+        let l = v.loads;
+        let k = load_coefficients(&scenario, SPEED, &l);
+        t.row(&[
+            v.time,
+            l.force_x,
+            l.force_y,
+            l.moment,
+            k.c_x,
+            k.c_y,
+            k.c_m,
+            v.normal_force,
+        ]);
+    }
+    let mut files = vec![t.write(out)?];
+    let mean = mean_load_coefficients(&scenario, SPEED, &c.vortex);
+    files.push(sidecar(
+        inputs,
+        out,
+        "25",
+        &files,
+        &json!({ "cable": scenario.cable(), "U_mps": SPEED }),
+    )?);
+    Ok(FigureOutcome::computed(
+        files,
+        vec![format!(
+            "second half means: C_x {:.3}, C_y {:.3}, C_m {:.4} ({})",
+            mean.c_x,
+            mean.c_y,
+            mean.c_m,
+            stop_text(&c.vortex)
+        )],
+    ))
+}
+
+/// Beyond the paper: quasi-steady limit-cycle amplitudes over the speeds where the linear model
+/// (light damping, R_c = 0) is unstable.
+pub fn limit_cycles_figure(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    let scenario = &inputs.scenario;
+    let speeds = stepped(9.0, 0.125, inputs.pick(57, 8));
+    let length = if inputs.quick { 5.0 } else { 200.0 };
+    let (step, deviation) = (5e-3, 1e-3);
+    let study = limit_cycles(scenario, &speeds, length, step, deviation)?;
+    let mut t = Table::of(&schema::LIMIT_CYCLES);
+    let mut findings = vec![format!(
+        "linearly unstable (light damping, R_c = 0) at {} of {} speeds",
+        study.unstable.len(),
+        study.speeds.len()
+    )];
+    for point in &study.points {
+        let u = point.wind_speed;
+        match (&point.run, point.amplitudes()) {
+            (Ok(traj), Some(p)) => {
+                let done = completed(traj);
+                let end = if done { "completed" } else { "detached" };
+                t.labelled_row(&[end], &[u, point.lambda, p[0], p[1], p[2]]);
+                findings.push(format!(
+                    "U = {u:.3} m/s: {}; amplitudes X {:.2e} m, Y {:.2e} m, phi {:.3} rad",
+                    stop_text(traj),
+                    p[0],
+                    p[1],
+                    p[2]
+                ));
+            }
+            (Err(reason), _) => {
+                let nan = f64::NAN;
+                t.labelled_row(&["stopped"], &[u, point.lambda, nan, nan, nan]);
+                findings.push(format!("U = {u:.3} m/s: stopped: {reason}"));
+            }
+            (Ok(_), None) => {}
+        }
+    }
+    let mut files = vec![t.write(out)?];
+    files.push(sidecar(inputs, out, "limit", &files, &json!({ "cable": scenario.cable(), "duration_s": length, "step_s": step, "initial_phi_deviation_rad": deviation }))?);
+    Ok(FigureOutcome::computed(files, findings))
+}

@@ -1,0 +1,473 @@
+//! The linear-model figures (3-15) and the (U, phi0) stability map: each calls its experiment in
+//! `stay_cable::experiments::linear` and writes the result.
+
+use std::path::Path;
+use std::sync::OnceLock;
+
+use serde_json::json;
+use stay_cable::aero_data::roots::RootScanParams;
+use stay_cable::cable_linear::{PointResult, StabilityMap};
+use stay_cable::experiments::linear::{
+    self as experiment, RadiusBoundaries, SpeedRadiusStudy, analyse, linear_history_of,
+};
+use stay_cable::grid::{PAPER_SPEED_RANGE as SPEEDS, linspace};
+use stay_cable::{AeroCoefficients, Deviation, Evidence};
+
+use super::schema::{self, CsvSchema};
+use super::{Table, sidecar, speed_ranges_text};
+use crate::ReportError;
+use crate::reproduce::FigureOutcome;
+use crate::reproduce::inputs::Inputs;
+
+/// What an empty list of speed ranges says.
+const NO_SPEED: &str = "no speed in 9-16 m/s";
+
+/// Fig. 3: the coefficient table in use and its fit with derivatives.
+pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    let set = inputs.scenario.coefficient_set();
+    let (table, fit) = (set.table(), set.fitted_curves());
+    let mut points = Table::of(&schema::FIG3_DATA);
+    for i in 0..table.alpha().len() {
+        points.row(&[
+            table.alpha()[i].to_degrees(),
+            table.lift()[i],
+            table.drag()[i],
+            table.moment()[i],
+        ]);
+    }
+    let (lo, hi) = fit.alpha_range();
+    let mut curve = Table::of(&schema::FIG3_FIT);
+    let alphas = linspace(lo, hi, inputs.pick(501, 51));
+    for (alpha, s) in experiment::coefficient_curve(&inputs.scenario, &alphas)? {
+        curve.row(&[
+            alpha.to_degrees(),
+            s.lift.value,
+            s.drag.value,
+            s.moment.value,
+            s.lift.first,
+            s.drag.first,
+            s.moment.first,
+        ]);
+    }
+    let mut files = vec![points.write(out)?, curve.write(out)?];
+    let residual =
+        &json!({ "C_l": fit.lift.report, "C_d": fit.drag.report, "C_m": fit.moment.report });
+    files.push(sidecar(
+        inputs,
+        out,
+        "3",
+        &files,
+        &json!({ "fit": format!("{:?}", inputs.fit()), "residuals": residual }),
+    )?);
+    let mut findings = vec![format!(
+        "{} points from {:.1} to {:.1} deg, fitted by {:?}; rms residuals C_l {:.2e}, C_d {:.2e}, C_m {:.2e}",
+        table.alpha().len(),
+        lo.to_degrees(),
+        hi.to_degrees(),
+        inputs.fit(),
+        fit.lift.report.rms_residual,
+        fit.drag.report.rms_residual,
+        fit.moment.report.rms_residual
+    )];
+    let selection: Vec<String> = [
+        ("C_l", &fit.lift.report),
+        ("C_d", &fit.drag.report),
+        ("C_m", &fit.moment.report),
+    ]
+    .iter()
+    .filter_map(|(name, r)| {
+        let lambda = r
+            .lambda
+            .map_or(String::new(), |l| format!(", lambda {l:.3e} (GCV)"));
+        let p = r.effective_parameters?;
+        Some(match r.chi2_per_dof {
+            Some(chi2) => format!(
+                "{name}: chi^2/dof {chi2:.3} against the intervals, {p:.1} effective parameters{lambda}"
+            ),
+            None => format!(
+                "{name}: interpolates ({p:.1} effective parameters of {} points: no degree of freedom left for chi^2){lambda}",
+                r.points
+            ),
+        })
+    })
+    .collect();
+    if table.intervals().is_none() {
+        findings.push("the table has no intervals: no chi^2 against them".into());
+    } else if !selection.is_empty() {
+        findings.push(selection.join("; "));
+    }
+    Ok(FigureOutcome::computed(files, findings))
+}
+
+/// Fig. 4: phi0(U) in use.
+pub fn fig4(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    let mut curve = Table::of(&schema::FIG4_PHI0);
+    let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(141, 15));
+    let points = experiment::phi0_curve(&inputs.scenario, &speeds);
+    for (u, phi0) in &points {
+        if let Some(phi0) = phi0 {
+            curve.row(&[*u, phi0.to_degrees()]);
+        }
+    }
+    let failures = points.iter().filter(|(_, p)| p.is_none()).count();
+    let mut files = vec![curve.write(out)?];
+    if let Some(table) = &inputs.phi0_table {
+        let mut points = Table::of(&schema::FIG4_DATA);
+        for (u, p) in table.speed().iter().zip(table.phi0()) {
+            points.row(&[*u, p.to_degrees()]);
+        }
+        files.push(points.write(out)?);
+    }
+    files.push(sidecar(
+        inputs,
+        out,
+        "4",
+        &files,
+        &json!({ "speeds_mps": SPEEDS }),
+    )?);
+    let mut findings = vec![format!("phi0(U): {}", inputs.phi0_text())];
+    if failures > 0 {
+        findings.push(format!(
+            "{failures} speeds without a unique equilibrium are left out"
+        ));
+    }
+    Ok(FigureOutcome::computed(files, findings))
+}
+
+fn write_map(map: &StabilityMap, out: &Path, csv: &CsvSchema) -> Result<String, ReportError> {
+    let mut t = Table::of(csv);
+    for p in &map.points {
+        // a point without an equilibrium is written as NaN: the maps show where none exists
+        let r = p.result.unwrap_or(PointResult {
+            phi0: f64::NAN,
+            stability_index: f64::NAN,
+            mode_character: f64::NAN,
+        });
+        t.row(&[
+            p.wind_speed,
+            p.characteristic_radius,
+            r.phi0.to_degrees(),
+            r.stability_index,
+            r.mode_character,
+        ]);
+    }
+    t.write(out)
+}
+
+fn boundaries_json(b: &RadiusBoundaries) -> Vec<serde_json::Value> {
+    b.ranges
+        .iter()
+        .map(|r| {
+            json!({ "R_c_m": b.characteristic_radius, "range_mps": r.range,
+            "boundaries_mps": r.intervals.boundaries, "stable_mps": r.intervals.stable })
+        })
+        .collect()
+}
+
+/// The damping of a (U, R_c) study.
+#[derive(Clone, Copy)]
+enum Damping {
+    /// Figs 5-6.
+    Light,
+    /// Figs 14-15.
+    Heavy,
+}
+
+/// The (U, R_c) study of `damping`, computed once per process: Figs 5 and 6 (14 and 15) show
+/// the same sweep.
+fn study(inputs: &Inputs, damping: Damping) -> Result<&'static SpeedRadiusStudy, ReportError> {
+    static LIGHT: OnceLock<SpeedRadiusStudy> = OnceLock::new();
+    static HEAVY: OnceLock<SpeedRadiusStudy> = OnceLock::new();
+    let (cell, max_radius) = match damping {
+        Damping::Light => (&LIGHT, LIGHT_MAX_RADIUS),
+        Damping::Heavy => (&HEAVY, HEAVY_MAX_RADIUS),
+    };
+    if let Some(done) = cell.get() {
+        return Ok(done);
+    }
+    let scenario = match damping {
+        Damping::Light => inputs.scenario.clone(),
+        Damping::Heavy => inputs.heavy()?,
+    };
+    let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(281, 15));
+    let radii = linspace(0.0, max_radius, inputs.pick(49, 4));
+    let boundary_radii = linspace(0.0, max_radius, 3);
+    let scan = RootScanParams {
+        samples: inputs.pick(280, 14),
+        ..RootScanParams::default()
+    };
+    let computed =
+        experiment::speed_radius_study(&scenario, &speeds, &radii, &boundary_radii, scan)?;
+    Ok(cell.get_or_init(|| computed))
+}
+
+/// Figs 5, 6, 14 and 15: the (U, R_c) study of `damping` with boundaries at a few radii.
+fn speed_radius(
+    inputs: &Inputs,
+    out: &Path,
+    id: &str,
+    csv: &CsvSchema,
+    damping: Damping,
+) -> Result<FigureOutcome, ReportError> {
+    let study = study(inputs, damping)?;
+    let scenario = match damping {
+        Damping::Light => inputs.scenario.clone(),
+        Damping::Heavy => inputs.heavy()?,
+    };
+    let max_radius = match damping {
+        Damping::Light => LIGHT_MAX_RADIUS,
+        Damping::Heavy => HEAVY_MAX_RADIUS,
+    };
+    let speeds = &study.map.speeds;
+    let radii = &study.map.second;
+    let map = &study.map;
+    let mut files = vec![write_map(map, out, csv)?];
+    let mut findings = Vec::new();
+    if !map.skipped.is_empty() {
+        findings.push(format!(
+            "no rivulet equilibrium at {} of {} grid speeds; phi0 exists on {}",
+            map.skipped.len(),
+            map.speeds.len(),
+            speed_ranges_text(&study.equilibrium_ranges, NO_SPEED)
+        ));
+    }
+    for b in &study.boundaries {
+        findings.push(format!(
+            "R_c = {:.4} m: stable for {}",
+            b.characteristic_radius,
+            speed_ranges_text(&b.stable(), NO_SPEED)
+        ));
+    }
+    if let Some(fraction) = study.rivulet_mode_fraction() {
+        findings.push(format!(
+            "{} of {} analysed grid points unstable; delta > 0.9 at {:.1} % of them",
+            study.unstable_points(),
+            study.analysed_points(),
+            100.0 * fraction
+        ));
+    }
+    let boundaries: Vec<_> = study.boundaries.iter().flat_map(boundaries_json).collect();
+    let parameters = json!({ "cable": scenario.cable(), "speeds_mps": [SPEEDS.0, SPEEDS.1, speeds.len()],
+        "radii_m": [0.0, max_radius, radii.len()], "boundaries": boundaries, "skipped_speeds": map.skipped });
+    files.push(sidecar(inputs, out, id, &files, &parameters)?);
+    Ok(FigureOutcome::computed(files, findings).with_evidence(Evidence::of_speed_radius(study)))
+}
+
+/// The largest R_c of the light-damping sweeps (the paper's Figs 5-6), m.
+const LIGHT_MAX_RADIUS: f64 = 0.012;
+/// The largest R_c of the heavy-damping sweeps: the paper's range is not stated, we use 0.03 m.
+const HEAVY_MAX_RADIUS: f64 = 0.03;
+
+/// Fig. 5: stability range, light damping.
+pub fn fig5(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    speed_radius(inputs, out, "5", &schema::FIG5_MAP, Damping::Light)
+}
+
+/// Fig. 6: Lambda and delta contours, light damping (the same sweep as Fig. 5).
+pub fn fig6(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    speed_radius(inputs, out, "6", &schema::FIG6_MAP, Damping::Light)
+}
+
+/// Fig. 14: stability range, heavy damping.
+pub fn fig14(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    speed_radius(inputs, out, "14", &schema::FIG14_MAP, Damping::Heavy)
+}
+
+/// Fig. 15: Lambda and delta contours, heavy damping.
+pub fn fig15(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    speed_radius(inputs, out, "15", &schema::FIG15_MAP, Damping::Heavy)
+}
+
+/// Fig. 7: the two narrow speed ranges where the paper finds Lambda > 0 with delta < 0.9.
+pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    let mut files = Vec::new();
+    let mut findings = Vec::new();
+    let mut flagged_total = 0;
+    for (csv, lo, hi) in [
+        (&schema::FIG7A_MAP, 9.2, 9.3),
+        (&schema::FIG7B_MAP, 12.55, 12.70),
+    ] {
+        let speeds = linspace(lo, hi, inputs.pick(201, 11));
+        let radii = linspace(0.0, LIGHT_MAX_RADIUS, inputs.pick(25, 3));
+        let range = match experiment::narrow_range(&inputs.scenario, &speeds, &radii) {
+            Ok(range) => range,
+            Err(e) => {
+                return Ok(FigureOutcome::not_computed(format!(
+                    "the sweep failed: {e}"
+                )));
+            }
+        };
+        files.push(write_map(&range.map, out, csv)?);
+        let flagged = &range.cable_mode_speeds;
+        flagged_total += flagged.len();
+        findings.push(match (flagged.first(), flagged.last()) {
+            (Some(a), Some(b)) => format!("{lo}-{hi} m/s, R_c = 0: Lambda > 0 with delta < 0.9 for U in {a:.4}-{b:.4} m/s ({} grid points)", flagged.len()),
+            _ => format!("{lo}-{hi} m/s, R_c = 0: no point with Lambda > 0 and delta < 0.9"),
+        });
+    }
+    files.push(sidecar(
+        inputs,
+        out,
+        "7",
+        &files,
+        &json!({ "cable": inputs.scenario.cable() }),
+    )?);
+    Ok(
+        FigureOutcome::computed(files, findings).with_evidence([Evidence::CableModes {
+            points: flagged_total,
+        }]),
+    )
+}
+
+/// A linear history of Figs 8-13 (light damping).
+fn history(
+    inputs: &Inputs,
+    out: &Path,
+    id: &str,
+    csv: &CsvSchema,
+    u: f64,
+    rc: f64,
+    initial: Deviation,
+) -> Result<FigureOutcome, ReportError> {
+    let scenario = &inputs.scenario;
+    let analysis = match analyse(scenario, u, rc) {
+        Ok(a) => a,
+        Err(e) => {
+            return Ok(FigureOutcome::not_computed(format!(
+                "no analysis at U = {u} m/s: {e}"
+            )));
+        }
+    };
+    let (duration, step) = if inputs.quick {
+        (20.0, 0.05)
+    } else {
+        (100.0, 0.02)
+    };
+    let run = linear_history_of(scenario, analysis, initial, duration, step)?;
+    let (h, analysis) = (&run.history, &run.analysis);
+    let mut t = Table::of(csv);
+    for (time, s) in h.time.iter().zip(&h.states) {
+        t.row(&[*time, s.x, s.y, s.phi]);
+    }
+    let mut files = vec![t.write(out)?];
+    let (y, phi) = (run.transverse_peaks(), run.rivulet_peaks());
+    let findings = vec![
+        format!(
+            "phi0 = {:.3} deg, Lambda = {:+.4e} ({:+.4e} 1/s), delta = {:.3}: {}",
+            analysis.system.operating_point.phi0.to_degrees(),
+            analysis.stability_index(),
+            run.growth_rate,
+            analysis.mode_character(),
+            if analysis.modes.is_stable() {
+                "stable"
+            } else {
+                "unstable"
+            }
+        ),
+        format!(
+            "max abs(Y - Y0) {:.3e} m in the first tenth, {:.3e} m in the last tenth of {duration} s; max abs(phi - phi0) {:.3e} -> {:.3e} rad",
+            y.early, y.late, phi.early, phi.late
+        ),
+    ];
+    let parameters = json!({ "cable": scenario.cable(), "U_mps": u, "R_c_m": rc, "initial": initial,
+        "duration_s": duration, "step_s": step, "eigenvalues": analysis.modes.eigenvalues,
+        "delta": analysis.modes.delta });
+    files.push(sidecar(inputs, out, id, &files, &parameters)?);
+    Ok(FigureOutcome::computed(files, findings).with_evidence([Evidence::of_history(&run)]))
+}
+
+const PHI_ONLY: Deviation = Deviation {
+    x: 0.0,
+    y: 0.0,
+    phi: 0.1,
+    x_rate: 0.0,
+    y_rate: 0.0,
+    phi_rate: 0.0,
+};
+/// The captions of Figs 11-13 give X - X0 = 0.0072 m, Y - Y0 = 0.009 m (the text says 0, 0).
+const CAPTION_11_13: Deviation = Deviation {
+    x: 0.0072,
+    y: 0.009,
+    ..PHI_ONLY
+};
+
+/// Fig. 8.
+pub fn fig8(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
+    history(i, o, "8", &schema::FIG8_HISTORY, 9.254, 0.0, PHI_ONLY)
+}
+/// Fig. 9.
+pub fn fig9(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
+    history(i, o, "9", &schema::FIG9_HISTORY, 12.605, 0.0, PHI_ONLY)
+}
+/// Fig. 10.
+pub fn fig10(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
+    history(
+        i,
+        o,
+        "10",
+        &schema::FIG10_HISTORY,
+        12.68,
+        0.0,
+        Deviation {
+            x: 0.009,
+            y: 0.009,
+            ..PHI_ONLY
+        },
+    )
+}
+/// Fig. 11.
+pub fn fig11(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
+    history(i, o, "11", &schema::FIG11_HISTORY, 10.5, 0.0, CAPTION_11_13)
+}
+/// Fig. 12.
+pub fn fig12(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
+    history(
+        i,
+        o,
+        "12",
+        &schema::FIG12_HISTORY,
+        10.5,
+        0.005,
+        CAPTION_11_13,
+    )
+}
+/// Fig. 13.
+pub fn fig13(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
+    history(
+        i,
+        o,
+        "13",
+        &schema::FIG13_HISTORY,
+        10.5,
+        0.01,
+        CAPTION_11_13,
+    )
+}
+
+/// Beyond the paper: Lambda and delta over (U, phi0), which needs no phi0(U); the curve in use is
+/// written beside it for overlaying.
+pub fn map(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    let scenario = &inputs.scenario;
+    let (lo, hi) = experiment::equilibrium_bracket(scenario);
+    let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(141, 8));
+    let angles = linspace(lo, hi, inputs.pick(181, 10));
+    let mut files = Vec::new();
+    let mut findings = Vec::new();
+    for (rc, csv) in [(0.0, &schema::MAP_RC0), (0.01, &schema::MAP_RC10)] {
+        let m = experiment::speed_angle_map(scenario, rc, &speeds, &angles)?;
+        let stable = m.points.iter().filter(|p| p.is_stable()).count();
+        findings.push(format!(
+            "R_c = {rc} m: {stable} of {} (U, phi0) points stable",
+            m.points.len()
+        ));
+        files.push(write_map(&m, out, csv)?);
+    }
+    files.push(sidecar(
+        inputs,
+        out,
+        "map",
+        &files,
+        &json!({ "cable": scenario.cable() }),
+    )?);
+    Ok(FigureOutcome::computed(files, findings))
+}

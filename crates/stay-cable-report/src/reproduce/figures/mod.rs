@@ -1,0 +1,100 @@
+//! The figures of the paper: the registry ([`registry`]), the CSV files ([`schema`]) and the
+//! shared writers.
+
+mod convergence;
+mod coupled;
+mod linear;
+mod probability;
+mod registry;
+pub mod schema;
+mod vortex;
+
+use std::path::Path;
+
+use serde_json::json;
+
+use super::inputs::Inputs;
+use crate::ReportError;
+use crate::output::write_atomic;
+
+pub use registry::{FIGURES, Figure};
+
+/// A CSV table being assembled: header names carry the units.
+pub struct Table {
+    schema: schema::CsvSchema,
+    text: String,
+}
+
+impl Table {
+    /// An empty table of `schema` (its header written).
+    pub fn of(schema: &schema::CsvSchema) -> Self {
+        Self {
+            schema: *schema,
+            text: schema.columns.join(",") + "\n",
+        }
+    }
+
+    /// Append a row (same length as the header).
+    pub fn row(&mut self, values: &[f64]) {
+        debug_assert_eq!(values.len(), self.schema.columns.len());
+        let cells: Vec<String> = values.iter().map(|v| format!("{v:.10e}")).collect();
+        self.text.push_str(&cells.join(","));
+        self.text.push('\n');
+    }
+
+    /// Append a row whose first cells are text (labels without commas), then numbers; together
+    /// as long as the header.
+    pub fn labelled_row(&mut self, labels: &[&str], values: &[f64]) {
+        debug_assert_eq!(labels.len() + values.len(), self.schema.columns.len());
+        debug_assert!(labels.iter().all(|l| !l.contains(',')));
+        let cells: Vec<String> = labels
+            .iter()
+            .map(|l| (*l).to_owned())
+            .chain(values.iter().map(|v| format!("{v:.10e}")))
+            .collect();
+        self.text.push_str(&cells.join(","));
+        self.text.push('\n');
+    }
+
+    /// Write it atomically as `out/<its file>`, returning the file name.
+    pub fn write(&self, out: &Path) -> Result<String, ReportError> {
+        write_atomic(&out.join(self.schema.file), self.text.as_bytes())?;
+        Ok(self.schema.file.to_owned())
+    }
+}
+
+/// Speed ranges as "a-b m/s, c-d m/s", or `empty` when there are none.
+pub fn speed_ranges_text(ranges: &[(f64, f64)], empty: &str) -> String {
+    if ranges.is_empty() {
+        return empty.to_owned();
+    }
+    ranges
+        .iter()
+        .map(|(a, b)| format!("{a:.3}-{b:.3} m/s"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Write the JSON sidecar of a figure: parameters, data sources, revision, files.
+pub fn sidecar(
+    inputs: &Inputs,
+    out: &Path,
+    id: &str,
+    files: &[String],
+    parameters: &serde_json::Value,
+) -> Result<String, ReportError> {
+    let name = format!("fig{id}.json");
+    let value = json!({
+        "figure": id,
+        "files": files,
+        "parameters": parameters,
+        "coefficients": inputs.coefficient_origin,
+        "phi0": inputs.phi0_text(),
+        "quick": inputs.quick,
+        "code_revision": inputs.revision,
+        "command": std::env::args().collect::<Vec<_>>().join(" "),
+    });
+    let text = serde_json::to_string_pretty(&value)?;
+    write_atomic(&out.join(&name), text.as_bytes())?;
+    Ok(name)
+}

@@ -1,0 +1,139 @@
+//! Beyond the paper: the linear verdicts with their probability (`prob`), from an ensemble of
+//! coefficient sets consistent with the intervals of the table (`stay_cable::uncertainty`), each
+//! with its own frictionless phi0(U): P(unstable) maps over (U, R_c) and (U, phi0), the 90 % band
+//! of the stability boundary, the probability that an equilibrium exists, and each linear claim's
+//! share of agreeing members.
+
+use std::path::Path;
+
+use serde_json::json;
+use stay_cable::experiments::probability::{
+    ClaimGrid, claim_tallies, equilibrium_band, speed_angle_probability, speed_radius_probability,
+};
+use stay_cable::grid::{PAPER_SPEED_RANGE as SPEEDS, linspace};
+use stay_cable::uncertainty::{EnsembleParams, ensemble};
+use stay_cable::{CableParams, Scenario};
+
+use super::schema;
+use super::{Table, sidecar, speed_ranges_text};
+use crate::ReportError;
+use crate::reproduce::FigureOutcome;
+use crate::reproduce::inputs::Inputs;
+
+/// The ensemble figure.
+pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    let params = EnsembleParams {
+        members: inputs.pick(200, 12),
+        ..EnsembleParams::default()
+    };
+    let Some(light) = ensemble(&inputs.scenario, params)? else {
+        return Ok(FigureOutcome::not_computed(
+            "the coefficient table has no interval columns, so there is no uncertainty to carry: \
+             every verdict of this report is deterministic",
+        ));
+    };
+    let heavy: Vec<Scenario> = light
+        .iter()
+        .map(|m| m.with_cable(CableParams::heavy()))
+        .collect::<Result<_, _>>()?;
+    let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(57, 8));
+    let radii = linspace(0.0, 0.012, inputs.pick(13, 3));
+    let rc = speed_radius_probability(&light, &speeds, &radii)?;
+    let mut t = Table::of(&schema::PROB_SPEED_RADIUS);
+    for (i, &u) in rc.speeds.iter().enumerate() {
+        for (j, &r) in rc.second.iter().enumerate() {
+            let k = i * rc.second.len() + j;
+            t.row(&[u, r, rc.unstable[k], rc.stable[k], rc.no_equilibrium[k]]);
+        }
+    }
+    let mut files = vec![t.write(out)?];
+    let mut t = Table::of(&schema::PROB_BOUNDARY);
+    for (j, &r) in rc.second.iter().enumerate() {
+        for (from, to) in rc.uncertain_ranges(j, 0.05, 0.95) {
+            t.row(&[r, from, to]);
+        }
+    }
+    files.push(t.write(out)?);
+    let (lo, hi) = stay_cable::experiments::linear::equilibrium_bracket(&inputs.scenario);
+    let angles = linspace(lo, hi, inputs.pick(49, 7));
+    let phi = speed_angle_probability(&light, 0.0, &speeds, &angles)?;
+    let mut t = Table::of(&schema::PROB_SPEED_ANGLE);
+    for (i, &u) in phi.speeds.iter().enumerate() {
+        for (j, &a) in phi.second.iter().enumerate() {
+            let k = i * phi.second.len() + j;
+            t.row(&[u, a.to_degrees(), phi.unstable[k], phi.stable[k]]);
+        }
+    }
+    files.push(t.write(out)?);
+    let band = equilibrium_band(&light, &speeds);
+    let mut t = Table::of(&schema::PROB_EQUILIBRIUM);
+    for (k, &u) in band.speeds.iter().enumerate() {
+        let q = band.quantiles[k].map_or([f64::NAN; 3], |q| q.map(f64::to_degrees));
+        t.row(&[u, band.exists[k], q[0], q[1], q[2]]);
+    }
+    files.push(t.write(out)?);
+    let grid = if inputs.quick {
+        ClaimGrid {
+            speeds: 15,
+            radii: 3,
+            narrow_speeds: 11,
+        }
+    } else {
+        ClaimGrid::default()
+    };
+    let tallies = claim_tallies(&light, &heavy, grid)?;
+    let mut t = Table::of(&schema::PROB_CLAIMS);
+    for tally in &tallies {
+        t.labelled_row(
+            &[tally.claim.figure()],
+            &[
+                tally.probability(),
+                tally.agrees as f64,
+                tally.differs as f64,
+                tally.no_evidence as f64,
+            ],
+        );
+    }
+    files.push(t.write(out)?);
+    let last = rc.second.len() - 1;
+    let sure: Vec<String> = band
+        .speeds
+        .iter()
+        .zip(&band.exists)
+        .filter(|(_, p)| **p >= 0.95)
+        .map(|(u, _)| format!("{u:.3}"))
+        .collect();
+    let findings = vec![
+        format!(
+            "{} coefficient sets (parametric bootstrap of the table's points within their intervals, seed {}), each refitted by {:?} with its own frictionless phi0(U)",
+            params.members,
+            params.seed,
+            inputs.fit()
+        ),
+        format!(
+            "90 % band of the stability boundary (0.05 < P(unstable) < 0.95), light damping: R_c = 0: {}; R_c = {:.3} m: {}",
+            speed_ranges_text(&rc.uncertain_ranges(0, 0.05, 0.95), "none"),
+            rc.second[last],
+            speed_ranges_text(&rc.uncertain_ranges(last, 0.05, 0.95), "none")
+        ),
+        format!(
+            "an equilibrium exists in at least 95 % of the sets at {} of {} grid speeds{}",
+            sure.len(),
+            band.speeds.len(),
+            sure.first()
+                .map_or(String::new(), |first| format!(" (from {first} m/s)"))
+        ),
+    ];
+    files.push(sidecar(
+        inputs,
+        out,
+        "prob",
+        &files,
+        &json!({ "ensemble": params, "speeds_mps": [SPEEDS.0, SPEEDS.1, speeds.len()],
+            "radii_m": [0.0, 0.012, radii.len()], "angles": angles.len(),
+            "claim_grid": { "speeds": grid.speeds, "radii": grid.radii, "narrow_speeds": grid.narrow_speeds } }),
+    )?);
+    let mut outcome = FigureOutcome::computed(files, findings);
+    outcome.claim_tallies = tallies;
+    Ok(outcome)
+}

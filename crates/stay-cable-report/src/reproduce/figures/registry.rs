@@ -1,0 +1,568 @@
+//! The registry: every figure with its computation, the CSV files it writes and its plots.
+//!
+//! Every result figure of the paper (1, 2 and 16 are sketches) has an entry, then our additions.
+//! A plot names the schema it reads, so a plot of a column its file lacks is caught by the test
+//! below, not skipped at run time.
+
+use std::path::Path;
+
+use super::schema::{self as s, CsvSchema};
+use super::{convergence, coupled, linear, probability, vortex};
+use crate::ReportError;
+use crate::reproduce::FigureOutcome;
+use crate::reproduce::inputs::Inputs;
+use crate::reproduce::plot::{Spec, YScale};
+
+/// One figure: its id, title, computation, files and plots.
+pub struct Figure {
+    /// The paper's figure number, or a name for results beyond the paper.
+    pub id: &'static str,
+    /// What it shows.
+    pub title: &'static str,
+    /// Compute and write it.
+    pub compute: fn(&Inputs, &Path) -> Result<FigureOutcome, ReportError>,
+    /// The CSV files it may write (a user's phi0 table adds `fig4_data.csv`; a quick or long
+    /// convergence study adds the ensemble).
+    pub csv: &'static [CsvSchema],
+    /// Its plots.
+    pub plots: &'static [Spec],
+}
+
+const HISTORY_XY: &[&str] = &["X_minus_X0_m", "Y_minus_Y0_m"];
+const HISTORY_PHI: &[&str] = &["phi_minus_phi0_rad"];
+const HISTORY_ALL: &[&str] = &["X_minus_X0_m", "Y_minus_Y0_m", "phi_minus_phi0_rad"];
+/// The coefficients in the order of Figs 3 and 23, so each keeps its colour in every plot
+/// (C_l blue, C_d red, C_m green).
+const COEFFICIENTS: &[&str] = &["C_l", "C_d", "C_m"];
+
+const fn lines(
+    csv: CsvSchema,
+    x: &'static str,
+    ys: &'static [&'static str],
+    stem: &'static str,
+) -> Spec {
+    Spec::Lines {
+        csv,
+        x,
+        ys,
+        stem,
+        overlay: None,
+        group: None,
+        plot_title: None,
+        y_scale: YScale::Linear,
+        rows_where: &[],
+    }
+}
+
+/// One mean of the convergence study against the time step, one series per body, converged
+/// shedding rules (with its 95 % intervals).
+const fn time_step_study(ys: &'static [&'static str], stem: &'static str) -> Spec {
+    convergence_study(
+        ys,
+        stem,
+        "body",
+        &[
+            ("parameter", "time_step_R_over_U"),
+            ("shedding_rules", "converged"),
+        ],
+    )
+}
+
+/// Means of the convergence file against the time step, one series per value of `group`, of the
+/// rows the filter keeps.
+const fn convergence_study(
+    ys: &'static [&'static str],
+    stem: &'static str,
+    group: &'static str,
+    rows_where: &'static [(&'static str, &'static str)],
+) -> Spec {
+    Spec::Lines {
+        csv: s::CONVERGENCE,
+        x: "time_step_R_over_U",
+        ys,
+        stem,
+        overlay: None,
+        group: Some(group),
+        plot_title: None,
+        y_scale: YScale::Linear,
+        rows_where,
+    }
+}
+
+/// Amplitude spectra of the Fig. 24 runs against frequency, on a logarithmic amplitude axis.
+const fn spectrum(ys: &'static [&'static str], stem: &'static str) -> Spec {
+    lines(s::FIG24_SPECTRA, "frequency_Hz", ys, stem).with_y_scale(YScale::Log)
+}
+
+const fn speed_radius_map(csv: CsvSchema, z: &'static str, stem: &'static str) -> Spec {
+    Spec::Map {
+        csv,
+        x: "U_mps",
+        y: "R_c_m",
+        z,
+        stem,
+        overlay: None,
+        plot_title: None,
+    }
+}
+
+macro_rules! history {
+    ($id:literal, $title:literal, $compute:path, $csv:path, $xy:literal, $phi:literal) => {
+        Figure {
+            id: $id,
+            title: $title,
+            compute: $compute,
+            csv: &[$csv],
+            plots: &[
+                lines($csv, "time_s", HISTORY_XY, $xy),
+                lines($csv, "time_s", HISTORY_PHI, $phi),
+                // the envelope: its slope is the growth rate Lambda omega
+                lines(
+                    $csv,
+                    "time_s",
+                    HISTORY_ALL,
+                    concat!("fig", $id, "_magnitude"),
+                )
+                .with_y_scale(YScale::LogMagnitude)
+                .titled(concat!($title, ", magnitudes on a log axis")),
+            ],
+        }
+    };
+}
+
+macro_rules! fixed_rivulet {
+    ($id:literal, $title:literal, $compute:path, $csv:path, $stem:literal) => {
+        Figure {
+            id: $id,
+            title: $title,
+            compute: $compute,
+            csv: &[$csv],
+            plots: &[lines($csv, "time_s", COEFFICIENTS, $stem)],
+        }
+    };
+}
+
+/// Every figure, in the report's order.
+pub const FIGURES: &[Figure] = &[
+    Figure {
+        id: "3",
+        title: "Aerodynamic coefficients C_l, C_d, C_m versus alpha",
+        compute: linear::fig3,
+        csv: &[s::FIG3_DATA, s::FIG3_FIT],
+        plots: &[Spec::Lines {
+            csv: s::FIG3_FIT,
+            x: "alpha_deg",
+            ys: &["C_l", "C_d", "C_m"],
+            stem: "fig3",
+            // the tabulated values the curves were fitted to
+            overlay: Some((s::FIG3_DATA, &["alpha_deg", "C_l", "C_d", "C_m"])),
+            group: None,
+            plot_title: None,
+            y_scale: YScale::Linear,
+            rows_where: &[],
+        }],
+    },
+    Figure {
+        id: "4",
+        title: "Equilibrium rivulet angle phi0 versus U",
+        compute: linear::fig4,
+        csv: &[s::FIG4_PHI0, s::FIG4_DATA],
+        plots: &[lines(s::FIG4_PHI0, "U_mps", &["phi0_deg"], "fig4")],
+    },
+    Figure {
+        id: "5",
+        title: "Stability range Lambda(U, R_c) < 0, light damping",
+        compute: linear::fig5,
+        csv: &[s::FIG5_MAP],
+        plots: &[speed_radius_map(s::FIG5_MAP, "Lambda", "fig5")],
+    },
+    Figure {
+        id: "6",
+        title: "Contours of Lambda and delta over (U, R_c), light damping",
+        compute: linear::fig6,
+        csv: &[s::FIG6_MAP],
+        plots: &[
+            speed_radius_map(s::FIG6_MAP, "Lambda", "fig6_lambda"),
+            speed_radius_map(s::FIG6_MAP, "delta", "fig6_delta"),
+        ],
+    },
+    Figure {
+        id: "7",
+        title: "Lambda and delta near U = 9.25 and 12.6 m/s, light damping",
+        compute: linear::fig7,
+        csv: &[s::FIG7A_MAP, s::FIG7B_MAP],
+        plots: &[
+            speed_radius_map(s::FIG7A_MAP, "delta", "fig7a"),
+            speed_radius_map(s::FIG7B_MAP, "delta", "fig7b"),
+        ],
+    },
+    history!(
+        "8",
+        "Linear history, U = 9.254 m/s, R_c = 0",
+        linear::fig8,
+        s::FIG8_HISTORY,
+        "fig8_xy",
+        "fig8_phi"
+    ),
+    history!(
+        "9",
+        "Linear history, U = 12.605 m/s, R_c = 0",
+        linear::fig9,
+        s::FIG9_HISTORY,
+        "fig9_xy",
+        "fig9_phi"
+    ),
+    history!(
+        "10",
+        "Linear history, U = 12.68 m/s, R_c = 0",
+        linear::fig10,
+        s::FIG10_HISTORY,
+        "fig10_xy",
+        "fig10_phi"
+    ),
+    history!(
+        "11",
+        "Linear history, U = 10.5 m/s, R_c = 0",
+        linear::fig11,
+        s::FIG11_HISTORY,
+        "fig11_xy",
+        "fig11_phi"
+    ),
+    history!(
+        "12",
+        "Linear history, U = 10.5 m/s, R_c = 0.005 m",
+        linear::fig12,
+        s::FIG12_HISTORY,
+        "fig12_xy",
+        "fig12_phi"
+    ),
+    history!(
+        "13",
+        "Linear history, U = 10.5 m/s, R_c = 0.01 m",
+        linear::fig13,
+        s::FIG13_HISTORY,
+        "fig13_xy",
+        "fig13_phi"
+    ),
+    Figure {
+        id: "14",
+        title: "Stability range Lambda(U, R_c) < 0, heavy damping",
+        compute: linear::fig14,
+        csv: &[s::FIG14_MAP],
+        plots: &[speed_radius_map(s::FIG14_MAP, "Lambda", "fig14")],
+    },
+    Figure {
+        id: "15",
+        title: "Contours of Lambda and delta over (U, R_c), heavy damping",
+        compute: linear::fig15,
+        csv: &[s::FIG15_MAP],
+        plots: &[
+            speed_radius_map(s::FIG15_MAP, "Lambda", "fig15_lambda"),
+            speed_radius_map(s::FIG15_MAP, "delta", "fig15_delta"),
+        ],
+    },
+    Figure {
+        id: "17",
+        title: "Conformal map of the cable with rivulet",
+        compute: vortex::fig17,
+        csv: &[s::FIG17_CONTOUR, s::FIG17_POINTS],
+        plots: &[lines(s::FIG17_CONTOUR, "x_m", &["y_m"], "fig17")],
+    },
+    Figure {
+        id: "18",
+        title: "Torque components M_1, M_2, fixed rivulet at 40 deg",
+        compute: vortex::fig18,
+        csv: &[s::FIG18_HISTORY],
+        plots: &[lines(
+            s::FIG18_HISTORY,
+            "time_s",
+            &["M1_Nm_per_m", "M2_Nm_per_m"],
+            "fig18",
+        )],
+    },
+    Figure {
+        id: "19",
+        title: "Upper separation point zeta_- versus zeta_T and phi",
+        compute: vortex::fig19,
+        csv: &[s::FIG19_HEURISTIC],
+        plots: &[Spec::Map {
+            csv: s::FIG19_HEURISTIC,
+            x: "zeta_T_deg",
+            y: "phi_deg",
+            z: "zeta_minus_deg",
+            stem: "fig19",
+            overlay: None,
+            plot_title: None,
+        }],
+    },
+    fixed_rivulet!(
+        "20",
+        "C_d, C_l, C_m histories, fixed rivulet at 40 deg",
+        vortex::fig20,
+        s::FIG20_HISTORY,
+        "fig20"
+    ),
+    fixed_rivulet!(
+        "21",
+        "C_d, C_l, C_m histories, fixed rivulet at 50 deg",
+        vortex::fig21,
+        s::FIG21_HISTORY,
+        "fig21"
+    ),
+    fixed_rivulet!(
+        "22",
+        "C_d, C_l, C_m histories, fixed rivulet at 60 deg",
+        vortex::fig22,
+        s::FIG22_HISTORY,
+        "fig22"
+    ),
+    Figure {
+        id: "23",
+        title: "Time-averaged C_l, C_d, C_m versus rivulet angle",
+        compute: vortex::fig23,
+        csv: &[s::FIG23_AVERAGES],
+        plots: &[Spec::Lines {
+            csv: s::FIG23_AVERAGES,
+            x: "phi_deg",
+            ys: &["C_l", "C_d", "C_m"],
+            stem: "fig23",
+            overlay: None,
+            // one series per phi* (the runs and the committed default set)
+            group: Some("phi_star_deg"),
+            plot_title: None,
+            y_scale: YScale::Linear,
+            rows_where: &[],
+        }],
+    },
+    Figure {
+        id: "24",
+        title: "Coupled nonlinear displacement histories, U = 10.5 m/s",
+        compute: coupled::fig24,
+        csv: &[s::FIG24_HISTORIES, s::FIG24_SPECTRA],
+        plots: &[
+            lines(
+                s::FIG24_HISTORIES,
+                "time_s",
+                &[
+                    "vortex_Y_minus_Y0_m",
+                    "quasi_Y_minus_Y0_m",
+                    "linear_Y_minus_Y0_m",
+                ],
+                "fig24_all",
+            )
+            .titled("Y - Y0 of the vortex-driven, quasi-steady and linearised models"),
+            lines(
+                s::FIG24_HISTORIES,
+                "time_s",
+                &[
+                    "vortex_X_minus_X0_m",
+                    "vortex_Y_minus_Y0_m",
+                    "quasi_X_minus_X0_m",
+                    "quasi_Y_minus_Y0_m",
+                ],
+                "fig24_nonlinear",
+            )
+            .titled("displacements of the two nonlinear models, U = 10.5 m/s"),
+            lines(
+                s::FIG24_HISTORIES,
+                "time_s",
+                &["vortex_phi_minus_phi0_rad", "quasi_phi_minus_phi0_rad"],
+                "fig24_phi",
+            )
+            .titled("rivulet angle of the two nonlinear models, U = 10.5 m/s"),
+            lines(
+                s::FIG24_HISTORIES,
+                "time_s",
+                &["linear_X_minus_X0_m", "linear_Y_minus_Y0_m"],
+                "fig24_linear",
+            )
+            .titled("the linearised model alone, exp(G t) w(0)"),
+            Spec::Phase {
+                csv: s::FIG24_HISTORIES,
+                pairs: &[
+                    ("vortex_phi_minus_phi0_rad", "vortex_Y_minus_Y0_m"),
+                    ("quasi_phi_minus_phi0_rad", "quasi_Y_minus_Y0_m"),
+                ],
+                stem: "fig24_phase",
+                plot_title: Some("phase portrait, Y - Y0 against phi - phi0 (dot: start)"),
+            },
+            spectrum(
+                &["vortex_X_amplitude_m", "quasi_X_amplitude_m"],
+                "fig24_spectrum_x",
+            )
+            .titled("amplitude spectrum of X - X0, second half of the run"),
+            spectrum(
+                &["vortex_Y_amplitude_m", "quasi_Y_amplitude_m"],
+                "fig24_spectrum_y",
+            )
+            .titled("amplitude spectrum of Y - Y0, second half of the run"),
+            spectrum(
+                &["vortex_phi_amplitude_rad", "quasi_phi_amplitude_rad"],
+                "fig24_spectrum_phi",
+            )
+            .titled("amplitude spectrum of phi - phi0, second half of the run"),
+        ],
+    },
+    Figure {
+        id: "25",
+        title: "Coupled nonlinear lift, drag and torque, U = 10.5 m/s",
+        compute: coupled::fig25,
+        csv: &[s::FIG25_LOADS],
+        plots: &[lines(
+            s::FIG25_LOADS,
+            "time_s",
+            &["C_x", "C_y", "C_m"],
+            "fig25",
+        )],
+    },
+    Figure {
+        id: "plain",
+        title: "Plain cylinder: C_d, C_l histories, mean C_d, rms C_l, Strouhal number",
+        compute: vortex::plain,
+        csv: &[s::PLAIN_HISTORY],
+        plots: &[lines(s::PLAIN_HISTORY, "time_s", &["C_l", "C_d"], "plain")],
+    },
+    Figure {
+        id: "conv",
+        title: "Vortex method: convergence in time step, surface points, sheet formation time, birth offset and core radius, with intervals and shedding diagnostics",
+        compute: convergence::convergence,
+        csv: &[s::CONVERGENCE, s::CONVERGENCE_ENSEMBLE],
+        plots: &[
+            time_step_study(&["C_d"], "conv_time_step_C_d")
+                .titled("mean C_d against the time step, converged shedding rules"),
+            time_step_study(&["C_l"], "conv_time_step_C_l")
+                .titled("mean C_l against the time step, converged shedding rules"),
+            time_step_study(&["C_m"], "conv_time_step_C_m")
+                .titled("mean C_m against the time step, converged shedding rules"),
+            convergence_study(
+                &["C_d"],
+                "conv_rules_C_d",
+                "shedding_rules",
+                &[
+                    ("parameter", "time_step_R_over_U"),
+                    ("body", "plain cylinder"),
+                ],
+            )
+            .titled("plain cylinder, mean C_d against the time step: the two shedding rules"),
+        ],
+    },
+    Figure {
+        id: "limit",
+        title: "Quasi-steady limit-cycle amplitudes over the linearly unstable speeds",
+        compute: coupled::limit_cycles_figure,
+        csv: &[s::LIMIT_CYCLES],
+        plots: &[],
+    },
+    Figure {
+        id: "map",
+        title: "Stability over (U, phi0) with the phi0(U) curve in use",
+        compute: linear::map,
+        csv: &[s::MAP_RC0, s::MAP_RC10],
+        plots: &[Spec::Map {
+            csv: s::MAP_RC0,
+            x: "U_mps",
+            y: "phi0_deg",
+            z: "Lambda",
+            stem: "map_rc0mm",
+            // the equilibrium curve phi0(U) in use, when Fig. 4 was computed
+            overlay: Some((s::FIG4_PHI0, &["U_mps", "phi0_deg"])),
+            plot_title: None,
+        }],
+    },
+    Figure {
+        id: "prob",
+        title: "Linear verdicts with their probability over coefficient sets consistent with the intervals",
+        compute: probability::probability,
+        csv: &[
+            s::PROB_SPEED_RADIUS,
+            s::PROB_BOUNDARY,
+            s::PROB_SPEED_ANGLE,
+            s::PROB_EQUILIBRIUM,
+            s::PROB_CLAIMS,
+        ],
+        plots: &[
+            Spec::Map {
+                csv: s::PROB_SPEED_RADIUS,
+                x: "U_mps",
+                y: "R_c_m",
+                z: "P_unstable",
+                stem: "prob_map_rc",
+                overlay: None,
+                plot_title: None,
+            },
+            Spec::Map {
+                csv: s::PROB_SPEED_ANGLE,
+                x: "U_mps",
+                y: "phi0_deg",
+                z: "P_unstable",
+                stem: "prob_map_phi0",
+                overlay: Some((s::FIG4_PHI0, &["U_mps", "phi0_deg"])),
+                plot_title: None,
+            },
+            lines(
+                s::PROB_EQUILIBRIUM,
+                "U_mps",
+                &["P_equilibrium"],
+                "prob_equilibrium",
+            ),
+        ],
+    },
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_plot_reads_columns_its_file_has_and_ids_are_unique() {
+        for (k, f) in FIGURES.iter().enumerate() {
+            assert!(
+                FIGURES[k + 1..].iter().all(|g| g.id != f.id),
+                "{} twice",
+                f.id
+            );
+            for plot in f.plots {
+                let (csv, mut columns, overlay) = plot.reads();
+                if let Spec::Lines { rows_where, .. } = plot {
+                    columns.extend(rows_where.iter().map(|(c, _)| *c));
+                }
+                assert!(
+                    f.csv.contains(&csv),
+                    "fig {}: plot of {} not in its files",
+                    f.id,
+                    csv.file
+                );
+                for c in columns {
+                    assert!(
+                        csv.columns.contains(&c),
+                        "fig {}: {} has no column {c}",
+                        f.id,
+                        csv.file
+                    );
+                }
+                if let Some((o, columns)) = overlay {
+                    for c in columns {
+                        assert!(
+                            o.columns.contains(c),
+                            "fig {}: {} has no column {c}",
+                            f.id,
+                            o.file
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn no_two_figures_write_the_same_file() {
+        let mut files: Vec<&str> = FIGURES
+            .iter()
+            .flat_map(|f| f.csv.iter().map(|c| c.file))
+            .collect();
+        let n = files.len();
+        files.sort_unstable();
+        files.dedup();
+        assert_eq!(files.len(), n);
+    }
+}

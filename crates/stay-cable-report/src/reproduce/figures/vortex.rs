@@ -1,0 +1,321 @@
+//! The vortex-method figures (17-23) and the plain cylinder: each calls its experiment in
+//! `stay_cable::experiments::vortex` and writes the result.
+
+use std::path::Path;
+
+use serde_json::json;
+use stay_cable::experiments::vortex::{
+    self as experiment, AverageSeries, Averaging, SeriesSource, conformal_map_figure,
+    fixed_body_runs, plain_cylinder, rivulet_at, torque_ratio,
+};
+use stay_cable::grid::stepped;
+use stay_cable::{Evidence, FixedBodyRun};
+
+use super::schema::{self, CsvSchema};
+use super::{Table, sidecar};
+use crate::ReportError;
+use crate::reproduce::FigureOutcome;
+use crate::reproduce::inputs::Inputs;
+
+pub(super) use stay_cable::experiments::vortex::PAPER_WIND_SPEED as SPEED;
+/// phi* of the committed default set, degrees.
+const DEFAULT_PHI_STAR: f64 = 35.0;
+
+/// (transient, averaging interval) in seconds.
+fn durations(inputs: &Inputs) -> Averaging {
+    let (transient, average) = if inputs.quick {
+        (0.05, 0.1)
+    } else {
+        (0.5, 1.0)
+    };
+    Averaging { transient, average }
+}
+
+fn history_table(run: &FixedBodyRun, csv: &CsvSchema) -> Table {
+    let mut t = Table::of(csv);
+    for r in &run.records {
+        t.row(&[
+            r.time,
+            r.c_d,
+            r.c_l,
+            r.c_m,
+            r.m1,
+            r.m2,
+            r.vortex_count as f64,
+        ]);
+    }
+    t
+}
+
+/// "m +- ci" with the 95 % interval.
+pub(super) fn with_ci(estimate: &stay_cable::vortex2d::MeanEstimate, digits: usize) -> String {
+    format!("{:.digits$} +- {:.digits$}", estimate.mean, estimate.ci95)
+}
+
+/// The Strouhal number as "centroid +- ci (peak p)", or without the interval when the record
+/// holds fewer than three spectral segments.
+pub(super) fn strouhal_text(st: Option<stay_cable::vortex2d::StrouhalEstimate>) -> String {
+    match st {
+        None => "- (record shorter than one spectral segment)".into(),
+        Some(s) if s.ci95.is_finite() => {
+            format!("{:.3} +- {:.3} (peak {:.3})", s.centroid, s.ci95, s.peak)
+        }
+        Some(s) => format!(
+            "{:.3} (peak {:.3}; no interval: fewer than 3 spectral segments)",
+            s.centroid, s.peak
+        ),
+    }
+}
+
+fn summary(run: &FixedBodyRun) -> String {
+    format!(
+        "after {:.2} s: C_d = {}, C_l = {} (rms {}), C_m = {} (95 % intervals), St = {}, {} vortices at the end",
+        run.average_from,
+        with_ci(&run.drag, 3),
+        with_ci(&run.lift, 3),
+        with_ci(&run.lift_rms, 3),
+        with_ci(&run.moment, 4),
+        strouhal_text(run.strouhal),
+        run.final_vortex_count
+    )
+}
+
+/// Fig. 17: the body contour f(C) at phi = 45 deg, h_r = 0.1, with the pole and the zeros of f'.
+pub fn fig17(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    let figure = conformal_map_figure(
+        &inputs.scenario,
+        0.1,
+        45f64.to_radians(),
+        inputs.pick(720, 90),
+    )?;
+    let mut contour = Table::of(&schema::FIG17_CONTOUR);
+    for z in &figure.contour {
+        contour.row(&[z.re, z.im]);
+    }
+    let mut marks = Table::of(&schema::FIG17_POINTS);
+    marks.labelled_row(&["pole"], &[figure.map.pole().re, figure.map.pole().im]);
+    for z in figure.map.critical_points() {
+        marks.labelled_row(&["zero_of_derivative"], &[z.re, z.im]);
+    }
+    let mut files = vec![contour.write(out)?, marks.write(out)?];
+    files.push(sidecar(
+        inputs,
+        out,
+        "17",
+        &files,
+        &json!({ "R_m": inputs.scenario.cable().radius(), "h_r": 0.1, "phi_deg": 45, "a": 0.25, "b": 0.75 }),
+    )?);
+    let radii: Vec<String> = figure
+        .critical_radii
+        .iter()
+        .map(|r| format!("{r:.4}"))
+        .collect();
+    Ok(FigureOutcome::computed(
+        files,
+        vec![format!(
+            "pole at |z| = {:.2} R, zeros of f' at |z| = {} R: inside the circle, as in the paper",
+            figure.pole_radius,
+            radii.join(", ")
+        )],
+    ))
+}
+
+/// Fig. 19: the heuristic (46)-(47), zeta_- = min(pi/4 + |phi* - phi|, zeta_T), phi* = 35 deg.
+pub fn fig19(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    let mut t = Table::of(&schema::FIG19_HEURISTIC);
+    let rows = experiment::separation_heuristic_table(
+        DEFAULT_PHI_STAR,
+        &stepped(0.0, 5.0, 21),
+        &stepped(60.0, 5.0, 11),
+    );
+    for row in &rows {
+        t.row(row);
+    }
+    let mut files = vec![t.write(out)?];
+    files.push(sidecar(
+        inputs,
+        out,
+        "19",
+        &files,
+        &json!({ "phi_star_deg": 35 }),
+    )?);
+    Ok(FigureOutcome::computed(
+        files,
+        vec!["the formula of eqs. (46)-(47) tabulated; zeta_- = 45 deg at phi = phi*".into()],
+    ))
+}
+
+/// The rivulet angles of Figs 18 and 20-22, degrees.
+const FIXED_ANGLES: [f64; 3] = [40.0, 50.0, 60.0];
+
+/// The fixed-body runs of Figs 18, 20-22 and `plain`: the rivulet at each of [`FIXED_ANGLES`]
+/// (phi* = 35 deg), then the plain cylinder, computed once per process, in parallel, the first
+/// time one of those figures asks (Figs 18 and 20 share the 40-degree run).
+fn fixed_runs(inputs: &Inputs) -> Result<&'static [FixedBodyRun], ReportError> {
+    static RUNS: std::sync::OnceLock<Vec<FixedBodyRun>> = std::sync::OnceLock::new();
+    if let Some(runs) = RUNS.get() {
+        return Ok(runs);
+    }
+    let scenario = &inputs.scenario;
+    let mut bodies: Vec<_> = FIXED_ANGLES
+        .iter()
+        .map(|&phi| rivulet_at(scenario, phi))
+        .collect();
+    bodies.push(plain_cylinder(scenario));
+    let computed = fixed_body_runs(scenario, &bodies, SPEED, durations(inputs))?;
+    Ok(RUNS.get_or_init(|| computed))
+}
+
+/// The fixed rivulet at `FIXED_ANGLES[index]` (h_r = 0.2, phi* = 35 deg): histories and averages.
+fn fixed_rivulet(
+    inputs: &Inputs,
+    out: &Path,
+    id: &str,
+    csv: &CsvSchema,
+    index: usize,
+) -> Result<FigureOutcome, ReportError> {
+    let averaging = durations(inputs);
+    let phi_deg = FIXED_ANGLES[index];
+    let run = &fixed_runs(inputs)?[index];
+    let mut files = vec![history_table(run, csv).write(out)?];
+    let vortex = inputs.scenario.vortex();
+    let ratio = torque_ratio(run, averaging.transient);
+    let findings = vec![
+        format!(
+            "phi = {phi_deg} deg, h_r = {}, U = {SPEED} m/s: {}",
+            vortex.rivulet_height,
+            summary(run)
+        ),
+        format!("rms M_1 / rms M_2 = {ratio:.2}"),
+    ];
+    let parameters = json!({ "phi_deg": phi_deg, "h_r": vortex.rivulet_height, "U_mps": SPEED,
+        "R_m": inputs.scenario.cable().radius(), "vortex": vortex.params,
+        "transient_s": averaging.transient, "average_s": averaging.average,
+        "drag": run.drag, "lift": run.lift, "moment": run.moment, "strouhal": run.strouhal });
+    files.push(sidecar(inputs, out, id, &files, &parameters)?);
+    Ok(FigureOutcome::computed(files, findings)
+        .with_evidence([Evidence::TorqueRatio { m1_over_m2: ratio }]))
+}
+
+/// Fig. 18: torque components at 40 deg.
+pub fn fig18(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
+    fixed_rivulet(i, o, "18", &schema::FIG18_HISTORY, 0)
+}
+/// Fig. 20: histories at 40 deg.
+pub fn fig20(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
+    fixed_rivulet(i, o, "20", &schema::FIG20_HISTORY, 0)
+}
+/// Fig. 21: histories at 50 deg.
+pub fn fig21(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
+    fixed_rivulet(i, o, "21", &schema::FIG21_HISTORY, 1)
+}
+/// Fig. 22: histories at 60 deg.
+pub fn fig22(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
+    fixed_rivulet(i, o, "22", &schema::FIG22_HISTORY, 2)
+}
+
+fn series_text(series: &AverageSeries, source: &str) -> String {
+    let parts: Vec<String> = [40.0, 50.0, 60.0]
+        .iter()
+        .filter_map(|&d| {
+            series.at(d).map(|p| {
+                let (l, c, m) = (p.lift, p.drag, p.moment);
+                format!(
+                    "{d}: C_l {:.3} +- {:.3}, C_d {:.3} +- {:.3}, C_m {:.4} +- {:.4}",
+                    l.mean, l.ci95, c.mean, c.ci95, m.mean, m.ci95
+                )
+            })
+        })
+        .collect();
+    format!(
+        "phi* = {} deg ({source}): {}",
+        series.phi_star_deg,
+        if parts.is_empty() {
+            "-".into()
+        } else {
+            parts.join("; ")
+        }
+    )
+}
+
+/// Fig. 23: time averages versus phi for phi* = 30, 35, 40 deg, with their 95 % intervals.
+pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    let averaging = durations(inputs);
+    // phi* = 35 deg is the committed default set (the same model, 7 s averages with the GCI in
+    // their intervals); phi* = 30 and 40 deg are runs of `average` s in 10-degree steps
+    let step = if inputs.quick { 20.0 } else { 10.0 };
+    let angles = stepped(20.0, step, (80.0_f64 / step).round() as usize + 1);
+    let default_table = stay_cable::aero_data::defaults::vortex_default()?;
+    let bar =
+        indicatif::ProgressBar::new(2).with_message("fixed-rivulet sweeps, phi* = 30, 40 deg");
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("      {msg} [{bar:40}] {pos}/{len} ({elapsed})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let series = experiment::phi_star_study(
+        &inputs.scenario,
+        &[30.0, DEFAULT_PHI_STAR, 40.0],
+        (&default_table, DEFAULT_PHI_STAR),
+        &angles,
+        SPEED,
+        averaging,
+    )?;
+    bar.inc(2);
+    bar.finish_and_clear();
+    let mut t = Table::of(&schema::FIG23_AVERAGES);
+    let mut findings = Vec::new();
+    for s in &series {
+        let source = match s.source {
+            SeriesSource::CommittedTable => "committed default set",
+            SeriesSource::Run => "run",
+        };
+        for p in &s.points {
+            let (l, d, m) = (p.lift, p.drag, p.moment);
+            t.labelled_row(
+                &[source],
+                &[
+                    s.phi_star_deg,
+                    p.phi_deg,
+                    l.mean,
+                    l.ci95,
+                    d.mean,
+                    d.ci95,
+                    m.mean,
+                    m.ci95,
+                ],
+            );
+        }
+        findings.push(series_text(s, source));
+    }
+    let mut files = vec![t.write(out)?];
+    files.push(sidecar(inputs, out, "23", &files, &json!({ "h_r": inputs.scenario.vortex().rivulet_height, "U_mps": SPEED, "transient_s": averaging.transient, "average_s": averaging.average, "vortex": inputs.scenario.vortex().params }))?);
+    let spread = experiment::lift_spread_at(&series, 40.0);
+    Ok(
+        FigureOutcome::computed(files, findings).with_evidence([Evidence::PhiStarSensitivity {
+            lift_spread_at_40: spread,
+        }]),
+    )
+}
+
+/// Beyond the paper: the plain cylinder (h_r = 0), against C_d about 1.2 and St about 0.2.
+pub fn plain(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
+    let run = &fixed_runs(inputs)?[FIXED_ANGLES.len()];
+    let mut files = vec![history_table(run, &schema::PLAIN_HISTORY).write(out)?];
+    files.push(sidecar(
+        inputs,
+        out,
+        "plain",
+        &files,
+        &json!({ "vortex": inputs.scenario.vortex().params.with_plain_cylinder(), "U_mps": SPEED,
+        "R_m": inputs.scenario.cable().radius(),
+        "drag": run.drag, "lift": run.lift, "lift_rms": run.lift_rms, "strouhal": run.strouhal,
+        "diagnostics": run.diagnostics }),
+    )?);
+    Ok(FigureOutcome::computed(
+        files,
+        vec![format!(
+            "plain cylinder {} (sub-critical experiments: C_d about 1.2, St about 0.2; docs/vortex2d.md)",
+            summary(run)
+        )],
+    ))
+}
