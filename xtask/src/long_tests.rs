@@ -50,7 +50,9 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
         // (package, test target, name filter): the tests that read FUZZ_CASES
         let fuzzers = [
             ("aero-data", "--test=fuzz", ""),
-            ("xtask", "--bins", "never_panic"),
+            ("stay-cable-report", "--lib", "never_panic"),
+            ("stay-cable-cli", "--test=sweep_cli", "never_crash"),
+            ("stay-cable-cli", "--test=assess_cli", "never_crash"),
             ("stay-cable", "--test=assess", "never_pass"),
         ];
         for (package, target, filter) in fuzzers {

@@ -1,10 +1,10 @@
-//! The `cargo xtask assess` contract: the example inventory runs and writes its tables, plots and
+//! The `stay-cable assess` contract: the example inventory runs and writes its tables, plots and
 //! report; a bad inventory is refused with exit code 2 and a message naming row, column, value.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
 
-use common::xtask;
+use common::stay_cable_command;
 
 use std::path::{Path, PathBuf};
 
@@ -19,7 +19,7 @@ fn example() -> PathBuf {
 #[test]
 fn the_example_inventory_is_assessed() {
     let out_dir = scratch("example");
-    let out = xtask(&[
+    let out = stay_cable_command(&[
         "assess",
         "--cables",
         example().to_str().unwrap(),
@@ -66,7 +66,7 @@ fn a_bad_inventory_is_refused_with_exit_code_2_naming_row_column_and_value() {
     let bad = dir.join("bad.csv");
     // the third cable (Fred Hartman 13S) gets a negative length
     std::fs::write(&bad, text.replace(",32.5,59.523,", ",32.5,-59.523,")).unwrap();
-    let out = xtask(&[
+    let out = stay_cable_command(&[
         "assess",
         "--cables",
         bad.to_str().unwrap(),
@@ -80,7 +80,7 @@ fn a_bad_inventory_is_refused_with_exit_code_2_naming_row_column_and_value() {
         "{message}"
     );
     let missing = dir.join("no-such-file.csv");
-    let out = xtask(&["assess", "--cables", missing.to_str().unwrap()]);
+    let out = stay_cable_command(&["assess", "--cables", missing.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
 }
 
@@ -112,7 +112,7 @@ fn a_file_that_is_not_an_inventory_is_refused_with_exit_code_2() {
     for (name, bytes, words) in cases {
         let path = dir.join(name);
         std::fs::write(&path, bytes).unwrap();
-        let out = xtask(&[
+        let out = stay_cable_command(&[
             "assess",
             "--cables",
             path.to_str().unwrap(),
@@ -126,5 +126,36 @@ fn a_file_that_is_not_an_inventory_is_refused_with_exit_code_2() {
             !dir.join("out/report.md").exists(),
             "{name}: a report was written"
         );
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::test_runner::Config {
+        cases: common::fuzz_cases(12),
+        ..proptest::test_runner::Config::default()
+    })]
+
+    /// Random bytes as an inventory (CSV or TOML by the name): refused with exit code 2 and a
+    /// message, no report written; never a panic, an abort or an empty success. (Mutated real
+    /// inventories are fuzzed through the library, `crates/stay-cable/tests/assess.rs`.)
+    #[test]
+    fn garbage_inventories_never_crash_the_command(
+        bytes in proptest::collection::vec(proptest::num::u8::ANY, 0..600),
+        toml in proptest::bool::ANY,
+    ) {
+        let dir = scratch("garbage");
+        let path = dir.join(if toml { "cables.toml" } else { "cables.csv" });
+        std::fs::write(&path, &bytes).unwrap();
+        let out_dir = dir.join("out");
+        let out = stay_cable_command(&[
+            "assess",
+            "--cables",
+            path.to_str().unwrap(),
+            "--out",
+            out_dir.to_str().unwrap(),
+        ]);
+        let done = common::refused_or_done(&out).map_err(proptest::test_runner::TestCaseError::fail)?;
+        proptest::prop_assert!(!done, "random bytes assessed: {}", String::from_utf8_lossy(&out.stdout));
+        proptest::prop_assert!(!out_dir.join("report.md").exists());
     }
 }

@@ -1,14 +1,14 @@
-//! The `cargo xtask linear` contract: JSON keys, exit codes, error messages.
+//! The `stay-cable linear` contract: JSON keys, exit codes, error messages.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
 
-use common::xtask;
+use common::stay_cable_command;
 
 use std::path::PathBuf;
 
 fn case_file(name: &str, text: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("xtask-linear-{}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("stay-cable-linear-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join(name);
     std::fs::write(&path, text).unwrap();
@@ -21,7 +21,7 @@ const CASE: &str = "preset = \"light\"\nU = 10.5\nR_c = 0.005\nphi0_deg = 50.0\n
 #[test]
 fn json_output_has_the_contract_keys() {
     let path = case_file("good.toml", CASE);
-    let out = xtask(&["linear", "--case", path.to_str().unwrap(), "--json"]);
+    let out = stay_cable_command(&["linear", "--case", path.to_str().unwrap(), "--json"]);
     assert!(
         out.status.success(),
         "{}",
@@ -55,7 +55,7 @@ fn omega_override_and_table_coefficients_are_honoured() {
         table.file_name().unwrap().to_str().unwrap()
     );
     let path = case_file("table-case.toml", &text);
-    let out = xtask(&["linear", "--case", path.to_str().unwrap(), "--json"]);
+    let out = stay_cable_command(&["linear", "--case", path.to_str().unwrap(), "--json"]);
     assert!(
         out.status.success(),
         "{}",
@@ -106,11 +106,11 @@ fn bad_cases_exit_with_code_2_and_say_why() {
             text
         };
         let path = case_file(name, &text);
-        let out = xtask(&["linear", "--case", path.to_str().unwrap()]);
+        let out = stay_cable_command(&["linear", "--case", path.to_str().unwrap()]);
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{name}: {stderr}");
         assert!(stderr.contains(expected), "{name}: {stderr}");
     }
-    let out = xtask(&["linear", "--case", "/definitely/not/here.toml"]);
+    let out = stay_cable_command(&["linear", "--case", "/definitely/not/here.toml"]);
     assert_eq!(out.status.code(), Some(2));
 }

@@ -112,7 +112,7 @@ fn filled_rects(svg: &str, area: (f64, f64, f64, f64)) -> (usize, Vec<String>) {
     (cells, bar)
 }
 
-/// The colours of series, curves and markers: xtask's palette, its lighter shades (a second
+/// The colours of series, curves and markers: the report's palette, its lighter shades (a second
 /// quantity of one model) and the phi0 curve's orange.
 fn series_colours() -> Vec<[u8; 3]> {
     let palette = [
@@ -240,7 +240,12 @@ fn every_plot_of_the_quick_run_stays_in_its_frame_and_every_map_has_a_colour_bar
         Some(dir) => dir.clone(),
         None => {
             let out = common::scratch("plots", "svg");
-            let run = common::xtask(&["reproduce", "--quick", "--out", out.to_str().unwrap()]);
+            let run = common::stay_cable_command(&[
+                "reproduce",
+                "--quick",
+                "--out",
+                out.to_str().unwrap(),
+            ]);
             assert!(
                 run.status.success(),
                 "{}",

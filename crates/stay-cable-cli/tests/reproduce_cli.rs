@@ -1,10 +1,10 @@
-//! `cargo xtask reproduce`: runs without data, runs on a user's table, is deterministic, and
+//! `stay-cable reproduce` (what `cargo xtask reproduce` runs): runs without data, runs on a user's table, is deterministic, and
 //! rejects bad input with exit code 2.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
 
-use common::xtask;
+use common::stay_cable_command;
 use std::process::Command;
 
 use std::path::{Path, PathBuf};
@@ -37,7 +37,7 @@ fn test_table(dir: &Path) -> PathBuf {
 #[test]
 fn by_default_it_uses_the_embedded_vortex_set_and_says_so() {
     let out = scratch("none");
-    let run = xtask(&["reproduce", "--quick", "--out", out.to_str().unwrap()]);
+    let run = stay_cable_command(&["reproduce", "--quick", "--out", out.to_str().unwrap()]);
     assert!(
         run.status.success(),
         "{}",
@@ -88,7 +88,7 @@ fn with_a_table_it_computes_the_linear_figures_deterministically() {
     let second = out.join("second");
     for dir in [&first, &second] {
         let a = args(dir.to_str().unwrap());
-        let run = xtask(&a.iter().map(String::as_str).collect::<Vec<_>>());
+        let run = stay_cable_command(&a.iter().map(String::as_str).collect::<Vec<_>>());
         assert!(
             run.status.success(),
             "{}",
@@ -143,13 +143,13 @@ fn bad_input_exits_with_code_2() {
     let out = scratch("bad");
     let o = out.to_str().unwrap();
     assert_eq!(
-        xtask(&["reproduce", "--fig", "99", "--out", o])
+        stay_cable_command(&["reproduce", "--fig", "99", "--out", o])
             .status
             .code(),
         Some(2)
     );
     assert_eq!(
-        xtask(&["reproduce", "--aero", "/no/such/table.csv", "--out", o])
+        stay_cable_command(&["reproduce", "--aero", "/no/such/table.csv", "--out", o])
             .status
             .code(),
         Some(2)
@@ -159,7 +159,7 @@ fn bad_input_exits_with_code_2() {
         "# source: t\nalpha_deg,C_l,C_d,C_m\n1,0,1,0\n",
     )
     .unwrap();
-    let run = xtask(&[
+    let run = stay_cable_command(&[
         "reproduce",
         "--aero",
         out.join("bad.csv").to_str().unwrap(),
@@ -169,10 +169,12 @@ fn bad_input_exits_with_code_2() {
     assert_eq!(run.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&run.stderr).contains("bad.csv"));
     assert_eq!(
-        xtask(&["reproduce", "--no-such-flag"]).status.code(),
+        stay_cable_command(&["reproduce", "--no-such-flag"])
+            .status
+            .code(),
         Some(2)
     );
-    let list = xtask(&["reproduce", "--list"]);
+    let list = stay_cable_command(&["reproduce", "--list"]);
     assert!(String::from_utf8_lossy(&list.stdout).contains("map"));
 }
 
@@ -180,7 +182,7 @@ fn bad_input_exits_with_code_2() {
 fn aero_from_vortex_writes_a_loadable_table_with_provenance() {
     let out = scratch("afv");
     let csv = out.join("set.csv");
-    let run = xtask(&[
+    let run = stay_cable_command(&[
         "aero-from-vortex",
         "--from",
         "40",
@@ -252,7 +254,7 @@ fn the_output_folder_is_checked_and_locked_before_any_computation() {
     // a file where the folder should be: bad input, nothing computed
     let file = dir.join("not-a-folder");
     std::fs::write(&file, "x").unwrap();
-    let run = xtask(&[
+    let run = stay_cable_command(&[
         "reproduce",
         "--quick",
         "--fig",
@@ -266,7 +268,7 @@ fn the_output_folder_is_checked_and_locked_before_any_computation() {
     let out = dir.join("held");
     std::fs::create_dir_all(&out).unwrap();
     std::fs::write(out.join(".lock"), std::process::id().to_string()).unwrap();
-    let run = xtask(&[
+    let run = stay_cable_command(&[
         "reproduce",
         "--quick",
         "--fig",
@@ -281,7 +283,7 @@ fn the_output_folder_is_checked_and_locked_before_any_computation() {
     assert!(out.join(".lock").exists());
     // a stale lock (no such process) is recovered with a message, and released at the end
     std::fs::write(out.join(".lock"), "4194303").unwrap();
-    let run = xtask(&[
+    let run = stay_cable_command(&[
         "reproduce",
         "--quick",
         "--fig",
@@ -312,7 +314,7 @@ fn bad_flags_of_aero_from_vortex_exit_with_code_2_before_any_run() {
     ] {
         // `--flag=value`: clap reads a lone `-1` as an option
         let given = format!("{flag}={value}");
-        let run = xtask(&["aero-from-vortex", &given, "--out", out.to_str().unwrap()]);
+        let run = stay_cable_command(&["aero-from-vortex", &given, "--out", out.to_str().unwrap()]);
         assert_eq!(run.status.code(), Some(2), "{flag} {value}");
         assert!(String::from_utf8_lossy(&run.stderr).contains(flag.trim_start_matches('-')));
         assert!(!out.exists());
@@ -326,7 +328,7 @@ fn a_failure_of_ours_exits_with_code_1() {
     // name: the write fails midway, which is not the user's input
     let out = scratch("code1");
     std::fs::create_dir_all(out.join("fig19_heuristic.csv").join("x")).unwrap();
-    let run = xtask(&[
+    let run = stay_cable_command(&[
         "reproduce",
         "--quick",
         "--fig",

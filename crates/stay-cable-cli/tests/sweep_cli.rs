@@ -1,4 +1,4 @@
-//! The `cargo xtask sweep` contract: a grid run whole and run in 4 shards then merged gives the
+//! The `stay-cable sweep` contract: a grid run whole and run in 4 shards then merged gives the
 //! same rows, the same metadata and the same bytes; a Slurm array task computes its own shard;
 //! the CSV form holds the same numbers; a merge refuses a missing shard or shards of another
 //! grid, and a bad grid or shard is refused, all with exit code 2 and the key or file named.
@@ -24,7 +24,7 @@ fn scratch(name: &str) -> PathBuf {
     common::scratch("sweep", name)
 }
 
-/// Run `xtask sweep ARGS` outside any job array, with a fixed code revision, plus `env`.
+/// Run `stay-cable sweep ARGS` outside any job array, with a fixed code revision, plus `env`.
 fn sweep(args: &[&str], env: &[(&str, &str)]) -> Output {
     let mut command = Command::new(env!("CARGO_BIN_EXE_stay-cable"));
     command
@@ -350,4 +350,39 @@ fn a_grid_too_large_for_memory_is_refused_before_allocating() {
         message.contains("wind_speed_mps") && message.contains("800000000000 bytes"),
         "{message}"
     );
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::test_runner::Config {
+        cases: common::fuzz_cases(12),
+        ..proptest::test_runner::Config::default()
+    })]
+
+    /// Random bytes as a grid file: refused with exit code 2 and a message (or, should the bytes
+    /// ever form a grid, swept), never a panic or an abort.
+    #[test]
+    fn garbage_grids_never_crash_the_command(bytes in proptest::collection::vec(proptest::num::u8::ANY, 0..400)) {
+        let dir = scratch("garbage");
+        let grid = dir.join("grid.toml");
+        std::fs::write(&grid, &bytes).unwrap();
+        let out_dir = dir.join("out");
+        let out = sweep(&["--grid", grid.to_str().unwrap(), "--out", out_dir.to_str().unwrap()], &[]);
+        let done = common::refused_or_done(&out).map_err(proptest::test_runner::TestCaseError::fail)?;
+        proptest::prop_assert_eq!(done, out_dir.join("sweep.parquet").exists());
+    }
+
+    /// The example grid with one byte replaced: swept when it is still a grid, refused with exit
+    /// code 2 and a message when not, never a panic or an abort.
+    #[test]
+    fn mutated_grids_never_crash_the_command(position in 0..GRID.len(), byte in proptest::num::u8::ANY) {
+        let dir = scratch("mutated");
+        let mut bytes = GRID.as_bytes().to_vec();
+        bytes[position] = byte;
+        let grid = dir.join("grid.toml");
+        std::fs::write(&grid, &bytes).unwrap();
+        let out_dir = dir.join("out");
+        let out = sweep(&["--grid", grid.to_str().unwrap(), "--out", out_dir.to_str().unwrap()], &[]);
+        let done = common::refused_or_done(&out).map_err(proptest::test_runner::TestCaseError::fail)?;
+        proptest::prop_assert_eq!(done, out_dir.join("sweep.parquet").exists());
+    }
 }

@@ -4,8 +4,8 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-/// Run the built `xtask` binary with `args`.
-pub fn xtask(args: &[&str]) -> std::process::Output {
+/// Run the built `stay-cable` binary with `args`.
+pub fn stay_cable_command(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_stay-cable"))
         .args(args)
         .output()
@@ -14,8 +14,33 @@ pub fn xtask(args: &[&str]) -> std::process::Output {
 
 /// An empty scratch folder for the test `name` of the command `command`.
 pub fn scratch(command: &str, name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("xtask-{command}-{}-{name}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!(
+        "stay-cable-{command}-{}-{name}",
+        std::process::id()
+    ));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
+}
+
+/// Proptest cases: `FUZZ_CASES` (`cargo xtask long-tests` sets 20,000), else `default`.
+pub fn fuzz_cases(default: u32) -> u32 {
+    std::env::var("FUZZ_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+/// What a command may do with input it did not expect: succeed (exit 0) or refuse it (exit 2)
+/// with a message, never panic, abort or fail otherwise.
+pub fn refused_or_done(out: &std::process::Output) -> Result<bool, String> {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    if stderr.contains("panicked") {
+        return Err(format!("panicked: {stderr}"));
+    }
+    match out.status.code() {
+        Some(0) => Ok(true),
+        Some(2) if stderr.contains("error") => Ok(false),
+        code => Err(format!("exit {code:?}: {stderr}")),
+    }
 }

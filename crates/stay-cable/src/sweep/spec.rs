@@ -12,7 +12,6 @@
 //! included).
 
 use serde::{Deserialize, Serialize};
-use thiserror::Error;
 
 use cable_linear::CableParams;
 
@@ -208,58 +207,7 @@ impl SweepSpec {
     }
 }
 
-/// What is wrong with a sweep description.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum SweepProblem {
-    /// Not valid TOML, or not the fields of a sweep.
-    #[error("not a sweep description: {detail}")]
-    Syntax {
-        /// The parser's message.
-        detail: String,
-    },
-    /// An axis without values.
-    #[error("the axis has no values")]
-    Empty,
-    /// A value that is NaN or infinite.
-    #[error("{value} is not finite")]
-    NotFinite {
-        /// The value.
-        value: f64,
-    },
-    /// A value outside the axis's range.
-    #[error("{value} is out of range: must be {requirement}")]
-    OutOfRange {
-        /// The value.
-        value: f64,
-        /// What it must satisfy.
-        requirement: &'static str,
-    },
-    /// An axis of more values than a sweep can hold in memory (each axis is built as a list;
-    /// the grid itself is streamed): refused before allocating.
-    #[error("{count} values would need {bytes} bytes; an axis holds at most {max} values")]
-    TooManyValues {
-        /// The values asked for.
-        count: usize,
-        /// The memory they would need, bytes.
-        bytes: u128,
-        /// The largest axis accepted.
-        max: usize,
-    },
-    /// A grid of more points than its 64-bit point index can number.
-    #[error("the grid has {points} points, more than the 2^64 its point index can number")]
-    TooManyPoints {
-        /// The product of the axis lengths.
-        points: u128,
-    },
-    /// A word that is not one of the accepted ones.
-    #[error("{word:?} is not understood: expected {expected}")]
-    UnknownWord {
-        /// The word found.
-        word: String,
-        /// What is accepted.
-        expected: &'static str,
-    },
-}
+pub use crate::error::SweepProblem;
 
 pub(crate) fn sweep_error(key: &str, problem: SweepProblem) -> StayCableError {
     StayCableError::Sweep {

@@ -34,49 +34,6 @@ fn level(inputs: &Inputs) -> StudyLevel {
     }
 }
 
-pub(super) const HEADER: &[&str] = &[
-    "body",
-    "parameter",
-    "shedding_rules",
-    "value",
-    "time_step_R_over_U",
-    "surface_points",
-    "birth_offset_R",
-    "core_radius_R",
-    "sheet_formation_time_R_over_U",
-    "averaged_s",
-    "C_d",
-    "C_d_ci95",
-    "C_l",
-    "C_l_ci95",
-    "C_m",
-    "C_m_ci95",
-    "C_l_rms",
-    "C_l_rms_ci95",
-    "St_centroid",
-    "St_centroid_ci95",
-    "St_peak",
-    "zeta_upper_deg",
-    "zeta_upper_ci95_deg",
-    "zeta_lower_deg",
-    "zeta_lower_ci95_deg",
-    "slip_upper_over_U",
-    "slip_lower_over_U",
-    "shed_rate_upper_over_U2",
-    "shed_rate_lower_over_U2",
-    "absorbed_rate_over_U2",
-    "far_field_rate_over_U2",
-    "lost_at_cuts_rate_over_U2",
-    "merged_rate_over_U2",
-    "cut_frequency_Hz",
-    "cut_jump_C_d",
-    "birth_C_d",
-    "C_d_autocorrelation_time_s",
-    "separation_fallbacks",
-    "budget_residual_m2_per_s",
-    "final_vortices",
-];
-
 fn row(t: &mut Table, name: &str, case: &StudyCase, run: &FixedBodyRun, averaged: f64) {
     let d = &run.diagnostics;
     let p = &case.params;
