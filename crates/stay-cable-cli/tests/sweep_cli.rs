@@ -352,6 +352,27 @@ fn a_grid_too_large_for_memory_is_refused_before_allocating() {
     );
 }
 
+/// Sweep a grid file holding `bytes`: it must be swept (its table written) or refused with exit
+/// code 2 and a message, nothing else.
+fn sweep_bytes(name: &str, bytes: &[u8]) -> Result<(), proptest::test_runner::TestCaseError> {
+    let dir = scratch(name);
+    let grid = dir.join("grid.toml");
+    std::fs::write(&grid, bytes).unwrap();
+    let out_dir = dir.join("out");
+    let out = sweep(
+        &[
+            "--grid",
+            grid.to_str().unwrap(),
+            "--out",
+            out_dir.to_str().unwrap(),
+        ],
+        &[],
+    );
+    let done = common::refused_or_done(&out).map_err(proptest::test_runner::TestCaseError::fail)?;
+    proptest::prop_assert_eq!(done, out_dir.join("sweep.parquet").exists());
+    Ok(())
+}
+
 proptest::proptest! {
     #![proptest_config(proptest::test_runner::Config {
         cases: common::fuzz_cases(12),
@@ -362,27 +383,15 @@ proptest::proptest! {
     /// ever form a grid, swept), never a panic or an abort.
     #[test]
     fn garbage_grids_never_crash_the_command(bytes in proptest::collection::vec(proptest::num::u8::ANY, 0..400)) {
-        let dir = scratch("garbage");
-        let grid = dir.join("grid.toml");
-        std::fs::write(&grid, &bytes).unwrap();
-        let out_dir = dir.join("out");
-        let out = sweep(&["--grid", grid.to_str().unwrap(), "--out", out_dir.to_str().unwrap()], &[]);
-        let done = common::refused_or_done(&out).map_err(proptest::test_runner::TestCaseError::fail)?;
-        proptest::prop_assert_eq!(done, out_dir.join("sweep.parquet").exists());
+        sweep_bytes("garbage", &bytes)?;
     }
 
     /// The example grid with one byte replaced: swept when it is still a grid, refused with exit
     /// code 2 and a message when not, never a panic or an abort.
     #[test]
     fn mutated_grids_never_crash_the_command(position in 0..GRID.len(), byte in proptest::num::u8::ANY) {
-        let dir = scratch("mutated");
         let mut bytes = GRID.as_bytes().to_vec();
         bytes[position] = byte;
-        let grid = dir.join("grid.toml");
-        std::fs::write(&grid, &bytes).unwrap();
-        let out_dir = dir.join("out");
-        let out = sweep(&["--grid", grid.to_str().unwrap(), "--out", out_dir.to_str().unwrap()], &[]);
-        let done = common::refused_or_done(&out).map_err(proptest::test_runner::TestCaseError::fail)?;
-        proptest::prop_assert_eq!(done, out_dir.join("sweep.parquet").exists());
+        sweep_bytes("mutated", &bytes)?;
     }
 }
