@@ -28,6 +28,9 @@ pub enum StayCableError {
     /// The nonlinear integrator refused its set-up or failed.
     #[error(transparent)]
     Coupled(#[from] cable_coupled::CoupledError),
+    /// A film computation refused its input or did not converge.
+    #[error(transparent)]
+    Film(#[from] film::FilmError),
     /// An experiment's own parameter is outside its range (an empty grid, a negative duration).
     #[error("{name} = {value}: must be {requirement}")]
     InvalidParameter {
@@ -267,6 +270,10 @@ impl StayCableError {
                 cable_coupled::CoupledError::Vortex(e) => vortex_kind(e),
                 cable_coupled::CoupledError::InvalidParameter { .. } => ErrorKind::InvalidParameter,
                 _ => ErrorKind::Numerical,
+            },
+            Self::Film(e) => match e {
+                film::FilmError::NoConvergence { .. } => ErrorKind::Numerical,
+                _ => ErrorKind::InvalidParameter,
             },
             Self::Inventory { .. } => ErrorKind::Data,
             Self::BatchPoint { source, .. } => source.kind(),

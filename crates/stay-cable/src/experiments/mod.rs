@@ -6,11 +6,13 @@
 //! * [`coupled`]: Figs 24-25 and the quasi-steady limit cycles (eqs. 22-27);
 //! * [`convergence`]: the vortex method's convergence study;
 //! * [`default_set`]: the default coefficient set with its intervals;
-//! * [`probability`]: the linear verdicts over an ensemble of plausible coefficient sets.
+//! * [`probability`]: the linear verdicts over an ensemble of plausible coefficient sets;
+//! * [`mod@film`]: the rain's water film and its rivulets under the vortex method's mean load.
 
 pub mod convergence;
 pub mod coupled;
 pub mod default_set;
+pub mod film;
 pub mod linear;
 pub mod probability;
 pub mod vortex;

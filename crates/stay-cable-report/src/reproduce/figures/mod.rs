@@ -3,6 +3,7 @@
 
 mod convergence;
 mod coupled;
+mod film;
 mod linear;
 mod probability;
 mod registry;

@@ -7,7 +7,7 @@
 use std::path::Path;
 
 use super::schema::{self as s, CsvSchema};
-use super::{convergence, coupled, linear, probability, vortex};
+use super::{convergence, coupled, film, linear, probability, vortex};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
@@ -507,62 +507,51 @@ pub const FIGURES: &[Figure] = &[
             ),
         ],
     },
+    Figure {
+        id: "film",
+        title: "Rain water film under the mean air load: profiles and the upper rivulet",
+        compute: film::film,
+        csv: &[
+            s::FILM_LOAD,
+            s::FILM_PROFILES,
+            s::FILM_RIVULETS,
+            s::FILM_UPPER,
+        ],
+        plots: &[
+            lines(
+                s::FILM_LOAD,
+                "phi_deg",
+                &["C_p", "cf_sqrt_Re_D"],
+                "film_load",
+            ),
+            Spec::Lines {
+                csv: s::FILM_PROFILES,
+                x: "phi_deg",
+                ys: &["thickness_mm"],
+                stem: "film_profiles",
+                overlay: None,
+                // one series per wind speed
+                group: Some("U_mps"),
+                plot_title: None,
+                y_scale: YScale::Linear,
+                rows_where: &[],
+            },
+            lines(
+                s::FILM_UPPER,
+                "U_mps",
+                &["upper_mass_kg_per_m"],
+                "film_upper_mass",
+            ),
+            lines(
+                s::FILM_UPPER,
+                "U_mps",
+                &["upper_phi_deg"],
+                "film_upper_angle",
+            ),
+        ],
+    },
 ];
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn every_plot_reads_columns_its_file_has_and_ids_are_unique() {
-        for (k, f) in FIGURES.iter().enumerate() {
-            assert!(
-                FIGURES[k + 1..].iter().all(|g| g.id != f.id),
-                "{} twice",
-                f.id
-            );
-            for plot in f.plots {
-                let (csv, mut columns, overlay) = plot.reads();
-                if let Spec::Lines { rows_where, .. } = plot {
-                    columns.extend(rows_where.iter().map(|(c, _)| *c));
-                }
-                assert!(
-                    f.csv.contains(&csv),
-                    "fig {}: plot of {} not in its files",
-                    f.id,
-                    csv.file
-                );
-                for c in columns {
-                    assert!(
-                        csv.columns.contains(&c),
-                        "fig {}: {} has no column {c}",
-                        f.id,
-                        csv.file
-                    );
-                }
-                if let Some((o, columns)) = overlay {
-                    for c in columns {
-                        assert!(
-                            o.columns.contains(c),
-                            "fig {}: {} has no column {c}",
-                            f.id,
-                            o.file
-                        );
-                    }
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn no_two_figures_write_the_same_file() {
-        let mut files: Vec<&str> = FIGURES
-            .iter()
-            .flat_map(|f| f.csv.iter().map(|c| c.file))
-            .collect();
-        let n = files.len();
-        files.sort_unstable();
-        files.dedup();
-        assert_eq!(files.len(), n);
-    }
-}
+#[path = "registry_tests.rs"]
+mod tests;

@@ -343,3 +343,45 @@ pub const PROB_BOUNDARY: CsvSchema = CsvSchema {
     file: "prob_boundary.csv",
     columns: &["R_c_m", "band_from_mps", "band_to_mps"],
 };
+/// The film figure: the mean load of the vortex run round the plain section.
+pub const FILM_LOAD: CsvSchema = CsvSchema {
+    file: "film_load.csv",
+    columns: &[
+        "phi_deg",
+        "C_p",
+        "C_p_ci95",
+        "cf_sqrt_Re_D",
+        "cf_sqrt_Re_D_ci95",
+    ],
+};
+/// The film figure: the steady film thickness round the section at each wind speed.
+pub const FILM_PROFILES: CsvSchema = CsvSchema {
+    file: "film_profiles.csv",
+    columns: &["U_mps", "phi_deg", "thickness_mm"],
+};
+/// The film figure: every rivulet at each wind speed, by side (`upper`: 0 < phi < 180 degrees,
+/// `lower` otherwise).
+pub const FILM_RIVULETS: CsvSchema = CsvSchema {
+    file: "film_rivulets.csv",
+    columns: &[
+        "side",
+        "U_mps",
+        "froude_number",
+        "phi_deg",
+        "peak_thickness_mm",
+        "width_deg",
+        "mass_kg_per_m",
+    ],
+};
+/// The film figure: the upper rivulet (the one holding the most water on the upper side)
+/// against the wind speed; zero mass and no angle where there is none.
+pub const FILM_UPPER: CsvSchema = CsvSchema {
+    file: "film_upper.csv",
+    columns: &[
+        "U_mps",
+        "froude_number",
+        "upper_phi_deg",
+        "upper_mass_kg_per_m",
+        "steady",
+    ],
+};

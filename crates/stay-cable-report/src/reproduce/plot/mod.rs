@@ -291,14 +291,20 @@ fn axis_label(column: &str) -> String {
         "shedding_rules" => return "shedding rules".into(),
         "P_unstable" => return "P(unstable)".into(),
         "P_equilibrium" => return "P(equilibrium exists)".into(),
+        "cf_sqrt_Re_D" => return "c_f sqrt(Re_D)".into(),
+        "thickness_mm" => return "film thickness (mm)".into(),
+        "upper_phi_deg" => return "upper rivulet angle (deg)".into(),
+        "upper_mass_kg_per_m" => return "upper rivulet water (kg/m)".into(),
         // a moment coefficient, not a length in metres
         c if c == "C_m" || c.ends_with("_C_m") => {
             return c.replace("_C_m", ": C_m").replace("_minus_", " - ");
         }
         _ => {}
     }
-    const UNITS: [(&str, &str); 8] = [
+    const UNITS: [(&str, &str); 10] = [
         ("_Hz", "Hz"),
+        ("_kg_per_m", "kg/m"),
+        ("_mm", "mm"),
         ("_Nm_per_m", "N m/m"),
         ("_N_per_m", "N/m"),
         ("_mps", "m/s"),
