@@ -41,6 +41,8 @@
 //! * [`mod@rivulets`]: the rivulets of a profile ([`Rivulet`]: angle, peak, width, water);
 //! * [`solver`]: the implicit step and its drivers ([`FilmSolver`], [`FilmState`]);
 //! * [`supply`]: the water a section holds from a rain intensity ([`RainSupply`], [`FilmSupply`]);
+//! * [`reference`]: a reference problem for tests and benchmarks (the vortex method's mean load
+//!   on the plain section and the rain film that goes with it);
 //! * `discrete` (private): the finite-volume fluxes and their Jacobian; `banded` (private): the
 //!   cyclic pentadiagonal solver.
 //!
@@ -66,6 +68,7 @@ mod discrete;
 pub mod error;
 pub mod loading;
 pub mod params;
+pub mod reference;
 pub mod rivulets;
 pub mod solver;
 pub mod supply;

@@ -381,36 +381,15 @@ fn the_rain_supplys_film_carries_the_rain_caught_upstream() {
     }
 }
 
-/// The vortex method's mean load (`tests/data/vortex_mean_load.csv`), as a loading at `speed`
-/// m/s on the 0.18 m section: p_a = q C_p, tau_a = q c_f sqrt(Re_D) / sqrt(Re_D).
-fn vortex_mean_load(speed: f64) -> film::FourierLoading {
-    let text = include_str!("data/vortex_mean_load.csv");
-    let rows: Vec<Vec<f64>> = text
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.starts_with("phi_deg"))
-        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-        .collect();
-    let angles: Vec<f64> = rows.iter().map(|r| r[0].to_radians()).collect();
-    let cp: Vec<f64> = rows.iter().map(|r| r[1]).collect();
-    let reynolds = speed * 0.18 / 1.5e-5;
-    let cf: Vec<f64> = rows.iter().map(|r| r[3] / reynolds.sqrt()).collect();
-    film::FourierLoading::fit(&angles, &cp, Some(&cf), 0.5 * 1.293 * speed * speed, 12).unwrap()
-}
-
 /// Under the vortex method's mean pressure and shear at 12 m/s, the rain's film (10 mm/h on the
 /// 100 m above a section of a cable at 30 degrees) gathers an upper rivulet whose angle and water
 /// converge in the grid: within 0.5 degree and 2 % between the two finest grids (measured:
 /// 88.16 / 88.06 / 88.04 degrees and 0.0444 / 0.0483 / 0.0484 kg/m on 128 / 256 / 512 cells).
 #[test]
 fn the_upper_rivulet_under_the_vortex_load_converges_in_the_grid() {
-    let alpha = 30f64.to_radians();
-    let water = FilmParams::default().inclined(alpha);
-    let h0 = film::RainSupply::new(10.0, alpha, 100.0)
-        .unwrap()
-        .film(&water)
-        .unwrap()
-        .mean_thickness;
-    let loading = vortex_mean_load(12.0);
+    let water = film::reference::inclined_section();
+    let h0 = film::reference::rain_film_thickness().unwrap();
+    let loading = film::reference::vortex_mean_load(12.0).unwrap();
     let upper = |cells: usize| {
         let solver = FilmSolver::new(water, numerics(cells), &loading).unwrap();
         let (state, steady) = solver

@@ -107,6 +107,7 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
             run_criterion(&root, "cable-linear", "analysis")?;
             run_criterion(&root, "stay-cable", "assess")?;
             run_criterion(&root, "stay-cable-report", "sweep_write")?;
+            run_criterion(&root, "film", "steady")?;
         }
         run_criterion(&root, "vortex2d", "kernel")?;
     }
@@ -118,6 +119,11 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
             std::thread::available_parallelism().map_or(1, |n| n.get())
         ));
         print_sweep_write(&target)?;
+        let film = mean_seconds(&target, "film", "steady_256")?;
+        print_line(&format!(
+            "steady film (reference problem, 256 cells, one core): {film:.3} s (target < 1 s); a 50 x 20 (U, rain) map would take about {:.0} s on 2 cores at that rate (target < 60 s)",
+            1000.0 * film / 2.0
+        ));
     }
     print_kernel(&target)?;
     if args.fmm2d || args.install_fmm2d {
