@@ -41,7 +41,7 @@
 //! * [`mod@rivulets`]: the rivulets of a profile ([`Rivulet`]: angle, peak, width, water);
 //! * [`solver`]: the implicit step and its drivers ([`FilmSolver`], [`FilmState`]);
 //! * [`supply`]: the water a section holds from a rain intensity ([`RainSupply`], [`FilmSupply`]);
-//! * [`reference`]: a reference problem for tests and benchmarks (the vortex method's mean load
+//! * [`mod@reference`]: a reference problem for tests and benchmarks (the vortex method's mean load
 //!   on the plain section and the rain film that goes with it);
 //! * `discrete` (private): the finite-volume fluxes and their Jacobian; `banded` (private): the
 //!   cyclic pentadiagonal solver.
