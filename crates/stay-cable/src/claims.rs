@@ -10,6 +10,11 @@ use serde::{Deserialize, Serialize};
 use crate::experiments::coupled::ModelComparison;
 use crate::experiments::linear::{LinearHistory, RIVULET_MODE_CHARACTER, SpeedRadiusStudy};
 
+/// The smallest relative effect a trend claim needs to agree (claim 14: the stable length must
+/// shrink by more than this fraction of its value at R_c = 0). A 0.1 % change is a trend of the
+/// numerics' size, not the material effect the paper describes.
+pub const MATERIAL_EFFECT: f64 = 0.05;
+
 /// Why our numbers may differ from the paper's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Basis {
@@ -363,12 +368,20 @@ impl Claim {
                 E::StableLengths {
                     at_zero_radius,
                     at_largest_radius,
-                } => Some((
-                    at_largest_radius < at_zero_radius,
-                    format!(
-                        "stable length {at_zero_radius:.3} m/s at R_c = 0, {at_largest_radius:.3} m/s at the largest R_c"
-                    ),
-                )),
+                } => {
+                    // a trend counts only if it is material: the stable length must shrink by
+                    // more than MATERIAL_EFFECT of its value at R_c = 0
+                    let shrink = (at_zero_radius - at_largest_radius) / at_zero_radius;
+                    Some((
+                        at_zero_radius > 0.0 && shrink > MATERIAL_EFFECT,
+                        format!(
+                            "stable length {at_zero_radius:.3} m/s at R_c = 0, {at_largest_radius:.3} m/s at the largest R_c: {} by {:.1} % (material above {:.0} %)",
+                            if shrink > 0.0 { "shrinks" } else { "grows" },
+                            100.0 * shrink.abs(),
+                            100.0 * MATERIAL_EFFECT
+                        ),
+                    ))
+                }
                 _ => None,
             },
             Self::TorqueM1Dominates => match find(|e| matches!(e, E::TorqueRatio { .. }))? {

@@ -179,6 +179,19 @@ fn borderline_and_absent_values_are_verdicts_not_panics() {
         Claim::StableAt105Rc0.verdict(&[zero]).outcome,
         Outcome::Differs
     );
+    // a trend of the numerics' size is not the claim's material effect: the committed full
+    // run's stable length shrank from 6.579 to 6.573 m/s (0.1 %), which differs; 6 % agrees
+    let shrink = |to: f64| {
+        Claim::HeavyDampingRadius.verdict(&[Evidence::StableLengths {
+            at_zero_radius: 6.579,
+            at_largest_radius: to,
+        }])
+    };
+    let tiny = shrink(6.573);
+    assert_eq!(tiny.outcome, Outcome::Differs);
+    assert!(tiny.ours.contains("shrinks by 0.1 %"), "{}", tiny.ours);
+    assert_eq!(shrink(6.579 * 0.94).outcome, Outcome::Agrees);
+    assert_eq!(shrink(6.579 * 0.96).outcome, Outcome::Differs);
 }
 
 #[test]
