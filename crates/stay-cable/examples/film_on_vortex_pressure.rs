@@ -9,14 +9,10 @@
 //! `cargo run --release -p stay-cable --example film_on_vortex_pressure -- [average_s] [time_step_factor]`
 #![allow(clippy::unwrap_used, clippy::print_stdout)]
 
-use stay_cable::film::{
-    FilmParams, FilmSolver, FourierLoading, NumericsParams, RainSupply, rivulets,
-};
+use stay_cable::experiments::film::MeanLoadAt;
+use stay_cable::film::{FilmParams, FilmSolver, NumericsParams, RainSupply, rivulets};
 use stay_cable::vortex2d::pressure::fixed_body_with_pressure;
 use stay_cable::vortex2d::{Averaging, Flow, RivuletMap, VortexParams};
-
-/// Kinematic viscosity of air, m^2/s (20 degrees C).
-const AIR_VISCOSITY: f64 = 1.5e-5;
 
 fn main() {
     let args: Vec<f64> = std::env::args()
@@ -68,7 +64,6 @@ fn main() {
             f.ci95
         );
     }
-    let cp: Vec<f64> = pressure.pressure.iter().map(|c| c.mean).collect();
     let params = FilmParams {
         radius,
         ..FilmParams::default()
@@ -85,19 +80,16 @@ fn main() {
         supply.film_reynolds_number
     );
     for wind in [6.0, 8.0, 10.0, 12.0, 14.0, 16.0] {
-        let q = 0.5 * density * wind * wind;
-        let reynolds = wind * 2.0 * radius / AIR_VISCOSITY;
-        let cf: Vec<f64> = pressure
-            .wall_shear
-            .iter()
-            .map(|m| m.mean / reynolds.sqrt())
-            .collect();
         let froude = density * wind * wind / (params.water_density * params.gravity * radius);
-        for (label, shear) in [
-            ("pressure only", None),
-            ("pressure and shear", Some(&cf[..])),
-        ] {
-            let loading = FourierLoading::fit(&pressure.angles, &cp, shear, q, 12).unwrap();
+        for (label, with_shear) in [("pressure only", false), ("pressure and shear", true)] {
+            let air = MeanLoadAt {
+                speed: wind,
+                diameter: 2.0 * radius,
+                air_density: density,
+                harmonics: 12,
+                with_shear,
+            };
+            let loading = air.loading(&pressure).unwrap();
             let numerics = NumericsParams {
                 cells: 256,
                 ..NumericsParams::default()

@@ -117,6 +117,46 @@ pub struct FilmStudyResult {
     pub films: Vec<FilmAtSpeed>,
 }
 
+/// A mean load of the vortex method scaled to a wind speed (module docs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeanLoadAt {
+    /// Wind speed U, m/s.
+    pub speed: f64,
+    /// Section diameter D, m (the shear's Reynolds number U D / nu_air).
+    pub diameter: f64,
+    /// Air density, kg/m^3.
+    pub air_density: f64,
+    /// Fourier harmonics of the fit.
+    pub harmonics: usize,
+    /// Whether the wall shear loads the film too (else the pressure alone).
+    pub with_shear: bool,
+}
+
+impl MeanLoadAt {
+    /// The loading of `load` at this speed: p_a = q C_p, tau_a = q c_f sqrt(Re_D) / sqrt(Re_D).
+    ///
+    /// # Errors
+    /// [`StayCableError::Film`] as `film::FourierLoading::fit`.
+    pub fn loading(&self, load: &SurfacePressure) -> Result<FourierLoading> {
+        let q = 0.5 * self.air_density * self.speed * self.speed;
+        let reynolds = self.speed * self.diameter / AIR_KINEMATIC_VISCOSITY;
+        let cp: Vec<f64> = load.pressure.iter().map(|m| m.mean).collect();
+        let cf: Vec<f64> = load
+            .wall_shear
+            .iter()
+            .map(|m| m.mean / reynolds.sqrt())
+            .collect();
+        let shear = self.with_shear.then_some(&cf[..]);
+        Ok(FourierLoading::fit(
+            &load.angles,
+            &cp,
+            shear,
+            q,
+            self.harmonics,
+        )?)
+    }
+}
+
 /// Run the study on the scenario's plain section (its radius and air density; the inclination
 /// is the rain supply's).
 ///
@@ -148,19 +188,18 @@ pub fn film_against_speed(scenario: &Scenario, study: &FilmStudy) -> Result<Film
     }
     .inclined(study.rain.inclination);
     let supply = study.rain.film(&water)?;
-    let cp: Vec<f64> = load.pressure.iter().map(|m| m.mean).collect();
     let films = study
         .speeds
         .par_iter()
         .map(|&speed| {
-            let q = 0.5 * density * speed * speed;
-            let reynolds = speed * 2.0 * radius / AIR_KINEMATIC_VISCOSITY;
-            let cf: Vec<f64> = load
-                .wall_shear
-                .iter()
-                .map(|m| m.mean / reynolds.sqrt())
-                .collect();
-            let loading = FourierLoading::fit(&load.angles, &cp, Some(&cf), q, study.harmonics)?;
+            let air = MeanLoadAt {
+                speed,
+                diameter: 2.0 * radius,
+                air_density: density,
+                harmonics: study.harmonics,
+                with_shear: true,
+            };
+            let loading = air.loading(&load)?;
             let solver = FilmSolver::new(water, study.numerics, &loading)?;
             let start = solver.uniform(supply.mean_thickness.max(study.numerics.precursor))?;
             let (state, steady) =
