@@ -99,9 +99,13 @@ fn origin(aero: Option<&Path>, set: &CoefficientSet) -> String {
     .filter_map(|(name, r)| r.lambda.map(|l| format!("{name} {l:.3e}")))
     .collect();
     let fit = if chosen.is_empty() {
-        format!("{fit:?}")
+        fit_in_words(&fit)
     } else {
-        format!("{fit:?} (lambda chosen: {})", chosen.join(", "))
+        format!(
+            "{} (lambda chosen: {})",
+            fit_in_words(&fit),
+            chosen.join(", ")
+        )
     };
     match aero {
         Some(path) => format!(
@@ -120,5 +124,67 @@ fn origin(aero: Option<&Path>, set: &CoefficientSet) -> String {
                 .get("code_revision")
                 .map_or("unknown", String::as_str)
         ),
+    }
+}
+
+/// A coefficient fit in words for the report (its abscissa is the rivulet angle, in radians),
+/// instead of the method's `Debug` form.
+pub fn fit_in_words(fit: &FitMethod) -> String {
+    use stay_cable::aero_data::{Kinks, Smoothing};
+    match *fit {
+        FitMethod::Polynomial { order } => format!("a least-squares polynomial of degree {order}"),
+        FitMethod::Fourier { order } => {
+            format!("a least-squares Fourier series up to harmonic {order}")
+        }
+        FitMethod::CubicSpline { smoothing } if smoothing <= 0.0 => {
+            "the interpolating natural cubic spline".into()
+        }
+        FitMethod::CubicSpline { smoothing } => {
+            format!("a natural cubic smoothing spline (lambda {smoothing:.3e})")
+        }
+        FitMethod::PenalizedSpline { smoothing, kinks } => {
+            let lambda = match smoothing {
+                Smoothing::Gcv => "smoothing chosen by generalised cross-validation".to_owned(),
+                Smoothing::Fixed { lambda } => format!("smoothing lambda {lambda:.3e}"),
+            };
+            let breaks = match kinks {
+                Kinks::None => "no slope break".to_owned(),
+                Kinks::One { x } => format!("a slope break at {:.1} deg", x.to_degrees()),
+                Kinks::Symmetric { x } => {
+                    format!("slope breaks at +-{:.1} deg", x.to_degrees())
+                }
+            };
+            format!("a penalised cubic spline weighted by the intervals ({lambda}, {breaks})")
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use stay_cable::aero_data::{FitMethod, Kinks, Smoothing};
+
+    #[test]
+    fn the_fit_is_described_in_words_not_debug_output() {
+        let default = FitMethod::PenalizedSpline {
+            smoothing: Smoothing::Gcv,
+            kinks: Kinks::Symmetric {
+                x: 35f64.to_radians(),
+            },
+        };
+        assert_eq!(
+            super::fit_in_words(&default),
+            "a penalised cubic spline weighted by the intervals (smoothing chosen by generalised \
+             cross-validation, slope breaks at +-35.0 deg)"
+        );
+        for fit in [
+            default,
+            FitMethod::CubicSpline { smoothing: 0.0 },
+            FitMethod::CubicSpline { smoothing: 0.5 },
+            FitMethod::Polynomial { order: 3 },
+            FitMethod::Fourier { order: 4 },
+        ] {
+            let words = super::fit_in_words(&fit);
+            assert!(!words.contains('{') && !words.contains("::"), "{words}");
+        }
     }
 }

@@ -17,7 +17,7 @@ use super::schema::{self, CsvSchema};
 use super::{Table, sidecar, speed_ranges_text};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
-use crate::reproduce::inputs::Inputs;
+use crate::reproduce::inputs::{Inputs, fit_in_words};
 
 /// What an empty list of speed ranges says.
 const NO_SPEED: &str = "no speed in 9-16 m/s";
@@ -57,14 +57,14 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
         out,
         "3",
         &files,
-        &json!({ "fit": format!("{:?}", inputs.fit()), "residuals": residual }),
+        &json!({ "fit": inputs.fit(), "residuals": residual }),
     )?);
     let mut findings = vec![format!(
-        "{} points from {:.1} to {:.1} deg, fitted by {:?}; rms residuals C_l {:.2e}, C_d {:.2e}, C_m {:.2e}",
+        "{} points from {:.1} to {:.1} deg, fitted by {}; rms residuals C_l {:.2e}, C_d {:.2e}, C_m {:.2e}",
         table.alpha().len(),
         lo.to_degrees(),
         hi.to_degrees(),
-        inputs.fit(),
+        fit_in_words(&inputs.fit()),
         fit.lift.report.rms_residual,
         fit.drag.report.rms_residual,
         fit.moment.report.rms_residual

@@ -18,7 +18,7 @@ use super::schema;
 use super::{Table, sidecar, speed_ranges_text};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
-use crate::reproduce::inputs::Inputs;
+use crate::reproduce::inputs::{Inputs, fit_in_words};
 
 /// The ensemble figure.
 pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
@@ -105,10 +105,10 @@ pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportE
         .collect();
     let findings = vec![
         format!(
-            "{} coefficient sets (parametric bootstrap of the table's points within their intervals, seed {}), each refitted by {:?} with its own frictionless phi0(U)",
+            "{} coefficient sets (parametric bootstrap of the table's points within their intervals, seed {}), each refitted by {} with its own frictionless phi0(U)",
             params.members,
             params.seed,
-            inputs.fit()
+            fit_in_words(&inputs.fit())
         ),
         format!(
             "90 % band of the stability boundary (0.05 < P(unstable) < 0.95), light damping: R_c = 0: {}; R_c = {:.3} m: {}",
