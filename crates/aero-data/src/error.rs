@@ -198,7 +198,12 @@ pub enum AeroError {
         unit: String,
     },
     /// A query lies outside the range covered by the data: no silent extrapolation.
-    #[error("{quantity} = {value} lies outside the data range [{min}, {max}]")]
+    #[error(
+        "{quantity} = {} lies outside the data range [{}, {}]",
+        readable(*value),
+        readable(*min),
+        readable(*max)
+    )]
     OutOfRange {
         /// The queried quantity, with its unit.
         quantity: &'static str,
@@ -263,3 +268,22 @@ pub enum AeroError {
 
 /// Shorthand for results of this crate.
 pub type Result<T, E = AeroError> = std::result::Result<T, E>;
+
+/// A number for a message: seven significant digits in plain decimals (no exponent for the
+/// magnitudes a query has), trailing zeros dropped; the exact value stays in the error's fields.
+pub fn readable(x: f64) -> String {
+    if !x.is_finite() || x == 0.0 {
+        return format!("{x}");
+    }
+    let magnitude = x.abs().log10().floor();
+    if !(-4.0..=9.0).contains(&magnitude) {
+        return format!("{x:.6e}");
+    }
+    let decimals = (6.0 - magnitude).max(0.0) as usize;
+    let text = format!("{x:.decimals$}");
+    if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_owned()
+    } else {
+        text
+    }
+}

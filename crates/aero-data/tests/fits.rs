@@ -203,3 +203,22 @@ fn queries_outside_the_data_are_errors_not_extrapolations() {
     assert!((phi.phi0(10.5).unwrap() - 0.85).abs() < 0.01);
     assert!(matches!(phi.phi0(12.0), Err(AeroError::OutOfRange { .. })));
 }
+
+/// An out-of-range message rounds its numbers to seven significant digits (the fields keep them
+/// exact): the quasi-steady run's stop read "-2.0949623346839608 ... [-2.0943951023931953, ...]".
+#[test]
+fn an_out_of_range_message_is_readable() {
+    let error = AeroError::OutOfRange {
+        quantity: "alpha (rad)",
+        value: -2.094_962_334_683_960_8,
+        min: -2.094_395_102_393_195_3,
+        max: 2.094_395_102_393_195_3,
+    };
+    assert_eq!(
+        error.to_string(),
+        "alpha (rad) = -2.094962 lies outside the data range [-2.094395, 2.094395]"
+    );
+    assert_eq!(aero_data::error::readable(12.0), "12");
+    assert_eq!(aero_data::error::readable(0.000_123_456_78), "0.0001234568");
+    assert_eq!(aero_data::error::readable(1e-9), "1.000000e-9");
+}
