@@ -252,9 +252,15 @@ impl VortexSimulation {
             && v.born + self.counts.formation_steps >= self.step
     }
 
-    /// The separation points: on the flow without the forming sheet, or on `full` if there is
-    /// none or that search fails (the second value says so).
-    fn find_separation(&self, full: &SurfaceFlow<'_>, rivulet: f64) -> Result<(Separation, bool)> {
+    /// The separation points: on the flow of the `outer` vortices (without the forming sheet,
+    /// [`Self::outer_set`]), or on `full` if there is none or that search fails (the second value
+    /// says so).
+    fn find_separation(
+        &self,
+        full: &SurfaceFlow<'_>,
+        outer: Option<&VortexSet>,
+        rivulet: f64,
+    ) -> Result<(Separation, bool)> {
         let p = &self.params;
         let search = |flow: &SurfaceFlow<'_>| {
             separation_points(
@@ -266,9 +272,9 @@ impl VortexSimulation {
                 self.time,
             )
         };
-        if let Some(outer) = self.outer_set() {
+        if let Some(outer) = outer {
             let flow = SurfaceFlow {
-                vortices: &outer,
+                vortices: outer,
                 ..*full
             };
             if let Ok(found) = search(&flow) {
@@ -301,8 +307,9 @@ impl VortexSimulation {
             vortices: &all,
         };
         let rivulet = RivuletAngle(self.map.rivulet_angle()).relative_to(incident);
-        let (separation, fell_back) = self.find_separation(&full, rivulet)?;
-        let set = match self.outer_set() {
+        let outer = self.outer_set();
+        let (separation, fell_back) = self.find_separation(&full, outer.as_ref(), rivulet)?;
+        let set = match outer {
             Some(outer) if !fell_back => outer,
             _ => all,
         };
@@ -381,7 +388,7 @@ impl VortexSimulation {
         };
         let rivulet = RivuletAngle(self.map.rivulet_angle()).relative_to(wind);
         let (separation, separation_fallback) = if self.params.shedding {
-            self.find_separation(&flow, rivulet)?
+            self.find_separation(&flow, self.outer_set().as_ref(), rivulet)?
         } else {
             (Separation::default(), false)
         };
