@@ -79,15 +79,18 @@ fn the_python_binding_denies_what_the_workspace_denies() {
     }
 }
 
-/// The dev profile of a manifest: its `[profile.dev]` and `[profile.dev.package."*"]` sections
-/// (overrides for one package of the root, such as xtask's, are the root's own).
+/// The dev profile of a manifest: its `[profile.dev]`, `[profile.dev.package."*"]` and
+/// `[profile.dev.package.vortex2d]` sections (overrides for the root's own command crates, such
+/// as xtask's, are the root's alone).
 fn dev_profile(manifest: &str) -> String {
     let mut keep = false;
     manifest
         .lines()
         .filter(|l| {
             if l.starts_with('[') {
-                keep = *l == "[profile.dev]" || *l == "[profile.dev.package.\"*\"]";
+                keep = *l == "[profile.dev]"
+                    || *l == "[profile.dev.package.\"*\"]"
+                    || *l == "[profile.dev.package.vortex2d]";
             }
             keep && !l.starts_with('#') && !l.trim().is_empty()
         })

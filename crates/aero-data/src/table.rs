@@ -276,11 +276,14 @@ impl CoefficientTable {
     /// C_m(-alpha) = -C_m(alpha), and each interval is its mirror image's. The table must start
     /// at alpha = 0 (the axis); there the symmetry makes C_l and C_m zero, and they are set so
     /// (the provenance records the tabulated values, and an interval that excludes zero is
-    /// refused as data that contradict the symmetry).
+    /// refused as data that contradict the symmetry). A table that ends at alpha = pi (the rivulet
+    /// on the lee axis) meets the same symmetry there: C_l(pi) and C_m(pi) are set to zero on the
+    /// same terms, and the mirrored table runs from -pi to pi and
+    /// [covers the circle](Self::covers_circle).
     ///
     /// # Errors
-    /// [`AeroError::InvalidParameter`] when the first angle is not 0, or when C_l(0) or C_m(0)
-    /// lies outside its own interval of zero.
+    /// [`AeroError::InvalidParameter`] when the first angle is not 0, or when C_l or C_m lies
+    /// outside its own interval of zero on an axis.
     pub fn mirrored(&self) -> Result<Self> {
         let first = self.alpha[0];
         if first.abs() > 1e-12 {
@@ -290,47 +293,66 @@ impl CoefficientTable {
                 requirement: "0: the table must start on the wind axis",
             });
         }
+        let n = self.alpha.len();
+        let on_lee_axis = (self.alpha[n - 1] - std::f64::consts::PI).abs() <= 1e-9;
+        let axes: &[(usize, &'static str, &'static str)] = if on_lee_axis {
+            &[
+                (0, "C_l(0)", "C_m(0)"),
+                (n - 1, "C_l(180 deg)", "C_m(180 deg)"),
+            ]
+        } else {
+            &[(0, "C_l(0)", "C_m(0)")]
+        };
         if let Some(ci) = &self.intervals {
-            for (name, value, half) in [
-                ("C_l(0)", self.lift[0], ci.lift[0]),
-                ("C_m(0)", self.moment[0], ci.moment[0]),
-            ] {
-                if value.abs() > half {
-                    return Err(AeroError::InvalidParameter {
-                        name,
-                        value,
-                        requirement: "zero within its 95 % interval (the mirror symmetry)",
-                    });
+            for &(i, lift, moment) in axes {
+                for (name, value, half) in [
+                    (lift, self.lift[i], ci.lift[i]),
+                    (moment, self.moment[i], ci.moment[i]),
+                ] {
+                    if value.abs() > half {
+                        return Err(AeroError::InvalidParameter {
+                            name,
+                            value,
+                            requirement: "zero within its 95 % interval (the mirror symmetry)",
+                        });
+                    }
                 }
             }
         }
-        let n = self.alpha.len();
+        let on_axis = |i: usize| axes.iter().any(|a| a.0 == i);
         let order: Vec<usize> = (1..n).rev().chain(0..n).collect();
         let mirror = |v: &[f64], odd: bool| -> Vec<f64> {
             order
                 .iter()
                 .enumerate()
-                .map(|(k, &i)| {
-                    if k < n - 1 {
-                        if odd { -v[i] } else { v[i] }
-                    } else if i == 0 && odd {
-                        0.0
-                    } else {
-                        v[i]
-                    }
+                .map(|(k, &i)| match (odd, on_axis(i)) {
+                    (true, true) => 0.0,
+                    // the negative side
+                    (true, false) if k < n - 1 => -v[i],
+                    _ => v[i],
                 })
                 .collect()
         };
-        let alpha = mirror(&self.alpha, true);
+        let alpha = self.alpha[1..]
+            .iter()
+            .rev()
+            .map(|a| -a)
+            .chain(self.alpha.iter().copied())
+            .collect();
         let mut provenance = self.provenance.clone();
-        provenance.set(
-            "mirrored",
-            format!(
-                "extended to negative angles by C_d(-a) = C_d(a), C_l(-a) = -C_l(a), C_m(-a) = -C_m(a); \
-                 C_l(0), C_m(0) set to 0 (tabulated {:e}, {:e})",
-                self.lift[0], self.moment[0]
-            ),
+        let mut text = format!(
+            "extended to negative angles by C_d(-a) = C_d(a), C_l(-a) = -C_l(a), C_m(-a) = -C_m(a); \
+             C_l(0), C_m(0) set to 0 (tabulated {:e}, {:e})",
+            self.lift[0], self.moment[0]
         );
+        if on_lee_axis {
+            text.push_str(&format!(
+                "; C_l(180 deg), C_m(180 deg) set to 0 (tabulated {:e}, {:e}); the table covers the circle",
+                self.lift[n - 1],
+                self.moment[n - 1]
+            ));
+        }
+        provenance.set("mirrored", text);
         let table = Self::new(
             provenance,
             alpha,
@@ -365,7 +387,16 @@ impl CoefficientTable {
         &self.moment
     }
 
-    /// Fit all three coefficients with the same method. With interval columns, each value's
+    /// Whether the table covers the whole circle: its last angle is its first plus 2 pi (the same
+    /// direction, tabulated at both ends, as [`Self::mirrored`] gives a table from 0 to 180
+    /// degrees). Its fits are then periodic ([`FittedCurve::fit_periodic`]) and accept any angle.
+    pub fn covers_circle(&self) -> bool {
+        let n = self.alpha.len();
+        (self.alpha[n - 1] - self.alpha[0] - std::f64::consts::TAU).abs() <= 1e-9
+    }
+
+    /// Fit all three coefficients with the same method; periodic when the table
+    /// [covers the circle](Self::covers_circle). With interval columns, each value's
     /// standard error is its 95 % half-width / [`Z_95`] (a normal error model): the penalised
     /// spline weights by it and every fit reports chi^2 per degree of freedom against it.
     ///
@@ -381,8 +412,13 @@ impl CoefficientTable {
             sigma(intervals.map(|c| &c.drag)),
             sigma(intervals.map(|c| &c.moment)),
         );
+        let circle = self.covers_circle();
         let fit = |y: &[f64], s: &Option<Vec<f64>>| {
-            FittedCurve::fit_with_errors(&self.alpha, y, s.as_deref(), method)
+            if circle {
+                FittedCurve::fit_periodic(&self.alpha, y, s.as_deref(), method)
+            } else {
+                FittedCurve::fit_with_errors(&self.alpha, y, s.as_deref(), method)
+            }
         };
         Ok(FittedCoefficients {
             provenance: self.provenance.clone(),

@@ -22,8 +22,8 @@ fn the_mirrored_default_set_is_even_in_drag_and_odd_in_lift_and_moment() {
         assert!((mirrored.lift()[plus] + mirrored.lift()[minus]).abs() < 1e-15);
         assert!((mirrored.moment()[plus] + mirrored.moment()[minus]).abs() < 1e-15);
         assert_eq!(ci.moment[plus].to_bits(), ci.moment[minus].to_bits());
-        if k > 0 {
-            // the positive half is the table itself
+        if k > 0 && k < n - 1 {
+            // the positive half is the table itself, off the two axes
             assert_eq!(mirrored.lift()[plus].to_bits(), table.lift()[k].to_bits());
         }
     }

@@ -40,8 +40,9 @@ pub struct Args {
     /// models need margin around phi0, so the default set starts at 0).
     #[arg(long, default_value_t = 0.0)]
     pub from: f64,
-    /// Last rivulet angle, degrees (the paper's Fig. 23 ends at 100).
-    #[arg(long, default_value_t = 120.0)]
+    /// Last rivulet angle, degrees (the paper's Fig. 23 ends at 100; 180, the lee axis, lets
+    /// the mirrored set cover the circle, so that no run stops at its edge).
+    #[arg(long, default_value_t = 180.0)]
     pub to: f64,
     /// Angle step, degrees.
     #[arg(long, default_value_t = 5.0)]

@@ -84,7 +84,8 @@ impl Normals {
 
 /// `table` with every value moved by its standard error times a standard normal number; `None`
 /// when the table has no intervals. With `odd_fixed_on_axis` (a table to be mirrored) C_l and C_m
-/// at alpha = 0 keep their values: the symmetry fixes them at zero there.
+/// at alpha = 0 and, when tabulated, at alpha = pi (the lee axis) keep their values: the symmetry
+/// fixes them at zero there.
 ///
 /// # Errors
 /// When the perturbed table fails validation (it cannot: same angles, finite values).
@@ -104,7 +105,8 @@ pub fn resample_table(
             .zip(alpha)
             .map(|((v, h), a)| {
                 let z = normals.next_normal();
-                if odd && odd_fixed_on_axis && a.abs() < 1e-12 {
+                let on_axis = a.abs() < 1e-12 || (a - std::f64::consts::PI).abs() < 1e-9;
+                if odd && odd_fixed_on_axis && on_axis {
                     *v
                 } else {
                     v + h / Z_95 * z

@@ -27,6 +27,8 @@ pub use spline::CubicSpline;
 
 use serde::{Deserialize, Serialize};
 
+use std::f64::consts::TAU;
+
 use crate::error::{AeroError, Result};
 
 /// A value with its first and second derivatives with respect to the abscissa.
@@ -97,15 +99,19 @@ pub struct FitReport {
     pub lambda: Option<f64>,
 }
 
-/// A fitted curve of any family, defined on the interval of its data.
+/// A fitted curve of any family, defined on the interval of its data, or on the whole circle
+/// when it was fitted periodic ([`FittedCurve::fit_periodic`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FittedCurve {
     /// The curve itself.
     pub curve: Curve,
-    /// The data interval: queries outside it are errors.
+    /// The data interval: queries outside it are errors, unless the curve is periodic.
     pub domain: (f64, f64),
     /// The residual at the data points.
     pub report: FitReport,
+    /// The period (the domain's length) of a periodic curve: it is evaluated at any abscissa.
+    #[serde(default)]
+    pub period: Option<f64>,
 }
 
 /// The curve families.
@@ -179,15 +185,84 @@ impl FittedCurve {
                 (Curve::Penalized(s), Some(p), Some(l))
             }
         };
+        Ok(Self::assess(x, y, sigma, curve, parameters, lambda, None))
+    }
+
+    /// Fit `y(x)` on the circle: `x` covers one period of 2 pi (radians), its last abscissa the
+    /// first one again (`x[n-1] = x[0] + 2 pi`), and the curve is continuous round the circle and
+    /// evaluated at any angle. The Fourier series is periodic by construction; the splines are
+    /// fitted periodic ([`PenalizedSpline::fit_periodic`]; the smoothing spline of
+    /// [`FitMethod::CubicSpline`] is the same criterion with unit weights, so it is fitted that
+    /// way and reported as a penalised spline). A polynomial cannot be periodic: it keeps the
+    /// interval of its data, as [`Self::fit_with_errors`] gives it.
+    ///
+    /// # Errors
+    /// Those of [`Self::fit_with_errors`], and [`AeroError::InvalidParameter`] when `x` does not
+    /// span 2 pi.
+    pub fn fit_periodic(
+        x: &[f64],
+        y: &[f64],
+        sigma: Option<&[f64]>,
+        method: FitMethod,
+    ) -> Result<Self> {
+        let span = x.last().zip(x.first()).map_or(0.0, |(b, a)| b - a);
+        if (span - TAU).abs() > 1e-9 {
+            return Err(AeroError::InvalidParameter {
+                name: "the angles' span (one turn, rad)",
+                value: span,
+                requirement: "2 pi: the first and the last angle the same direction",
+            });
+        }
+        let penalized = |smoothing, kinks, sigma| -> Result<_> {
+            let s = PenalizedSpline::fit_periodic(x, y, sigma, smoothing, kinks)?;
+            let (p, l) = (s.effective_parameters, s.lambda);
+            Ok((Curve::Penalized(s), Some(p), Some(l)))
+        };
+        let (curve, parameters, lambda) = match method {
+            FitMethod::Polynomial { .. } => return Self::fit_with_errors(x, y, sigma, method),
+            FitMethod::Fourier { order } => (
+                Curve::Fourier(FourierSeries::fit(x, y, order)?),
+                Some((2 * order + 1) as f64),
+                None,
+            ),
+            FitMethod::CubicSpline { smoothing } => {
+                penalized(Smoothing::Fixed { lambda: smoothing }, Kinks::None, None)?
+            }
+            FitMethod::PenalizedSpline { smoothing, kinks } => penalized(smoothing, kinks, sigma)?,
+        };
+        Ok(Self::assess(
+            x,
+            y,
+            sigma,
+            curve,
+            parameters,
+            lambda,
+            Some(TAU),
+        ))
+    }
+
+    /// The fit's report at its data, and the curve on its domain.
+    fn assess(
+        x: &[f64],
+        y: &[f64],
+        sigma: Option<&[f64]>,
+        curve: Curve,
+        parameters: Option<f64>,
+        lambda: Option<f64>,
+        period: Option<f64>,
+    ) -> Self {
+        let n = x.len();
         let mut report = residual_report(x, y, |xi| curve.eval(xi).value);
         report.effective_parameters = parameters;
         report.lambda = lambda;
+        // on the circle the last row is the first point again: one observation
+        let points = if period.is_some() { n - 1 } else { n };
         if let (Some(sigma), Some(p)) = (sigma, parameters) {
             // with less than half a degree of freedom left the fit interpolates, and chi^2 per
             // degree of freedom means nothing
-            let dof = n as f64 - p;
+            let dof = points as f64 - p;
             if dof >= 0.5 && sigma.len() == n {
-                let chi2: f64 = x
+                let chi2: f64 = x[..points]
                     .iter()
                     .zip(y)
                     .zip(sigma)
@@ -196,20 +271,32 @@ impl FittedCurve {
                 report.chi2_per_dof = Some(chi2 / dof);
             }
         }
-        let domain = (x[0], x[n - 1]);
-        Ok(Self {
+        Self {
             curve,
-            domain,
+            domain: (x[0], x[n - 1]),
             report,
-        })
+            period,
+        }
     }
 
     /// Value and derivatives at `x`.
     ///
     /// # Errors
-    /// [`AeroError::OutOfRange`] when `x` lies outside the data interval; `quantity` names it.
+    /// [`AeroError::OutOfRange`] when `x` lies outside the data interval (a periodic curve takes
+    /// any finite `x` round the circle); `quantity` names it.
     pub fn eval(&self, x: f64, quantity: &'static str) -> Result<Derivatives> {
         let (min, max) = self.domain;
+        if let Some(period) = self.period {
+            if !x.is_finite() {
+                return Err(AeroError::OutOfRange {
+                    quantity,
+                    value: x,
+                    min: f64::NEG_INFINITY,
+                    max: f64::INFINITY,
+                });
+            }
+            return Ok(self.curve.eval(min + (x - min).rem_euclid(period)));
+        }
         // A relative slack of a few ulps lets the end points themselves through after unit
         // conversions (degrees to radians) without admitting any real extrapolation.
         let slack = 4.0 * f64::EPSILON * min.abs().max(max.abs()).max(1.0);

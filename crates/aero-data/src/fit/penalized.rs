@@ -29,6 +29,19 @@
 //! effective number of parameters) and chi^2 per degree of freedom, RSS_w / (n - tr H): near 1
 //! when the residuals match the intervals, well above 1 when the curve cannot follow the data,
 //! well below 1 when the intervals are wider than the scatter.
+//!
+//! **On the circle** ([`PenalizedSpline::fit_periodic`]): when the data cover one whole period P
+//! (the last abscissa is the first plus P, both the same point of the circle), the integral runs
+//! round the circle and g, g' and g'' are continuous across the seam. The two end observations
+//! become one knot (weight w_0 + w_n, their weighted mean as its value; RSS_w keeps the constant
+//! w_0 w_n (y_0 - y_n)^2 / (w_0 + w_n) of their disagreement). Between consecutive kinks round the
+//! circle the pieces are natural splines as on an interval (the last one wraps through the seam);
+//! without kinks the one piece is a periodic cubic spline, whose Q and R are cyclic:
+//!
+//! ```text
+//! Q_(j-1,j) = 1/h_(j-1),  Q_(j,j) = -1/h_(j-1) - 1/h_j,  Q_(j+1,j) = 1/h_j,
+//! R_(j,j) = (h_(j-1) + h_j)/3,  R_(j,j+1) = R_(j+1,j) = h_j/6,   indices mod m, h_(m-1) = x_0 + P - x_(m-1).
+//! ```
 
 use serde::{Deserialize, Serialize};
 
@@ -91,22 +104,37 @@ pub struct PenalizedSpline {
     pub gcv: f64,
     /// Whether the data carried standard errors (else every weight was 1).
     pub weighted: bool,
+    /// The period, when the curve is periodic ([`Self::fit_periodic`]).
+    #[serde(default)]
+    pub period: Option<f64>,
+}
+
+/// One piece of the curve: the knots it runs through, in order.
+struct Segment {
+    /// Indices of its knots into [`Problem::nodes`] (a wrapped piece restarts at 0).
+    nodes: Vec<usize>,
+    /// Their abscissae, increasing (a wrapped piece adds the period past the seam).
+    x: Vec<f64>,
+    /// A periodic piece without ends (the whole circle, no kink).
+    cyclic: bool,
 }
 
 /// The knots, the weights at them and the roughness matrix, assembled once.
 struct Problem {
-    /// Knot abscissae: the data and the kinks, increasing.
+    /// Knot abscissae: the data and the kinks, increasing (on a circle without the seam's copy).
     nodes: Vec<f64>,
     /// The data value at each knot (0 at a kink without data).
     y: Vec<f64>,
     /// The weight at each knot (0 at a kink without data).
     w: Vec<f64>,
-    /// Index ranges of the segments (inclusive ends shared at kinks).
-    segments: Vec<(usize, usize)>,
+    /// The pieces (consecutive pieces share their end knot, a kink).
+    segments: Vec<Segment>,
     /// The roughness matrix K over all knots.
     k: nalgebra::DMatrix<f64>,
-    /// Number of data points.
+    /// Number of data points (on a circle the seam's two rows count once).
     points: usize,
+    /// The period, on a circle.
+    period: Option<f64>,
 }
 
 /// Q (m x (m-2)) and R ((m-2) x (m-2)) of a natural spline on `x` (Green and Silverman, 2.3).
@@ -128,59 +156,130 @@ fn q_and_r(x: &[f64]) -> (nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>) {
     (q, r)
 }
 
+/// The cyclic Q and R (m x m) of a periodic spline on the knots `x` of period `period`.
+fn cyclic_q_and_r(x: &[f64], period: f64) -> (nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>) {
+    let m = x.len();
+    let h: Vec<f64> = (0..m)
+        .map(|j| {
+            if j + 1 < m {
+                x[j + 1] - x[j]
+            } else {
+                x[0] + period - x[j]
+            }
+        })
+        .collect();
+    let mut q = nalgebra::DMatrix::<f64>::zeros(m, m);
+    let mut r = nalgebra::DMatrix::<f64>::zeros(m, m);
+    for j in 0..m {
+        let (before, after) = ((j + m - 1) % m, (j + 1) % m);
+        q[(before, j)] += 1.0 / h[before];
+        q[(j, j)] += -1.0 / h[before] - 1.0 / h[j];
+        q[(after, j)] += 1.0 / h[j];
+        r[(j, j)] += (h[before] + h[j]) / 3.0;
+        r[(j, after)] += h[j] / 6.0;
+        r[(after, j)] += h[j] / 6.0;
+    }
+    (q, r)
+}
+
+/// Whether `a` and `b` are the same abscissa (to rounding).
+fn same(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-12 * (1.0 + a.abs().max(b.abs()))
+}
+
 impl Problem {
-    fn new(x: &[f64], y: &[f64], w: &[f64], kinks: &[f64]) -> Self {
-        let mut nodes: Vec<(f64, Option<usize>)> =
-            x.iter().enumerate().map(|(i, &xi)| (xi, Some(i))).collect();
+    /// `period`: the data cover one period (the last point is the first's copy on the circle).
+    fn new(x: &[f64], y: &[f64], w: &[f64], kinks: &[f64], period: Option<f64>) -> Self {
+        let n = x.len();
+        // on the circle the last observation is the first knot seen again: merge them
+        let data: Vec<(f64, f64, f64)> = match period {
+            Some(_) => {
+                let (w0, w1) = (w[0], w[n - 1]);
+                let merged_y = (w0 * y[0] + w1 * y[n - 1]) / (w0 + w1);
+                let mut data: Vec<_> = (0..n - 1).map(|i| (x[i], y[i], w[i])).collect();
+                data[0] = (x[0], merged_y, 0.5 * (w0 + w1));
+                data
+            }
+            None => (0..n).map(|i| (x[i], y[i], w[i])).collect(),
+        };
+        let points = data.len();
+        let mut nodes: Vec<(f64, f64, f64)> = data.clone();
         for &k in kinks {
-            if !x
-                .iter()
-                .any(|&xi| (xi - k).abs() <= 1e-12 * (1.0 + k.abs()))
-            {
-                nodes.push((k, None));
+            if !data.iter().any(|d| same(d.0, k)) {
+                nodes.push((k, 0.0, 0.0));
             }
         }
         nodes.sort_by(|a, b| a.0.total_cmp(&b.0));
         let values: Vec<f64> = nodes.iter().map(|n| n.0).collect();
-        let yy = nodes.iter().map(|n| n.1.map_or(0.0, |i| y[i])).collect();
-        let ww = nodes.iter().map(|n| n.1.map_or(0.0, |i| w[i])).collect();
-        let mut cuts = vec![0];
-        for &k in kinks {
-            if let Some(j) = values
-                .iter()
-                .position(|&v| (v - k).abs() <= 1e-12 * (1.0 + k.abs()))
-            {
-                cuts.push(j);
-            }
-        }
-        cuts.push(values.len() - 1);
+        let mut cuts: Vec<usize> = kinks
+            .iter()
+            .filter_map(|&k| values.iter().position(|&v| same(v, k)))
+            .collect();
         cuts.sort_unstable();
         cuts.dedup();
-        let segments: Vec<(usize, usize)> = cuts.windows(2).map(|c| (c[0], c[1])).collect();
-        let n = values.len();
-        let mut k = nalgebra::DMatrix::<f64>::zeros(n, n);
-        for &(a, b) in &segments {
-            if b - a < 2 {
-                continue; // two knots: a straight piece, no curvature
-            }
-            let (q, r) = q_and_r(&values[a..=b]);
+        let segments = Self::segments(&values, &cuts, period);
+        let count = values.len();
+        let mut k = nalgebra::DMatrix::<f64>::zeros(count, count);
+        for segment in &segments {
+            let m = segment.nodes.len();
+            let (q, r) = match (segment.cyclic, period) {
+                (true, Some(p)) => cyclic_q_and_r(&segment.x, p),
+                _ if m >= 3 => q_and_r(&segment.x),
+                _ => continue, // two knots: a straight piece, no curvature
+            };
             let Some(r_inv) = r.cholesky().map(|c| c.inverse()) else {
                 continue;
             };
             let ks = &q * r_inv * q.transpose();
-            for i in 0..=b - a {
-                for j in 0..=b - a {
-                    k[(a + i, a + j)] += ks[(i, j)];
+            for (i, &gi) in segment.nodes.iter().enumerate() {
+                for (j, &gj) in segment.nodes.iter().enumerate() {
+                    k[(gi, gj)] += ks[(i, j)];
                 }
             }
         }
         Self {
             nodes: values,
-            y: yy,
-            w: ww,
+            y: nodes.iter().map(|n| n.1).collect(),
+            w: nodes.iter().map(|n| n.2).collect(),
             segments,
             k,
-            points: x.len(),
+            points,
+            period,
+        }
+    }
+
+    /// The pieces between the knots `cuts` (the kinks): on an interval from the first knot to the
+    /// last; on a circle from kink to kink, the last one wrapping through the seam, or one cyclic
+    /// piece when there is no kink.
+    fn segments(values: &[f64], cuts: &[usize], period: Option<f64>) -> Vec<Segment> {
+        let count = values.len();
+        let piece = |range: std::ops::RangeInclusive<usize>| Segment {
+            nodes: range.clone().collect(),
+            x: values[range].to_vec(),
+            cyclic: false,
+        };
+        match period {
+            None => {
+                let mut ends = vec![0];
+                ends.extend(cuts.iter().copied().filter(|&c| c != 0 && c != count - 1));
+                ends.push(count - 1);
+                ends.windows(2).map(|e| piece(e[0]..=e[1])).collect()
+            }
+            Some(_) if cuts.is_empty() => vec![Segment {
+                nodes: (0..count).collect(),
+                x: values.to_vec(),
+                cyclic: true,
+            }],
+            Some(p) => {
+                let mut segments: Vec<Segment> =
+                    cuts.windows(2).map(|c| piece(c[0]..=c[1])).collect();
+                let (last, first) = (cuts[cuts.len() - 1], cuts[0]);
+                let mut wrap = piece(last..=count - 1);
+                wrap.nodes.extend(0..=first);
+                wrap.x.extend(values[0..=first].iter().map(|v| v + p));
+                segments.push(wrap);
+                segments
+            }
         }
     }
 
@@ -213,21 +312,35 @@ impl Problem {
         })
     }
 
-    /// The natural cubic pieces through the knot values `g`.
+    /// The cubic pieces through the knot values `g`: natural between kinks, periodic without.
     fn pieces(&self, g: &[f64]) -> Vec<CubicSpline> {
         self.segments
             .iter()
-            .map(|&(a, b)| {
-                let knots = self.nodes[a..=b].to_vec();
-                let values = g[a..=b].to_vec();
-                let mut second_derivatives = vec![0.0; knots.len()];
-                if knots.len() >= 3 {
-                    let (q, r) = q_and_r(&knots);
+            .map(|segment| {
+                let mut knots = segment.x.clone();
+                let mut values: Vec<f64> = segment.nodes.iter().map(|&i| g[i]).collect();
+                let m = knots.len();
+                let mut second_derivatives = vec![0.0; m];
+                let solved = |(q, r): (nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>)| {
                     let rhs = q.transpose() * nalgebra::DVector::from_column_slice(&values);
-                    if let Some(c) = r.cholesky() {
-                        let gamma = c.solve(&rhs);
-                        second_derivatives[1..knots.len() - 1].copy_from_slice(gamma.as_slice());
+                    r.cholesky().map(|c| c.solve(&rhs))
+                };
+                match (segment.cyclic, self.period) {
+                    (true, Some(p)) => {
+                        if let Some(gamma) = solved(cyclic_q_and_r(&knots, p)) {
+                            second_derivatives.copy_from_slice(gamma.as_slice());
+                        }
+                        // close the circle: the first knot again, one period on
+                        knots.push(knots[0] + p);
+                        values.push(values[0]);
+                        second_derivatives.push(second_derivatives[0]);
                     }
+                    _ if m >= 3 => {
+                        if let Some(gamma) = solved(q_and_r(&knots)) {
+                            second_derivatives[1..m - 1].copy_from_slice(gamma.as_slice());
+                        }
+                    }
+                    _ => {}
                 }
                 CubicSpline {
                     knots,
@@ -254,6 +367,42 @@ impl PenalizedSpline {
         sigma: Option<&[f64]>,
         smoothing: Smoothing,
         kinks: Kinks,
+    ) -> Result<Self> {
+        Self::fit_on(x, y, sigma, smoothing, kinks, None)
+    }
+
+    /// As [`Self::fit`], for data that cover one period: `x[n-1] = x[0] + period`, the same point
+    /// of the circle tabulated twice. The curve is periodic (continuous with two continuous
+    /// derivatives across the seam, except at kinks) and is evaluated at any abscissa.
+    ///
+    /// # Errors
+    /// Those of [`Self::fit`], and [`AeroError::InvalidParameter`] when the data do not span one
+    /// period.
+    pub fn fit_periodic(
+        x: &[f64],
+        y: &[f64],
+        sigma: Option<&[f64]>,
+        smoothing: Smoothing,
+        kinks: Kinks,
+    ) -> Result<Self> {
+        let span = x.last().zip(x.first()).map_or(0.0, |(b, a)| b - a);
+        if !(span.is_finite() && span > 0.0) {
+            return Err(AeroError::InvalidParameter {
+                name: "the data's span (one period)",
+                value: span,
+                requirement: "finite and > 0",
+            });
+        }
+        Self::fit_on(x, y, sigma, smoothing, kinks, Some(span))
+    }
+
+    fn fit_on(
+        x: &[f64],
+        y: &[f64],
+        sigma: Option<&[f64]>,
+        smoothing: Smoothing,
+        kinks: Kinks,
+        period: Option<f64>,
     ) -> Result<Self> {
         let n = x.len();
         if n < 4 {
@@ -291,7 +440,7 @@ impl PenalizedSpline {
                 });
             }
         }
-        let problem = Problem::new(x, y, &w, &positions);
+        let problem = Problem::new(x, y, &w, &positions, period);
         let lambda = match smoothing {
             Smoothing::Fixed { lambda } => {
                 if !(lambda.is_finite() && lambda >= 0.0) {
@@ -308,20 +457,30 @@ impl PenalizedSpline {
         let (g, rss, trace) = problem.solve(lambda).ok_or(AeroError::SingularFit {
             method: "penalised spline",
         })?;
-        let dof = (n as f64 - trace).max(1e-9);
+        let points = problem.points as f64;
+        let dof = (points - trace).max(1e-9);
         Ok(Self {
             segments: problem.pieces(&g),
             lambda,
             effective_parameters: trace,
             chi2_per_dof: rss / dof,
-            gcv: n as f64 * rss / (dof * dof),
+            gcv: points * rss / (dof * dof),
             weighted: sigma.is_some(),
+            period,
         })
     }
 
-    /// Value and derivatives at `x` (the piece that holds it; the end pieces continue outside).
+    /// Value and derivatives at `x` (the piece that holds it; the end pieces continue outside,
+    /// and a periodic curve is taken round the circle first).
     pub fn eval(&self, x: f64) -> Derivatives {
         let last = self.segments.len() - 1;
+        let x = match self.period {
+            Some(p) => {
+                let start = self.segments[0].knots[0];
+                start + (x - start).rem_euclid(p)
+            }
+            None => x,
+        };
         let k = self
             .segments
             .iter()

@@ -1,4 +1,5 @@
-//! The coupled nonlinear experiments (Figs 24-25) and quasi-steady limit cycles.
+//! The coupled nonlinear experiments (Figs 24-25); the limit-cycle branch is
+//! [`crate::experiments::bifurcation`].
 //!
 //! The equations of motion (22)-(27) in SI units, integrated by `cable-coupled`, with the loads
 //! of the quasi-steady model (eqs. 15-21 without linearisation) or of the vortex method driven by
@@ -417,91 +418,6 @@ pub fn mean_load_coefficients(
             moment: mean(|l| l.moment),
         },
     )
-}
-
-/// One speed of a limit-cycle study.
-#[derive(Debug, Clone)]
-pub struct LimitCyclePoint {
-    /// U, m/s.
-    pub wind_speed: f64,
-    /// Lambda of the linear model there.
-    pub lambda: f64,
-    /// The set-up (its equilibrium).
-    pub setup: CoupledSetup,
-    /// The quasi-steady run (to where it stopped), or why it could not start.
-    pub run: std::result::Result<Trajectory, String>,
-}
-
-impl LimitCyclePoint {
-    /// Peak |deviations| over the last fifth of the run, if it ran to its end.
-    pub fn amplitudes(&self) -> Option<[f64; 3]> {
-        self.run
-            .as_ref()
-            .ok()
-            .filter(|t| t.completed())
-            .map(|t| self.setup.late_peaks(t))
-    }
-}
-
-/// The limit-cycle study: which speeds are linearly unstable, and the runs there.
-#[derive(Debug, Clone)]
-pub struct LimitCycleStudy {
-    /// Speeds examined, m/s.
-    pub speeds: Vec<f64>,
-    /// Those where the linear model (R_c = 0) is unstable.
-    pub unstable: Vec<f64>,
-    /// One point per unstable speed with an equilibrium.
-    pub points: Vec<LimitCyclePoint>,
-}
-
-/// Quasi-steady runs (R_c = 0) from phi0 + `phi_deviation` at every speed of `speeds` where the
-/// linear model is unstable, `duration` s in steps of `step` s.
-///
-/// # Errors
-/// An analysis failing at a speed with an equilibrium.
-pub fn limit_cycles(
-    scenario: &Scenario,
-    speeds: &[f64],
-    duration: f64,
-    step: f64,
-    phi_deviation: f64,
-) -> Result<LimitCycleStudy> {
-    let problem = StabilityProblem::new(*scenario.cable(), scenario.coefficients());
-    let unstable: Vec<f64> = speeds
-        .iter()
-        .copied()
-        .filter(|&u| {
-            problem
-                .analyse_with(scenario.phi0_rule(), u, 0.0)
-                .is_ok_and(|a| a.stability_index() > 0.0)
-        })
-        .collect();
-    let mut points = Vec::new();
-    for &u in &unstable {
-        let Ok(setup) = coupled_setup(scenario, u)? else {
-            continue;
-        };
-        let lambda = problem
-            .analyse_with(scenario.phi0_rule(), u, 0.0)?
-            .stability_index();
-        let start = CableState {
-            phi: setup.phi0 + phi_deviation,
-            ..setup.rest
-        };
-        let run =
-            quasi_steady_run(scenario, &setup, step, duration, start).map_err(|e| e.to_string());
-        points.push(LimitCyclePoint {
-            wind_speed: u,
-            lambda,
-            setup,
-            run,
-        });
-    }
-    Ok(LimitCycleStudy {
-        speeds: speeds.to_vec(),
-        unstable,
-        points,
-    })
 }
 
 /// Whether a trajectory ran to its end.

@@ -4,11 +4,13 @@
 //! * [`linear`]: Figs 3-15 and the (U, phi0) map (eqs. 33-40);
 //! * [`vortex`]: Figs 17-23 and the plain cylinder (Section 4, eqs. 41-47);
 //! * [`coupled`]: Figs 24-25 and the quasi-steady limit cycles (eqs. 22-27);
+//! * [`bifurcation`]: the limit-cycle branch against U, with its stable and unstable parts;
 //! * [`convergence`]: the vortex method's convergence study;
 //! * [`default_set`]: the default coefficient set with its intervals;
 //! * [`probability`]: the linear verdicts over an ensemble of plausible coefficient sets;
 //! * [`mod@film`]: the rain's water film and its rivulets under the vortex method's mean load.
 
+pub mod bifurcation;
 pub mod convergence;
 pub mod coupled;
 pub mod default_set;

@@ -1,4 +1,4 @@
-//! The coupled nonlinear figures (24, 25), the three models side by side, and limit cycles: each
+//! The coupled nonlinear figures (24, 25) and the three models side by side: each
 //! calls its experiment in `stay_cable::experiments::coupled` and writes the result.
 //!
 //! The run of Figs 24-25: U = 10.5 m/s, heavy damping, X - X0 = 0.02 m, Y - Y0 = 0.03 m,
@@ -12,12 +12,10 @@ use std::path::Path;
 use std::sync::{Arc, OnceLock};
 
 use serde_json::json;
-use stay_cable::cable_coupled::{Stop, StopCause};
+use stay_cable::cable_coupled::Stop;
 use stay_cable::experiments::coupled::{
-    ModelComparison, NormalForceSummary, coupled_setup, limit_cycles, load_coefficients,
-    mean_load_coefficients,
+    ModelComparison, NormalForceSummary, coupled_setup, load_coefficients, mean_load_coefficients,
 };
-use stay_cable::grid::stepped;
 use stay_cable::vortex2d::VortexParams;
 use stay_cable::{Deviation, Evidence, Trajectory, VortexConfig};
 
@@ -114,19 +112,6 @@ fn stop_text(t: &Trajectory) -> String {
             "stopped at {time:.3} s, its samples kept to there: {}; {normal}",
             t.failure.as_deref().unwrap_or("the next step failed")
         ),
-    }
-}
-
-/// A run's end as a table label: how it ended, without numbers.
-fn end_label(t: &Trajectory) -> &'static str {
-    match t.stop {
-        Stop::Completed => "completed",
-        Stop::Detached { .. } => "detached",
-        Stop::Failed { cause, .. } => match cause {
-            StopCause::OutsideData { .. } => "stopped at the coefficient table's edge",
-            StopCause::NonFinite => "stopped: non-finite state",
-            StopCause::ForceModel => "stopped: force model failed",
-        },
     }
 }
 
@@ -269,49 +254,4 @@ pub fn fig25(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
             stop_text(&c.vortex)
         )],
     ))
-}
-
-/// Beyond the paper: quasi-steady limit-cycle amplitudes over the speeds where the linear model
-/// (light damping, R_c = 0) is unstable.
-pub fn limit_cycles_figure(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
-    let scenario = &inputs.scenario;
-    let speeds = stepped(9.0, 0.125, inputs.pick(57, 8));
-    let length = if inputs.quick { 5.0 } else { 200.0 };
-    let (step, deviation) = (5e-3, 1e-3);
-    let study = limit_cycles(scenario, &speeds, length, step, deviation)?;
-    let mut t = Table::of(&schema::LIMIT_CYCLES);
-    let mut findings = vec![format!(
-        "linearly unstable (light damping, R_c = 0) at {} of {} speeds",
-        study.unstable.len(),
-        study.speeds.len()
-    )];
-    for point in &study.points {
-        let u = point.wind_speed;
-        match &point.run {
-            Ok(traj) => {
-                // the peaks of the last fifth of what ran: the saturated amplitude only when
-                // the run completed (its label says how it ended)
-                let p = point.setup.late_peaks(traj);
-                t.labelled_row(
-                    &[end_label(traj)],
-                    &[u, point.lambda, traj.end_time(), p[0], p[1], p[2]],
-                );
-                findings.push(format!(
-                    "U = {u:.3} m/s: {}; last-fifth peaks X {:.2e} m, Y {:.2e} m, phi {:.3} rad",
-                    stop_text(traj),
-                    p[0],
-                    p[1],
-                    p[2]
-                ));
-            }
-            Err(reason) => {
-                let nan = f64::NAN;
-                t.labelled_row(&["not started"], &[u, point.lambda, 0.0, nan, nan, nan]);
-                findings.push(format!("U = {u:.3} m/s: not started: {reason}"));
-            }
-        }
-    }
-    let mut files = vec![t.write(out)?];
-    files.push(sidecar(inputs, out, "limit", &files, &json!({ "cable": scenario.cable(), "duration_s": length, "step_s": step, "initial_phi_deviation_rad": deviation }))?);
-    Ok(FigureOutcome::computed(files, findings))
 }

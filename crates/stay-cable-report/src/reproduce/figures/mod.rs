@@ -1,6 +1,7 @@
 //! The figures of the paper: the registry ([`registry`]), the CSV files ([`schema`]) and the
 //! shared writers.
 
+mod branch;
 mod convergence;
 mod coupled;
 mod film;

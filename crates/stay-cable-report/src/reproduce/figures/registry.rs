@@ -7,7 +7,7 @@
 use std::path::Path;
 
 use super::schema::{self as s, CsvSchema};
-use super::{convergence, coupled, film, linear, probability, vortex};
+use super::{branch, convergence, coupled, film, linear, probability, vortex};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
@@ -477,10 +477,10 @@ pub const FIGURES: &[Figure] = &[
     },
     Figure {
         id: "limit",
-        title: "Quasi-steady limit-cycle amplitudes over the linearly unstable speeds",
-        compute: coupled::limit_cycles_figure,
-        csv: &[s::LIMIT_CYCLES],
-        plots: &[],
+        title: "Quasi-steady limit-cycle branch: bifurcation diagrams of light and heavy damping",
+        compute: branch::limit_branch_figure,
+        csv: &[s::LIMIT_CYCLES, s::LIMIT_BRANCH],
+        plots: branch::PLOTS,
     },
     Figure {
         id: "map",

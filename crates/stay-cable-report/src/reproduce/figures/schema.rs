@@ -234,17 +234,41 @@ pub const PLAIN_HISTORY: CsvSchema = CsvSchema {
     file: "plain_history.csv",
     columns: VORTEX_HISTORY_COLUMNS,
 };
-/// Quasi-steady limit cycles.
+/// Every run of the quasi-steady limit-cycle branch: how its envelope ended.
 pub const LIMIT_CYCLES: CsvSchema = CsvSchema {
     file: "limit_cycles.csv",
     columns: &[
+        "damping",
         "run_end",
+        "R_c_mm",
         "U_mps",
         "Lambda",
+        "start_phi_deviation_rad",
         "run_end_s",
-        "X_amplitude_m",
-        "Y_amplitude_m",
+        "X_amplitude_mm",
+        "Y_amplitude_mm",
         "phi_amplitude_rad",
+        "mean_phi_shift_rad",
+        "first_negative_normal_force_s",
+        "min_normal_force_N_per_m",
+    ],
+};
+/// The limit-cycle branch per damping, R_c and speed: the bifurcation diagram.
+pub const LIMIT_BRANCH: CsvSchema = CsvSchema {
+    file: "limit_branch.csv",
+    columns: &[
+        "damping",
+        "R_c_mm",
+        "U_mps",
+        "Lambda",
+        "stable_cycle_Y_mm",
+        "stable_cycle_phi_rad",
+        "unstable_cycle_phi_rad",
+        "unstable_cycle_phi_rad_bracket_half",
+        "stable_equilibrium_rad",
+        "unstable_equilibrium_rad",
+        "stable_equilibrium_mm",
+        "unstable_equilibrium_mm",
     ],
 };
 /// Lambda and delta over (U, phi0), R_c = 0.

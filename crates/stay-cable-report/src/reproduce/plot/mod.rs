@@ -419,15 +419,16 @@ pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, ReportErr
         let numeric: Vec<&str> = names.into_iter().filter(|n| Some(*n) != group).collect();
         let data = rows.numbers(&numeric)?;
         let groups = group.map(|g| rows.text(g)).transpose()?;
-        // the 95 % half-widths of the plotted y columns, where the file has them
+        // the error bars of the plotted y columns, where the file has them: a 95 % half-width
+        // (`_ci95`) or the half-width of a bracket (`_bracket_half`)
         let intervals: Vec<Option<Vec<f64>>> = match spec {
             Spec::Lines { ys, .. } => ys
                 .iter()
                 .map(|y| {
-                    let ci = format!("{y}_ci95");
-                    csv.columns
-                        .contains(&ci.as_str())
-                        .then(|| rows.numbers(&[ci.as_str()]))
+                    let bar = [format!("{y}_ci95"), format!("{y}_bracket_half")]
+                        .into_iter()
+                        .find(|c| csv.columns.contains(&c.as_str()));
+                    bar.map(|c| rows.numbers(&[c.as_str()]))
                         .transpose()
                         .map(|c| c.and_then(|mut c| c.pop()))
                 })
