@@ -27,8 +27,15 @@ fn the_mirrored_default_set_is_even_in_drag_and_odd_in_lift_and_moment() {
             assert_eq!(mirrored.lift()[plus].to_bits(), table.lift()[k].to_bits());
         }
     }
-    // on the axis the odd coefficients vanish, as the symmetry requires
-    assert!(mirrored.lift()[n - 1] == 0.0 && mirrored.moment()[n - 1] == 0.0);
+    // on the wind axis and the lee axis the odd coefficients vanish, as the symmetry requires
+    for i in [0, n - 1, 2 * n - 2] {
+        assert!(
+            mirrored.lift()[i] == 0.0 && mirrored.moment()[i] == 0.0,
+            "{i}"
+        );
+    }
+    // the default set runs to the lee axis, so mirrored it covers the circle
+    assert!(mirrored.covers_circle());
     assert!(mirrored.provenance.extra.contains_key("mirrored"));
 }
 

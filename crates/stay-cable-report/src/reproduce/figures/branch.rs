@@ -58,10 +58,14 @@ const Y: &[&str] = &[
 
 /// The figure's plots (the registry lists them under `limit`).
 pub(super) const PLOTS: &[Spec] = &[
-    diagram(LIGHT, "limit_branch_light_phi", PHI),
-    diagram(LIGHT, "limit_branch_light_Y", Y),
-    diagram(HEAVY, "limit_branch_heavy_phi", PHI),
-    diagram(HEAVY, "limit_branch_heavy_Y", Y),
+    diagram(LIGHT, "limit_branch_light_phi", PHI)
+        .titled("light damping: half-range of phi on the quasi-steady branch"),
+    diagram(LIGHT, "limit_branch_light_Y", Y)
+        .titled("light damping: half-range of Y on the quasi-steady branch"),
+    diagram(HEAVY, "limit_branch_heavy_phi", PHI)
+        .titled("heavy damping: half-range of phi on the quasi-steady branch"),
+    diagram(HEAVY, "limit_branch_heavy_Y", Y)
+        .titled("heavy damping: half-range of Y on the quasi-steady branch"),
 ];
 
 /// The study's parameters (shorter runs and fewer speeds for `--quick`).
