@@ -33,9 +33,22 @@ def test_no_equilibrium_names_the_point(light):
     assert "point 1" in str(raised.value)
 
 
-def test_phi0_outside_the_data_is_out_of_range(light):
+def test_phi0_outside_the_data_is_out_of_range():
+    # a table over 0-100 degrees (the paper's Fig. 3 range) does not cover the circle
+    default = sc.CoefficientTable.project_default()
+    keep = np.asarray(default.alpha_deg) <= 100.0
+    columns = [np.asarray(c)[keep] for c in (default.alpha_deg, default.C_l, default.C_d, default.C_m)]
+    table = sc.CoefficientTable.from_arrays(*columns, source="test: the default set to 100 degrees")
+    scenario = sc.Scenario(sc.CableParams.light(), table)
     with pytest.raises(sc.OutOfRangeError):
-        sc.analyse(light, 10.0, 0.0, 500.0)
+        sc.analyse(scenario, 10.0, 0.0, 120.0)
+
+
+def test_the_default_set_covers_the_circle(light):
+    # mirrored, the default set runs round the whole cable: 500 degrees is the rivulet at 140
+    turned = sc.analyse(light, 10.0, 0.0, 500.0).stability_index
+    there = sc.analyse(light, 10.0, 0.0, 140.0).stability_index
+    assert np.allclose(turned, there, rtol=1e-9, atol=0.0)
 
 
 def test_bad_cable_fields_are_named():

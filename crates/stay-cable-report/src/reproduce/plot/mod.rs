@@ -310,13 +310,17 @@ fn axis_label(column: &str) -> String {
         "phi0_median_deg" => return "phi0, median (deg)".into(),
         "phi0_p95_deg" => return "phi0, 95 % quantile (deg)".into(),
         "stability_index_with_film_rivulet" => return "Lambda with the film's rivulet".into(),
-        "stable_cycle_phi_rad" => return "stable cycle (rad)".into(),
-        "unstable_cycle_phi_rad" => return "unstable cycle, bracketed (rad)".into(),
-        "stable_equilibrium_rad" => return "equilibrium, linearly stable (rad)".into(),
-        "unstable_equilibrium_rad" => return "equilibrium, linearly unstable (rad)".into(),
-        "stable_cycle_Y_mm" => return "stable cycle (mm)".into(),
-        "stable_equilibrium_mm" => return "equilibrium, linearly stable (mm)".into(),
-        "unstable_equilibrium_mm" => return "equilibrium, linearly unstable (mm)".into(),
+        "stable_cycle_phi_rad" => return "stable cycle: half-range (rad)".into(),
+        "unstable_cycle_phi_rad" => return "unstable cycle, bracketed: half-range (rad)".into(),
+        "stable_equilibrium_rad" => return "equilibrium, linearly stable: half-range (rad)".into(),
+        "unstable_equilibrium_rad" => {
+            return "equilibrium, linearly unstable: half-range (rad)".into();
+        }
+        "stable_cycle_Y_mm" => return "stable cycle: half-range (mm)".into(),
+        "stable_equilibrium_mm" => return "equilibrium, linearly stable: half-range (mm)".into(),
+        "unstable_equilibrium_mm" => {
+            return "equilibrium, linearly unstable: half-range (mm)".into();
+        }
         // a moment coefficient, not a length in metres
         c if c == "C_m" || c.ends_with("_C_m") => {
             return c.replace("_C_m", ": C_m").replace("_minus_", " - ");
