@@ -145,7 +145,7 @@ fn write_map(map: &StabilityMap, out: &Path, csv: &CsvSchema) -> Result<String, 
         });
         t.row(&[
             p.wind_speed,
-            p.characteristic_radius,
+            p.characteristic_radius * 1e3,
             r.phi0.to_degrees(),
             r.stability_index,
             r.mode_character,
@@ -233,8 +233,8 @@ fn speed_radius(
     }
     for b in &study.boundaries {
         findings.push(format!(
-            "R_c = {:.4} m: stable for {}",
-            b.characteristic_radius,
+            "R_c = {:.1} mm: stable for {}",
+            b.characteristic_radius * 1e3,
             speed_ranges_text(&b.stable(), NO_SPEED)
         ));
     }
@@ -457,7 +457,8 @@ pub fn map(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
         let m = experiment::speed_angle_map(scenario, rc, &speeds, &angles)?;
         let stable = m.points.iter().filter(|p| p.is_stable()).count();
         findings.push(format!(
-            "R_c = {rc} m: {stable} of {} (U, phi0) points stable",
+            "R_c = {:.0} mm: {stable} of {} (U, phi0) points stable",
+            rc * 1e3,
             m.points.len()
         ));
         files.push(write_map(&m, out, csv)?);

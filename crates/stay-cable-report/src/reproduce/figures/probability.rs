@@ -62,14 +62,20 @@ pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportE
     for (i, &u) in rc.speeds.iter().enumerate() {
         for (j, &r) in rc.second.iter().enumerate() {
             let k = i * rc.second.len() + j;
-            t.row(&[u, r, rc.unstable[k], rc.stable[k], rc.no_equilibrium[k]]);
+            t.row(&[
+                u,
+                r * 1e3,
+                rc.unstable[k],
+                rc.stable[k],
+                rc.no_equilibrium[k],
+            ]);
         }
     }
     let mut files = vec![t.write(out)?];
     let mut t = Table::of(&schema::PROB_BOUNDARY);
     for (j, &r) in rc.second.iter().enumerate() {
         for (from, to) in rc.uncertain_ranges(j, 0.05, 0.95) {
-            t.row(&[r, from, to]);
+            t.row(&[r * 1e3, from, to]);
         }
     }
     files.push(t.write(out)?);
@@ -130,9 +136,9 @@ pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportE
             fit_in_words(&inputs.fit())
         ),
         format!(
-            "90 % band of the stability boundary (0.05 < P(unstable) < 0.95), light damping: R_c = 0: {}; R_c = {:.3} m: {}",
+            "90 % band of the stability boundary (0.05 < P(unstable) < 0.95), light damping: R_c = 0: {}; R_c = {:.1} mm: {}",
             speed_ranges_text(&rc.uncertain_ranges(0, 0.05, 0.95), "none"),
-            rc.second[last],
+            rc.second[last] * 1e3,
             speed_ranges_text(&rc.uncertain_ranges(last, 0.05, 0.95), "none")
         ),
         format!(

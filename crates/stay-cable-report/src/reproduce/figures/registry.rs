@@ -98,7 +98,7 @@ const fn speed_radius_map(csv: CsvSchema, z: &'static str, stem: &'static str) -
     Spec::Map {
         csv,
         x: "U_mps",
-        y: "R_c_m",
+        y: "R_c_mm",
         z,
         stem,
         overlay: None,
@@ -513,7 +513,7 @@ pub const FIGURES: &[Figure] = &[
             Spec::Map {
                 csv: s::PROB_SPEED_RADIUS,
                 x: "U_mps",
-                y: "R_c_m",
+                y: "R_c_mm",
                 z: "P_unstable",
                 stem: "prob_map_rc",
                 overlay: None,

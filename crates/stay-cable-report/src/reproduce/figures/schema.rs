@@ -3,7 +3,7 @@
 //! that every plot reads columns its file has.
 
 /// The columns of a stability map over (U, R_c) or (U, phi0).
-const MAP_COLUMNS: &[&str] = &["U_mps", "R_c_m", "phi0_deg", "Lambda", "delta"];
+const MAP_COLUMNS: &[&str] = &["U_mps", "R_c_mm", "phi0_deg", "Lambda", "delta"];
 /// The columns of a linear history (deviations from the equilibrium).
 const LINEAR_HISTORY_COLUMNS: &[&str] = &[
     "time_s",
@@ -345,7 +345,7 @@ pub const PROB_SPEED_RADIUS: CsvSchema = CsvSchema {
     file: "prob_map_rc.csv",
     columns: &[
         "U_mps",
-        "R_c_m",
+        "R_c_mm",
         "P_unstable",
         "P_stable",
         "P_no_equilibrium",
@@ -382,7 +382,7 @@ pub const PROB_CLAIMS: CsvSchema = CsvSchema {
 /// 0.05 < P(unstable) < 0.95.
 pub const PROB_BOUNDARY: CsvSchema = CsvSchema {
     file: "prob_boundary.csv",
-    columns: &["R_c_m", "band_from_mps", "band_to_mps"],
+    columns: &["R_c_mm", "band_from_mps", "band_to_mps"],
 };
 /// The film figure: the mean load of the vortex run round the plain section.
 pub const FILM_LOAD: CsvSchema = CsvSchema {
