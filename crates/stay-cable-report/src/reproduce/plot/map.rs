@@ -11,6 +11,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::axes::tick_label;
 use super::{axis_label, drawing};
 
 /// How a column is coloured and which level is contoured.
@@ -149,10 +150,16 @@ where
             ys[0] - dy / 2.0..ys[ys.len() - 1] + dy / 2.0,
         )
         .map_err(drawing)?;
+    // plain decimals on both axes (12, not 12.0), rounded far below the tick spacing
+    let (x_span, y_span) = (xs[xs.len() - 1] - xs[0], ys[ys.len() - 1] - ys[0]);
+    let x_tick = |v: &f64| tick_label(*v, x_span);
+    let y_tick = |v: &f64| tick_label(*v, y_span);
     chart
         .configure_mesh()
         .x_desc(axis_label(x))
         .y_desc(axis_label(y))
+        .x_label_formatter(&x_tick)
+        .y_label_formatter(&y_tick)
         .label_style(("sans-serif", 14))
         .disable_mesh()
         .draw()
