@@ -294,17 +294,15 @@ impl CoefficientTable {
             });
         }
         let n = self.alpha.len();
-        let on_lee_axis = (self.alpha[n - 1] - std::f64::consts::PI).abs() <= 1e-9;
-        let axes: &[(usize, &'static str, &'static str)] = if on_lee_axis {
-            &[
-                (0, "C_l(0)", "C_m(0)"),
-                (n - 1, "C_l(180 deg)", "C_m(180 deg)"),
-            ]
-        } else {
-            &[(0, "C_l(0)", "C_m(0)")]
-        };
+        let axis_rows = self.mirror_axis_rows();
+        let on_lee_axis = axis_rows.contains(&(n - 1));
         if let Some(ci) = &self.intervals {
-            for &(i, lift, moment) in axes {
+            for &i in &axis_rows {
+                let (lift, moment) = if i == 0 {
+                    ("C_l(0)", "C_m(0)")
+                } else {
+                    ("C_l(180 deg)", "C_m(180 deg)")
+                };
                 for (name, value, half) in [
                     (lift, self.lift[i], ci.lift[i]),
                     (moment, self.moment[i], ci.moment[i]),
@@ -319,7 +317,7 @@ impl CoefficientTable {
                 }
             }
         }
-        let on_axis = |i: usize| axes.iter().any(|a| a.0 == i);
+        let on_axis = |i: usize| axis_rows.contains(&i);
         let order: Vec<usize> = (1..n).rev().chain(0..n).collect();
         let mirror = |v: &[f64], odd: bool| -> Vec<f64> {
             order
@@ -385,6 +383,22 @@ impl CoefficientTable {
     /// C_m at each angle.
     pub fn moment(&self) -> &[f64] {
         &self.moment
+    }
+
+    /// The rows on an axis of the single rivulet's mirror symmetry, where it makes C_l and C_m
+    /// zero: the first row when it is alpha = 0 (the wind axis) and the last when it is alpha = pi
+    /// (the lee axis). [`Self::mirrored`] sets their odd coefficients to zero; a resampled table
+    /// keeps them.
+    pub fn mirror_axis_rows(&self) -> Vec<usize> {
+        let n = self.alpha.len();
+        let mut rows = Vec::new();
+        if self.alpha[0].abs() <= 1e-12 {
+            rows.push(0);
+        }
+        if n > 1 && (self.alpha[n - 1] - std::f64::consts::PI).abs() <= 1e-9 {
+            rows.push(n - 1);
+        }
+        rows
     }
 
     /// Whether the table covers the whole circle: its last angle is its first plus 2 pi (the same

@@ -97,16 +97,19 @@ pub fn resample_table(
     let Some(ci) = table.intervals() else {
         return Ok(None);
     };
-    let alpha = table.alpha();
+    let axes = if odd_fixed_on_axis {
+        table.mirror_axis_rows()
+    } else {
+        Vec::new()
+    };
     let mut draw = |values: &[f64], half: &[f64], odd: bool| -> Vec<f64> {
         values
             .iter()
             .zip(half)
-            .zip(alpha)
-            .map(|((v, h), a)| {
+            .enumerate()
+            .map(|(i, (v, h))| {
                 let z = normals.next_normal();
-                let on_axis = a.abs() < 1e-12 || (a - std::f64::consts::PI).abs() < 1e-9;
-                if odd && odd_fixed_on_axis && on_axis {
+                if odd && axes.contains(&i) {
                     *v
                 } else {
                     v + h / Z_95 * z

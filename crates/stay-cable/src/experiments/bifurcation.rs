@@ -195,7 +195,7 @@ impl SpeedBranch {
             .iter()
             .filter(|r| returned(r))
             .map(|r| r.start)
-            .fold(None, |m: Option<f64>, s| Some(m.map_or(s, |m| m.max(s))))?;
+            .max_by(f64::total_cmp)?;
         let escaped = self
             .runs
             .iter()
@@ -208,7 +208,7 @@ impl SpeedBranch {
                     )
             })
             .map(|r| r.start)
-            .fold(None, |m: Option<f64>, s| Some(m.map_or(s, |m| m.min(s))))?;
+            .min_by(f64::total_cmp)?;
         Some((decayed, escaped))
     }
 

@@ -419,8 +419,3 @@ pub fn mean_load_coefficients(
         },
     )
 }
-
-/// Whether a trajectory ran to its end.
-pub fn completed(trajectory: &Trajectory) -> bool {
-    trajectory.completed()
-}
