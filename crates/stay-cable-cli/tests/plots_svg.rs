@@ -1,5 +1,7 @@
 //! Every plot of the quick run, read back from its SVG and its PNG: no data point drawn outside
-//! the plotting area, a colour bar beside every map, and no raw CSV column name left in any text.
+//! the plotting areas, a colour bar beside every map, every line of a key drawn, no raw CSV
+//! column name left in any text, no tick label in exponent form but powers of ten, no two plots
+//! drawing the same, and Fig. 17's contour closed.
 //!
 //! The facts come from the SVG that plotters writes: an axis is a black polyline of width 1
 //! (the frame is the leftmost vertical one and the longest horizontal one), data and contours
@@ -53,39 +55,55 @@ fn is_axis(polyline: &str) -> bool {
     attr(polyline, "stroke") == Some("#000000") && attr(polyline, "stroke-width") == Some("1")
 }
 
-/// The plotting area (x0, x1, y0, y1) in pixels: the span of the x axis and of the leftmost
-/// y axis.
-fn plotting_area(svg: &str) -> (f64, f64, f64, f64) {
+/// A plotting area (x0, x1, y0, y1) in pixels.
+type Area = (f64, f64, f64, f64);
+
+/// The plotting areas: each x axis (a horizontal axis line over 100 pixels) with the y axis that
+/// starts at its left end (a panel figure has several).
+fn plotting_areas(svg: &str) -> Vec<Area> {
     let axes: Vec<Vec<(f64, f64)>> = elements(svg, "polyline")
         .into_iter()
         .filter(|p| is_axis(p))
         .map(points)
         .filter(|p| p.len() == 2)
         .collect();
-    let x_axis = axes
+    let mut areas = Vec::new();
+    for x_axis in axes
         .iter()
-        .filter(|p| (p[0].1 - p[1].1).abs() < 0.5)
-        .max_by(|a, b| (a[1].0 - a[0].0).abs().total_cmp(&(b[1].0 - b[0].0).abs()))
-        .expect("an x axis");
-    let y_axis = axes
-        .iter()
-        .filter(|p| (p[0].0 - p[1].0).abs() < 0.5 && (p[1].1 - p[0].1).abs() > 100.0)
-        .min_by(|a, b| a[0].0.total_cmp(&b[0].0))
-        .expect("a y axis");
-    let (x0, x1) = (x_axis[0].0.min(x_axis[1].0), x_axis[0].0.max(x_axis[1].0));
-    let (y0, y1) = (y_axis[0].1.min(y_axis[1].1), y_axis[0].1.max(y_axis[1].1));
-    (x0, x1, y0, y1)
+        .filter(|p| (p[0].1 - p[1].1).abs() < 0.5 && (p[1].0 - p[0].0).abs() > 100.0)
+    {
+        let (x0, x1) = (x_axis[0].0.min(x_axis[1].0), x_axis[0].0.max(x_axis[1].0));
+        let y = x_axis[0].1;
+        let y_axis = axes.iter().find(|p| {
+            (p[0].0 - p[1].0).abs() < 0.5
+                && (p[0].0 - x0).abs() < 1.5
+                && (p[1].1 - p[0].1).abs() > 100.0
+                && (p[0].1.max(p[1].1) - y).abs() < 1.5
+        });
+        if let Some(y_axis) = y_axis {
+            areas.push((x0, x1, y_axis[0].1.min(y_axis[1].1), y));
+        }
+    }
+    assert!(!areas.is_empty(), "no plotting area");
+    areas
+}
+
+/// Whether `p` lies in `area` with `slack` pixels to spare.
+fn within((x, y): (f64, f64), (x0, x1, y0, y1): Area, slack: f64) -> bool {
+    x >= x0 - slack && x <= x1 + slack && y >= y0 - slack && y <= y1 + slack
+}
+
+/// The top of the key strip below the plots (below the lowest x axis and its labels): what is
+/// drawn there is a key's sample, not data.
+fn key_top(areas: &[Area]) -> f64 {
+    areas.iter().map(|a| a.3).fold(0.0, f64::max) + 44.0
 }
 
 /// The maps of the quick run (a colour scale with its bar).
 const MAPS: &[&str] = &[
     "fig5",
-    "fig6_lambda",
     "fig6_delta",
-    "fig7a",
-    "fig7b",
     "fig14",
-    "fig15_lambda",
     "fig15_delta",
     "fig19",
     "map_rc0mm",
@@ -95,8 +113,11 @@ const MAPS: &[&str] = &[
     "film_rain_map_angle",
 ];
 
+/// The contour figures: lines over the grid, cells shaded only where there is no value.
+const CONTOUR_FIGURES: &[&str] = &["fig6", "fig15"];
+
 /// Filled rects drawn inside the area (map cells) and right of it (colour-bar steps).
-fn filled_rects(svg: &str, area: (f64, f64, f64, f64)) -> (usize, Vec<String>) {
+fn filled_rects(svg: &str, area: Area) -> (usize, Vec<String>) {
     let mut cells = 0;
     let mut bar = Vec::new();
     for r in elements(svg, "rect") {
@@ -133,7 +154,7 @@ fn series_colours() -> Vec<[u8; 3]> {
 
 /// The pixels of a series colour outside the frame of the PNG beside `svg` (two pixels of slack
 /// for the backends' rounding), and the PNG's size.
-fn stray_pixels(svg: &Path, area: (f64, f64, f64, f64)) -> (usize, (u32, u32)) {
+fn stray_pixels(svg: &Path, areas: &[Area]) -> (usize, (u32, u32)) {
     let file = std::fs::File::open(svg.with_extension("png")).unwrap();
     let mut reader = png::Decoder::new(file).read_info().unwrap();
     let mut buffer = vec![0; reader.output_buffer_size()];
@@ -143,15 +164,15 @@ fn stray_pixels(svg: &Path, area: (f64, f64, f64, f64)) -> (usize, (u32, u32)) {
         png::ColorType::Rgba => 4,
         other => panic!("{}: colour type {other:?}", svg.display()),
     };
-    let (x0, x1, y0, y1) = area;
     let colours = series_colours();
+    let key = key_top(areas);
     let mut stray = 0;
     for (i, pixel) in buffer[..info.buffer_size()].chunks(channels).enumerate() {
         let (x, y) = (
             (i as u32 % info.width) as f64,
             (i as u32 / info.width) as f64,
         );
-        let outside = x < x0 - 2.0 || x > x1 + 2.0 || y < y0 - 2.0 || y > y1 + 2.0;
+        let outside = y < key && !areas.iter().any(|a| within((x, y), *a, 2.0));
         if outside && colours.iter().any(|c| pixel[..3] == c[..]) {
             stray += 1;
         }
@@ -159,25 +180,75 @@ fn stray_pixels(svg: &Path, area: (f64, f64, f64, f64)) -> (usize, (u32, u32)) {
     (stray, (info.width, info.height))
 }
 
+/// Whether a tick or key text is a number in exponent form other than a power of ten ("1e-3"
+/// labels a logarithmic axis; "4.17e-2" or "1.00e0" should be a plain decimal).
+fn needless_exponent(text: &str) -> bool {
+    let Some((mantissa, exponent)) = text.split_once('e') else {
+        return false;
+    };
+    mantissa.parse::<f64>().is_ok() && exponent.parse::<i32>().is_ok() && mantissa != "1"
+}
+
+/// The text of each `<text>` element.
+fn texts(svg: &str) -> Vec<&str> {
+    svg.match_indices("<text ")
+        .filter_map(|(i, _)| {
+            let open = svg[i..].find('>')? + i + 1;
+            let close = svg[open..].find("</text>")? + open;
+            Some(svg[open..close].trim())
+        })
+        .collect()
+}
+
+/// The SVG without its texts: what a plot draws, whatever it is called.
+fn drawing_only(svg: &str) -> String {
+    let mut out = String::with_capacity(svg.len());
+    let mut rest = svg;
+    while let Some(i) = rest.find("<text ") {
+        out.push_str(&rest[..i]);
+        rest = rest[i..]
+            .find("</text>")
+            .map_or("", |j| &rest[i + j + "</text>".len()..]);
+    }
+    out.push_str(rest);
+    out
+}
+
 fn check(path: &Path, problems: &mut Vec<String>) {
     let name = path.file_stem().unwrap().to_str().unwrap().to_owned();
     let svg = std::fs::read_to_string(path).unwrap();
-    let area = plotting_area(&svg);
-    let (x0, x1, y0, y1) = area;
+    let areas = plotting_areas(&svg);
+    let key = key_top(&areas);
     // one pixel for rounding and the stroke
-    let inside =
-        |(x, y): (f64, f64)| x >= x0 - 1.0 && x <= x1 + 1.0 && y >= y0 - 1.0 && y <= y1 + 1.0;
+    let inside = |p: (f64, f64)| areas.iter().any(|a| within(p, *a, 1.0));
     let mut data_points = 0;
+    let mut data_strokes = Vec::new();
+    let mut key_strokes = Vec::new();
     for p in elements(&svg, "polyline")
         .into_iter()
         .filter(|p| !is_axis(p))
     {
-        for point in points(p) {
+        let line = points(p);
+        let stroke = attr(p, "stroke").unwrap_or("none").to_owned();
+        if line.iter().all(|q| q.1 > key) {
+            key_strokes.push(stroke);
+            continue;
+        }
+        data_strokes.push(stroke);
+        for point in line {
             data_points += 1;
             if !inside(point) {
-                problems.push(format!("{name}: polyline point {point:?} outside {area:?}"));
+                problems.push(format!(
+                    "{name}: polyline point {point:?} outside {areas:?}"
+                ));
                 break;
             }
+        }
+    }
+    // every line of the key is drawn in the plot
+    for stroke in &key_strokes {
+        if !data_strokes.contains(stroke) {
+            problems.push(format!("{name}: the key's line {stroke} is not drawn"));
         }
     }
     for c in elements(&svg, "circle") {
@@ -186,11 +257,11 @@ fn check(path: &Path, problems: &mut Vec<String>) {
         let (a, b) = ((centre.0 - r, centre.1 - r), (centre.0 + r, centre.1 + r));
         if !inside(a) || !inside(b) {
             problems.push(format!(
-                "{name}: circle at {centre:?} crosses the frame {area:?}"
+                "{name}: circle at {centre:?} crosses the frame {areas:?}"
             ));
         }
     }
-    let (cells, bar) = filled_rects(&svg, area);
+    let (cells, bar) = filled_rects(&svg, areas[0]);
     let is_map = MAPS.contains(&name.as_str());
     if is_map {
         let mut shades = bar.clone();
@@ -206,6 +277,13 @@ fn check(path: &Path, problems: &mut Vec<String>) {
         if cells == 0 {
             problems.push(format!("{name}: a map without cells"));
         }
+    } else if CONTOUR_FIGURES.contains(&name.as_str()) {
+        if data_strokes.len() < 3 {
+            problems.push(format!(
+                "{name}: a contour figure with {} lines",
+                data_strokes.len()
+            ));
+        }
     } else {
         if cells > 20 {
             problems.push(format!(
@@ -216,13 +294,14 @@ fn check(path: &Path, problems: &mut Vec<String>) {
             problems.push(format!("{name}: nothing plotted"));
         }
     }
-    let (stray, size) = stray_pixels(path, area);
+    let (stray, size) = stray_pixels(path, &areas);
     if stray > 0 {
         problems.push(format!(
             "{name}.png: {stray} pixels of a series colour outside the frame"
         ));
     }
-    if size != (900, 560) {
+    let panels = areas.len() > 1;
+    if !panels && size != (900, 560) {
         problems.push(format!("{name}.png: {size:?} pixels"));
     }
     for raw in [
@@ -231,6 +310,30 @@ fn check(path: &Path, problems: &mut Vec<String>) {
         if svg.contains(raw) {
             problems.push(format!("{name}: raw column name ({raw}) in a text"));
         }
+    }
+    for text in texts(&svg) {
+        if needless_exponent(text) {
+            problems.push(format!("{name}: the label {text:?} in exponent form"));
+        }
+    }
+}
+
+/// Fig. 17's contour is closed: its longest line (the mapped contour) ends where it starts.
+fn check_closed_contour(path: &Path, problems: &mut Vec<String>) {
+    let svg = std::fs::read_to_string(path).unwrap();
+    let longest = elements(&svg, "polyline")
+        .into_iter()
+        .filter(|p| !is_axis(p))
+        .map(points)
+        .max_by_key(Vec::len)
+        .unwrap_or_default();
+    let (first, last) = (longest.first(), longest.last());
+    match (first, last) {
+        (Some(a), Some(b)) if longest.len() > 50 && (a.0 - b.0).hypot(a.1 - b.1) < 0.5 => {}
+        _ => problems.push(format!(
+            "fig17: the contour ({} points) is not closed: {first:?} to {last:?}",
+            longest.len()
+        )),
     }
 }
 
@@ -266,6 +369,23 @@ fn every_plot_of_the_quick_run_stays_in_its_frame_and_every_map_has_a_colour_bar
     for svg in &svgs {
         check(svg, &mut problems);
     }
+    // no two plots draw the same (the texts aside)
+    let drawings: Vec<String> = svgs
+        .iter()
+        .map(|p| drawing_only(&std::fs::read_to_string(p).unwrap()))
+        .collect();
+    for (i, a) in drawings.iter().enumerate() {
+        for (j, b) in drawings.iter().enumerate().skip(i + 1) {
+            if a == b {
+                problems.push(format!(
+                    "{} and {} draw the same",
+                    svgs[i].display(),
+                    svgs[j].display()
+                ));
+            }
+        }
+    }
+    check_closed_contour(&out.join("fig17.svg"), &mut problems);
     let names: Vec<String> = svgs
         .iter()
         .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
@@ -274,6 +394,10 @@ fn every_plot_of_the_quick_run_stays_in_its_frame_and_every_map_has_a_colour_bar
         assert!(names.iter().any(|n| n == map), "map {map} not drawn");
     }
     for plot in [
+        "fig6",
+        "fig7",
+        "fig8",
+        "fig17",
         "fig24_phase",
         "fig24_spectrum_y",
         "fig23",
@@ -283,7 +407,7 @@ fn every_plot_of_the_quick_run_stays_in_its_frame_and_every_map_has_a_colour_bar
     ] {
         assert!(names.iter().any(|n| n == plot), "{plot} not drawn");
     }
-    assert!(svgs.len() >= 40, "{} plots", svgs.len());
+    assert!(svgs.len() >= 35, "{} plots", svgs.len());
     assert!(problems.is_empty(), "{}", problems.join("\n"));
     if given.is_none() {
         let _ = std::fs::remove_dir_all(&out);

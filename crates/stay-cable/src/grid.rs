@@ -3,6 +3,11 @@
 /// The paper's wind-speed range (Section 3), m/s.
 pub const PAPER_SPEED_RANGE: (f64, f64) = (9.0, 16.0);
 
+/// The wind-speed window of the maps, m/s: the paper's range widened on both sides so that both
+/// edges of every stability band show (the rivulet equilibrium of the default set exists from
+/// about 8.4 m/s). Claims are still judged on [`PAPER_SPEED_RANGE`].
+pub const MAP_SPEED_RANGE: (f64, f64) = (6.0, 18.0);
+
 /// `n` evenly spaced values from `lo` to `hi`, both included (`lo` alone when `n` is 1).
 pub fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     (0..n)

@@ -2,10 +2,13 @@
 //! numbers the model crates give when called directly.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+use stay_cable::aero_data::roots::RootScanParams;
 use stay_cable::aero_data::{AnalyticCoefficients, Provenance};
 use stay_cable::cable_linear::StabilityProblem;
 use stay_cable::experiments::coupled::coupled_setup;
-use stay_cable::experiments::linear::{analyse, equilibrium_bracket, speed_radius_study};
+use stay_cable::experiments::linear::{
+    analyse, equilibrium_bracket, linear_history_of, speed_radius_study,
+};
 use stay_cable::grid::linspace;
 use stay_cable::{
     AeroCoefficients, CableParams, CoefficientSet, CoefficientTable, Phi0Source, Phi0Table,
@@ -175,4 +178,88 @@ fn the_coupled_equilibrium_balances_the_steady_loads() {
     // no equilibrium is a finding, not a failure
     let none = coupled_setup(&s, 0.5).unwrap();
     assert!(none.is_err());
+}
+
+#[test]
+fn a_wider_study_restricted_to_a_window_agrees_with_the_study_of_the_window() {
+    // 6-18 m/s in steps of 0.25 m/s contains the 9-16 m/s grid of the same step
+    let s = scenario(CableParams::light());
+    let radii = [0.0, 0.012];
+    let scan = RootScanParams {
+        samples: 96,
+        ..RootScanParams::default()
+    };
+    let wide = speed_radius_study(&s, &linspace(6.0, 18.0, 49), &radii, &radii, scan).unwrap();
+    let narrow_scan = RootScanParams {
+        samples: 56,
+        ..RootScanParams::default()
+    };
+    let narrow =
+        speed_radius_study(&s, &linspace(9.0, 16.0, 29), &radii, &radii, narrow_scan).unwrap();
+    let cut = wide.within((9.0, 16.0));
+    assert_eq!(cut.map.speeds.len(), narrow.map.speeds.len());
+    for (a, b) in cut.map.speeds.iter().zip(&narrow.map.speeds) {
+        assert!((a - b).abs() < 1e-12, "{a} against {b}");
+    }
+    assert_eq!(cut.analysed_points(), narrow.analysed_points());
+    assert_eq!(cut.unstable_points(), narrow.unstable_points());
+    assert_eq!(cut.rivulet_mode_points(), narrow.rivulet_mode_points());
+    assert!(cut.boundaries.iter().any(|b| !b.stable().is_empty()));
+    assert!(wide.map.speeds.len() > cut.map.speeds.len());
+    for (c, n) in cut.boundaries.iter().zip(&narrow.boundaries) {
+        let (cs, ns) = (c.stable(), n.stable());
+        assert_eq!(cs.len(), ns.len(), "{cs:?} against {ns:?}");
+        for ((a, b), (p, q)) in cs.iter().zip(&ns) {
+            // the same roots, found from different scan points
+            assert!(
+                (a - p).abs() < 1e-6 && (b - q).abs() < 1e-6,
+                "{cs:?} against {ns:?}"
+            );
+        }
+        assert!(c.stable().iter().all(|(a, b)| *a >= 9.0 && *b <= 16.0));
+    }
+    // the cut keeps nothing outside the window, and the whole window where the wide study has it
+    assert!(
+        cut.map
+            .skipped
+            .iter()
+            .all(|k| (9.0..=16.0).contains(&k.wind_speed))
+    );
+    assert!(
+        cut.equilibrium_ranges
+            .iter()
+            .all(|(a, b)| *a >= 9.0 && *b <= 16.0 && a <= b)
+    );
+}
+
+#[test]
+fn the_growth_envelope_bounds_the_record_and_touches_it_at_the_fitted_rate() {
+    let s = scenario(CableParams::light());
+    let analysis = analyse(&s, 10.5, 0.0).unwrap();
+    let initial = stay_cable::Deviation {
+        phi: 0.1,
+        ..stay_cable::Deviation::default()
+    };
+    let run = linear_history_of(&s, analysis, initial, 40.0, 0.02).unwrap();
+    let envelope = run.growth_envelope(|d| d.phi);
+    let record: Vec<f64> = run.history.states.iter().map(|d| d.phi.abs()).collect();
+    // above the record everywhere, on it somewhere
+    assert!(
+        record
+            .iter()
+            .zip(&envelope)
+            .all(|(r, e)| *r <= e * (1.0 + 1e-12))
+    );
+    assert!(
+        record
+            .iter()
+            .zip(&envelope)
+            .any(|(r, e)| (e - r).abs() <= 1e-12 * e)
+    );
+    // a straight line on a log axis with the slope of the fitted rate
+    let dt = run.history.time[1] - run.history.time[0];
+    for w in envelope.windows(2) {
+        let slope = (w[1] / w[0]).ln() / dt;
+        assert!((slope - run.growth_rate).abs() < 1e-9 * run.growth_rate.abs().max(1.0));
+    }
 }

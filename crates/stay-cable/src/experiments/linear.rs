@@ -129,7 +129,82 @@ impl SpeedRadiusStudy {
             .iter()
             .find(|b| b.characteristic_radius.total_cmp(&rc).is_eq())
     }
+
+    /// The study restricted to the speeds `lo..=hi` (m/s): the grid points there, and every range,
+    /// boundary and stable interval cut to the window. A study over a wider window restricted to
+    /// the paper's 9-16 m/s judges the paper's claims on the paper's range.
+    pub fn within(&self, (lo, hi): (f64, f64)) -> Self {
+        let inside = |u: f64| u >= lo - WINDOW_TOLERANCE && u <= hi + WINDOW_TOLERANCE;
+        let cut = |(a, b): (f64, f64)| {
+            let (a, b) = (a.max(lo), b.min(hi));
+            (b >= a).then_some((a, b))
+        };
+        let kept: Vec<usize> = (0..self.map.speeds.len())
+            .filter(|&i| inside(self.map.speeds[i]))
+            .collect();
+        let map = StabilityMap {
+            speeds: kept.iter().map(|&i| self.map.speeds[i]).collect(),
+            second: self.map.second.clone(),
+            points: kept
+                .iter()
+                .flat_map(|&i| (0..self.map.second.len()).map(move |j| (i, j)))
+                .map(|(i, j)| *self.map.at(i, j))
+                .collect(),
+            skipped: self
+                .map
+                .skipped
+                .iter()
+                .filter(|s| inside(s.wind_speed))
+                .cloned()
+                .collect(),
+        };
+        let boundaries = self
+            .boundaries
+            .iter()
+            .map(|b| RadiusBoundaries {
+                characteristic_radius: b.characteristic_radius,
+                ranges: b
+                    .ranges
+                    .iter()
+                    .filter_map(|r| {
+                        Some(RangeBoundaries {
+                            range: cut(r.range)?,
+                            intervals: StabilityIntervals {
+                                boundaries: r
+                                    .intervals
+                                    .boundaries
+                                    .iter()
+                                    .copied()
+                                    .filter(|&u| inside(u))
+                                    .collect(),
+                                stable: r
+                                    .intervals
+                                    .stable
+                                    .iter()
+                                    .filter_map(|&s| cut(s))
+                                    .filter(|(a, b)| b > a)
+                                    .collect(),
+                            },
+                        })
+                    })
+                    .collect(),
+            })
+            .collect();
+        Self {
+            map,
+            equilibrium_ranges: self
+                .equilibrium_ranges
+                .iter()
+                .filter_map(|&r| cut(r))
+                .collect(),
+            boundaries,
+        }
+    }
 }
+
+/// How far outside a speed window (m/s) a grid speed may lie and still count as inside it (the
+/// rounding of evenly spaced grids).
+const WINDOW_TOLERANCE: f64 = 1e-9;
 
 /// Sweep Lambda, delta over `speeds` x `radii` and locate Lambda(U) = 0 at each of
 /// `boundary_radii` on every speed range where phi0 exists (Figs 5-6, 14-15).
@@ -238,6 +313,26 @@ pub struct LinearHistory {
     pub growth_rate: f64,
     /// Whether the leading eigenvalue is complex (an oscillating mode).
     pub oscillatory: bool,
+}
+
+impl LinearHistory {
+    /// The growth envelope A e^(Lambda omega t) of one record of the history at each of its
+    /// times, A the smallest amplitude that keeps |value| under the line: a straight line on a
+    /// logarithmic axis whose slope is the fitted rate (Figs 8-13).
+    pub fn growth_envelope(&self, value: fn(&Deviation) -> f64) -> Vec<f64> {
+        let h = &self.history;
+        let rate = self.growth_rate;
+        let amplitude = h
+            .time
+            .iter()
+            .zip(&h.states)
+            .map(|(t, s)| value(s).abs() * (-rate * t).exp())
+            .fold(0.0f64, f64::max);
+        h.time
+            .iter()
+            .map(|t| amplitude * (rate * t).exp())
+            .collect()
+    }
 }
 
 /// Peak |value| over the first and the last tenth of a history.

@@ -39,6 +39,7 @@ const fn diagram(
         plot_title: None,
         y_scale: YScale::Linear,
         rows_where,
+        until: None,
     }
 }
 

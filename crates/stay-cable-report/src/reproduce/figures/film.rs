@@ -12,13 +12,13 @@ use stay_cable::experiments::vortex::Averaging;
 use stay_cable::film::{Air, NumericsParams, rain_map};
 use stay_cable::grid::linspace;
 
-use super::registry::lines;
+use super::plots::lines;
 use super::schema as s;
 use super::{Table, sidecar};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-use crate::reproduce::plot::{Spec, YScale};
+use crate::reproduce::plot::{Spec, YScale, map};
 
 /// The figure's plots (the registry lists them under `film`).
 pub(super) const PLOTS: &[Spec] = &[
@@ -39,6 +39,7 @@ pub(super) const PLOTS: &[Spec] = &[
         plot_title: None,
         y_scale: YScale::Linear,
         rows_where: &[],
+        until: None,
     },
     lines(
         s::FILM_UPPER,
@@ -58,24 +59,18 @@ pub(super) const PLOTS: &[Spec] = &[
         &["stability_index_with_film_rivulet"],
         "film_stability_index",
     ),
-    Spec::Map {
-        csv: s::FILM_RAIN_MAP,
-        x: "U_mps",
-        y: "rain_mm_per_h",
-        z: "upper_mass_kg_per_m",
-        stem: "film_rain_map_mass",
-        overlay: None,
-        plot_title: Some("water in the upper rivulet over (U, rain) (grey: none)"),
-    },
-    Spec::Map {
-        csv: s::FILM_RAIN_MAP,
-        x: "U_mps",
-        y: "rain_mm_per_h",
-        z: "upper_phi_deg",
-        stem: "film_rain_map_angle",
-        overlay: None,
-        plot_title: Some("angle of the upper rivulet over (U, rain) (grey: none)"),
-    },
+    map(
+        s::FILM_RAIN_MAP,
+        ("U_mps", "rain_mm_per_h", "upper_mass_kg_per_m"),
+        "film_rain_map_mass",
+    )
+    .titled("water in the upper rivulet over (U, rain) (grey: none)"),
+    map(
+        s::FILM_RAIN_MAP,
+        ("U_mps", "rain_mm_per_h", "upper_phi_deg"),
+        "film_rain_map_angle",
+    )
+    .titled("angle of the upper rivulet over (U, rain) (grey: none)"),
 ];
 
 /// The rain of the figure: intensity (mm/h), cable inclination (degrees), station from the upper
@@ -177,7 +172,7 @@ pub fn film(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
         });
     }
     let (map_speeds, map_rain) = if inputs.quick {
-        (linspace(8.0, 16.0, 3), linspace(10.0, 20.0, 2))
+        (linspace(8.0, 16.0, 5), linspace(10.0, 30.0, 3))
     } else {
         (linspace(6.0, 18.0, 49), linspace(2.0, 40.0, 20))
     };

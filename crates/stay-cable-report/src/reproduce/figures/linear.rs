@@ -10,7 +10,7 @@ use stay_cable::cable_linear::{PointResult, StabilityMap};
 use stay_cable::experiments::linear::{
     self as experiment, RadiusBoundaries, SpeedRadiusStudy, analyse, linear_history_of,
 };
-use stay_cable::grid::{PAPER_SPEED_RANGE as SPEEDS, linspace};
+use stay_cable::grid::{MAP_SPEED_RANGE as SPEEDS, PAPER_SPEED_RANGE, linspace};
 use stay_cable::{AeroCoefficients, Deviation, Evidence};
 
 use super::schema::{self, CsvSchema};
@@ -20,7 +20,7 @@ use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::{Inputs, fit_in_words};
 
 /// What an empty list of speed ranges says.
-const NO_SPEED: &str = "no speed in 9-16 m/s";
+const NO_SPEED: &str = "no speed in 6-18 m/s";
 
 /// Fig. 3: the coefficient table in use and its fit with derivatives.
 pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
@@ -102,7 +102,7 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
 /// Fig. 4: phi0(U) in use.
 pub fn fig4(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
     let mut curve = Table::of(&schema::FIG4_PHI0);
-    let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(141, 15));
+    let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(241, 25));
     let points = experiment::phi0_curve(&inputs.scenario, &speeds);
     for (u, phi0) in &points {
         if let Some(phi0) = phi0 {
@@ -189,11 +189,11 @@ fn study(inputs: &Inputs, damping: Damping) -> Result<&'static SpeedRadiusStudy,
         Damping::Light => inputs.scenario.clone(),
         Damping::Heavy => inputs.heavy()?,
     };
-    let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(281, 15));
+    let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(481, 25));
     let radii = linspace(0.0, max_radius, inputs.pick(49, 4));
     let boundary_radii = linspace(0.0, max_radius, 3);
     let scan = RootScanParams {
-        samples: inputs.pick(280, 14),
+        samples: inputs.pick(480, 24),
         ..RootScanParams::default()
     };
     let computed =
@@ -201,7 +201,46 @@ fn study(inputs: &Inputs, damping: Damping) -> Result<&'static SpeedRadiusStudy,
     Ok(cell.get_or_init(|| computed))
 }
 
-/// Figs 5, 6, 14 and 15: the (U, R_c) study of `damping` with boundaries at a few radii.
+/// Lambda and delta against U at R_c = 0, half the largest and the largest radius of the
+/// sweep, and how far R_c moves Lambda in words.
+fn radius_cuts(
+    study: &SpeedRadiusStudy,
+    out: &Path,
+    csv: &CsvSchema,
+) -> Result<(String, String), ReportError> {
+    let map = &study.map;
+    let last = map.second.len() - 1;
+    let mut t = Table::of(csv);
+    for j in [0, last / 2, last] {
+        for i in 0..map.speeds.len() {
+            let r = map.at(i, j).result;
+            t.row(&[
+                map.speeds[i],
+                map.second[j] * 1e3,
+                r.map_or(f64::NAN, |r| r.stability_index),
+                r.map_or(f64::NAN, |r| r.mode_character),
+            ]);
+        }
+    }
+    // the largest change of Lambda from R_c = 0 to the largest R_c, against its largest size
+    let (mut change, mut size) = (0.0f64, 0.0f64);
+    for i in 0..map.speeds.len() {
+        if let (Some(a), Some(b)) = (map.at(i, 0).result, map.at(i, last).result) {
+            change = change.max((b.stability_index - a.stability_index).abs());
+            size = size.max(a.stability_index.abs());
+        }
+    }
+    let words = format!(
+        "R_c from 0 to {:.0} mm changes Lambda by at most {change:.2e} ({:.1} % of its largest magnitude, {size:.2e}): invisible on the map; {} plots Lambda(U) at three radii",
+        map.second[last] * 1e3,
+        100.0 * change / size.max(f64::MIN_POSITIVE),
+        csv.file
+    );
+    Ok((t.write(out)?, words))
+}
+
+/// Figs 5, 6, 14 and 15: the (U, R_c) study of `damping` with boundaries at a few radii; the
+/// claims are judged on the paper's 9-16 m/s, the maps show 6-18 m/s.
 fn speed_radius(
     inputs: &Inputs,
     out: &Path,
@@ -223,6 +262,16 @@ fn speed_radius(
     let map = &study.map;
     let mut files = vec![write_map(map, out, csv)?];
     let mut findings = Vec::new();
+    let cuts = match id {
+        "5" => Some(&schema::FIG5_CUTS),
+        "14" => Some(&schema::FIG14_CUTS),
+        _ => None,
+    };
+    if let Some(cuts) = cuts {
+        let (file, words) = radius_cuts(study, out, cuts)?;
+        files.push(file);
+        findings.push(words);
+    }
     if !map.skipped.is_empty() {
         findings.push(format!(
             "no rivulet equilibrium at {} of {} grid speeds; phi0 exists on {}",
@@ -238,19 +287,27 @@ fn speed_radius(
             speed_ranges_text(&b.stable(), NO_SPEED)
         ));
     }
-    if let Some(fraction) = study.rivulet_mode_fraction() {
-        findings.push(format!(
-            "{} of {} analysed grid points unstable; delta > 0.9 at {:.1} % of them",
-            study.unstable_points(),
-            study.analysed_points(),
-            100.0 * fraction
-        ));
-    }
     let boundaries: Vec<_> = study.boundaries.iter().flat_map(boundaries_json).collect();
     let parameters = json!({ "cable": scenario.cable(), "speeds_mps": [SPEEDS.0, SPEEDS.1, speeds.len()],
         "radii_m": [0.0, max_radius, radii.len()], "boundaries": boundaries, "skipped_speeds": map.skipped });
     files.push(sidecar(inputs, out, id, &files, &parameters)?);
-    Ok(FigureOutcome::computed(files, findings).with_evidence(Evidence::of_speed_radius(study)))
+    let paper = study.within(PAPER_SPEED_RANGE);
+    let (lo, hi) = PAPER_SPEED_RANGE;
+    if let Some(zero) = paper.boundaries.first() {
+        findings.push(format!(
+            "on the paper's {lo}-{hi} m/s, where the claims are judged: R_c = 0 stable for {}",
+            speed_ranges_text(&zero.stable(), "no speed")
+        ));
+    }
+    if let Some(fraction) = paper.rivulet_mode_fraction() {
+        findings.push(format!(
+            "on {lo}-{hi} m/s: {} of {} analysed grid points unstable; delta > 0.9 at {:.1} % of them",
+            paper.unstable_points(),
+            paper.analysed_points(),
+            100.0 * fraction
+        ));
+    }
+    Ok(FigureOutcome::computed(files, findings).with_evidence(Evidence::of_speed_radius(&paper)))
 }
 
 /// The largest R_c of the light-damping sweeps (the paper's Figs 5-6), m.
@@ -288,7 +345,8 @@ pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
         (&schema::FIG7B_MAP, 12.55, 12.70),
     ] {
         let speeds = linspace(lo, hi, inputs.pick(201, 11));
-        let radii = linspace(0.0, LIGHT_MAX_RADIUS, inputs.pick(25, 3));
+        // R_c changes nothing visible here (the cuts of Fig. 5): three radii, one line each
+        let radii = linspace(0.0, LIGHT_MAX_RADIUS, 3);
         let range = match experiment::narrow_range(&inputs.scenario, &speeds, &radii) {
             Ok(range) => range,
             Err(e) => {
@@ -345,9 +403,17 @@ fn history(
     };
     let run = linear_history_of(scenario, analysis, initial, duration, step)?;
     let (h, analysis) = (&run.history, &run.analysis);
+    let (envelope_y, envelope_phi) = (run.growth_envelope(|s| s.y), run.growth_envelope(|s| s.phi));
     let mut t = Table::of(csv);
-    for (time, s) in h.time.iter().zip(&h.states) {
-        t.row(&[*time, s.x, s.y, s.phi]);
+    for (k, (time, s)) in h.time.iter().zip(&h.states).enumerate() {
+        t.row(&[
+            *time,
+            s.x * 1e3,
+            s.y * 1e3,
+            s.phi,
+            envelope_y[k] * 1e3,
+            envelope_phi[k],
+        ]);
     }
     let mut files = vec![t.write(out)?];
     let (y, phi) = (run.transverse_peaks(), run.rivulet_peaks());
@@ -449,7 +515,7 @@ pub fn fig13(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
 pub fn map(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
     let scenario = &inputs.scenario;
     let (lo, hi) = experiment::equilibrium_bracket(scenario);
-    let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(141, 8));
+    let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(241, 13));
     let angles = linspace(lo, hi, inputs.pick(181, 10));
     let mut files = Vec::new();
     let mut findings = Vec::new();

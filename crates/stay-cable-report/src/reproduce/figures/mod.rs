@@ -6,6 +6,7 @@ mod convergence;
 mod coupled;
 mod film;
 mod linear;
+mod plots;
 mod probability;
 mod registry;
 pub mod schema;

@@ -10,7 +10,7 @@ use serde_json::json;
 use stay_cable::experiments::probability::{
     ClaimGrid, claim_tallies, equilibrium_band, speed_angle_probability, speed_radius_probability,
 };
-use stay_cable::grid::{PAPER_SPEED_RANGE as SPEEDS, linspace};
+use stay_cable::grid::{MAP_SPEED_RANGE as SPEEDS, linspace};
 use stay_cable::uncertainty::{EnsembleParams, ensemble};
 use stay_cable::{CableParams, Scenario};
 
@@ -55,7 +55,7 @@ pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportE
         .iter()
         .map(|m| m.with_cable(CableParams::heavy()))
         .collect::<Result<_, _>>()?;
-    let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(57, 8));
+    let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(97, 13));
     let radii = linspace(0.0, 0.012, inputs.pick(13, 3));
     let rc = speed_radius_probability(&light, &speeds, &radii)?;
     let mut t = Table::of(&schema::PROB_SPEED_RADIUS);

@@ -6,12 +6,13 @@
 
 use std::path::Path;
 
+use super::plots::*;
 use super::schema::{self as s, CsvSchema};
 use super::{branch, convergence, coupled, film, linear, probability, vortex};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-use crate::reproduce::plot::{Spec, YScale};
+use crate::reproduce::plot::{Spec, YScale, map, panels};
 
 /// One figure: its id, title, computation, files and plots.
 pub struct Figure {
@@ -28,104 +29,33 @@ pub struct Figure {
     pub plots: &'static [Spec],
 }
 
-const HISTORY_XY: &[&str] = &["X_minus_X0_m", "Y_minus_Y0_m"];
-const HISTORY_PHI: &[&str] = &["phi_minus_phi0_rad"];
-const HISTORY_ALL: &[&str] = &["X_minus_X0_m", "Y_minus_Y0_m", "phi_minus_phi0_rad"];
-/// The coefficients in the order of Figs 3 and 23, so each keeps its colour in every plot
-/// (C_l blue, C_d red, C_m green).
-const COEFFICIENTS: &[&str] = &["C_l", "C_d", "C_m"];
-
-pub(super) const fn lines(
-    csv: CsvSchema,
-    x: &'static str,
-    ys: &'static [&'static str],
-    stem: &'static str,
-) -> Spec {
-    Spec::Lines {
-        csv,
-        x,
-        ys,
-        stem,
-        overlay: None,
-        group: None,
-        plot_title: None,
-        y_scale: YScale::Linear,
-        rows_where: &[],
-    }
-}
-
-/// One mean of the convergence study against the time step, one series per body, converged
-/// shedding rules (with its 95 % intervals).
-const fn time_step_study(ys: &'static [&'static str], stem: &'static str) -> Spec {
-    convergence_study(
-        ys,
-        stem,
-        "body",
-        &[
-            ("parameter", "time_step_R_over_U"),
-            ("shedding_rules", "converged"),
-        ],
-    )
-}
-
-/// Means of the convergence file against the time step, one series per value of `group`, of the
-/// rows the filter keeps.
-const fn convergence_study(
-    ys: &'static [&'static str],
-    stem: &'static str,
-    group: &'static str,
-    rows_where: &'static [(&'static str, &'static str)],
-) -> Spec {
-    Spec::Lines {
-        csv: s::CONVERGENCE,
-        x: "time_step_R_over_U",
-        ys,
-        stem,
-        overlay: None,
-        group: Some(group),
-        plot_title: None,
-        y_scale: YScale::Linear,
-        rows_where,
-    }
-}
-
-/// Amplitude spectra of the Fig. 24 runs against frequency, on a logarithmic amplitude axis.
-const fn spectrum(ys: &'static [&'static str], stem: &'static str) -> Spec {
-    lines(s::FIG24_SPECTRA, "frequency_Hz", ys, stem).with_y_scale(YScale::Log)
-}
-
-const fn speed_radius_map(csv: CsvSchema, z: &'static str, stem: &'static str) -> Spec {
-    Spec::Map {
-        csv,
-        x: "U_mps",
-        y: "R_c_mm",
-        z,
-        stem,
-        overlay: None,
-        plot_title: None,
-    }
-}
-
 macro_rules! history {
-    ($id:literal, $title:literal, $compute:path, $csv:path, $xy:literal, $phi:literal) => {
+    ($id:literal, $title:literal, $compute:path, $csv:path) => {
         Figure {
             id: $id,
             title: $title,
             compute: $compute,
             csv: &[$csv],
-            plots: &[
-                lines($csv, "time_s", HISTORY_XY, $xy),
-                lines($csv, "time_s", HISTORY_PHI, $phi),
-                // the envelope: its slope is the growth rate Lambda omega
-                lines(
-                    $csv,
-                    "time_s",
-                    HISTORY_ALL,
-                    concat!("fig", $id, "_magnitude"),
-                )
-                .with_y_scale(YScale::LogMagnitude)
-                .titled(concat!($title, ", magnitudes on a log axis")),
-            ],
+            // the first 30 s on the left, the whole record's magnitudes on a log axis on the
+            // right, where the envelope's slope is the growth rate Lambda omega
+            plots: &[panels(
+                concat!("fig", $id),
+                &[
+                    lines($csv, "time_s", HISTORY_XY, "")
+                        .until(HISTORY_START_S)
+                        .titled("cable displacements, first 30 s"),
+                    lines($csv, "time_s", ENVELOPE_Y, "")
+                        .with_y_scale(YScale::LogMagnitude)
+                        .titled("|Y - Y0| and the envelope at the rate Lambda omega"),
+                    lines($csv, "time_s", HISTORY_PHI, "")
+                        .until(HISTORY_START_S)
+                        .titled("rivulet angle, first 30 s"),
+                    lines($csv, "time_s", ENVELOPE_PHI, "")
+                        .with_y_scale(YScale::LogMagnitude)
+                        .titled("|phi - phi0| and the envelope at the rate Lambda omega"),
+                ],
+                2,
+            )],
         }
     };
 }
@@ -160,6 +90,7 @@ pub const FIGURES: &[Figure] = &[
             plot_title: None,
             y_scale: YScale::Linear,
             rows_where: &[],
+            until: None,
         }],
     },
     Figure {
@@ -173,8 +104,16 @@ pub const FIGURES: &[Figure] = &[
         id: "5",
         title: "Stability range Lambda(U, R_c) < 0, light damping",
         compute: linear::fig5,
-        csv: &[s::FIG5_MAP],
-        plots: &[speed_radius_map(s::FIG5_MAP, "Lambda", "fig5")],
+        csv: &[s::FIG5_MAP, s::FIG5_CUTS],
+        plots: &[
+            speed_radius_map(s::FIG5_MAP, "Lambda", "fig5")
+                .with_contours(BOUNDARY)
+                .with_marks(PAPER_BOUNDARIES),
+            // R_c changes Lambda little: Lambda(U) at three radii shows by how much
+            lines(s::FIG5_CUTS, "U_mps", &["Lambda"], "fig5_cuts")
+                .grouped_by("R_c_mm")
+                .titled("Lambda(U) at R_c = 0, 6 and 12 mm, light damping"),
+        ],
     },
     Figure {
         id: "6",
@@ -182,8 +121,13 @@ pub const FIGURES: &[Figure] = &[
         compute: linear::fig6,
         csv: &[s::FIG6_MAP],
         plots: &[
-            speed_radius_map(s::FIG6_MAP, "Lambda", "fig6_lambda"),
-            speed_radius_map(s::FIG6_MAP, "delta", "fig6_delta"),
+            speed_radius_map(s::FIG6_MAP, "Lambda", "fig6")
+                .lines_only()
+                .with_contours(CONTOURS)
+                .with_marks(PAPER_BOUNDARIES),
+            speed_radius_map(s::FIG6_MAP, "delta", "fig6_delta")
+                .with_contours(LAMBDA_ZERO)
+                .titled("delta, the rivulet's share of the leading mode, light damping"),
         ],
     },
     Figure {
@@ -191,65 +135,64 @@ pub const FIGURES: &[Figure] = &[
         title: "Lambda and delta near U = 9.25 and 12.6 m/s, light damping",
         compute: linear::fig7,
         csv: &[s::FIG7A_MAP, s::FIG7B_MAP],
-        plots: &[
-            speed_radius_map(s::FIG7A_MAP, "delta", "fig7a"),
-            speed_radius_map(s::FIG7B_MAP, "delta", "fig7b"),
-        ],
+        plots: &[panels(
+            "fig7",
+            &[
+                narrow_range(s::FIG7A_MAP, &["Lambda"], "Lambda, 9.2-9.3 m/s"),
+                narrow_range(s::FIG7B_MAP, &["Lambda"], "Lambda, 12.55-12.70 m/s"),
+                narrow_range(s::FIG7A_MAP, &["delta"], "delta, 9.2-9.3 m/s"),
+                narrow_range(s::FIG7B_MAP, &["delta"], "delta, 12.55-12.70 m/s"),
+            ],
+            2,
+        )],
     },
     history!(
         "8",
         "Linear history, U = 9.254 m/s, R_c = 0",
         linear::fig8,
-        s::FIG8_HISTORY,
-        "fig8_xy",
-        "fig8_phi"
+        s::FIG8_HISTORY
     ),
     history!(
         "9",
         "Linear history, U = 12.605 m/s, R_c = 0",
         linear::fig9,
-        s::FIG9_HISTORY,
-        "fig9_xy",
-        "fig9_phi"
+        s::FIG9_HISTORY
     ),
     history!(
         "10",
         "Linear history, U = 12.68 m/s, R_c = 0",
         linear::fig10,
-        s::FIG10_HISTORY,
-        "fig10_xy",
-        "fig10_phi"
+        s::FIG10_HISTORY
     ),
     history!(
         "11",
         "Linear history, U = 10.5 m/s, R_c = 0",
         linear::fig11,
-        s::FIG11_HISTORY,
-        "fig11_xy",
-        "fig11_phi"
+        s::FIG11_HISTORY
     ),
     history!(
         "12",
         "Linear history, U = 10.5 m/s, R_c = 0.005 m",
         linear::fig12,
-        s::FIG12_HISTORY,
-        "fig12_xy",
-        "fig12_phi"
+        s::FIG12_HISTORY
     ),
     history!(
         "13",
         "Linear history, U = 10.5 m/s, R_c = 0.01 m",
         linear::fig13,
-        s::FIG13_HISTORY,
-        "fig13_xy",
-        "fig13_phi"
+        s::FIG13_HISTORY
     ),
     Figure {
         id: "14",
         title: "Stability range Lambda(U, R_c) < 0, heavy damping",
         compute: linear::fig14,
-        csv: &[s::FIG14_MAP],
-        plots: &[speed_radius_map(s::FIG14_MAP, "Lambda", "fig14")],
+        csv: &[s::FIG14_MAP, s::FIG14_CUTS],
+        plots: &[
+            speed_radius_map(s::FIG14_MAP, "Lambda", "fig14").with_contours(BOUNDARY),
+            lines(s::FIG14_CUTS, "U_mps", &["Lambda"], "fig14_cuts")
+                .grouped_by("R_c_mm")
+                .titled("Lambda(U) at R_c = 0, 15 and 30 mm, heavy damping"),
+        ],
     },
     Figure {
         id: "15",
@@ -257,8 +200,12 @@ pub const FIGURES: &[Figure] = &[
         compute: linear::fig15,
         csv: &[s::FIG15_MAP],
         plots: &[
-            speed_radius_map(s::FIG15_MAP, "Lambda", "fig15_lambda"),
-            speed_radius_map(s::FIG15_MAP, "delta", "fig15_delta"),
+            speed_radius_map(s::FIG15_MAP, "Lambda", "fig15")
+                .lines_only()
+                .with_contours(CONTOURS),
+            speed_radius_map(s::FIG15_MAP, "delta", "fig15_delta")
+                .with_contours(LAMBDA_ZERO)
+                .titled("delta, the rivulet's share of the leading mode, heavy damping"),
         ],
     },
     Figure {
@@ -266,7 +213,14 @@ pub const FIGURES: &[Figure] = &[
         title: "Conformal map of the cable with rivulet",
         compute: vortex::fig17,
         csv: &[s::FIG17_CONTOUR, s::FIG17_POINTS],
-        plots: &[lines(s::FIG17_CONTOUR, "x_m", &["y_m"], "fig17")],
+        plots: &[Spec::Shape {
+            csv: s::FIG17_CONTOUR,
+            x: "x_m",
+            y: "y_m",
+            points: Some((s::FIG17_POINTS, &["point", "x_m", "y_m"])),
+            stem: "fig17",
+            plot_title: None,
+        }],
     },
     Figure {
         id: "18",
@@ -285,15 +239,11 @@ pub const FIGURES: &[Figure] = &[
         title: "Upper separation point zeta_- versus zeta_T and phi",
         compute: vortex::fig19,
         csv: &[s::FIG19_HEURISTIC],
-        plots: &[Spec::Map {
-            csv: s::FIG19_HEURISTIC,
-            x: "zeta_T_deg",
-            y: "phi_deg",
-            z: "zeta_minus_deg",
-            stem: "fig19",
-            overlay: None,
-            plot_title: None,
-        }],
+        plots: &[map(
+            s::FIG19_HEURISTIC,
+            ("zeta_T_deg", "phi_deg", "zeta_minus_deg"),
+            "fig19",
+        )],
     },
     fixed_rivulet!(
         "20",
@@ -332,6 +282,7 @@ pub const FIGURES: &[Figure] = &[
             plot_title: None,
             y_scale: YScale::Linear,
             rows_where: &[],
+            until: None,
         }],
     },
     Figure {
@@ -487,16 +438,12 @@ pub const FIGURES: &[Figure] = &[
         title: "Stability over (U, phi0) with the phi0(U) curve in use",
         compute: linear::map,
         csv: &[s::MAP_RC0, s::MAP_RC10],
-        plots: &[Spec::Map {
-            csv: s::MAP_RC0,
-            x: "U_mps",
-            y: "phi0_deg",
-            z: "Lambda",
-            stem: "map_rc0mm",
-            // the equilibrium curve phi0(U) in use, when Fig. 4 was computed
-            overlay: Some((s::FIG4_PHI0, &["U_mps", "phi0_deg"])),
-            plot_title: None,
-        }],
+        // the equilibrium curve phi0(U) in use, when Fig. 4 was computed
+        plots: &[
+            map(s::MAP_RC0, ("U_mps", "phi0_deg", "Lambda"), "map_rc0mm")
+                .with_contours(BOUNDARY)
+                .with_curve((s::FIG4_PHI0, &["U_mps", "phi0_deg"])),
+        ],
     },
     Figure {
         id: "prob",
@@ -510,24 +457,19 @@ pub const FIGURES: &[Figure] = &[
             s::PROB_CLAIMS,
         ],
         plots: &[
-            Spec::Map {
-                csv: s::PROB_SPEED_RADIUS,
-                x: "U_mps",
-                y: "R_c_mm",
-                z: "P_unstable",
-                stem: "prob_map_rc",
-                overlay: None,
-                plot_title: None,
-            },
-            Spec::Map {
-                csv: s::PROB_SPEED_ANGLE,
-                x: "U_mps",
-                y: "phi0_deg",
-                z: "P_unstable",
-                stem: "prob_map_phi0",
-                overlay: Some((s::FIG4_PHI0, &["U_mps", "phi0_deg"])),
-                plot_title: None,
-            },
+            speed_radius_map(s::PROB_SPEED_RADIUS, "P_unstable", "prob_map_rc")
+                .with_contours(PROBABILITY_BAND)
+                .titled(
+                    "P(unstable) over (U, R_c), light damping, with its 5 %, 50 % and 95 % lines",
+                ),
+            map(
+                s::PROB_SPEED_ANGLE,
+                ("U_mps", "phi0_deg", "P_unstable"),
+                "prob_map_phi0",
+            )
+            .with_contours(PROBABILITY_BAND)
+            .with_curve((s::FIG4_PHI0, &["U_mps", "phi0_deg"]))
+            .titled("P(unstable) over (U, phi0), light damping, with the phi0(U) in use"),
             lines(
                 s::PROB_EQUILIBRIUM,
                 "U_mps",

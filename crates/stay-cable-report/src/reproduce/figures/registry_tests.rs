@@ -10,8 +10,14 @@ fn every_plot_reads_columns_its_file_has_and_ids_are_unique() {
             "{} twice",
             f.id
         );
-        for plot in f.plots {
-            let (csv, mut columns, overlay) = plot.reads();
+        for (plot, (csv, mut columns, overlay)) in
+            f.plots.iter().flat_map(|p| p.parts().iter().zip(p.reads()))
+        {
+            assert!(
+                !matches!(plot, Spec::Panels { .. }),
+                "fig {}: a panel figure inside a panel figure",
+                f.id
+            );
             if let Spec::Lines { rows_where, .. } = plot {
                 columns.extend(rows_where.iter().map(|(c, _)| *c));
             }

@@ -5,11 +5,15 @@
 /// The columns of a stability map over (U, R_c) or (U, phi0).
 const MAP_COLUMNS: &[&str] = &["U_mps", "R_c_mm", "phi0_deg", "Lambda", "delta"];
 /// The columns of a linear history (deviations from the equilibrium).
+/// The growth envelopes are A e^(Lambda omega t) with the fitted rate Lambda omega, A the
+/// smallest that keeps the record's magnitude under the line.
 const LINEAR_HISTORY_COLUMNS: &[&str] = &[
     "time_s",
-    "X_minus_X0_m",
-    "Y_minus_Y0_m",
+    "X_minus_X0_mm",
+    "Y_minus_Y0_mm",
     "phi_minus_phi0_rad",
+    "Y_growth_envelope_mm",
+    "phi_growth_envelope_rad",
 ];
 /// The columns of a fixed-body vortex run's history.
 const VORTEX_HISTORY_COLUMNS: &[&str] = &[
@@ -64,6 +68,13 @@ pub const FIG5_MAP: CsvSchema = CsvSchema {
     file: "fig5_map.csv",
     columns: MAP_COLUMNS,
 };
+/// Lambda and delta against U at R_c = 0, 6 and 12 mm (from the Fig. 5 sweep).
+pub const FIG5_CUTS: CsvSchema = CsvSchema {
+    file: "fig5_cuts.csv",
+    columns: CUT_COLUMNS,
+};
+/// The columns of Lambda, delta against U at a few R_c.
+const CUT_COLUMNS: &[&str] = &["U_mps", "R_c_mm", "Lambda", "delta"];
 /// The same sweep as Fig. 5.
 pub const FIG6_MAP: CsvSchema = CsvSchema {
     file: "fig6_map.csv",
@@ -113,6 +124,11 @@ pub const FIG13_HISTORY: CsvSchema = CsvSchema {
 pub const FIG14_MAP: CsvSchema = CsvSchema {
     file: "fig14_map.csv",
     columns: MAP_COLUMNS,
+};
+/// Lambda and delta against U at R_c = 0, 15 and 30 mm (from the Fig. 14 sweep).
+pub const FIG14_CUTS: CsvSchema = CsvSchema {
+    file: "fig14_cuts.csv",
+    columns: CUT_COLUMNS,
 };
 /// The same sweep as Fig. 14.
 pub const FIG15_MAP: CsvSchema = CsvSchema {

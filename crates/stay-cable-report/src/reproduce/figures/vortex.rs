@@ -93,6 +93,14 @@ pub fn fig17(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
         contour.row(&[z.re, z.im]);
     }
     let mut marks = Table::of(&schema::FIG17_POINTS);
+    // the rivulet's crest: the contour's point farthest from the cable's centre
+    if let Some(crest) = figure
+        .contour
+        .iter()
+        .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+    {
+        marks.labelled_row(&["rivulet"], &[crest.re, crest.im]);
+    }
     marks.labelled_row(&["pole"], &[figure.map.pole().re, figure.map.pole().im]);
     for z in figure.map.critical_points() {
         marks.labelled_row(&["zero_of_derivative"], &[z.re, z.im]);

@@ -158,6 +158,73 @@ where
         .map_err(drawing)
 }
 
+/// The legend position, among the corners and the middles of the edges of the plotting area,
+/// whose box (estimated from the `labels`) covers the fewest of the drawn `points`; ties go to
+/// the first in the order upper right, upper left, lower right, lower left, the middles.
+pub(super) fn emptiest_position<DB, CT>(
+    chart: &ChartContext<'_, DB, CT>,
+    points: &[(f64, f64)],
+    labels: &[String],
+) -> SeriesLabelPosition
+where
+    DB: DrawingBackend,
+    CT: CoordTranslate<From = (f64, f64)>,
+{
+    use SeriesLabelPosition as P;
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    let chars = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0);
+    // plotters' box: the text, a 30-pixel sample and 10-pixel margins; 14-pixel text
+    let (w, h) = (
+        (chars as f64 * 0.6 * 14.0) as i32 + 50,
+        18 * labels.len() as i32 + 20,
+    );
+    let pixels: Vec<(i32, i32)> = points
+        .iter()
+        .map(|p| chart.as_coord_spec().translate(p))
+        .collect();
+    let candidates = [
+        (P::UpperRight, xr.end - w - 5, yr.start + 5),
+        (P::UpperLeft, xr.start + 5, yr.start + 5),
+        (P::LowerRight, xr.end - w - 5, yr.end - h - 5),
+        (P::LowerLeft, xr.start + 5, yr.end - h - 5),
+        (P::MiddleRight, xr.end - w - 5, (yr.start + yr.end - h) / 2),
+        (P::UpperMiddle, (xr.start + xr.end - w) / 2, yr.start + 5),
+        (P::LowerMiddle, (xr.start + xr.end - w) / 2, yr.end - h - 5),
+    ];
+    let covered = |x0: i32, y0: i32| {
+        pixels
+            .iter()
+            .filter(|(x, y)| *x >= x0 && *x <= x0 + w && *y >= y0 && *y <= y0 + h)
+            .count()
+    };
+    let mut best = (P::UpperRight, usize::MAX);
+    for (position, x0, y0) in candidates {
+        let n = covered(x0, y0);
+        if n < best.1 {
+            best = (position, n);
+        }
+    }
+    best.0
+}
+
+/// Points along a polyline: its vertices and, between two, enough more that no gap exceeds
+/// a 64th of the segment (so a sparse line still counts where it crosses a legend box).
+pub(super) fn along(run: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    if run.len() > 500 {
+        return run.to_vec();
+    }
+    let mut points = Vec::with_capacity(run.len() * 64);
+    for pair in run.windows(2) {
+        let ((a, b), (c, d)) = (pair[0], pair[1]);
+        for k in 0..64 {
+            let t = f64::from(k) / 64.0;
+            points.push((a + t * (c - a), b + t * (d - b)));
+        }
+    }
+    points.extend(run.last());
+    points
+}
+
 /// How many decades below its largest value a logarithmic axis reaches.
 pub(super) const LOG_DECADES: f64 = 6.0;
 

@@ -13,8 +13,8 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::axes::{
-    LOG_DECADES, chart, common_title, legend, legend_at, linear_chart, magnitude_floor,
-    magnitude_title, padded, range, series_name,
+    LOG_DECADES, along, chart, common_title, emptiest_position, legend_at, linear_chart,
+    magnitude_floor, magnitude_title, padded, range, series_name,
 };
 use super::{YScale, axis_label, drawing};
 
@@ -248,7 +248,16 @@ where
             hi * 10f64.powf(-LOG_DECADES)
         };
         let y_axis = (lo / 10f64.powf(0.2)..hi * 10f64.powf(0.2)).log_scale();
-        let y_tick = |v: &f64| format!("{v:.0e}");
+        // plain decimals where the axis spans few decades of moderate values, powers of ten
+        // otherwise
+        let plain = hi / lo < 1e5 && lo >= 1e-4 && hi < 1e5;
+        let y_tick = |v: &f64| {
+            if plain {
+                super::axes::tick_label(*v, *v)
+            } else {
+                format!("{v:.0e}")
+            }
+        };
         let mut chart = chart(root, title, (xr, y_axis), &y_tick, titles)?;
         draw_series(&mut chart, plot, |y| y >= lo && y <= hi, magnitudes)
     } else {
@@ -279,6 +288,8 @@ where
         overlay,
         ..
     } = *plot;
+    // what is drawn and named, for the legend's place
+    let (mut drawn, mut labels): (Vec<(f64, f64)>, Vec<String>) = (Vec::new(), Vec::new());
     for (k, name) in ys.iter().enumerate() {
         let colour = colour_of(ys, k);
         // one line per group value (all one group without a group column), and within it one
@@ -316,6 +327,7 @@ where
                 chart.draw_series(marks).map_err(drawing)?;
             }
             for (i, run) in runs(&xs, &yv, true).into_iter().enumerate() {
+                drawn.extend(along(&run));
                 let style = colour.stroke_width(2);
                 let series = if gi == 0 {
                     chart.draw_series(solid_line(run, colour, 2))
@@ -326,6 +338,7 @@ where
                 }
                 .map_err(drawing)?;
                 if i == 0 {
+                    labels.push(label.clone());
                     let dash = gi;
                     series.label(label.clone()).legend(move |(x, y)| {
                         if dash == 0 {
@@ -359,16 +372,14 @@ where
                 .iter()
                 .zip(&points[k])
                 .filter(|(a, b)| a.is_finite() && b.is_finite() && drawable(**b))
-                .map(|(a, b)| Circle::new((*a, *b), 4, colour.filled()));
-            chart.draw_series(marks).map_err(drawing)?;
+                .map(|(a, b)| (*a, *b));
+            drawn.extend(marks.clone());
+            chart
+                .draw_series(marks.map(|p| Circle::new(p, 4, colour.filled())))
+                .map_err(drawing)?;
         }
     }
-    // a spectrum falls off to the right: its upper right corner is free
-    let position = if plot.y_scale == YScale::Log {
-        SeriesLabelPosition::UpperRight
-    } else {
-        SeriesLabelPosition::MiddleRight
-    };
+    let position = emptiest_position(chart, &drawn, &labels);
     legend_at(chart, position)
 }
 
@@ -389,6 +400,7 @@ where
     let yr = padded(range(data.iter().skip(1).step_by(2).flatten().copied()));
     let titles = (common_title(&xs), common_title(&ys));
     let mut chart = linear_chart(root, title, (xr, yr), titles)?;
+    let (mut drawn, mut labels): (Vec<(f64, f64)>, Vec<String>) = (Vec::new(), Vec::new());
     for (k, (_, y)) in pairs.iter().enumerate() {
         let colour = colour_of(&ys, k);
         let style = colour.stroke_width(1);
@@ -399,10 +411,12 @@ where
             .enumerate()
         {
             let start = run[0];
+            drawn.extend(along(&run));
             let series = chart
                 .draw_series(solid_line(run, colour, 1))
                 .map_err(drawing)?;
             if i == 0 {
+                labels.push(model.to_owned());
                 series
                     .label(model.to_owned())
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
@@ -412,7 +426,8 @@ where
             }
         }
     }
-    legend(&mut chart)
+    let position = emptiest_position(&chart, &drawn, &labels);
+    legend_at(&mut chart, position)
 }
 
 #[cfg(test)]

@@ -1,132 +1,101 @@
-//! Colour maps of one column over a regular grid of two others (the stability maps), with a
-//! colour bar, the threshold contour drawn as a line along the cell edges where the value
-//! crosses it, and a key for cells without a value (no rivulet equilibrium).
+//! Maps of one column over a regular grid of two others (the stability maps): the cells
+//! coloured on the scales of [`super::colour_bar`] with a colour bar, contour lines of chosen
+//! columns drawn over them by marching squares ([`super::contour`]), vertical marks (the paper's
+//! boundary speeds), a curve (phi0(U) in use), and a key below the plot for every line and for
+//! cells without a value (no rivulet equilibrium). Without fill the map is a contour figure:
+//! lines only, the cells without a value still shaded.
 //!
-//! Colours: Lambda on a diverging blue-white-red scale centred on 0, each side saturating at the
-//! 95th percentile of its own magnitudes so a few large values do not wash out the structure near
-//! the boundary (the colour bar shows both ends); delta and probabilities on a sequential
-//! viridis-like scale over [0, 1]. Both are readable by the common colour-vision deficiencies
-//! (blue-red diverging, viridis sequential).
+//! Line styles: Lambda = 0 (the stability boundary) solid black; other Lambda levels thin, blue
+//! below zero and red above; delta dashed green; any other contour solid black.
 
 use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 use super::axes::tick_label;
-use super::{axis_label, drawing};
+use super::colour_bar::{NO_VALUE, colour_bar, scale_for};
+use super::contour::{Segment, chain, iso_segments, signed_levels};
+use super::key::{self, Entry, Swatch};
+use super::{Contour, Levels, Marks, axis_label, drawing};
 
-/// How a column is coloured and which level is contoured.
-struct Scale {
-    lo: f64,
-    hi: f64,
-    diverging: bool,
-    contour: Option<f64>,
+/// What a map draws.
+pub(super) struct MapPlot<'a> {
+    /// The x, y and coloured columns.
+    pub names: (&'a str, &'a str, &'a str),
+    /// The columns read: x, y, z, then the contour columns not among them, in order.
+    pub data: &'a [Vec<f64>],
+    /// The contour lines.
+    pub contours: &'a [Contour],
+    /// Whether the cells are coloured.
+    pub fill: bool,
+    /// Vertical marks.
+    pub marks: Option<Marks>,
+    /// A curve (x, y columns), when its file exists.
+    pub overlay: Option<&'a [Vec<f64>]>,
 }
 
-fn scale_for(z: &str, values: &[f64]) -> Scale {
-    match z {
-        "Lambda" => {
-            // each side saturates at the 95th percentile of its own magnitudes
-            let p95 = |mut m: Vec<f64>| {
-                m.sort_by(f64::total_cmp);
-                m.get((m.len() * 95 / 100).min(m.len().saturating_sub(1)))
-                    .copied()
-                    .filter(|v| *v > 0.0)
-                    .unwrap_or(1.0)
-            };
-            let finite = values.iter().copied().filter(|v| v.is_finite());
-            let negative = p95(finite.clone().filter(|v| *v < 0.0).map(f64::abs).collect());
-            let positive = p95(finite.filter(|v| *v > 0.0).collect());
-            Scale {
-                lo: -negative,
-                hi: positive,
-                diverging: true,
-                contour: Some(0.0),
+impl MapPlot<'_> {
+    /// The values of `column` (x, y, z or a contour column).
+    fn column(&self, column: &str) -> Option<&[f64]> {
+        let (x, y, z) = self.names;
+        let mut names = vec![x, y, z];
+        for c in self.contours {
+            if !names.contains(&c.column) {
+                names.push(c.column);
             }
         }
-        "delta" => Scale {
-            lo: 0.0,
-            hi: 1.0,
-            diverging: false,
-            contour: Some(0.9),
-        },
-        "P_unstable" | "P_equilibrium" => Scale {
-            lo: 0.0,
-            hi: 1.0,
-            diverging: false,
-            contour: Some(0.5),
-        },
-        _ => {
-            let finite = values.iter().copied().filter(|v| v.is_finite());
-            let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                (a.min(v), b.max(v))
-            });
-            let (lo, hi) = if lo.is_finite() && hi > lo {
-                (lo, hi)
-            } else {
-                (0.0, 1.0)
-            };
-            Scale {
-                lo,
-                hi,
-                diverging: false,
-                contour: None,
-            }
-        }
+        let k = names.iter().position(|n| *n == column)?;
+        self.data.get(k).map(Vec::as_slice)
     }
 }
 
-/// Viridis anchors (matplotlib's, every quarter).
-const VIRIDIS: [(f64, f64, f64); 5] = [
-    (68.0, 1.0, 84.0),
-    (59.0, 82.0, 139.0),
-    (33.0, 145.0, 140.0),
-    (94.0, 201.0, 98.0),
-    (253.0, 231.0, 37.0),
-];
-
-fn colour(scale: &Scale, v: f64) -> RGBColor {
-    if !v.is_finite() {
-        return NO_VALUE;
-    }
-    if scale.diverging {
-        // blue (lo) - white (0) - red (hi), each side on its own scale
-        let s = if v < 0.0 { v / -scale.lo } else { v / scale.hi }.clamp(-1.0, 1.0);
-        let (blue, red) = ((33.0, 102.0, 172.0), (178.0, 24.0, 43.0));
-        let (end, w) = if s < 0.0 { (blue, -s) } else { (red, s) };
-        let mix = |e: f64| (255.0 + (e - 255.0) * w) as u8;
-        return RGBColor(mix(end.0), mix(end.1), mix(end.2));
-    }
-    let t = ((v - scale.lo) / (scale.hi - scale.lo)).clamp(0.0, 1.0);
-    let x = t * (VIRIDIS.len() - 1) as f64;
-    let i = (x.floor() as usize).min(VIRIDIS.len() - 2);
-    let f = x - i as f64;
-    let (a, b) = (VIRIDIS[i], VIRIDIS[i + 1]);
-    let lerp = |p: f64, q: f64| (p + (q - p) * f) as u8;
-    RGBColor(lerp(a.0, b.0), lerp(a.1, b.1), lerp(a.2, b.2))
+/// The sorted distinct finite values of a grid axis.
+fn axis(values: &[f64]) -> Vec<f64> {
+    let mut u: Vec<f64> = values.iter().copied().filter(|a| a.is_finite()).collect();
+    u.sort_by(f64::total_cmp);
+    u.dedup();
+    u
 }
 
-/// The colour of cells without a value (no rivulet equilibrium there).
-const NO_VALUE: RGBColor = RGBColor(190, 190, 190);
+/// The style of one contour level of `column`.
+fn line_style(column: &str, level: f64) -> Swatch {
+    let (colour, width, dashed) = match column {
+        "Lambda" if level == 0.0 => (BLACK, 3, false),
+        "Lambda" if level < 0.0 => (RGBColor(33, 102, 172), 1, false),
+        "Lambda" => (RGBColor(178, 24, 43), 1, false),
+        "delta" => (RGBColor(0, 128, 64), 2, true),
+        _ => (BLACK, 2, false),
+    };
+    Swatch::Line {
+        colour,
+        width,
+        dashed,
+    }
+}
 
-/// Draw the map of `data` = [x, y, z] (one entry per grid cell) with its phi0 curve `overlay`.
+/// The key's text for the levels of `column` that share a style.
+fn level_label(column: &str, levels: &[f64]) -> String {
+    let name = axis_label(column);
+    let span = levels.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let values: Vec<String> = levels.iter().map(|v| tick_label(*v, span)).collect();
+    match (column, levels) {
+        ("Lambda", [l]) if *l == 0.0 => "Lambda = 0 (stability boundary)".to_owned(),
+        _ => format!("{name} = {}", values.join(", ")),
+    }
+}
+
+/// Draw `plot` with `title`.
 pub(super) fn draw_map<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
-    names: (&str, &str, &str),
-    data: &[Vec<f64>],
-    overlay: Option<&[Vec<f64>]>,
+    plot: &MapPlot<'_>,
     title: &str,
 ) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
-    let (x, y, z) = names;
-    let unique = |v: &[f64]| {
-        let mut u: Vec<f64> = v.iter().copied().filter(|a| a.is_finite()).collect();
-        u.sort_by(f64::total_cmp);
-        u.dedup();
-        u
-    };
-    let (xs, ys) = (unique(&data[0]), unique(&data[1]));
+    let (x, y, z) = plot.names;
+    let data = plot.data;
+    let (xs, ys) = (axis(&data[0]), axis(&data[1]));
     if xs.is_empty() || ys.is_empty() {
         return Err("no grid points".to_owned());
     }
@@ -138,9 +107,89 @@ where
         }
     };
     let (dx, dy) = (step(&xs), step(&ys));
+    let index = |u: &[f64], v: f64| u.binary_search_by(|p| p.total_cmp(&v)).ok();
+    // a column on the grid, NaN where it has no value
+    let gridded = |values: &[f64]| {
+        let mut grid = vec![vec![f64::NAN; ys.len()]; xs.len()];
+        for ((&cx, &cy), &v) in data[0].iter().zip(&data[1]).zip(values) {
+            if let (Some(i), Some(j)) = (index(&xs, cx), index(&ys, cy)) {
+                grid[i][j] = v;
+            }
+        }
+        grid
+    };
+    let grid = gridded(&data[2]);
     let scale = scale_for(z, &data[2]);
-    let (main, bar) = root.split_horizontally(root.dim_in_pixel().0 * 84 / 100);
-    let mut chart = ChartBuilder::on(&main)
+
+    // the contour lines, grouped into key entries by style
+    let mut lines: Vec<(Swatch, Vec<Segment>)> = Vec::new();
+    let mut entries: Vec<Entry> = Vec::new();
+    for contour in plot.contours {
+        let Some(values) = plot.column(contour.column) else {
+            return Err(format!("no column {}", contour.column));
+        };
+        let levels = match contour.levels {
+            Levels::At(levels) => levels.to_vec(),
+            Levels::Signed => {
+                let finite = values.iter().copied().filter(|v| v.is_finite());
+                let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                    (a.min(v), b.max(v))
+                });
+                signed_levels(lo, hi, 3)
+            }
+        };
+        let field = gridded(values);
+        let mut shared: Vec<(Swatch, Vec<f64>)> = Vec::new();
+        for level in levels {
+            let swatch = line_style(contour.column, level);
+            lines.push((swatch, iso_segments(&xs, &ys, &field, level)));
+            match shared
+                .iter_mut()
+                .find(|(s, _)| format!("{s:?}") == format!("{swatch:?}"))
+            {
+                Some((_, ls)) => ls.push(level),
+                None => shared.push((swatch, vec![level])),
+            }
+        }
+        entries.extend(shared.into_iter().map(|(swatch, levels)| Entry {
+            swatch,
+            label: level_label(contour.column, &levels),
+        }));
+    }
+    if let Some(marks) = plot.marks {
+        entries.push(Entry {
+            swatch: MARK,
+            label: marks.label.to_owned(),
+        });
+    }
+    if plot.overlay.is_some() {
+        entries.push(Entry {
+            swatch: CURVE,
+            label: "phi0(U) in use".to_owned(),
+        });
+    }
+    if data[2].iter().any(|v| !v.is_finite()) {
+        entries.push(Entry {
+            swatch: Swatch::Patch(NO_VALUE),
+            label: if z.starts_with("upper_") {
+                "no upper rivulet".to_owned()
+            } else {
+                "no rivulet equilibrium".to_owned()
+            },
+        });
+    }
+
+    // the layout: the chart over its key, the colour bar to the right
+    let (width, height) = root.dim_in_pixel();
+    let (main, bar) = if plot.fill {
+        let (m, b) = root.split_horizontally(width * 84 / 100);
+        (m, Some(b))
+    } else {
+        (root.clone(), None)
+    };
+    let key_height = key::height(&entries, main.dim_in_pixel().0 - 82);
+    let (chart_area, key_area) = main.split_vertically(height - key_height);
+    let mut chart = ChartBuilder::on(&chart_area)
         .caption(title, ("sans-serif", 16))
         .margin(12)
         .x_label_area_size(40)
@@ -164,15 +213,14 @@ where
         .disable_mesh()
         .draw()
         .map_err(drawing)?;
-    // the grid, indexed for the contour
-    let index = |u: &[f64], v: f64| u.binary_search_by(|p| p.total_cmp(&v)).ok();
-    let mut grid = vec![vec![f64::NAN; ys.len()]; xs.len()];
-    for ((&cx, &cy), &v) in data[0].iter().zip(&data[1]).zip(&data[2]) {
-        if let (Some(i), Some(j)) = (index(&xs, cx), index(&ys, cy)) {
-            grid[i][j] = v;
-        }
-    }
     let cells = (0..xs.len()).flat_map(|i| (0..ys.len()).map(move |j| (i, j)));
+    let cell_colour = |v: f64| {
+        if plot.fill || !v.is_finite() {
+            scale.colour(v)
+        } else {
+            WHITE
+        }
+    };
     chart
         .draw_series(cells.map(|(i, j)| {
             let (cx, cy) = (xs[i], ys[j]);
@@ -181,139 +229,90 @@ where
                     (cx - dx / 2.0, cy - dy / 2.0),
                     (cx + dx / 2.0, cy + dy / 2.0),
                 ],
-                colour(&scale, grid[i][j]).filled(),
+                cell_colour(grid[i][j]).filled(),
             )
         }))
         .map_err(drawing)?;
-    if let Some(level) = scale.contour {
-        // cell edges between a value below the level and one at or above it
-        let crosses =
-            |a: f64, b: f64| a.is_finite() && b.is_finite() && ((a < level) != (b < level));
-        let mut edges = Vec::new();
-        for i in 0..xs.len() {
-            for j in 0..ys.len() {
-                let (cx, cy) = (xs[i], ys[j]);
-                if i + 1 < xs.len() && crosses(grid[i][j], grid[i + 1][j]) {
-                    let ex = cx + dx / 2.0;
-                    edges.push(vec![(ex, cy - dy / 2.0), (ex, cy + dy / 2.0)]);
-                }
-                if j + 1 < ys.len() && crosses(grid[i][j], grid[i][j + 1]) {
-                    let ey = cy + dy / 2.0;
-                    edges.push(vec![(cx - dx / 2.0, ey), (cx + dx / 2.0, ey)]);
-                }
-            }
-        }
-        let style = BLACK.stroke_width(2);
-        chart
-            .draw_series(edges.into_iter().map(|e| PathElement::new(e, style)))
-            .map_err(drawing)?
-            .label(format!("{} = {level}", axis_label(z)))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+    for (swatch, segments) in &lines {
+        draw_segments(&mut chart, *swatch, segments)?;
     }
-    if let Some(curve) = overlay {
+    if let Some(marks) = plot.marks {
+        let (lo, hi) = (ys[0] - dy / 2.0, ys[ys.len() - 1] + dy / 2.0);
+        let segments: Vec<Segment> = marks.xs.iter().map(|&m| [(m, lo), (m, hi)]).collect();
+        draw_segments(&mut chart, MARK, &segments)?;
+    }
+    if let Some(curve) = plot.overlay {
         let line: Vec<(f64, f64)> = curve[0]
             .iter()
             .zip(&curve[1])
             .filter(|(a, b)| a.is_finite() && b.is_finite())
             .map(|(a, b)| (*a, *b))
-            .collect();
-        let style = RGBColor(255, 140, 0).stroke_width(3);
-        chart
-            .draw_series(super::solid_line(line, RGBColor(255, 140, 0), 3))
-            .map_err(drawing)?
-            .label("phi0(U) in use")
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
-    }
-    if data[2].iter().any(|v| !v.is_finite()) {
-        chart
-            .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())
-            .map_err(drawing)?
-            .label(if z.starts_with("upper_") {
-                "no upper rivulet"
-            } else {
-                "no rivulet equilibrium"
+            // the part over the map's grid
+            .filter(|(a, b)| {
+                (xs[0]..=xs[xs.len() - 1]).contains(a) && (ys[0]..=ys[ys.len() - 1]).contains(b)
             })
-            .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 20, y + 5)], NO_VALUE.filled()));
+            .collect();
+        chart
+            .draw_series(super::solid_line(line, CURVE_COLOUR, 3))
+            .map_err(drawing)?;
     }
-    super::legend(&mut chart)?;
-    colour_bar(&bar, &scale, z)
+    key::draw(&key_area, &entries, 82)?;
+    match bar {
+        Some(bar) => colour_bar(&bar, &scale, z),
+        None => Ok(()),
+    }
 }
 
-/// A vertical colour bar with labelled ticks; values beyond the ends saturate. A diverging scale
-/// gives each sign half the bar (its own range), so both sides can be read.
-fn colour_bar<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    scale: &Scale,
-    z: &str,
+/// The paper's boundary speeds: dashed purple.
+const MARK: Swatch = Swatch::Line {
+    colour: RGBColor(148, 103, 189),
+    width: 2,
+    dashed: true,
+};
+const CURVE_COLOUR: RGBColor = RGBColor(255, 140, 0);
+const CURVE: Swatch = Swatch::Line {
+    colour: CURVE_COLOUR,
+    width: 3,
+    dashed: false,
+};
+
+/// Draw `segments` in the style `swatch`.
+fn draw_segments<DB, CT>(
+    chart: &mut ChartContext<'_, DB, CT>,
+    swatch: Swatch,
+    segments: &[Segment],
 ) -> Result<(), String>
 where
+    DB: DrawingBackend,
     DB::ErrorType: 'static,
+    CT: CoordTranslate<From = (f64, f64)>,
 {
-    // the bar's own coordinate s in [-1, 1] (diverging) or [0, 1], and the value at s
-    let value = |s: f64| {
-        if scale.diverging {
-            if s < 0.0 { -s * scale.lo } else { s * scale.hi }
-        } else {
-            scale.lo + s * (scale.hi - scale.lo)
-        }
+    let Swatch::Line {
+        colour,
+        width,
+        dashed,
+    } = swatch
+    else {
+        return Ok(());
     };
-    let bottom = if scale.diverging { -1.0 } else { 0.0 };
-    let mut chart = ChartBuilder::on(area)
-        .margin_top(40)
-        .margin_bottom(52)
-        .margin_right(8)
-        .y_label_area_size(62)
-        .caption(axis_label(z), ("sans-serif", 14))
-        .build_cartesian_2d(0.0..1.0, bottom..1.0)
-        .map_err(drawing)?;
-    let label = |s: &f64| format!("{:.2e}", value(*s));
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .disable_x_axis()
-        .y_labels(5)
-        .y_label_formatter(&label)
-        .label_style(("sans-serif", 12))
-        .draw()
-        .map_err(drawing)?;
-    let n = 100;
-    let h = (1.0 - bottom) / f64::from(n);
-    chart
-        .draw_series((0..n).map(|k| {
-            let s0 = bottom + h * f64::from(k);
-            Rectangle::new(
-                [(0.0, s0), (1.0, s0 + h)],
-                colour(scale, value(s0 + h / 2.0)).filled(),
-            )
-        }))
-        .map_err(drawing)?;
+    let style = colour.stroke_width(width);
+    // joined into polylines, so a dashed line keeps its rhythm across the cells
+    let scale = segments
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, p| m.max(p.0.abs()).max(p.1.abs()));
+    let polylines = chain(segments, 1e-9 * scale.max(f64::MIN_POSITIVE));
+    for line in polylines {
+        if dashed {
+            chart
+                .draw_series(std::iter::once(DashedPathElement::new(line, 6, 4, style)))
+                .map_err(drawing)?;
+        } else {
+            // segments without joins: the bitmap backend's wide polylines throw miter spikes
+            chart
+                .draw_series(line.windows(2).map(|w| PathElement::new(w.to_vec(), style)))
+                .map_err(drawing)?;
+        }
+    }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::{NO_VALUE, colour, scale_for};
-    use plotters::style::RGBColor;
-
-    #[test]
-    fn the_stability_scale_is_centred_on_zero_with_a_side_per_sign() {
-        let values = [-0.01, -0.002, 0.0, 0.5, 3.0, f64::NAN];
-        let scale = scale_for("Lambda", &values);
-        assert!(scale.lo < 0.0 && scale.hi > 0.0 && scale.diverging);
-        assert_eq!(scale.contour, Some(0.0));
-        assert_eq!(colour(&scale, 0.0), RGBColor(255, 255, 255));
-        // the ends are the two hues, and each side saturates at its own end
-        assert_eq!(colour(&scale, scale.lo), colour(&scale, 10.0 * scale.lo));
-        assert_eq!(colour(&scale, scale.hi), colour(&scale, 10.0 * scale.hi));
-        let (blue, red) = (colour(&scale, scale.lo), colour(&scale, scale.hi));
-        assert!(blue.2 > blue.0 && red.0 > red.2);
-        assert_eq!(colour(&scale, f64::NAN), NO_VALUE);
-    }
-
-    #[test]
-    fn delta_is_contoured_at_the_rivulet_mode_threshold() {
-        let scale = scale_for("delta", &[0.1, 0.95]);
-        assert_eq!((scale.lo, scale.hi, scale.contour), (0.0, 1.0, Some(0.9)));
-        assert!(!scale.diverging);
-    }
 }

@@ -14,166 +14,24 @@ use std::sync::Once;
 use plotters::prelude::*;
 
 mod axes;
+mod colour_bar;
+mod contour;
+mod key;
 mod lines;
 mod map;
+mod rows;
+mod shape;
+mod spec;
 
 pub(crate) use axes::legend;
 pub(crate) use lines::{COLOURS, solid_line};
+use rows::Rows;
+pub use spec::{Contour, Levels, Marks, Spec, YScale, map, panels};
 
 use super::figures::Figure;
-use super::figures::schema::CsvSchema;
 use crate::ReportError;
 
 const FONT: &[u8] = include_bytes!("../../../assets/DejaVuSans.ttf");
-
-/// One plot of a figure, naming the CSV schema it reads.
-#[derive(Clone, Copy)]
-pub enum Spec {
-    /// y columns against an x column, one line each.
-    Lines {
-        /// The CSV file.
-        csv: CsvSchema,
-        /// The x column.
-        x: &'static str,
-        /// The y columns.
-        ys: &'static [&'static str],
-        /// The output stem.
-        stem: &'static str,
-        /// Points drawn over the lines (x column, then one column per line), when that file
-        /// exists.
-        overlay: Option<(CsvSchema, &'static [&'static str])>,
-        /// A column whose values (numbers such as Fig. 23's phi*, or text such as a body's name)
-        /// name separate series: each value gets its own line style and legend entry.
-        group: Option<&'static str>,
-        /// The plot's own title, in place of the figure's (a figure with several plots).
-        plot_title: Option<&'static str>,
-        /// The y axis.
-        y_scale: YScale,
-        /// Only the rows whose text columns hold these values (every row when empty): one study
-        /// of the convergence file.
-        rows_where: &'static [(&'static str, &'static str)],
-    },
-    /// Phase portraits: for each (x, y) pair of columns, y against x in the order recorded.
-    Phase {
-        /// The CSV file.
-        csv: CsvSchema,
-        /// The (x, y) column pairs, one curve each.
-        pairs: &'static [(&'static str, &'static str)],
-        /// The output stem.
-        stem: &'static str,
-        /// The plot's own title, in place of the figure's (a figure with several plots).
-        plot_title: Option<&'static str>,
-    },
-    /// A colour map of `z` over (`x`, `y`).
-    Map {
-        /// The CSV file.
-        csv: CsvSchema,
-        /// The x column.
-        x: &'static str,
-        /// The y column.
-        y: &'static str,
-        /// The coloured column.
-        z: &'static str,
-        /// The output stem.
-        stem: &'static str,
-        /// A curve drawn over the map (x, y columns), when that file exists.
-        overlay: Option<(CsvSchema, &'static [&'static str])>,
-        /// The plot's own title, in place of the figure's (a figure with several plots).
-        plot_title: Option<&'static str>,
-    },
-}
-
-/// The y axis of a line plot.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum YScale {
-    /// Linear, over the values' range with 3 % margins.
-    Linear,
-    /// Logarithmic, six decades below the largest value (spectra); smaller values end the line.
-    Log,
-    /// The magnitudes |y| on a logarithmic axis: a growing or decaying oscillation shows its
-    /// envelope as a straight line whose slope is the rate (the linear histories).
-    LogMagnitude,
-}
-
-/// An overlay: the schema and the columns read from it.
-type Overlay = Option<(CsvSchema, &'static [&'static str])>;
-
-impl Spec {
-    /// The file it reads, the columns it reads there (x first), and its overlay.
-    pub fn reads(&self) -> (CsvSchema, Vec<&'static str>, Overlay) {
-        match self {
-            Spec::Lines {
-                csv,
-                x,
-                ys,
-                overlay,
-                group,
-                ..
-            } => (
-                *csv,
-                std::iter::once(*x)
-                    .chain(ys.iter().copied())
-                    .chain(*group)
-                    .collect(),
-                *overlay,
-            ),
-            Spec::Map {
-                csv,
-                x,
-                y,
-                z,
-                overlay,
-                ..
-            } => (*csv, vec![*x, *y, *z], *overlay),
-            Spec::Phase { csv, pairs, .. } => (
-                *csv,
-                pairs.iter().flat_map(|(x, y)| [*x, *y]).collect(),
-                None,
-            ),
-        }
-    }
-
-    /// This plot with its own title `plot_title` (after "Fig. N: ") in place of the figure's.
-    pub const fn titled(mut self, plot_title: &'static str) -> Self {
-        match &mut self {
-            Spec::Lines { plot_title: s, .. }
-            | Spec::Phase { plot_title: s, .. }
-            | Spec::Map { plot_title: s, .. } => *s = Some(plot_title),
-        }
-        self
-    }
-
-    /// This line plot with `overlay`'s points drawn over it (other plots are returned as they
-    /// are).
-    pub const fn with_overlay(mut self, overlay: (CsvSchema, &'static [&'static str])) -> Self {
-        if let Spec::Lines { overlay: o, .. } = &mut self {
-            *o = Some(overlay);
-        }
-        self
-    }
-
-    /// This line plot with the y axis `scale` (other plots are returned as they are).
-    pub const fn with_y_scale(mut self, scale: YScale) -> Self {
-        if let Spec::Lines { y_scale, .. } = &mut self {
-            *y_scale = scale;
-        }
-        self
-    }
-
-    fn stem(&self) -> &'static str {
-        match self {
-            Spec::Lines { stem, .. } | Spec::Phase { stem, .. } | Spec::Map { stem, .. } => stem,
-        }
-    }
-
-    fn plot_title(&self) -> Option<&'static str> {
-        match self {
-            Spec::Lines { plot_title, .. }
-            | Spec::Phase { plot_title, .. }
-            | Spec::Map { plot_title, .. } => *plot_title,
-        }
-    }
-}
 
 /// Register the embedded font as "sans-serif" (once per process).
 pub(crate) fn register_font() {
@@ -204,93 +62,6 @@ pub(crate) fn drawing(e: impl std::fmt::Display) -> String {
     e.to_string()
 }
 
-/// The rows of a CSV written by the figures whose text columns equal the given values (every row
-/// without a filter), read with the `csv` crate. A missing column or a cell that is not a number
-/// where one is asked for (NaN, written for points without a value, is a number) is an error
-/// naming the file, the row and the column.
-struct Rows<'a> {
-    path: &'a Path,
-    header: csv::StringRecord,
-    /// The kept rows with their line numbers in the file.
-    records: Vec<(usize, csv::StringRecord)>,
-}
-
-impl<'a> Rows<'a> {
-    fn read(path: &'a Path, filter: &[(&str, &str)]) -> Result<Self, ReportError> {
-        let mut reader =
-            csv::Reader::from_path(path).map_err(|e| incomplete(path, e.to_string()))?;
-        let header = reader
-            .headers()
-            .map_err(|e| incomplete(path, e.to_string()))?
-            .clone();
-        let mut rows = Self {
-            path,
-            header,
-            records: Vec::new(),
-        };
-        let filter: Vec<(usize, &str)> = filter
-            .iter()
-            .map(|(column, value)| rows.index(column).map(|i| (i, *value)))
-            .collect::<Result<_, _>>()?;
-        for (row, record) in reader.records().enumerate() {
-            let record = record.map_err(|e| incomplete(path, e.to_string()))?;
-            if filter
-                .iter()
-                .all(|(i, value)| record.get(*i) == Some(*value))
-            {
-                rows.records.push((row + 2, record));
-            }
-        }
-        Ok(rows)
-    }
-
-    fn index(&self, name: &str) -> Result<usize, ReportError> {
-        self.header
-            .iter()
-            .position(|h| h == name)
-            .ok_or_else(|| incomplete(self.path, format!("no column {name}")))
-    }
-
-    /// The cells of the columns `names` as numbers.
-    fn numbers(&self, names: &[&str]) -> Result<Vec<Vec<f64>>, ReportError> {
-        names
-            .iter()
-            .map(|name| {
-                let i = self.index(name)?;
-                self.records
-                    .iter()
-                    .map(|(line, record)| {
-                        let cell = record.get(i).unwrap_or("");
-                        cell.parse().map_err(|_| {
-                            incomplete(
-                                self.path,
-                                format!("row {line} column {name}: {cell:?} is not a number"),
-                            )
-                        })
-                    })
-                    .collect()
-            })
-            .collect()
-    }
-
-    /// The cells of the column `name` as text.
-    fn text(&self, name: &str) -> Result<Vec<String>, ReportError> {
-        let i = self.index(name)?;
-        Ok(self
-            .records
-            .iter()
-            .map(|(_, record)| record.get(i).unwrap_or("").to_owned())
-            .collect())
-    }
-}
-
-fn incomplete(path: &Path, missing: String) -> ReportError {
-    ReportError::Incomplete {
-        path: path.to_owned(),
-        missing,
-    }
-}
-
 /// An axis title with symbol and unit for a CSV column: `U_mps` -> `U (m/s)`,
 /// `vortex_Y_minus_Y0_m` -> `vortex: Y - Y0 (m)`; a name without a unit suffix is kept.
 fn axis_label(column: &str) -> String {
@@ -310,6 +81,8 @@ fn axis_label(column: &str) -> String {
         "phi0_median_deg" => return "phi0, median (deg)".into(),
         "phi0_p95_deg" => return "phi0, 95 % quantile (deg)".into(),
         "stability_index_with_film_rivulet" => return "Lambda with the film's rivulet".into(),
+        "Y_growth_envelope_mm" => return "envelope at Lambda omega: Y - Y0 (mm)".into(),
+        "phi_growth_envelope_rad" => return "envelope at Lambda omega: phi - phi0 (rad)".into(),
         "stable_cycle_phi_rad" => return "stable cycle: half-range (rad)".into(),
         "unstable_cycle_phi_rad" => return "unstable cycle, bracketed: half-range (rad)".into(),
         "stable_equilibrium_rad" => return "equilibrium, linearly stable: half-range (rad)".into(),
@@ -360,28 +133,103 @@ fn axis_label(column: &str) -> String {
 }
 
 /// What one plot draws, read from its files.
-struct Series<'a> {
+struct Series {
     /// The numeric columns the spec reads, in its order (the group column left out).
-    data: &'a [Vec<f64>],
+    data: Vec<Vec<f64>>,
     /// The group column's cells, when the spec has one.
-    groups: Option<&'a [String]>,
+    groups: Option<Vec<String>>,
     /// The 95 % half-widths of each y column, where the file has them.
-    intervals: &'a [Option<Vec<f64>>],
+    intervals: Vec<Option<Vec<f64>>>,
     /// The overlay's columns, when its file exists.
-    overlay: Option<&'a [Vec<f64>]>,
+    overlay: Option<Vec<Vec<f64>>>,
+    /// The names of a shape's points (the first column of its points file).
+    point_names: Option<Vec<String>>,
 }
 
-fn draw<DB: DrawingBackend>(
+/// Read what the single plot `spec` draws from its files in `out`.
+fn load(out: &Path, spec: &Spec) -> Result<Series, ReportError> {
+    let Some((csv, names, overlay)) = spec.reads().into_iter().next() else {
+        return Err(incomplete_plot(out, spec));
+    };
+    let path = out.join(csv.file);
+    let (filter, group, until) = match spec {
+        Spec::Lines {
+            rows_where,
+            group,
+            until,
+            ..
+        } => (*rows_where, *group, *until),
+        _ => (&[][..], None, None),
+    };
+    let mut rows = Rows::read(&path, filter)?;
+    if let (Some(until), Some(x)) = (until, names.first()) {
+        rows.keep_up_to(x, until)?;
+    }
+    // the group column is text (a body's name) or a number (phi*), named as written
+    let numeric: Vec<&str> = names.into_iter().filter(|n| Some(*n) != group).collect();
+    let data = rows.numbers(&numeric)?;
+    let groups = group.map(|g| rows.text(g)).transpose()?;
+    // the error bars of the plotted y columns, where the file has them: a 95 % half-width
+    // (`_ci95`) or the half-width of a bracket (`_bracket_half`)
+    let intervals: Vec<Option<Vec<f64>>> = match spec {
+        Spec::Lines { ys, .. } => ys
+            .iter()
+            .map(|y| {
+                let bar = [format!("{y}_ci95"), format!("{y}_bracket_half")]
+                    .into_iter()
+                    .find(|c| csv.columns.contains(&c.as_str()));
+                bar.map(|c| rows.numbers(&[c.as_str()]))
+                    .transpose()
+                    .map(|c| c.and_then(|mut c| c.pop()))
+            })
+            .collect::<Result<_, _>>()?,
+        _ => Vec::new(),
+    };
+    // a shape's points file starts with the points' names
+    let named = matches!(spec, Spec::Shape { .. });
+    let mut point_names = None;
+    let overlay = overlay
+        .filter(|(o, _)| out.join(o.file).exists())
+        .map(|(o, names)| {
+            let path = out.join(o.file);
+            let rows = Rows::read(&path, &[])?;
+            match (named, names.split_first()) {
+                (true, Some((label, numbers))) => {
+                    point_names = Some(rows.text(label)?);
+                    rows.numbers(numbers)
+                }
+                _ => rows.numbers(names),
+            }
+        })
+        .transpose()?;
+    Ok(Series {
+        data,
+        groups,
+        intervals,
+        overlay,
+        point_names,
+    })
+}
+
+/// A panel figure nested in a panel figure (the registry's test keeps them out).
+fn incomplete_plot(out: &Path, spec: &Spec) -> ReportError {
+    ReportError::Incomplete {
+        path: out.join(spec.stem()),
+        missing: "a single plot (a panel figure cannot be a panel)".to_owned(),
+    }
+}
+
+/// Draw the single plot `spec` from `series` in `root`.
+fn draw_part<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     spec: &Spec,
-    series: &Series<'_>,
+    series: &Series,
     title: &str,
 ) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
-    root.fill(&WHITE).map_err(drawing)?;
-    let data = series.data;
+    let data = &series.data;
     match spec {
         Spec::Lines {
             x,
@@ -393,20 +241,96 @@ where
             let plot = lines::LinePlot {
                 x,
                 ys,
-                group: group.zip(series.groups),
+                group: group.zip(series.groups.as_deref()),
                 data,
-                intervals: series.intervals,
-                overlay: series.overlay,
+                intervals: &series.intervals,
+                overlay: series.overlay.as_deref(),
                 y_scale: *y_scale,
             };
-            lines::draw_lines(root, &plot, title)?;
+            lines::draw_lines(root, &plot, title)
         }
-        Spec::Phase { pairs, .. } => lines::draw_phase(root, pairs, data, title)?,
-        Spec::Map { x, y, z, .. } => {
-            map::draw_map(root, (x, y, z), data, series.overlay, title)?;
+        Spec::Phase { pairs, .. } => lines::draw_phase(root, pairs, data, title),
+        Spec::Map {
+            x,
+            y,
+            z,
+            contours,
+            fill,
+            marks,
+            ..
+        } => {
+            let plot = map::MapPlot {
+                names: (x, y, z),
+                data,
+                contours,
+                fill: *fill,
+                marks: *marks,
+                overlay: series.overlay.as_deref(),
+            };
+            map::draw_map(root, &plot, title)
+        }
+        Spec::Shape { x, y, .. } => {
+            let plot = shape::ShapePlot {
+                names: (x, y),
+                contour: data,
+                points: series.point_names.as_deref().zip(series.overlay.as_deref()),
+            };
+            shape::draw_shape(root, &plot, title)
+        }
+        Spec::Panels { .. } => Err("a panel figure cannot be a panel".to_owned()),
+    }
+}
+
+/// The height of a panel figure's title strip, pixels.
+const TITLE_STRIP: u32 = 34;
+
+/// Draw `spec` (its parts read into `loaded`) with the caption `title`: a single plot fills
+/// `root`; panels share it under one title, each titled with its own.
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    spec: &Spec,
+    loaded: &[Series],
+    title: &str,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(drawing)?;
+    match spec {
+        Spec::Panels {
+            panels, columns, ..
+        } => {
+            let (strip, body) = root.split_vertically(TITLE_STRIP);
+            strip.titled(title, ("sans-serif", 20)).map_err(drawing)?;
+            let columns = (*columns).max(1);
+            let rows = panels.len().div_ceil(columns);
+            let areas = body.split_evenly((rows, columns));
+            for ((panel, series), area) in panels.iter().zip(loaded).zip(&areas) {
+                draw_part(area, panel, series, panel.plot_title().unwrap_or(""))?;
+            }
+        }
+        _ => {
+            if let Some(series) = loaded.first() {
+                draw_part(root, spec, series, title)?;
+            }
         }
     }
     root.present().map_err(drawing)
+}
+
+/// The pixel size of a plot: a panel figure grows with its rows.
+fn size(spec: &Spec) -> (u32, u32) {
+    match spec {
+        Spec::Panels {
+            panels, columns, ..
+        } => {
+            let columns = (*columns).max(1);
+            let rows = panels.len().div_ceil(columns) as u32;
+            let width = if columns > 1 { 1400 } else { 900 };
+            (width, TITLE_STRIP + rows * 380)
+        }
+        _ => (900, 560),
+    }
 }
 
 /// Draw every plot of `figure` from its CSVs in `out`; returns the files written. A plotted
@@ -417,48 +341,11 @@ pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, ReportErr
     let (id, title) = (figure.id, figure.title);
     let mut files = Vec::new();
     for spec in figure.plots {
-        let (csv, names, overlay) = spec.reads();
-        let path = out.join(csv.file);
-        let (filter, group) = match spec {
-            Spec::Lines {
-                rows_where, group, ..
-            } => (*rows_where, *group),
-            Spec::Phase { .. } | Spec::Map { .. } => (&[][..], None),
-        };
-        let rows = Rows::read(&path, filter)?;
-        // the group column is text (a body's name) or a number (phi*), named as written
-        let numeric: Vec<&str> = names.into_iter().filter(|n| Some(*n) != group).collect();
-        let data = rows.numbers(&numeric)?;
-        let groups = group.map(|g| rows.text(g)).transpose()?;
-        // the error bars of the plotted y columns, where the file has them: a 95 % half-width
-        // (`_ci95`) or the half-width of a bracket (`_bracket_half`)
-        let intervals: Vec<Option<Vec<f64>>> = match spec {
-            Spec::Lines { ys, .. } => ys
-                .iter()
-                .map(|y| {
-                    let bar = [format!("{y}_ci95"), format!("{y}_bracket_half")]
-                        .into_iter()
-                        .find(|c| csv.columns.contains(&c.as_str()));
-                    bar.map(|c| rows.numbers(&[c.as_str()]))
-                        .transpose()
-                        .map(|c| c.and_then(|mut c| c.pop()))
-                })
-                .collect::<Result<_, _>>()?,
-            Spec::Phase { .. } | Spec::Map { .. } => Vec::new(),
-        };
-        let overlay = overlay
-            .filter(|(o, _)| out.join(o.file).exists())
-            .map(|(o, names)| {
-                let path = out.join(o.file);
-                Rows::read(&path, &[])?.numbers(names)
-            })
-            .transpose()?;
-        let series = Series {
-            data: &data,
-            groups: groups.as_deref(),
-            intervals: &intervals,
-            overlay: overlay.as_deref(),
-        };
+        let loaded: Vec<Series> = spec
+            .parts()
+            .iter()
+            .map(|part| load(out, part))
+            .collect::<Result<_, _>>()?;
         let caption = match (id, spec.plot_title()) {
             ("3" | "4" | "map", _) => {
                 format!("Fig. {id}: {title} [our data, not the paper's]")
@@ -467,16 +354,17 @@ pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, ReportErr
             (_, None) => format!("Fig. {id}: {title}"),
         };
         let stem = spec.stem();
+        let dimensions = size(spec);
         let svg_name = format!("{stem}.svg");
         let svg_tmp = out.join(format!(".{svg_name}.tmp"));
-        let svg = SVGBackend::new(&svg_tmp, (900, 560)).into_drawing_area();
-        let drawn = draw(&svg, spec, &series, &caption);
+        let svg = SVGBackend::new(&svg_tmp, dimensions).into_drawing_area();
+        let drawn = draw(&svg, spec, &loaded, &caption);
         drop(svg);
         publish(drawn, &svg_tmp, &out.join(&svg_name))?;
         let png_name = format!("{stem}.png");
         let png_tmp = out.join(format!(".{stem}.tmp.png"));
-        let png = BitMapBackend::new(&png_tmp, (900, 560)).into_drawing_area();
-        let drawn = draw(&png, spec, &series, &caption);
+        let png = BitMapBackend::new(&png_tmp, dimensions).into_drawing_area();
+        let drawn = draw(&png, spec, &loaded, &caption);
         drop(png);
         publish(drawn, &png_tmp, &out.join(&png_name))?;
         files.push(svg_name);

@@ -1,0 +1,135 @@
+//! The building blocks of the registry's plots: the column lists, plot constructors, contour
+//! levels and marks, and the macros of the figures that repeat one layout (Figs 8-13, 20-22).
+
+use super::schema::{self as s, CsvSchema};
+use crate::reproduce::plot::{Contour, Levels, Marks, Spec, YScale, map};
+
+pub(super) const HISTORY_XY: &[&str] = &["X_minus_X0_mm", "Y_minus_Y0_mm"];
+pub(super) const HISTORY_PHI: &[&str] = &["phi_minus_phi0_rad"];
+pub(super) const ENVELOPE_Y: &[&str] = &["Y_minus_Y0_mm", "Y_growth_envelope_mm"];
+pub(super) const ENVELOPE_PHI: &[&str] = &["phi_minus_phi0_rad", "phi_growth_envelope_rad"];
+/// The first seconds of a linear history the panels show (the envelopes show all of it).
+pub(super) const HISTORY_START_S: f64 = 30.0;
+/// The coefficients in the order of Figs 3 and 23, so each keeps its colour in every plot
+/// (C_l blue, C_d red, C_m green).
+pub(super) const COEFFICIENTS: &[&str] = &["C_l", "C_d", "C_m"];
+
+pub(super) const fn lines(
+    csv: CsvSchema,
+    x: &'static str,
+    ys: &'static [&'static str],
+    stem: &'static str,
+) -> Spec {
+    Spec::Lines {
+        csv,
+        x,
+        ys,
+        stem,
+        overlay: None,
+        group: None,
+        plot_title: None,
+        y_scale: YScale::Linear,
+        rows_where: &[],
+        until: None,
+    }
+}
+
+/// One mean of the convergence study against the time step, one series per body, converged
+/// shedding rules (with its 95 % intervals).
+pub(super) const fn time_step_study(ys: &'static [&'static str], stem: &'static str) -> Spec {
+    convergence_study(
+        ys,
+        stem,
+        "body",
+        &[
+            ("parameter", "time_step_R_over_U"),
+            ("shedding_rules", "converged"),
+        ],
+    )
+}
+
+/// Means of the convergence file against the time step, one series per value of `group`, of the
+/// rows the filter keeps.
+pub(super) const fn convergence_study(
+    ys: &'static [&'static str],
+    stem: &'static str,
+    group: &'static str,
+    rows_where: &'static [(&'static str, &'static str)],
+) -> Spec {
+    Spec::Lines {
+        csv: s::CONVERGENCE,
+        x: "time_step_R_over_U",
+        ys,
+        stem,
+        overlay: None,
+        group: Some(group),
+        plot_title: None,
+        y_scale: YScale::Linear,
+        rows_where,
+        until: None,
+    }
+}
+
+/// Amplitude spectra of the Fig. 24 runs against frequency, on a logarithmic amplitude axis.
+pub(super) const fn spectrum(ys: &'static [&'static str], stem: &'static str) -> Spec {
+    lines(s::FIG24_SPECTRA, "frequency_Hz", ys, stem).with_y_scale(YScale::Log)
+}
+
+/// A map over (U, R_c) of `z`.
+pub(super) const fn speed_radius_map(csv: CsvSchema, z: &'static str, stem: &'static str) -> Spec {
+    map(csv, ("U_mps", "R_c_mm", z), stem)
+}
+
+/// The stability boundary Lambda = 0 and the rivulet-mode threshold delta = 0.9, over a map.
+pub(super) const BOUNDARY: &[Contour] = &[
+    Contour {
+        column: "Lambda",
+        levels: Levels::At(&[0.0]),
+    },
+    Contour {
+        column: "delta",
+        levels: Levels::At(&[0.9]),
+    },
+];
+
+/// The boundary alone (over the delta map).
+pub(super) const LAMBDA_ZERO: &[Contour] = &[Contour {
+    column: "Lambda",
+    levels: Levels::At(&[0.0]),
+}];
+
+/// The contour figures (Figs 6, 15): Lambda at round levels of each sign and zero, delta at 0.5
+/// and 0.9.
+pub(super) const CONTOURS: &[Contour] = &[
+    Contour {
+        column: "Lambda",
+        levels: Levels::Signed,
+    },
+    Contour {
+        column: "delta",
+        levels: Levels::At(&[0.5, 0.9]),
+    },
+];
+
+/// The paper's boundary speeds at small R_c, light damping (Section 3).
+pub(super) const PAPER_BOUNDARIES: Marks = Marks {
+    xs: &[9.3, 12.5],
+    label: "the paper's boundaries at small R_c (9.3, 12.5 m/s)",
+};
+
+/// P(unstable) = 0.05, 0.5 and 0.95: the 90 % band of the boundary and its middle.
+pub(super) const PROBABILITY_BAND: &[Contour] = &[Contour {
+    column: "P_unstable",
+    levels: Levels::At(&[0.05, 0.5, 0.95]),
+}];
+
+/// Fig. 7's `ys` against U over one narrow range, one line per R_c.
+pub(super) const fn narrow_range(
+    csv: CsvSchema,
+    ys: &'static [&'static str],
+    title: &'static str,
+) -> Spec {
+    lines(csv, "U_mps", ys, "fig7")
+        .grouped_by("R_c_mm")
+        .titled(title)
+}

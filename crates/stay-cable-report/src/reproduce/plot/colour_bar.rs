@@ -1,0 +1,243 @@
+//! The colour scales of the maps and their colour bar.
+//!
+//! Lambda is drawn on one symmetric logarithmic scale, blue (stable) - white (0) - red
+//! (unstable): the position of a value v is sign(v) ln(1 + |v|/c) / ln(1 + M/c), with M the
+//! larger of the two signs' 95th percentiles of magnitude (so a few large values do not wash out
+//! the structure near the boundary) and c = M/100, so both signs share one scale and a small
+//! negative Lambda is still visible beside a large positive one. delta and probabilities use a
+//! sequential viridis-like scale over [0, 1]. Both are readable by the common colour-vision
+//! deficiencies. The bar's ticks are plain decimals (decades on the logarithmic scale).
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use super::axes::tick_label;
+use super::{axis_label, drawing};
+
+/// How a column is coloured.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum Scale {
+    /// Symmetric logarithmic over -`max`..`max`, linear within about `linear` of zero.
+    SymLog {
+        /// Where the colours saturate.
+        max: f64,
+        /// The scale's linear width near zero.
+        linear: f64,
+    },
+    /// `lo`..`hi` onto the sequential colours.
+    Sequential {
+        /// The first colour's value.
+        lo: f64,
+        /// The last colour's value.
+        hi: f64,
+    },
+}
+
+/// The 95th percentile of `magnitudes` (1 without a positive one).
+fn p95(mut magnitudes: Vec<f64>) -> f64 {
+    magnitudes.sort_by(f64::total_cmp);
+    magnitudes
+        .get((magnitudes.len() * 95 / 100).min(magnitudes.len().saturating_sub(1)))
+        .copied()
+        .filter(|v| *v > 0.0)
+        .unwrap_or(1.0)
+}
+
+/// The scale of column `z` with these values.
+pub(super) fn scale_for(z: &str, values: &[f64]) -> Scale {
+    let finite = values.iter().copied().filter(|v| v.is_finite());
+    match z {
+        "Lambda" => {
+            let negative = p95(finite.clone().filter(|v| *v < 0.0).map(f64::abs).collect());
+            let positive = p95(finite.filter(|v| *v > 0.0).collect());
+            let max = negative.max(positive);
+            Scale::SymLog {
+                max,
+                linear: max / 100.0,
+            }
+        }
+        "delta" | "P_unstable" | "P_equilibrium" => Scale::Sequential { lo: 0.0, hi: 1.0 },
+        _ => {
+            let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            });
+            if lo.is_finite() && hi > lo {
+                Scale::Sequential { lo, hi }
+            } else {
+                Scale::Sequential { lo: 0.0, hi: 1.0 }
+            }
+        }
+    }
+}
+
+impl Scale {
+    /// The position of `v` on the bar: -1..1 (symmetric) or 0..1, saturating at the ends.
+    pub(super) fn position(&self, v: f64) -> f64 {
+        match *self {
+            Self::SymLog { max, linear } => {
+                let s = (1.0 + v.abs() / linear).ln() / (1.0 + max / linear).ln();
+                (v.signum() * s).clamp(-1.0, 1.0)
+            }
+            Self::Sequential { lo, hi } => ((v - lo) / (hi - lo)).clamp(0.0, 1.0),
+        }
+    }
+
+    /// The value at position `s` (the inverse of [`Self::position`] within the bar).
+    fn value(&self, s: f64) -> f64 {
+        match *self {
+            Self::SymLog { max, linear } => {
+                let magnitude = linear * ((1.0 + max / linear).powf(s.abs()) - 1.0);
+                s.signum() * magnitude
+            }
+            Self::Sequential { lo, hi } => lo + s * (hi - lo),
+        }
+    }
+
+    /// The bar's lowest position.
+    fn bottom(&self) -> f64 {
+        match self {
+            Self::SymLog { .. } => -1.0,
+            Self::Sequential { .. } => 0.0,
+        }
+    }
+
+    /// The labelled values: zero and the decades of each sign (logarithmic), or five even steps.
+    pub(super) fn ticks(&self) -> Vec<f64> {
+        match *self {
+            Self::SymLog { max, linear } => {
+                let (first, last) = (linear.log10().ceil() as i32, max.log10().floor() as i32);
+                let decades: Vec<f64> = (first..=last).map(|k| 10f64.powi(k)).collect();
+                let mut ticks: Vec<f64> = decades.iter().rev().map(|d| -d).collect();
+                ticks.push(0.0);
+                ticks.extend(decades);
+                ticks
+            }
+            Self::Sequential { lo, hi } => (0..5)
+                .map(|k| lo + (hi - lo) * f64::from(k) / 4.0)
+                .collect(),
+        }
+    }
+
+    /// The colour of `v` (grey without a value).
+    pub(super) fn colour(&self, v: f64) -> RGBColor {
+        if !v.is_finite() {
+            return NO_VALUE;
+        }
+        let s = self.position(v);
+        if let Self::SymLog { .. } = self {
+            let (blue, red) = ((33.0, 102.0, 172.0), (178.0, 24.0, 43.0));
+            let (end, w) = if s < 0.0 { (blue, -s) } else { (red, s) };
+            let mix = |e: f64| (255.0 + (e - 255.0) * w) as u8;
+            return RGBColor(mix(end.0), mix(end.1), mix(end.2));
+        }
+        let x = s * (VIRIDIS.len() - 1) as f64;
+        let i = (x.floor() as usize).min(VIRIDIS.len() - 2);
+        let f = x - i as f64;
+        let (a, b) = (VIRIDIS[i], VIRIDIS[i + 1]);
+        let lerp = |p: f64, q: f64| (p + (q - p) * f) as u8;
+        RGBColor(lerp(a.0, b.0), lerp(a.1, b.1), lerp(a.2, b.2))
+    }
+}
+
+/// Viridis anchors (matplotlib's, every quarter).
+const VIRIDIS: [(f64, f64, f64); 5] = [
+    (68.0, 1.0, 84.0),
+    (59.0, 82.0, 139.0),
+    (33.0, 145.0, 140.0),
+    (94.0, 201.0, 98.0),
+    (253.0, 231.0, 37.0),
+];
+
+/// The colour of cells without a value (no rivulet equilibrium there).
+pub(super) const NO_VALUE: RGBColor = RGBColor(190, 190, 190);
+
+/// A vertical colour bar of `scale` titled with `z`, its ticks labelled in plain decimals;
+/// values beyond the ends saturate.
+pub(super) fn colour_bar<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    scale: &Scale,
+    z: &str,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let bottom = scale.bottom();
+    // the bar over x in 0..1, its tick labels to the right of it
+    let mut chart = ChartBuilder::on(area)
+        .margin_top(40)
+        .margin_bottom(52)
+        .margin_right(4)
+        .caption(axis_label(z), ("sans-serif", 14))
+        .build_cartesian_2d(0.0..2.6, bottom..1.0)
+        .map_err(drawing)?;
+    let n = 200;
+    let h = (1.0 - bottom) / f64::from(n);
+    chart
+        .draw_series((0..n).map(|k| {
+            let s0 = bottom + h * f64::from(k);
+            Rectangle::new(
+                [(0.0, s0), (1.0, s0 + h)],
+                scale.colour(scale.value(s0 + h / 2.0)).filled(),
+            )
+        }))
+        .map_err(drawing)?;
+    let ticks = scale.ticks();
+    let span = ticks
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()))
+        .max(f64::MIN_POSITIVE);
+    let font =
+        TextStyle::from(("sans-serif", 12).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+    chart
+        .draw_series(ticks.iter().map(|&v| {
+            let s = scale.position(v);
+            PathElement::new(vec![(1.0, s), (1.25, s)], BLACK.stroke_width(1))
+        }))
+        .map_err(drawing)?;
+    chart
+        .draw_series(ticks.iter().map(|&v| {
+            let s = scale.position(v);
+            Text::new(tick_label(v, span), (1.35, s), font.clone())
+        }))
+        .map_err(drawing)?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{NO_VALUE, Scale, scale_for};
+    use plotters::style::RGBColor;
+
+    #[test]
+    fn lambda_has_one_symmetric_scale_for_both_signs() {
+        let values = [-0.0058, -0.002, 0.0, 0.01, 0.042, f64::NAN];
+        let scale = scale_for("Lambda", &values);
+        let Scale::SymLog { max, linear } = scale else {
+            panic!("{scale:?}")
+        };
+        assert!((max - 0.042).abs() < 1e-15 && (linear - 4.2e-4).abs() < 1e-15);
+        assert_eq!(scale.colour(0.0), RGBColor(255, 255, 255));
+        // symmetric: a value and its negative sit at opposite positions
+        for v in [1e-4, 3e-3, 0.02] {
+            assert!((scale.position(v) + scale.position(-v)).abs() < 1e-15);
+            assert!((scale.value(scale.position(v)) - v).abs() < 1e-12 * v.max(1.0));
+        }
+        // the small negative side is still well coloured: -0.0058 lies beyond half the bar
+        assert!(scale.position(-0.0058) < -0.5);
+        // saturation at both ends, and the ends are the two hues
+        assert_eq!(scale.colour(0.042), scale.colour(1.0));
+        let (blue, red) = (scale.colour(-0.042), scale.colour(0.042));
+        assert!(blue.2 > blue.0 && red.0 > red.2);
+        assert_eq!(scale.colour(f64::NAN), NO_VALUE);
+        // decade ticks on both sides of zero, in plain decimals
+        assert_eq!(scale.ticks(), vec![-0.01, -0.001, 0.0, 0.001, 0.01]);
+    }
+
+    #[test]
+    fn delta_and_probabilities_are_sequential_over_the_unit_interval() {
+        let scale = scale_for("delta", &[0.1, 0.95]);
+        assert_eq!(scale, Scale::Sequential { lo: 0.0, hi: 1.0 });
+        assert_eq!(scale.ticks(), vec![0.0, 0.25, 0.5, 0.75, 1.0]);
+    }
+}

@@ -1,0 +1,104 @@
+//! The figures' CSV files read back for plotting.
+
+use std::path::Path;
+
+use crate::ReportError;
+
+/// The rows of a CSV written by the figures whose text columns equal the given values (every row
+/// without a filter), read with the `csv` crate. A missing column or a cell that is not a number
+/// where one is asked for (NaN, written for points without a value, is a number) is an error
+/// naming the file, the row and the column.
+pub(super) struct Rows<'a> {
+    path: &'a Path,
+    header: csv::StringRecord,
+    /// The kept rows with their line numbers in the file.
+    records: Vec<(usize, csv::StringRecord)>,
+}
+
+impl<'a> Rows<'a> {
+    pub(super) fn read(path: &'a Path, filter: &[(&str, &str)]) -> Result<Self, ReportError> {
+        let mut reader =
+            csv::Reader::from_path(path).map_err(|e| incomplete(path, e.to_string()))?;
+        let header = reader
+            .headers()
+            .map_err(|e| incomplete(path, e.to_string()))?
+            .clone();
+        let mut rows = Self {
+            path,
+            header,
+            records: Vec::new(),
+        };
+        let filter: Vec<(usize, &str)> = filter
+            .iter()
+            .map(|(column, value)| rows.index(column).map(|i| (i, *value)))
+            .collect::<Result<_, _>>()?;
+        for (row, record) in reader.records().enumerate() {
+            let record = record.map_err(|e| incomplete(path, e.to_string()))?;
+            if filter
+                .iter()
+                .all(|(i, value)| record.get(*i) == Some(*value))
+            {
+                rows.records.push((row + 2, record));
+            }
+        }
+        Ok(rows)
+    }
+
+    fn index(&self, name: &str) -> Result<usize, ReportError> {
+        self.header
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| incomplete(self.path, format!("no column {name}")))
+    }
+
+    /// The cells of the columns `names` as numbers.
+    pub(super) fn numbers(&self, names: &[&str]) -> Result<Vec<Vec<f64>>, ReportError> {
+        names
+            .iter()
+            .map(|name| {
+                let i = self.index(name)?;
+                self.records
+                    .iter()
+                    .map(|(line, record)| {
+                        let cell = record.get(i).unwrap_or("");
+                        cell.parse().map_err(|_| {
+                            incomplete(
+                                self.path,
+                                format!("row {line} column {name}: {cell:?} is not a number"),
+                            )
+                        })
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// Keep only the rows whose column `name` is at most `limit` (a cell that is not a number
+    /// is an error, as in [`Self::numbers`]).
+    pub(super) fn keep_up_to(&mut self, name: &str, limit: f64) -> Result<(), ReportError> {
+        let values = self.numbers(&[name])?.pop().unwrap_or_default();
+        let mut k = 0;
+        self.records.retain(|_| {
+            k += 1;
+            values[k - 1] <= limit
+        });
+        Ok(())
+    }
+
+    /// The cells of the column `name` as text.
+    pub(super) fn text(&self, name: &str) -> Result<Vec<String>, ReportError> {
+        let i = self.index(name)?;
+        Ok(self
+            .records
+            .iter()
+            .map(|(_, record)| record.get(i).unwrap_or("").to_owned())
+            .collect())
+    }
+}
+
+fn incomplete(path: &Path, missing: String) -> ReportError {
+    ReportError::Incomplete {
+        path: path.to_owned(),
+        missing,
+    }
+}
