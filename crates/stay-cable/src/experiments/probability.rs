@@ -14,7 +14,7 @@ use rayon::prelude::*;
 use super::linear::{analyse, narrow_range, speed_radius_study};
 use crate::claims::{Basis, Claim, Evidence, Outcome};
 use crate::error::{Result, StayCableError};
-use crate::grid::linspace;
+use crate::grid::{PAPER_SPEED_RANGE, linspace};
 use crate::scenario::Scenario;
 
 /// Shares of members over a grid, row-major like `cable_linear::StabilityMap`.
@@ -276,7 +276,7 @@ pub fn linear_evidence(
         })
     };
     let study = |s: &Scenario, max_radius: f64| {
-        let speeds = linspace(9.0, 16.0, grid.speeds);
+        let speeds = linspace(PAPER_SPEED_RANGE.0, PAPER_SPEED_RANGE.1, grid.speeds);
         let radii = linspace(0.0, max_radius, grid.radii);
         let scan = RootScanParams {
             samples: grid.speeds,

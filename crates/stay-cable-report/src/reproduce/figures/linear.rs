@@ -239,13 +239,14 @@ fn radius_cuts(
     Ok((t.write(out)?, words))
 }
 
-/// Figs 5, 6, 14 and 15: the (U, R_c) study of `damping` with boundaries at a few radii; the
-/// claims are judged on the paper's 9-16 m/s, the maps show 6-18 m/s.
+/// Figs 5, 6, 14 and 15: the (U, R_c) study of `damping` with boundaries at a few radii and,
+/// with `cuts`, Lambda and delta at three radii (Figs 5, 14); the claims are judged on the
+/// paper's 9-16 m/s, the maps show 6-18 m/s.
 fn speed_radius(
     inputs: &Inputs,
     out: &Path,
     id: &str,
-    csv: &CsvSchema,
+    (csv, cuts): (&CsvSchema, Option<&CsvSchema>),
     damping: Damping,
 ) -> Result<FigureOutcome, ReportError> {
     let study = study(inputs, damping)?;
@@ -262,11 +263,6 @@ fn speed_radius(
     let map = &study.map;
     let mut files = vec![write_map(map, out, csv)?];
     let mut findings = Vec::new();
-    let cuts = match id {
-        "5" => Some(&schema::FIG5_CUTS),
-        "14" => Some(&schema::FIG14_CUTS),
-        _ => None,
-    };
     if let Some(cuts) = cuts {
         let (file, words) = radius_cuts(study, out, cuts)?;
         files.push(file);
@@ -317,22 +313,40 @@ const HEAVY_MAX_RADIUS: f64 = 0.03;
 
 /// Fig. 5: stability range, light damping.
 pub fn fig5(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
-    speed_radius(inputs, out, "5", &schema::FIG5_MAP, Damping::Light)
+    speed_radius(
+        inputs,
+        out,
+        "5",
+        (&schema::FIG5_MAP, Some(&schema::FIG5_CUTS)),
+        Damping::Light,
+    )
 }
 
 /// Fig. 6: Lambda and delta contours, light damping (the same sweep as Fig. 5).
 pub fn fig6(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
-    speed_radius(inputs, out, "6", &schema::FIG6_MAP, Damping::Light)
+    speed_radius(inputs, out, "6", (&schema::FIG6_MAP, None), Damping::Light)
 }
 
 /// Fig. 14: stability range, heavy damping.
 pub fn fig14(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
-    speed_radius(inputs, out, "14", &schema::FIG14_MAP, Damping::Heavy)
+    speed_radius(
+        inputs,
+        out,
+        "14",
+        (&schema::FIG14_MAP, Some(&schema::FIG14_CUTS)),
+        Damping::Heavy,
+    )
 }
 
 /// Fig. 15: Lambda and delta contours, heavy damping.
 pub fn fig15(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
-    speed_radius(inputs, out, "15", &schema::FIG15_MAP, Damping::Heavy)
+    speed_radius(
+        inputs,
+        out,
+        "15",
+        (&schema::FIG15_MAP, None),
+        Damping::Heavy,
+    )
 }
 
 /// Fig. 7: the two narrow speed ranges where the paper finds Lambda > 0 with delta < 0.9.

@@ -8,7 +8,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use super::drawing;
 
 /// How an entry's sample is drawn.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) enum Swatch {
     /// A line of this colour and width, dashed or solid.
     Line {

@@ -143,10 +143,7 @@ where
         for level in levels {
             let swatch = line_style(contour.column, level);
             lines.push((swatch, iso_segments(&xs, &ys, &field, level)));
-            match shared
-                .iter_mut()
-                .find(|(s, _)| format!("{s:?}") == format!("{swatch:?}"))
-            {
+            match shared.iter_mut().find(|(s, _)| *s == swatch) {
                 Some((_, ls)) => ls.push(level),
                 None => shared.push((swatch, vec![level])),
             }

@@ -77,11 +77,13 @@ impl<'a> Rows<'a> {
     /// is an error, as in [`Self::numbers`]).
     pub(super) fn keep_up_to(&mut self, name: &str, limit: f64) -> Result<(), ReportError> {
         let values = self.numbers(&[name])?.pop().unwrap_or_default();
-        let mut k = 0;
-        self.records.retain(|_| {
-            k += 1;
-            values[k - 1] <= limit
-        });
+        let records = std::mem::take(&mut self.records);
+        self.records = records
+            .into_iter()
+            .zip(values)
+            .filter(|(_, v)| *v <= limit)
+            .map(|(record, _)| record)
+            .collect();
         Ok(())
     }
 

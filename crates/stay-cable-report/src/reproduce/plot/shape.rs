@@ -6,7 +6,7 @@ use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use super::axes::tick_label;
+use super::axes::{linear_chart, tick_label};
 use super::key::{self, Entry, Swatch};
 use super::{COLOURS, axis_label, drawing};
 
@@ -30,7 +30,8 @@ fn point_style(name: &str) -> (RGBColor, String) {
     }
 }
 
-/// Estimated pixels the chart takes outside its plotting area: caption, margins, label areas.
+/// Estimated pixels the chart of [`linear_chart`] takes outside its plotting area: caption,
+/// margins, label areas.
 const CAPTION: u32 = 34;
 const MARGIN: u32 = 12;
 const X_LABELS: u32 = 40;
@@ -121,24 +122,8 @@ where
     let (hx, hy) = (per_pixel * plot_w / 2.0, per_pixel * plot_h / 2.0);
 
     let (chart_area, key_area) = root.split_vertically(height - key_height);
-    let mut chart = ChartBuilder::on(&chart_area)
-        .caption(title, ("sans-serif", 20))
-        .margin(MARGIN)
-        .x_label_area_size(X_LABELS)
-        .y_label_area_size(Y_LABELS)
-        .build_cartesian_2d(cx - hx..cx + hx, cy - hy..cy + hy)
-        .map_err(drawing)?;
-    let x_tick = |v: &f64| tick_label(*v, 2.0 * hx);
-    let y_tick = |v: &f64| tick_label(*v, 2.0 * hy);
-    chart
-        .configure_mesh()
-        .x_desc(axis_label(x))
-        .y_desc(axis_label(y))
-        .x_label_formatter(&x_tick)
-        .y_label_formatter(&y_tick)
-        .label_style(("sans-serif", 14))
-        .draw()
-        .map_err(drawing)?;
+    let ranges = ((cx - hx, cx + hx), (cy - hy, cy + hy));
+    let mut chart = linear_chart(&chart_area, title, ranges, (axis_label(x), axis_label(y)))?;
     chart
         .draw_series(std::iter::once(DashedPathElement::new(
             circle,
