@@ -37,7 +37,15 @@ fn test_table(dir: &Path) -> PathBuf {
 #[test]
 fn by_default_it_uses_the_embedded_vortex_set_and_says_so() {
     let out = scratch("none");
-    let run = stay_cable_command(&["reproduce", "--quick", "--out", out.to_str().unwrap()]);
+    let published = out.join("published");
+    let run = stay_cable_command(&[
+        "reproduce",
+        "--quick",
+        "--out",
+        out.to_str().unwrap(),
+        "--publish",
+        published.to_str().unwrap(),
+    ]);
     assert!(
         run.status.success(),
         "{}",
@@ -64,9 +72,40 @@ fn by_default_it_uses_the_embedded_vortex_set_and_says_so() {
     }
     // the coupled figures are computed (the vortex-driven run finishes even in the quick run)
     assert!(
-        report
-            .contains("| 24 | Coupled nonlinear displacement histories, U = 10.5 m/s | computed |"),
+        report.contains(
+            "| Fig. 24 | Coupled nonlinear displacement histories, U = 10.5 m/s | computed |"
+        ),
         "Fig. 24 computed"
+    );
+    // every link and image of the published reports resolves in the published folder, and every
+    // plot has its caption
+    let html = std::fs::read_to_string(published.join("report.html")).unwrap();
+    let mut targets = 0;
+    for attribute in ["href=\"", "src=\""] {
+        for (i, _) in html.match_indices(attribute) {
+            let start = i + attribute.len();
+            let target = &html[start..start + html[start..].find('"').unwrap()];
+            if target.starts_with('#') {
+                continue;
+            }
+            targets += 1;
+            assert!(published.join(target).exists(), "{target} not published");
+        }
+    }
+    assert!(targets > 50, "{targets} links and images");
+    assert!(
+        !html.contains("<figcaption></figcaption>"),
+        "a plot without a caption"
+    );
+    let md = std::fs::read_to_string(published.join("report.md")).unwrap();
+    for (i, _) in md.match_indices("](") {
+        let target = &md[i + 2..i + 2 + md[i + 2..].find(')').unwrap()];
+        assert!(published.join(target).exists(), "{target} not published");
+    }
+    // the large files stay behind, named without a link
+    assert!(
+        !published.join("fig24_histories.csv").exists()
+            || html.contains("href=\"fig24_histories.csv\"")
     );
 }
 

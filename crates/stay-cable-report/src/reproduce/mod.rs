@@ -16,6 +16,7 @@ pub(crate) mod figures;
 pub(crate) mod inputs;
 pub(crate) mod lock;
 pub(crate) mod plot;
+pub mod publish;
 mod report;
 mod resume;
 
@@ -54,6 +55,11 @@ pub struct Args {
     /// Recompute every figure, even those an earlier run with the same inputs finished.
     #[arg(long)]
     fresh: bool,
+    /// Also copy the reports, the PNG plots and the data files the reports link (each at most
+    /// 256 KB) into this folder (e.g. docs/reproduction), replacing the plots and data files an
+    /// earlier publication left there.
+    #[arg(long)]
+    publish: Option<PathBuf>,
 }
 
 /// What one figure produced.
@@ -160,10 +166,13 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
         resume::record(&args.out, &key, &outcome)?;
         outcomes.push(outcome);
     }
-    let text = report::render(&inputs, &outcomes);
+    let text = report::render(&inputs, &outcomes, &args.out);
     write_atomic(&args.out.join("report.md"), text.as_bytes())?;
-    let html = report::render_html(&inputs, &outcomes);
+    let html = report::render_html(&inputs, &outcomes, &args.out);
     write_atomic(&args.out.join("report.html"), html.as_bytes())?;
+    if let Some(dest) = &args.publish {
+        publish::publish(&args.out, &outcomes, dest)?;
+    }
     eprintln!("\nwall time per figure:");
     for o in &outcomes {
         let note = if o.missing.is_some() {

@@ -1,9 +1,29 @@
-//! `report.md`: every figure and every numerical claim of the paper beside what we computed.
+//! `report.md` and `report.html`: every figure and every numerical claim of the paper beside
+//! what we computed, each plot with its caption, and links to the data files small enough to
+//! publish ([`super::publish`]).
+
+use std::path::Path;
 
 use stay_cable::{Claim, Outcome, Verdict};
 
 use super::FigureOutcome;
+use super::figures::captions::caption;
 use super::inputs::Inputs;
+use super::publish::{LINKED_FILE_LIMIT, linked};
+
+/// A figure's name in the report: "Fig. 5" for a figure of the paper, its id for ours.
+fn figure_name(id: &str) -> String {
+    if id.chars().all(|c| c.is_ascii_digit()) {
+        format!("Fig. {id}")
+    } else {
+        format!("`{id}`")
+    }
+}
+
+/// The caption of the plot file `png` (`fig5.png`), or nothing.
+fn caption_of(png: &str) -> &'static str {
+    caption(png.trim_end_matches(".png")).unwrap_or("")
+}
 
 /// A verdict as report text: "**agrees** (ours)", "**differs** (ours; reason: ...)", or why it
 /// cannot be compared.
@@ -155,8 +175,8 @@ fn tally_text(t: &VerdictTally) -> String {
     text
 }
 
-/// Render the report.
-pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
+/// Render the report of the run in `out`.
+pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome], out: &Path) -> String {
     let mut md = String::from("# Reproduction report\n\n");
     md.push_str(&format!(
         "Code revision `{}`{}.\n\nCoefficients: {}.\n\nphi0(U): {}.\n\n",
@@ -190,20 +210,34 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
             "computed"
         };
         let detail = o.missing.clone().unwrap_or_else(|| o.findings.join("<br>"));
+        // a file small enough to publish is linked; a large one is named (in the run's folder)
+        let files: Vec<String> = o
+            .files
+            .iter()
+            .map(|f| {
+                if linked(out, f) || f.ends_with(".png") {
+                    format!("[{f}]({f})")
+                } else {
+                    format!("{f} (run's folder)")
+                }
+            })
+            .collect();
         md.push_str(&format!(
             "| {} | {} | {status} | {} | {} |\n",
-            o.id,
+            figure_name(o.id),
             o.title,
             detail,
-            o.files.join(", ")
+            files.join(", ")
         ));
     }
     md.push_str("\n## Plots\n\n");
     for o in outcomes {
         for file in o.files.iter().filter(|f| f.ends_with(".png")) {
             md.push_str(&format!(
-                "**{}** {}: `{file}`\n\n![{file}]({file})\n\n",
-                o.id, o.title
+                "**{}** {}\n\n![{file}]({file})\n\n*{}*\n\n",
+                figure_name(o.id),
+                o.title,
+                caption_of(file)
             ));
         }
     }
@@ -222,10 +256,11 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
     md
 }
 
-/// The report as HTML: the provenance of the inputs at the top, a table of contents with each
-/// figure's verdicts, then one section per figure with its findings, the claims of the text
-/// about it (verdicts coloured), its plots and links to its data files.
-pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
+/// The report as HTML: the provenance of the inputs at the top, the verdict tally, a table of
+/// contents with each figure's verdicts, then one section per figure with its findings, the
+/// claims of the text about it (verdicts coloured), its plots side by side with their captions,
+/// and links to its data files small enough to publish (the others named).
+pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome], out: &Path) -> String {
     let escape = |t: &str| {
         t.replace('&', "&amp;")
             .replace('<', "&lt;")
@@ -245,7 +280,9 @@ pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
          .agrees{border-color:#1a7f37;background:#eef8f0} .differs{border-color:#b31b1b;background:#fbeeee} \
          .open{border-color:#888;background:#f3f3f3} .tag{font-size:0.85em;padding:0 0.4em;border-radius:0.3em} \
          .tag.agrees{background:#1a7f37;color:white} .tag.differs{background:#b31b1b;color:white} \
-         .tag.open{background:#888;color:white} nav ol{columns:2}</style></head><body>\n\
+         .tag.open{background:#888;color:white} nav ul{columns:2;list-style:none;padding:0} \
+         .plots{display:grid;grid-template-columns:repeat(auto-fit,minmax(420px,1fr));gap:1em} \
+         figure{margin:0} figcaption{font-size:0.9em;color:#333}</style></head><body>\n\
          <h1>Reproduction report</h1>\n",
     );
     html.push_str(&format!(
@@ -259,7 +296,7 @@ pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
         "<p class=\"tally\"><b>{}</b></p>\n",
         escape(&tally_text(&verdict_tally(outcomes)))
     ));
-    html.push_str("<nav><h2>Contents</h2><ol>\n");
+    html.push_str("<nav><h2>Contents</h2><ul>\n");
     for o in outcomes {
         let tags: String = claims_of(o.id)
             .map(|c| {
@@ -273,17 +310,18 @@ pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
             })
             .collect();
         html.push_str(&format!(
-            "<li><a href=\"#fig-{id}\">{id}: {}</a>{tags}</li>\n",
+            "<li><a href=\"#fig-{id}\">{}: {}</a>{tags}</li>\n",
+            escape(&figure_name(o.id).replace('`', "")),
             escape(o.title),
             id = escape(o.id)
         ));
     }
-    html.push_str("</ol></nav>\n");
+    html.push_str("</ul></nav>\n");
     for o in outcomes {
         html.push_str(&format!(
             "<section id=\"fig-{}\"><h2>{}: {}</h2>\n",
             escape(o.id),
-            escape(o.id),
+            escape(&figure_name(o.id).replace('`', "")),
             escape(o.title)
         ));
         match &o.missing {
@@ -310,14 +348,31 @@ pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome]) -> String {
                 escape(&row.probability)
             ));
         }
-        for file in o.files.iter().filter(|f| f.ends_with(".png")) {
-            html.push_str(&format!("<img src=\"{file}\" alt=\"{file}\">\n"));
+        let pngs: Vec<&String> = o.files.iter().filter(|f| f.ends_with(".png")).collect();
+        if !pngs.is_empty() {
+            html.push_str("<div class=\"plots\">\n");
+            for file in pngs {
+                html.push_str(&format!(
+                    "<figure><img src=\"{file}\" alt=\"{file}\"><figcaption>{}</figcaption></figure>\n",
+                    escape(caption_of(file))
+                ));
+            }
+            html.push_str("</div>\n");
         }
         let data: Vec<String> = o
             .files
             .iter()
             .filter(|f| f.ends_with(".csv") || f.ends_with(".json") || f.ends_with(".svg"))
-            .map(|f| format!("<a href=\"{f}\">{f}</a>"))
+            .map(|f| {
+                if linked(out, f) {
+                    format!("<a href=\"{f}\">{f}</a>")
+                } else {
+                    format!(
+                        "{f} (over {} KB: in the run's folder)",
+                        LINKED_FILE_LIMIT / 1024
+                    )
+                }
+            })
             .collect();
         if !data.is_empty() {
             html.push_str(&format!("<p>Files: {}</p>\n", data.join(", ")));

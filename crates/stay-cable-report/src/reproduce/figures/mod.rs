@@ -2,6 +2,7 @@
 //! shared writers.
 
 mod branch;
+pub mod captions;
 mod convergence;
 mod coupled;
 mod film;

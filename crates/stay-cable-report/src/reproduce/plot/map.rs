@@ -6,7 +6,8 @@
 //! lines only, the cells without a value still shaded.
 //!
 //! Line styles: Lambda = 0 (the stability boundary) solid black; other Lambda levels thin, blue
-//! below zero and red above; delta dashed green; any other contour solid black.
+//! below zero and red above; delta dashed green (0.9 bold, other levels thin and lighter); any
+//! other contour solid black.
 
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
@@ -63,7 +64,9 @@ fn line_style(column: &str, level: f64) -> Swatch {
         "Lambda" if level == 0.0 => (BLACK, 3, false),
         "Lambda" if level < 0.0 => (RGBColor(33, 102, 172), 1, false),
         "Lambda" => (RGBColor(178, 24, 43), 1, false),
-        "delta" => (RGBColor(0, 128, 64), 2, true),
+        // the rivulet-mode threshold bold, other delta levels thin and lighter
+        "delta" if level >= 0.9 => (RGBColor(0, 128, 64), 2, true),
+        "delta" => (RGBColor(102, 189, 99), 1, true),
         _ => (BLACK, 2, false),
     };
     Swatch::Line {

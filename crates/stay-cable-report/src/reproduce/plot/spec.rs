@@ -309,7 +309,7 @@ impl Spec {
         self
     }
 
-    pub(super) fn stem(&self) -> &'static str {
+    pub fn stem(&self) -> &'static str {
         match self {
             Spec::Lines { stem, .. }
             | Spec::Phase { stem, .. }

@@ -1,0 +1,283 @@
+//! The caption of every plot: what to read from it. The report prints it under the plot; a test
+//! below checks that every plot of the registry has one.
+
+/// Each plot's output stem and its caption.
+const CAPTIONS: &[(&str, &str)] = &[
+    (
+        "fig3",
+        "The fitted curves C_l, C_d, C_m that the linear model uses, over the tabulated averages \
+         (points, with their 95 % intervals) they were fitted to.",
+    ),
+    (
+        "fig4",
+        "The equilibrium rivulet angle phi0 at each wind speed; where the curve is missing there \
+         is no single statically stable equilibrium.",
+    ),
+    (
+        "fig5",
+        "Lambda over (U, R_c), light damping: red is unstable, blue stable, on one symmetric \
+         logarithmic scale. The black line is the stability boundary Lambda = 0, the dashed green \
+         line delta = 0.9, the dashed purple lines the paper's boundaries; grey has no rivulet \
+         equilibrium.",
+    ),
+    (
+        "fig5_cuts",
+        "Lambda against U at three characteristic radii, light damping: how far R_c moves Lambda \
+         where the map shows no difference (the findings give the largest change).",
+    ),
+    (
+        "fig6",
+        "Contour lines of Lambda (blue below zero, red above, black at zero) and of delta (dashed \
+         green) over (U, R_c), light damping: a vertical line is a level that does not depend on R_c.",
+    ),
+    (
+        "fig6_delta",
+        "delta, the rivulet's share of the leading mode, light damping, with the boundary Lambda \
+         = 0: an unstable point with delta below 0.9 would be a cable mode.",
+    ),
+    (
+        "fig7",
+        "Lambda and delta against U in the paper's two narrow ranges, one line per R_c: the paper \
+         finds Lambda > 0 with delta < 0.9 (an unstable cable mode) in both; read the sign of \
+         Lambda and the level of delta.",
+    ),
+    (
+        "fig8",
+        "The linear history at 9.254 m/s: the first 30 s on the left, the whole record's \
+         magnitudes on a log axis on the right, where the envelope is a straight line with the \
+         fitted growth rate. The paper finds growth.",
+    ),
+    (
+        "fig9",
+        "The linear history at 12.605 m/s, laid out as Fig. 8. The paper finds growth.",
+    ),
+    (
+        "fig10",
+        "The linear history at 12.68 m/s, laid out as Fig. 8. The paper finds a growth of the \
+         rivulet angle without oscillation.",
+    ),
+    (
+        "fig11",
+        "The linear history at 10.5 m/s, R_c = 0, laid out as Fig. 8. The paper finds it stable.",
+    ),
+    (
+        "fig12",
+        "The linear history at 10.5 m/s, R_c = 5 mm, laid out as Fig. 8. The paper finds it \
+         stable.",
+    ),
+    (
+        "fig13",
+        "The linear history at 10.5 m/s, R_c = 10 mm, laid out as Fig. 8. The paper finds an \
+         unstable rivulet mode.",
+    ),
+    (
+        "fig14",
+        "Lambda over (U, R_c), heavy damping, drawn as Fig. 5 (the paper states no boundary \
+         speeds for it).",
+    ),
+    (
+        "fig14_cuts",
+        "Lambda against U at three characteristic radii, heavy damping, drawn as the light-damping \
+         cuts.",
+    ),
+    (
+        "fig15",
+        "Contour lines of Lambda and delta over (U, R_c), heavy damping, drawn as Fig. 6.",
+    ),
+    (
+        "fig15_delta",
+        "delta over (U, R_c), heavy damping, with the boundary Lambda = 0.",
+    ),
+    (
+        "fig17",
+        "The cable's section with its rivulet as the conformal map draws it, at equal aspect, the \
+         plain circle dashed: the pole and the zeros of the map's derivative must lie inside the \
+         body.",
+    ),
+    (
+        "fig18",
+        "The two torque components on the fixed rivulet at 40 deg against time; the paper says M_1 \
+         dominates.",
+    ),
+    (
+        "fig19",
+        "The upper separation point that the heuristic gives for each trailing point zeta_T and \
+         rivulet angle phi.",
+    ),
+    (
+        "fig20",
+        "Lift, drag and torque coefficients of the fixed rivulet at 40 deg against time, with \
+         their means after the start-up.",
+    ),
+    (
+        "fig21",
+        "Lift, drag and torque coefficients of the fixed rivulet at 50 deg against time.",
+    ),
+    (
+        "fig22",
+        "Lift, drag and torque coefficients of the fixed rivulet at 60 deg against time.",
+    ),
+    (
+        "fig23",
+        "The time-averaged coefficients against the rivulet angle, one series per phi* and the \
+         committed default set, with 95 % intervals: the curves the quasi-steady model uses.",
+    ),
+    (
+        "fig24_all",
+        "Y - Y0 of the three models at 10.5 m/s: vortex-driven, quasi-steady and linearised; a \
+         circle marks where a run stopped.",
+    ),
+    (
+        "fig24_nonlinear",
+        "X - X0 and Y - Y0 of the two nonlinear models: the overlap of their ranges is one of \
+         claim 24's measures.",
+    ),
+    (
+        "fig24_phi",
+        "The rivulet angle of the two nonlinear models against time: where each rivulet moves \
+         and rests.",
+    ),
+    (
+        "fig24_linear",
+        "The linearised model alone: exp(G t) w(0) from the same start.",
+    ),
+    (
+        "fig24_phase",
+        "Y - Y0 against phi - phi0 for the nonlinear models, in the order recorded (dot: the \
+         start).",
+    ),
+    (
+        "fig24_spectrum_x",
+        "Amplitude spectra of X - X0 over the second half of the runs: the peaks are the cable's \
+         frequencies.",
+    ),
+    (
+        "fig24_spectrum_y",
+        "Amplitude spectra of Y - Y0 over the second half of the runs.",
+    ),
+    (
+        "fig24_spectrum_phi",
+        "Amplitude spectra of phi - phi0 over the second half of the runs.",
+    ),
+    (
+        "fig25",
+        "The force and torque coefficients of the coupled vortex-driven run against time.",
+    ),
+    (
+        "plain",
+        "The plain cylinder's drag and lift against time: the vortex method on a body whose \
+         coefficients are measured (the findings compare them).",
+    ),
+    (
+        "conv_time_step_C_d",
+        "Mean C_d against the time step, for the plain cylinder and the rivulet at 40 and 60 deg, \
+         with 95 % intervals: converged where the last two steps agree within their intervals.",
+    ),
+    (
+        "conv_time_step_C_l",
+        "Mean C_l against the time step, drawn as the C_d study.",
+    ),
+    (
+        "conv_time_step_C_m",
+        "Mean C_m against the time step, drawn as the C_d study.",
+    ),
+    (
+        "conv_rules_C_d",
+        "The plain cylinder's mean C_d against the time step under the two shedding rules, with \
+         95 % intervals: a converged rule settles as the step shrinks.",
+    ),
+    (
+        "limit_branch_light_phi",
+        "Light damping: the half-range of phi of the quasi-steady runs against U, with the linear \
+         boundary; stable cycles, equilibria and unstable cycles told apart.",
+    ),
+    (
+        "limit_branch_light_Y",
+        "Light damping: the half-range of Y against U, drawn as the phi diagram.",
+    ),
+    (
+        "limit_branch_heavy_phi",
+        "Heavy damping: the half-range of phi against U, drawn as the light-damping diagram.",
+    ),
+    (
+        "limit_branch_heavy_Y",
+        "Heavy damping: the half-range of Y against U.",
+    ),
+    (
+        "map_rc0mm",
+        "Lambda over (U, phi0) at R_c = 0, on the scale of Fig. 5, with the phi0(U) in use \
+         (orange): the verdict at a speed is the colour under the curve.",
+    ),
+    (
+        "prob_map_rc",
+        "The share of coefficient sets for which a point is unstable, with the 5 %, 50 % and 95 % \
+         lines: the band between the outer lines is the 90 % band of the boundary.",
+    ),
+    (
+        "prob_map_phi0",
+        "The share of coefficient sets unstable over (U, phi0), with the phi0(U) in use.",
+    ),
+    (
+        "prob_phi0_band",
+        "The 5 %, 50 % and 95 % quantiles of phi0 over the coefficient sets: the spread of the \
+         equilibrium that the coefficients' intervals allow.",
+    ),
+    (
+        "film_load",
+        "The mean surface pressure and wall shear of the vortex run that drive the film.",
+    ),
+    (
+        "film_profiles",
+        "The film's thickness round the cable at each wind speed.",
+    ),
+    (
+        "film_upper_mass",
+        "The water the film gathers in the upper rivulet against U.",
+    ),
+    (
+        "film_upper_angle",
+        "The upper rivulet's angle from the film against U, beside the frictionless phi0 of the \
+         assumed rivulet mass.",
+    ),
+    (
+        "film_stability_index",
+        "Lambda of the linear model with the film's rivulet in place of the assumed one.",
+    ),
+    (
+        "film_rain_map_mass",
+        "The water in the upper rivulet over wind speed and rain intensity (grey: no upper \
+         rivulet).",
+    ),
+    (
+        "film_rain_map_angle",
+        "The upper rivulet's angle over wind speed and rain intensity (grey: no upper rivulet).",
+    ),
+];
+
+/// The caption of the plot written as `stem`, if it has one.
+pub fn caption(stem: &str) -> Option<&'static str> {
+    CAPTIONS.iter().find(|(s, _)| *s == stem).map(|(_, c)| *c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{CAPTIONS, caption};
+    use crate::reproduce::figures::FIGURES;
+
+    #[test]
+    fn every_plot_has_a_caption_and_every_caption_a_plot() {
+        let stems: Vec<&str> = FIGURES
+            .iter()
+            .flat_map(|f| f.plots.iter().map(|p| p.stem()))
+            .collect();
+        for stem in &stems {
+            assert!(caption(stem).is_some(), "no caption for {stem}");
+        }
+        for (stem, _) in CAPTIONS {
+            assert!(
+                stems.contains(stem),
+                "a caption for {stem}, which no figure draws"
+            );
+        }
+    }
+}
