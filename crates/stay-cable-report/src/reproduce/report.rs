@@ -273,7 +273,8 @@ pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome], out: &Path) -> S
         _ => "open",
     };
     let mut html = String::from(
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Reproduction report</title>\n\
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"><title>Reproduction report</title>\n\
          <style>body{font-family:sans-serif;max-width:1000px;margin:auto;padding:0 1em} \
          img{max-width:100%;display:block;margin:0.5em 0} li{margin:0.2em 0} \
          .verdict{padding:0.3em 0.6em;border-left:0.4em solid #999;margin:0.4em 0} \
@@ -281,7 +282,8 @@ pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome], out: &Path) -> S
          .open{border-color:#888;background:#f3f3f3} .tag{font-size:0.85em;padding:0 0.4em;border-radius:0.3em} \
          .tag.agrees{background:#1a7f37;color:white} .tag.differs{background:#b31b1b;color:white} \
          .tag.open{background:#888;color:white} nav ul{columns:2;list-style:none;padding:0} \
-         .plots{display:grid;grid-template-columns:repeat(auto-fit,minmax(420px,1fr));gap:1em} \
+         .plots{display:grid;grid-template-columns:repeat(auto-fit,minmax(min(420px,100%),1fr));gap:1em} \
+         @media (max-width:600px){nav ul{columns:1}} \
          figure{margin:0} figcaption{font-size:0.9em;color:#333}</style></head><body>\n\
          <h1>Reproduction report</h1>\n",
     );
