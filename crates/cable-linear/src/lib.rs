@@ -51,7 +51,7 @@ pub use error::{LinearError, Result};
 pub use groups::DimensionlessGroups;
 pub use history::{Deviation, TimeHistory, linear_history};
 pub use matrices::LinearSystem;
-pub use modal::ModalAnalysis;
+pub use modal::{ModalAnalysis, RunnerUp};
 pub use params::{CableParams, OperatingPoint};
 pub use quasi_steady::QuasiSteadyModel;
 pub use sweep::{

@@ -35,6 +35,15 @@ pub struct ModalAnalysis {
     pub delta: [f64; 6],
 }
 
+/// The mode that leads after the leading one ([`ModalAnalysis::runner_up`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RunnerUp {
+    /// Its real part, dimensionless time (at most Lambda).
+    pub stability_index: f64,
+    /// Its torsional content delta_j.
+    pub mode_character: f64,
+}
+
 impl ModalAnalysis {
     /// Eigen-decompose `g`.
     ///
@@ -82,6 +91,22 @@ impl ModalAnalysis {
     /// The mode character delta of the mode attaining Lambda.
     pub fn mode_character(&self) -> f64 {
         self.delta[0]
+    }
+
+    /// The runner-up: the leading mode once the leading one (and its complex conjugate, the same
+    /// mode) is set aside. A small gap between its real part and Lambda means two modes nearly
+    /// tie, and a jump of delta over a parameter grid is then a change of which mode leads.
+    pub fn runner_up(&self) -> RunnerUp {
+        let leading = self.eigenvalues[0];
+        let j = if leading.im != 0.0 && self.eigenvalues[1] == leading.conj() {
+            2
+        } else {
+            1
+        };
+        RunnerUp {
+            stability_index: self.eigenvalues[j].re,
+            mode_character: self.delta[j],
+        }
     }
 
     /// Linearly stable: every eigenvalue has a negative real part.

@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::analysis::StabilityProblem;
 use crate::error::{LinearError, Result};
+use crate::modal::RunnerUp;
 use crate::params::OperatingPoint;
 
 /// What the analysis gave at one grid point.
@@ -22,6 +23,9 @@ pub struct PointResult {
     pub stability_index: f64,
     /// delta.
     pub mode_character: f64,
+    /// The mode that leads after the leading one, to tell a swap of two nearly equal modes
+    /// from a change of one mode's character.
+    pub runner_up: RunnerUp,
 }
 
 /// One point of a sweep: where it is and, if the rivulet has an equilibrium there, what the
@@ -200,6 +204,7 @@ fn point(problem: &StabilityProblem<'_>, operating_point: OperatingPoint) -> Res
             phi0: operating_point.phi0,
             stability_index: analysis.stability_index(),
             mode_character: analysis.mode_character(),
+            runner_up: analysis.modes.runner_up(),
         }),
     })
 }

@@ -123,6 +123,34 @@ fn diagonal_matrix_modes_are_exact() {
     assert!(ModalAnalysis::of(&stable).unwrap().is_stable() && is_hurwitz(&stable));
 }
 
+#[test]
+fn runner_up_is_the_next_mode_not_the_conjugate_of_the_leader() {
+    // real spectrum: the leader 0.5 (the phi axis), the runner-up -1 (the X axis, delta 0)
+    let g = Matrix6::from_diagonal(&Vector6::new(-1.0, -2.0, 0.5, -4.0, -5.0, -6.0));
+    let second = ModalAnalysis::of(&g).unwrap().runner_up();
+    assert!((second.stability_index + 1.0).abs() < 1e-14);
+    assert!(second.mode_character.abs() < 1e-14);
+    // a complex pair -0.1 +- 2i in the (X, Y) block leads; the pair -0.3 +- i in the (phi, phi')
+    // block is the runner-up, with delta 1, not the leader's conjugate
+    let mut g = Matrix6::<f64>::zeros();
+    g[(0, 0)] = -0.1;
+    g[(0, 1)] = 2.0;
+    g[(1, 0)] = -2.0;
+    g[(1, 1)] = -0.1;
+    g[(2, 2)] = -0.3;
+    g[(2, 5)] = 1.0;
+    g[(5, 2)] = -1.0;
+    g[(5, 5)] = -0.3;
+    g[(3, 3)] = -4.0;
+    g[(4, 4)] = -5.0;
+    let modes = ModalAnalysis::of(&g).unwrap();
+    assert!((modes.stability_index() + 0.1).abs() < 1e-12);
+    assert!(modes.mode_character() < 1e-12);
+    let second = modes.runner_up();
+    assert!((second.stability_index + 0.3).abs() < 1e-12);
+    assert!((second.mode_character - 1.0).abs() < 1e-12);
+}
+
 /// Central-difference Jacobian of Q(z, z') at the equilibrium, split into -G_k and -G_d.
 fn numerical_stiffness_damping(
     model: &QuasiSteadyModel<'_>,

@@ -399,7 +399,7 @@ fn every_plot_of_the_quick_run_stays_in_its_frame_and_every_map_has_a_colour_bar
         "fig8",
         "fig17",
         "fig24_phase",
-        "fig24_spectrum_y",
+        "fig24_spectra",
         "fig23",
         "fig3",
         "conv_time_step_C_d",

@@ -62,7 +62,7 @@ fn by_default_it_uses_the_embedded_vortex_set_and_says_so() {
         "fig5.png",
         "fig5.svg",
         "fig21.png",
-        "fig24_nonlinear.png",
+        "fig24.png",
         "report.html",
     ] {
         assert!(

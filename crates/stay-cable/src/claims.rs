@@ -8,12 +8,15 @@
 use serde::{Deserialize, Serialize};
 
 use crate::experiments::coupled::ModelComparison;
-use crate::experiments::linear::{LinearHistory, RIVULET_MODE_CHARACTER, SpeedRadiusStudy};
+use crate::experiments::linear::{
+    LinearHistory, RIVULET_MODE_CHARACTER, SpeedRadiusStudy, is_oscillatory,
+};
 use crate::experiments::overlap::{OVERLAP_AGREES, OverlapNumbers, model_overlap};
 use cable_coupled::Trajectory;
+use cable_linear::Analysis;
 
-/// The smallest relative effect a trend claim needs to agree (claim 14: the stable length must
-/// shrink by more than this fraction of its value at R_c = 0). A 0.1 % change is a trend of the
+/// The smallest relative effect a trend claim needs to agree (claims 5 and 14: the stable length
+/// must shrink by more than this fraction of its value at R_c = 0). A 0.1 % change is a trend of the
 /// numerics' size, not the material effect the paper describes.
 pub const MATERIAL_EFFECT: f64 = 0.05;
 
@@ -66,6 +69,10 @@ pub enum Evidence {
         delta: f64,
         /// Whether the leading eigenvalue is complex.
         oscillatory: bool,
+        /// The real part of the runner-up mode (the leader's conjugate set aside).
+        runner_up_lambda: f64,
+        /// delta of the runner-up mode.
+        runner_up_delta: f64,
     },
     /// Total stable length at R_c = 0 and at the largest R_c of a sweep, m/s.
     StableLengths {
@@ -121,10 +128,18 @@ impl Evidence {
 
     /// The evidence of a linear history.
     pub fn of_history(history: &LinearHistory) -> Self {
+        Self::of_analysis(&history.analysis)
+    }
+
+    /// The growth evidence of one linear analysis: its leading mode and the runner-up.
+    pub fn of_analysis(analysis: &Analysis) -> Self {
+        let runner_up = analysis.modes.runner_up();
         Self::Growth {
-            lambda: history.analysis.stability_index(),
-            delta: history.analysis.mode_character(),
-            oscillatory: history.oscillatory,
+            lambda: analysis.stability_index(),
+            delta: analysis.mode_character(),
+            oscillatory: is_oscillatory(analysis),
+            runner_up_lambda: runner_up.stability_index,
+            runner_up_delta: runner_up.mode_character,
         }
     }
 
@@ -316,15 +331,35 @@ impl Claim {
         let find = |want: fn(&E) -> bool| evidence.iter().copied().find(&want);
         let growth = || find(|e| matches!(e, E::Growth { .. }));
         match self {
-            Self::StableRangeLightDamping => match find(|e| matches!(e, E::StableRange { .. }))? {
-                E::StableRange {
-                    widest_at_zero_radius: Some((a, b)),
-                } => Some((
-                    (a - 9.3).abs() < 0.3 && (b - 12.5).abs() < 0.3,
-                    format!("widest stable interval at R_c = 0: {a:.3}-{b:.3} m/s"),
-                )),
-                _ => Some((false, "no stable speed at R_c = 0".into())),
-            },
+            Self::StableRangeLightDamping => {
+                let range = match find(|e| matches!(e, E::StableRange { .. }))? {
+                    E::StableRange {
+                        widest_at_zero_radius: Some((a, b)),
+                    } => Some((a, b)),
+                    _ => None,
+                };
+                let lengths = find(|e| matches!(e, E::StableLengths { .. }));
+                let (range_agrees, range_text) = match range {
+                    Some((a, b)) => (
+                        (a - 9.3).abs() < 0.3 && (b - 12.5).abs() < 0.3,
+                        format!("widest stable interval at R_c = 0: {a:.3}-{b:.3} m/s"),
+                    ),
+                    None => (false, "no stable speed at R_c = 0".to_owned()),
+                };
+                // the second half, "unstable for R_c > 0.012 m", is a trend in R_c: it needs a
+                // material shrink of the stable length
+                let (trend_agrees, trend_text) = match lengths {
+                    Some(E::StableLengths {
+                        at_zero_radius,
+                        at_largest_radius,
+                    }) => shrink_verdict(at_zero_radius, at_largest_radius),
+                    _ => (false, "no stable length at the largest R_c".to_owned()),
+                };
+                Some((
+                    range_agrees && trend_agrees,
+                    format!("{range_text}; {trend_text}"),
+                ))
+            }
             Self::MostlyRivuletModes => match find(|e| matches!(e, E::RivuletModes { .. }))? {
                 E::RivuletModes { fraction: Some(f) } => Some((
                     f > 0.5,
@@ -362,35 +397,30 @@ impl Claim {
                 )),
                 _ => None,
             },
-            Self::StableAt105Rc0 | Self::StableAt105Rc5 => match growth()? {
-                E::Growth { lambda, .. } => Some((lambda < 0.0, format!("Lambda = {lambda:+.3e}"))),
-                _ => None,
-            },
-            Self::RivuletModeAt105Rc10 => match growth()? {
-                E::Growth { lambda, delta, .. } => Some((
-                    lambda > 0.0 && delta > RIVULET_MODE_CHARACTER,
-                    format!("Lambda = {lambda:+.3e}, delta = {delta:.3}"),
-                )),
-                _ => None,
-            },
+            Self::StableAt105Rc0 | Self::StableAt105Rc5 | Self::RivuletModeAt105Rc10 => {
+                match growth()? {
+                    E::Growth {
+                        lambda,
+                        delta,
+                        runner_up_lambda,
+                        runner_up_delta,
+                        ..
+                    } => Some((
+                        if self == Self::RivuletModeAt105Rc10 {
+                            lambda > 0.0 && delta > RIVULET_MODE_CHARACTER
+                        } else {
+                            lambda < 0.0
+                        },
+                        growth_text((lambda, delta), (runner_up_lambda, runner_up_delta)),
+                    )),
+                    _ => None,
+                }
+            }
             Self::HeavyDampingRadius => match find(|e| matches!(e, E::StableLengths { .. }))? {
                 E::StableLengths {
                     at_zero_radius,
                     at_largest_radius,
-                } => {
-                    // a trend counts only if it is material: the stable length must shrink by
-                    // more than MATERIAL_EFFECT of its value at R_c = 0
-                    let shrink = (at_zero_radius - at_largest_radius) / at_zero_radius;
-                    Some((
-                        at_zero_radius > 0.0 && shrink > MATERIAL_EFFECT,
-                        format!(
-                            "stable length {at_zero_radius:.3} m/s at R_c = 0, {at_largest_radius:.3} m/s at the largest R_c: {} by {:.1} % (material above {:.0} %)",
-                            if shrink > 0.0 { "shrinks" } else { "grows" },
-                            100.0 * shrink.abs(),
-                            100.0 * MATERIAL_EFFECT
-                        ),
-                    ))
-                }
+                } => Some(shrink_verdict(at_zero_radius, at_largest_radius)),
                 _ => None,
             },
             Self::TorqueM1Dominates => match find(|e| matches!(e, E::TorqueRatio { .. }))? {
@@ -456,4 +486,28 @@ impl Claim {
             },
         }
     }
+}
+
+/// A trend in R_c judged by its size: (agrees, words). The stable length must shrink by more
+/// than [`MATERIAL_EFFECT`] of its value at R_c = 0.
+fn shrink_verdict(at_zero_radius: f64, at_largest_radius: f64) -> (bool, String) {
+    let shrink = (at_zero_radius - at_largest_radius) / at_zero_radius;
+    (
+        at_zero_radius > 0.0 && shrink > MATERIAL_EFFECT,
+        format!(
+            "stable length {at_zero_radius:.3} m/s at R_c = 0, {at_largest_radius:.3} m/s at the largest R_c: {} by {:.1} % (material above {:.0} %)",
+            if shrink > 0.0 { "shrinks" } else { "grows" },
+            100.0 * shrink.abs(),
+            100.0 * MATERIAL_EFFECT
+        ),
+    )
+}
+
+/// Lambda and delta of the leading mode with those of the runner-up, so that a delta decided by
+/// two nearly equal modes reads as such.
+fn growth_text((lambda, delta): (f64, f64), (runner_lambda, runner_delta): (f64, f64)) -> String {
+    format!(
+        "Lambda = {lambda:+.3e}, delta = {delta:.3}; runner-up mode Lambda = {runner_lambda:+.3e}, delta = {runner_delta:.3} (gap {:.1} % of |Lambda|)",
+        100.0 * (lambda - runner_lambda) / lambda.abs().max(f64::MIN_POSITIVE)
+    )
 }

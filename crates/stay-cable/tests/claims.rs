@@ -7,22 +7,51 @@ use stay_cable::experiments::overlap::{OverlapNumbers, interval_overlap};
 use stay_cable::{Claim, Evidence, Outcome};
 
 /// Evidence that satisfies the claim, and evidence that contradicts it.
-fn cases(claim: Claim) -> (Evidence, Evidence) {
+fn cases(claim: Claim) -> (Vec<Evidence>, Vec<Evidence>) {
     use Evidence as E;
-    let growth = |lambda: f64, delta: f64, oscillatory: bool| E::Growth {
+    let (good, bad) = match claim {
+        // the stable range and the trend in R_c both
+        Claim::StableRangeLightDamping => {
+            return (
+                vec![
+                    E::StableRange {
+                        widest_at_zero_radius: Some((9.35, 12.4)),
+                    },
+                    E::StableLengths {
+                        at_zero_radius: 3.0,
+                        at_largest_radius: 1.0,
+                    },
+                ],
+                vec![
+                    E::StableRange {
+                        widest_at_zero_radius: Some((9.9, 16.0)),
+                    },
+                    E::StableLengths {
+                        at_zero_radius: 6.0,
+                        at_largest_radius: 6.0,
+                    },
+                ],
+            );
+        }
+        other => single_cases(other),
+    };
+    (vec![good], vec![bad])
+}
+
+fn growth(lambda: f64, delta: f64, oscillatory: bool) -> Evidence {
+    Evidence::Growth {
         lambda,
         delta,
         oscillatory,
-    };
+        runner_up_lambda: lambda - 1e-4,
+        runner_up_delta: 0.1,
+    }
+}
+
+/// The cases of the claims that rest on one piece of evidence.
+fn single_cases(claim: Claim) -> (Evidence, Evidence) {
+    use Evidence as E;
     match claim {
-        Claim::StableRangeLightDamping => (
-            E::StableRange {
-                widest_at_zero_radius: Some((9.35, 12.4)),
-            },
-            E::StableRange {
-                widest_at_zero_radius: Some((9.9, 16.0)),
-            },
-        ),
         Claim::MostlyRivuletModes => (
             E::RivuletModes {
                 fraction: Some(0.8),
@@ -79,6 +108,7 @@ fn cases(claim: Claim) -> (Evidence, Evidence) {
                 overlap: Some(overlap(0.8, 0.3)),
             },
         ),
+        Claim::StableRangeLightDamping => unreachable!("two pieces of evidence"),
     }
 }
 
@@ -96,10 +126,10 @@ fn overlap(transverse: f64, rivulet: f64) -> OverlapNumbers {
 fn every_claim_agrees_with_agreeing_evidence_and_differs_with_contrary_evidence() {
     for claim in Claim::ALL {
         let (good, bad) = cases(claim);
-        let agrees = claim.verdict(&[good]);
+        let agrees = claim.verdict(&good);
         assert_eq!(agrees.outcome, Outcome::Agrees, "{claim:?}: {agrees:?}");
         assert!(agrees.reason.is_none(), "{claim:?}");
-        let differs = claim.verdict(&[bad]);
+        let differs = claim.verdict(&bad);
         assert_eq!(differs.outcome, Outcome::Differs, "{claim:?}: {differs:?}");
         assert_eq!(
             differs.reason.as_deref(),
@@ -182,11 +212,7 @@ fn borderline_and_absent_values_are_verdicts_not_panics() {
         );
     }
     // Lambda exactly 0 is neither growth nor stability
-    let zero = Evidence::Growth {
-        lambda: 0.0,
-        delta: 0.5,
-        oscillatory: true,
-    };
+    let zero = growth(0.0, 0.5, true);
     assert_eq!(
         Claim::GrowthAt9254.verdict(&[zero]).outcome,
         Outcome::Differs
@@ -211,6 +237,49 @@ fn borderline_and_absent_values_are_verdicts_not_panics() {
 }
 
 #[test]
+fn claim_5_needs_the_papers_range_and_a_material_trend_in_r_c() {
+    let verdict = |range: (f64, f64), lengths: (f64, f64)| {
+        Claim::StableRangeLightDamping.verdict(&[
+            Evidence::StableRange {
+                widest_at_zero_radius: Some(range),
+            },
+            Evidence::StableLengths {
+                at_zero_radius: lengths.0,
+                at_largest_radius: lengths.1,
+            },
+        ])
+    };
+    // the committed full run's R_c effect: the stable length grows by 0.1 %
+    let immaterial = verdict((9.35, 12.4), (6.001, 6.005));
+    assert_eq!(immaterial.outcome, Outcome::Differs);
+    assert!(
+        immaterial.ours.contains("grows by 0.1 %"),
+        "{}",
+        immaterial.ours
+    );
+    assert_eq!(verdict((9.35, 12.4), (3.1, 2.0)).outcome, Outcome::Agrees);
+    // a material trend does not rescue the wrong range
+    assert_eq!(verdict((9.9, 16.0), (3.1, 2.0)).outcome, Outcome::Differs);
+    // without the trend's evidence the range alone does not agree
+    let range_only = Claim::StableRangeLightDamping.verdict(&[Evidence::StableRange {
+        widest_at_zero_radius: Some((9.35, 12.4)),
+    }]);
+    assert_eq!(range_only.outcome, Outcome::Differs);
+}
+
+#[test]
+fn a_growth_verdict_names_the_runner_up_mode() {
+    let v = Claim::StableAt105Rc0.verdict(&[growth(-4.7e-3, 0.803, true)]);
+    assert!(
+        v.ours
+            .contains("runner-up mode Lambda = -4.800e-3, delta = 0.100"),
+        "{}",
+        v.ours
+    );
+    assert!(v.ours.contains("gap 2.1 % of |Lambda|"), "{}", v.ours);
+}
+
+#[test]
 fn claims_are_listed_once_each_in_the_papers_order() {
     let figures: Vec<u32> = Claim::ALL
         .iter()
@@ -224,7 +293,7 @@ fn claims_are_listed_once_each_in_the_papers_order() {
     assert_eq!(vortex, 3);
     assert!(
         Claim::PhiStarInsensitive
-            .verdict(&[cases(Claim::PhiStarInsensitive).0])
+            .verdict(&cases(Claim::PhiStarInsensitive).0)
             .not_comparable
             .is_some()
     );

@@ -313,6 +313,32 @@ impl ModelComparison {
         })
     }
 
+    /// The frequencies (Hz) of the oscillatory modes of the linear model at phi0, each with its
+    /// torsional content delta_j: Im(lambda_j) omega / (2 pi) of the eigenvalues with a positive
+    /// imaginary part, in the order of decreasing real part.
+    pub fn linear_mode_frequencies(&self) -> Vec<(f64, f64)> {
+        let omega = self.analysis.system.groups.omega;
+        let modes = &self.analysis.modes;
+        modes
+            .eigenvalues
+            .iter()
+            .zip(modes.delta)
+            .filter(|(l, _)| l.im > 0.0)
+            .map(|(l, delta)| (l.im * omega / std::f64::consts::TAU, delta))
+            .collect()
+    }
+
+    /// The vortex-shedding frequency of the vortex-driven run, Hz: the Strouhal number of its
+    /// across-wind force over the second half ([`vortex2d::statistics::strouhal`], the spectral
+    /// centroid) times U / D. None when the half is too short for a spectrum.
+    pub fn shedding_frequency(&self) -> Option<f64> {
+        let half = second_half(&self.vortex);
+        let lift: Vec<f64> = half.iter().map(|s| s.loads.force_y).collect();
+        let (speed, diameter) = (self.setup.wind_speed, self.setup.model.params.diameter);
+        vortex2d::statistics::strouhal(&lift, self.time_step, diameter, speed)
+            .map(|st| st.centroid * speed / diameter)
+    }
+
     /// The amplitude spectra (Hann window, [`vortex2d::statistics::amplitude_spectrum`]) of X, Y
     /// and phi over the second half of the vortex run, and of the quasi-steady run over the same
     /// samples where it ran to the end, up to `max_frequency_hz`. None when the half is too short

@@ -387,13 +387,18 @@ pub fn linear_history_of(
         step,
     )?;
     let growth_rate = analysis.growth_rate();
-    let oscillatory = analysis.modes.eigenvalues[0].im.abs() > 1e-9;
+    let oscillatory = is_oscillatory(&analysis);
     Ok(LinearHistory {
         analysis,
         history,
         growth_rate,
         oscillatory,
     })
+}
+
+/// Whether the leading eigenvalue is complex (an oscillatory mode), beyond rounding.
+pub fn is_oscillatory(analysis: &Analysis) -> bool {
+    analysis.modes.eigenvalues[0].im.abs() > 1e-9
 }
 
 /// Beyond the paper: Lambda and delta over (U, phi0) at R_c, which needs no phi0(U).

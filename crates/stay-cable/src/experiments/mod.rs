@@ -7,6 +7,7 @@
 //! * [`bifurcation`]: the limit-cycle branch against U, with its stable and unstable parts;
 //! * [`convergence`]: the vortex method's convergence study;
 //! * [`default_set`]: the default coefficient set with its intervals;
+//! * [`mode_swap`]: jumps of delta over a map, told apart as swaps of two nearly equal modes;
 //! * [`probability`]: the linear verdicts over an ensemble of plausible coefficient sets;
 //! * [`mod@film`]: the rain's water film and its rivulets under the vortex method's mean load.
 
@@ -16,6 +17,7 @@ pub mod coupled;
 pub mod default_set;
 pub mod film;
 pub mod linear;
+pub mod mode_swap;
 pub mod overlap;
 pub mod probability;
 pub mod vortex;

@@ -256,8 +256,8 @@ impl Default for ClaimGrid {
     }
 }
 
-/// The evidence of a linear claim for one member (`None` for the vortex claims, which rest on
-/// runs that are not repeated per member, and where the member has no equilibrium).
+/// The evidence of a linear claim for one member: empty for the vortex claims, which rest on
+/// runs that are not repeated per member, and where the member has no equilibrium.
 ///
 /// # Errors
 /// A member's analysis failing for a reason other than a missing equilibrium.
@@ -266,14 +266,14 @@ pub fn linear_evidence(
     heavy: &Scenario,
     claim: Claim,
     grid: ClaimGrid,
-) -> Result<Option<Evidence>> {
+) -> Result<Vec<Evidence>> {
     use Claim as C;
-    let growth = |u: f64, rc: f64| -> Option<Evidence> {
-        analyse(light, u, rc).ok().map(|a| Evidence::Growth {
-            lambda: a.stability_index(),
-            delta: a.mode_character(),
-            oscillatory: a.modes.eigenvalues[0].im.abs() > 1e-9,
-        })
+    let growth = |u: f64, rc: f64| -> Vec<Evidence> {
+        analyse(light, u, rc)
+            .ok()
+            .map(|a| Evidence::of_analysis(&a))
+            .into_iter()
+            .collect()
     };
     let study = |s: &Scenario, max_radius: f64| {
         let speeds = linspace(PAPER_SPEED_RANGE.0, PAPER_SPEED_RANGE.1, grid.speeds);
@@ -286,24 +286,16 @@ pub fn linear_evidence(
     };
     // a member whose equilibrium is ambiguous somewhere in a searched range (several statically
     // stable roots) gives no evidence for the claims that need the whole range
-    let pick =
-        |s: &Scenario, max_radius: f64, want: fn(&Evidence) -> bool| -> Result<Option<Evidence>> {
-            match study(s, max_radius) {
-                Ok(st) => Ok(Evidence::of_speed_radius(&st).into_iter().find(want)),
-                Err(e) if is_equilibrium_failure(&e) => Ok(None),
-                Err(e) => Err(e),
-            }
-        };
+    let pick = |s: &Scenario, max_radius: f64| -> Result<Vec<Evidence>> {
+        match study(s, max_radius) {
+            Ok(st) => Ok(Evidence::of_speed_radius(&st)),
+            Err(e) if is_equilibrium_failure(&e) => Ok(Vec::new()),
+            Err(e) => Err(e),
+        }
+    };
     Ok(match claim {
-        C::StableRangeLightDamping => {
-            pick(light, 0.012, |e| matches!(e, Evidence::StableRange { .. }))?
-        }
-        C::MostlyRivuletModes => {
-            pick(light, 0.012, |e| matches!(e, Evidence::RivuletModes { .. }))?
-        }
-        C::HeavyDampingRadius => {
-            pick(heavy, 0.03, |e| matches!(e, Evidence::StableLengths { .. }))?
-        }
+        C::StableRangeLightDamping | C::MostlyRivuletModes => pick(light, 0.012)?,
+        C::HeavyDampingRadius => pick(heavy, 0.03)?,
         C::NarrowCableModeRanges => {
             let mut points = 0;
             for (lo, hi) in [(9.2, 9.3), (12.55, 12.70)] {
@@ -312,7 +304,7 @@ pub fn linear_evidence(
                     .cable_mode_speeds
                     .len();
             }
-            Some(Evidence::CableModes { points })
+            vec![Evidence::CableModes { points }]
         }
         C::GrowthAt9254 => growth(9.254, 0.0),
         C::GrowthAt12605 => growth(12.605, 0.0),
@@ -320,7 +312,7 @@ pub fn linear_evidence(
         C::StableAt105Rc0 => growth(10.5, 0.0),
         C::StableAt105Rc5 => growth(10.5, 0.005),
         C::RivuletModeAt105Rc10 => growth(10.5, 0.01),
-        C::TorqueM1Dominates | C::PhiStarInsensitive | C::CoupledOverlap => None,
+        C::TorqueM1Dominates | C::PhiStarInsensitive | C::CoupledOverlap => Vec::new(),
     })
 }
 
@@ -359,7 +351,8 @@ pub fn claim_tallies(
                 .par_iter()
                 .zip(heavy)
                 .map(|(l, h)| {
-                    Ok(linear_evidence(l, h, claim, grid)?.map(|e| claim.verdict(&[e]).outcome))
+                    let evidence = linear_evidence(l, h, claim, grid)?;
+                    Ok((!evidence.is_empty()).then(|| claim.verdict(&evidence).outcome))
                 })
                 .collect::<Result<Vec<_>>>()?;
             let count = |o: Outcome| outcomes.iter().filter(|x| **x == Some(o)).count();

@@ -106,58 +106,38 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "fig20",
-        "Lift, drag and torque coefficients of the fixed rivulet at 40 deg against time, with \
-         their means after the start-up.",
+        "The fixed rivulet at 40 deg against t U / D: lift and drag above, the moment (a tenth \
+         of their size) below; the grey start-up is left out of every average, and each band is \
+         a coefficient's mean with its 95 % interval.",
     ),
     (
         "fig21",
-        "Lift, drag and torque coefficients of the fixed rivulet at 50 deg against time.",
+        "The fixed rivulet at 50 deg, drawn as Fig. 20: the lift falls towards zero as the \
+         rivulet moves rearwards.",
     ),
-    (
-        "fig22",
-        "Lift, drag and torque coefficients of the fixed rivulet at 60 deg against time.",
-    ),
+    ("fig22", "The fixed rivulet at 60 deg, drawn as Fig. 20."),
     (
         "fig23",
         "The time-averaged coefficients against the rivulet angle, one series per phi* and the \
          committed default set, with 95 % intervals: the curves the quasi-steady model uses.",
     ),
     (
-        "fig24_all",
-        "Y - Y0 of the three models at 10.5 m/s: vortex-driven, quasi-steady and linearised; a \
-         circle marks where a run stopped.",
-    ),
-    (
-        "fig24_nonlinear",
-        "X - X0 and Y - Y0 of the two nonlinear models: the overlap of their ranges is one of \
-         claim 24's measures.",
-    ),
-    (
-        "fig24_phi",
-        "The rivulet angle of the two nonlinear models against time: where each rivulet moves \
-         and rests.",
-    ),
-    (
-        "fig24_linear",
-        "The linearised model alone: exp(G t) w(0) from the same start.",
+        "fig24",
+        "X - X0, Y - Y0 and phi - phi0 of the three models at 10.5 m/s on one time axis: \
+         vortex-driven solid blue, quasi-steady dashed red, linearised dotted green; a circle \
+         marks where a run stopped. Both nonlinear rivulets leave phi0 within seconds while the \
+         linearised one stays near it.",
     ),
     (
         "fig24_phase",
-        "Y - Y0 against phi - phi0 for the nonlinear models, in the order recorded (dot: the \
-         start).",
+        "Y - Y0 against phi - phi0 over the last sixth of the nonlinear runs (dot: its start): \
+         a closed loop is a limit cycle, a drift a rivulet still moving.",
     ),
     (
-        "fig24_spectrum_x",
-        "Amplitude spectra of X - X0 over the second half of the runs: the peaks are the cable's \
-         frequencies.",
-    ),
-    (
-        "fig24_spectrum_y",
-        "Amplitude spectra of Y - Y0 over the second half of the runs.",
-    ),
-    (
-        "fig24_spectrum_phi",
-        "Amplitude spectra of phi - phi0 over the second half of the runs.",
+        "fig24_spectra",
+        "Amplitude spectra of X - X0, Y - Y0 and phi - phi0 over the second half of the runs, \
+         with the linear model's modal frequencies at phi0 and the run's vortex shedding \
+         marked: which peaks are the cable's, the rivulet's and the wake's.",
     ),
     (
         "fig25",

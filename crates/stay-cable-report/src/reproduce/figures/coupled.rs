@@ -16,6 +16,7 @@ use stay_cable::cable_coupled::Stop;
 use stay_cable::experiments::coupled::{
     ModelComparison, NormalForceSummary, coupled_setup, load_coefficients, mean_load_coefficients,
 };
+use stay_cable::experiments::linear::RIVULET_MODE_CHARACTER;
 use stay_cable::vortex2d::VortexParams;
 use stay_cable::{Deviation, Evidence, Trajectory, VortexConfig};
 
@@ -25,6 +26,7 @@ use super::{Table, sidecar};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
+use crate::reproduce::plot::GuideKind;
 
 const INITIAL: Deviation = Deviation {
     x: 0.02,
@@ -126,10 +128,22 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
     let nan = [f64::NAN; 3];
     for (k, v) in vortex.samples.iter().enumerate() {
         let q = c.quasi.as_ref().ok().and_then(|q| q.samples.get(k));
+        // X and Y in mm, phi in rad
         let [vx, vy, vphi] = s.deviation(&v.state);
         let [qx, qy, qphi] = q.map_or(nan, |q| s.deviation(&q.state));
         let [lx, ly, lphi] = c.linear.states.get(k).map_or(nan, |l| [l.x, l.y, l.phi]);
-        t.row(&[v.time, vx, vy, vphi, qx, qy, qphi, lx, ly, lphi]);
+        t.row(&[
+            v.time,
+            MM * vx,
+            MM * vy,
+            vphi,
+            MM * qx,
+            MM * qy,
+            qphi,
+            MM * lx,
+            MM * ly,
+            lphi,
+        ]);
     }
     let mut files = vec![t.write(out)?];
     // where a run stopped early (written always, so a stale file is never drawn)
@@ -145,7 +159,8 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
         };
         let mut row = [f64::NAN; 8];
         row[0] = last.time;
-        row[1 + column..4 + column].copy_from_slice(&s.deviation(&last.state));
+        let [x, y, phi] = s.deviation(&last.state);
+        row[1 + column..4 + column].copy_from_slice(&[MM * x, MM * y, phi]);
         stops.labelled_row(&[model], &row);
     }
     files.push(stops.write(out)?);
@@ -159,10 +174,19 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
         let [qx, qy, qphi] = quasi.map_or([&nan, &nan, &nan], |[x, y, phi]| [x, y, phi]);
         let [vx, vy, vphi] = &spectra.vortex;
         for (k, f) in spectra.frequency_hz.iter().enumerate() {
-            t.row(&[*f, vx[k], vy[k], vphi[k], qx[k], qy[k], qphi[k]]);
+            t.row(&[
+                *f,
+                MM * vx[k],
+                MM * vy[k],
+                vphi[k],
+                MM * qx[k],
+                MM * qy[k],
+                qphi[k],
+            ]);
         }
     }
     files.push(t.write(out)?);
+    files.push(frequencies(&c).write(out)?);
     let vp = s.late_peaks(vortex);
     let hz = |f: Option<f64>| f.map_or("-".into(), |hz| format!("{hz:.3} Hz"));
     let [fx, fy, fphi] = c.vortex_frequencies();
@@ -174,10 +198,10 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
             c.analysis.mode_character()
         ),
         format!(
-            "vortex-driven: {}; last fifth: max abs(X - X0) {:.2e} m, (Y - Y0) {:.2e} m, (phi - phi0) {:.3} rad",
+            "vortex-driven: {}; last fifth: max abs(X - X0) {:.2} mm, (Y - Y0) {:.2} mm, (phi - phi0) {:.3} rad",
             stop_text(vortex),
-            vp[0],
-            vp[1],
+            MM * vp[0],
+            MM * vp[1],
             vp[2]
         ),
         format!(
@@ -194,10 +218,10 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
         Ok(q) => {
             let qp = s.late_peaks(q);
             findings.push(format!(
-                "quasi-steady: {}; last fifth: {:.2e} m, {:.2e} m, {:.3} rad",
+                "quasi-steady: {}; last fifth: {:.2} mm, {:.2} mm, {:.3} rad",
                 stop_text(q),
-                qp[0],
-                qp[1],
+                MM * qp[0],
+                MM * qp[1],
                 qp[2]
             ));
         }
@@ -205,12 +229,37 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
     }
     let lp = c.linear_late_peaks();
     findings.push(format!(
-        "linear: last fifth: {:.2e} m, {:.2e} m, {:.3} rad",
-        lp[0], lp[1], lp[2]
+        "linear: last fifth: {:.2} mm, {:.2} mm, {:.3} rad",
+        MM * lp[0],
+        MM * lp[1],
+        lp[2]
     ));
     let length = vortex.samples.last().map_or(0.0, |x| x.time);
     files.push(sidecar(inputs, out, "24", &files, &json!({ "cable": s.model.params, "U_mps": SPEED, "initial": INITIAL, "phi0_rad": s.phi0, "step_s": c.time_step, "duration_s": length, "vortex": coupled_vortex_params() }))?);
     Ok(FigureOutcome::computed(files, findings).with_evidence([Evidence::of_coupled(&c)]))
+}
+
+/// Millimetres per metre: the histories' X and Y are in mm.
+const MM: f64 = 1e3;
+
+/// The frequencies marked on the spectra: the linear model's oscillatory modes at phi0 (named by
+/// their torsional content delta) and the vortex-driven run's shedding.
+fn frequencies(c: &ModelComparison) -> Table {
+    let mut t = Table::of(&schema::FIG24_FREQUENCIES);
+    for (hz, delta) in c.linear_mode_frequencies() {
+        let kind = if delta > RIVULET_MODE_CHARACTER {
+            "rivulet"
+        } else {
+            "cable"
+        };
+        let label = format!("linear {kind} mode at {hz:.2} Hz (delta = {delta:.2})");
+        t.labelled_row(&[GuideKind::Frequency.name(), "", &label], &[hz, hz]);
+    }
+    if let Some(hz) = c.shedding_frequency() {
+        let label = format!("vortex shedding of the run at {hz:.1} Hz");
+        t.labelled_row(&[GuideKind::Frequency.name(), "", &label], &[hz, hz]);
+    }
+    t
 }
 
 /// Fig. 25: the dynamic loads of the vortex-driven run.

@@ -40,6 +40,7 @@ pub(super) const PLOTS: &[Spec] = &[
         y_scale: YScale::Linear,
         rows_where: &[],
         until: None,
+        guides: None,
     },
     lines(
         s::FILM_UPPER,

@@ -10,6 +10,7 @@ use stay_cable::cable_linear::{PointResult, StabilityMap};
 use stay_cable::experiments::linear::{
     self as experiment, RadiusBoundaries, SpeedRadiusStudy, analyse, linear_history_of,
 };
+use stay_cable::experiments::mode_swap::{DELTA_JUMP, JumpSummary, delta_jumps};
 use stay_cable::grid::{MAP_SPEED_RANGE as SPEEDS, PAPER_SPEED_RANGE, linspace};
 use stay_cable::{AeroCoefficients, Deviation, Evidence};
 
@@ -138,20 +139,44 @@ fn write_map(map: &StabilityMap, out: &Path, csv: &CsvSchema) -> Result<String, 
     let mut t = Table::of(csv);
     for p in &map.points {
         // a point without an equilibrium is written as NaN: the maps show where none exists
-        let r = p.result.unwrap_or(PointResult {
-            phi0: f64::NAN,
-            stability_index: f64::NAN,
-            mode_character: f64::NAN,
-        });
+        let value = |f: fn(&PointResult) -> f64| p.result.as_ref().map_or(f64::NAN, f);
         t.row(&[
             p.wind_speed,
             p.characteristic_radius * 1e3,
-            r.phi0.to_degrees(),
-            r.stability_index,
-            r.mode_character,
+            value(|r| r.phi0).to_degrees(),
+            value(|r| r.stability_index),
+            value(|r| r.mode_character),
+            value(|r| r.runner_up.stability_index),
+            value(|r| r.runner_up.mode_character),
         ]);
     }
     t.write(out)
+}
+
+/// The jumps of delta on a map in words: how many, and how many are swaps of two nearly equal
+/// modes.
+fn delta_jumps_text(map: &StabilityMap) -> String {
+    let jumps = delta_jumps(map);
+    let summary = JumpSummary::of(map, &jumps);
+    let mut words = format!(
+        "delta jumps by more than {DELTA_JUMP} between neighbouring grid points at {} places",
+        summary.jumps
+    );
+    if let (Some(largest), Some(median)) =
+        (summary.largest_gap_at_swaps, summary.median_gap_at_swaps)
+    {
+        words.push_str(&format!(
+            "; at {} of them the leading mode swaps with the runner-up, whose real part is within {largest:.1e} of Lambda (median {median:.1e}; |Lambda| reaches {:.1e}): a step of delta on the map marks which of two nearly equal modes leads, not a change of one mode (Lambda_runner_up and delta_runner_up in the CSV)",
+            summary.swaps, summary.largest_lambda
+        ));
+    }
+    if summary.jumps > summary.swaps {
+        words.push_str(&format!(
+            "; {} jumps are not swaps (one mode's make-up changes)",
+            summary.jumps - summary.swaps
+        ));
+    }
+    words
 }
 
 fn boundaries_json(b: &RadiusBoundaries) -> Vec<serde_json::Value> {
@@ -263,10 +288,14 @@ fn speed_radius(
     let map = &study.map;
     let mut files = vec![write_map(map, out, csv)?];
     let mut findings = Vec::new();
-    if let Some(cuts) = cuts {
-        let (file, words) = radius_cuts(study, out, cuts)?;
-        files.push(file);
-        findings.push(words);
+    match cuts {
+        Some(cuts) => {
+            let (file, words) = radius_cuts(study, out, cuts)?;
+            files.push(file);
+            findings.push(words);
+        }
+        // the figures that show delta say what its steps are
+        None => findings.push(delta_jumps_text(map)),
     }
     if !map.skipped.is_empty() {
         findings.push(format!(

@@ -10,9 +10,44 @@ pub(super) const ENVELOPE_Y: &[&str] = &["Y_minus_Y0_mm", "Y_growth_envelope_mm"
 pub(super) const ENVELOPE_PHI: &[&str] = &["phi_minus_phi0_rad", "phi_growth_envelope_rad"];
 /// The first seconds of a linear history the panels show (the envelopes show all of it).
 pub(super) const HISTORY_START_S: f64 = 30.0;
-/// The coefficients in the order of Figs 3 and 23, so each keeps its colour in every plot
-/// (C_l blue, C_d red, C_m green).
-pub(super) const COEFFICIENTS: &[&str] = &["C_l", "C_d", "C_m"];
+/// The lift and drag of Figs 20-22 (C_l blue, C_d red as in Figs 3 and 23), and their moment.
+pub(super) const LIFT_DRAG: &[&str] = &["C_l", "C_d"];
+pub(super) const MOMENT: &[&str] = &["C_m"];
+
+/// Fig. 24's quantities of the three models, vortex-driven, quasi-steady, linearised in that
+/// order (each model keeps its colour), and the stops' columns drawn over them.
+pub(super) const COUPLED_X: &[&str] = &[
+    "vortex_X_minus_X0_mm",
+    "quasi_X_minus_X0_mm",
+    "linear_X_minus_X0_mm",
+];
+pub(super) const COUPLED_Y: &[&str] = &[
+    "vortex_Y_minus_Y0_mm",
+    "quasi_Y_minus_Y0_mm",
+    "linear_Y_minus_Y0_mm",
+];
+pub(super) const COUPLED_PHI: &[&str] = &[
+    "vortex_phi_minus_phi0_rad",
+    "quasi_phi_minus_phi0_rad",
+    "linear_phi_minus_phi0_rad",
+];
+pub(super) const STOPS_X: &[&str] = &["time_s", "vortex_X_minus_X0_mm", "quasi_X_minus_X0_mm"];
+pub(super) const STOPS_Y: &[&str] = &[
+    "time_s",
+    "vortex_Y_minus_Y0_mm",
+    "quasi_Y_minus_Y0_mm",
+    "linear_Y_minus_Y0_mm",
+];
+pub(super) const STOPS_PHI: &[&str] = &[
+    "time_s",
+    "vortex_phi_minus_phi0_rad",
+    "quasi_phi_minus_phi0_rad",
+];
+pub(super) const SPECTRA_X: &[&str] = &["vortex_X_amplitude_mm", "quasi_X_amplitude_mm"];
+pub(super) const SPECTRA_Y: &[&str] = &["vortex_Y_amplitude_mm", "quasi_Y_amplitude_mm"];
+pub(super) const SPECTRA_PHI: &[&str] = &["vortex_phi_amplitude_rad", "quasi_phi_amplitude_rad"];
+/// The phase portrait shows this last part of the run (10 s of the 60 s run).
+pub(super) const PHASE_LAST_PART: f64 = 1.0 / 6.0;
 
 pub(super) const fn lines(
     csv: CsvSchema,
@@ -31,6 +66,7 @@ pub(super) const fn lines(
         y_scale: YScale::Linear,
         rows_where: &[],
         until: None,
+        guides: None,
     }
 }
 
@@ -67,6 +103,7 @@ pub(super) const fn convergence_study(
         y_scale: YScale::Linear,
         rows_where,
         until: None,
+        guides: None,
     }
 }
 

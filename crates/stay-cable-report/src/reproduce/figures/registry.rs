@@ -61,13 +61,26 @@ macro_rules! history {
 }
 
 macro_rules! fixed_rivulet {
-    ($id:literal, $title:literal, $compute:path, $csv:path, $stem:literal) => {
+    ($id:literal, $title:literal, $compute:path, ($csv:path, $guides:path), $stem:literal) => {
         Figure {
             id: $id,
             title: $title,
             compute: $compute,
-            csv: &[$csv],
-            plots: &[lines($csv, "time_s", COEFFICIENTS, $stem)],
+            csv: &[$csv, $guides],
+            // C_m on a panel of its own (a tenth of the others' size), time in t U / D, the
+            // start-up shaded and each mean with its 95 % interval over the averaging window
+            plots: &[panels(
+                $stem,
+                &[
+                    lines($csv, "t_U_over_D", LIFT_DRAG, "")
+                        .with_guides($guides)
+                        .titled("lift and drag"),
+                    lines($csv, "t_U_over_D", MOMENT, "")
+                        .with_guides($guides)
+                        .titled("moment about the axis"),
+                ],
+                1,
+            )],
         }
     };
 }
@@ -91,6 +104,7 @@ pub const FIGURES: &[Figure] = &[
             y_scale: YScale::Linear,
             rows_where: &[],
             until: None,
+            guides: None,
         }],
     },
     Figure {
@@ -249,21 +263,21 @@ pub const FIGURES: &[Figure] = &[
         "20",
         "C_d, C_l, C_m histories, fixed rivulet at 40 deg",
         vortex::fig20,
-        s::FIG20_HISTORY,
+        (s::FIG20_HISTORY, s::FIG20_GUIDES),
         "fig20"
     ),
     fixed_rivulet!(
         "21",
         "C_d, C_l, C_m histories, fixed rivulet at 50 deg",
         vortex::fig21,
-        s::FIG21_HISTORY,
+        (s::FIG21_HISTORY, s::FIG21_GUIDES),
         "fig21"
     ),
     fixed_rivulet!(
         "22",
         "C_d, C_l, C_m histories, fixed rivulet at 60 deg",
         vortex::fig22,
-        s::FIG22_HISTORY,
+        (s::FIG22_HISTORY, s::FIG22_GUIDES),
         "fig22"
     ),
     Figure {
@@ -283,104 +297,68 @@ pub const FIGURES: &[Figure] = &[
             y_scale: YScale::Linear,
             rows_where: &[],
             until: None,
+            guides: None,
         }],
     },
     Figure {
         id: "24",
         title: "Coupled nonlinear displacement histories, U = 10.5 m/s",
         compute: coupled::fig24,
-        csv: &[s::FIG24_HISTORIES, s::FIG24_STOPS, s::FIG24_SPECTRA],
+        csv: &[
+            s::FIG24_HISTORIES,
+            s::FIG24_STOPS,
+            s::FIG24_SPECTRA,
+            s::FIG24_FREQUENCIES,
+        ],
         plots: &[
-            lines(
-                s::FIG24_HISTORIES,
-                "time_s",
+            // one figure: X, Y and phi of the three models on one time axis, a model in one
+            // colour and line style throughout (vortex-driven solid blue, quasi-steady dashed
+            // red, linearised dotted green), a circle where a run stopped
+            panels(
+                "fig24",
                 &[
-                    "vortex_Y_minus_Y0_m",
-                    "quasi_Y_minus_Y0_m",
-                    "linear_Y_minus_Y0_m",
+                    lines(s::FIG24_HISTORIES, "time_s", COUPLED_X, "")
+                        .with_overlay((s::FIG24_STOPS, STOPS_X))
+                        .titled("along-wind displacement X - X0"),
+                    lines(s::FIG24_HISTORIES, "time_s", COUPLED_Y, "")
+                        .with_overlay((s::FIG24_STOPS, STOPS_Y))
+                        .titled("across-wind displacement Y - Y0"),
+                    lines(s::FIG24_HISTORIES, "time_s", COUPLED_PHI, "")
+                        .with_overlay((s::FIG24_STOPS, STOPS_PHI))
+                        .titled("rivulet angle phi - phi0"),
                 ],
-                "fig24_all",
+                1,
             )
-            .with_overlay((
-                s::FIG24_STOPS,
-                &[
-                    "time_s",
-                    "vortex_Y_minus_Y0_m",
-                    "quasi_Y_minus_Y0_m",
-                    "linear_Y_minus_Y0_m",
-                ],
-            ))
-            .titled(
-                "Y - Y0 of the vortex-driven, quasi-steady and linearised models (o: a run's stop)",
-            ),
-            lines(
-                s::FIG24_HISTORIES,
-                "time_s",
-                &[
-                    "vortex_X_minus_X0_m",
-                    "vortex_Y_minus_Y0_m",
-                    "quasi_X_minus_X0_m",
-                    "quasi_Y_minus_Y0_m",
-                ],
-                "fig24_nonlinear",
-            )
-            .with_overlay((
-                s::FIG24_STOPS,
-                &[
-                    "time_s",
-                    "vortex_X_minus_X0_m",
-                    "vortex_Y_minus_Y0_m",
-                    "quasi_X_minus_X0_m",
-                    "quasi_Y_minus_Y0_m",
-                ],
-            ))
-            .titled("displacements of the two nonlinear models, U = 10.5 m/s (o: a run's stop)"),
-            lines(
-                s::FIG24_HISTORIES,
-                "time_s",
-                &["vortex_phi_minus_phi0_rad", "quasi_phi_minus_phi0_rad"],
-                "fig24_phi",
-            )
-            .with_overlay((
-                s::FIG24_STOPS,
-                &[
-                    "time_s",
-                    "vortex_phi_minus_phi0_rad",
-                    "quasi_phi_minus_phi0_rad",
-                ],
-            ))
-            .titled("rivulet angle of the two nonlinear models, U = 10.5 m/s (o: a run's stop)"),
-            lines(
-                s::FIG24_HISTORIES,
-                "time_s",
-                &["linear_X_minus_X0_m", "linear_Y_minus_Y0_m"],
-                "fig24_linear",
-            )
-            .titled("the linearised model alone, exp(G t) w(0)"),
+            .titled("the three models at 10.5 m/s, heavy damping (o: where a run stopped)"),
             Spec::Phase {
                 csv: s::FIG24_HISTORIES,
                 pairs: &[
-                    ("vortex_phi_minus_phi0_rad", "vortex_Y_minus_Y0_m"),
-                    ("quasi_phi_minus_phi0_rad", "quasi_Y_minus_Y0_m"),
+                    ("vortex_phi_minus_phi0_rad", "vortex_Y_minus_Y0_mm"),
+                    ("quasi_phi_minus_phi0_rad", "quasi_Y_minus_Y0_mm"),
                 ],
+                last_part: Some(("time_s", PHASE_LAST_PART)),
                 stem: "fig24_phase",
-                plot_title: Some("phase portrait, Y - Y0 against phi - phi0 (dot: start)"),
+                plot_title: Some(
+                    "phase portrait of the last sixth of the run (10 s of 60): Y - Y0 against phi - phi0 (dot: its start)",
+                ),
             },
-            spectrum(
-                &["vortex_X_amplitude_m", "quasi_X_amplitude_m"],
-                "fig24_spectrum_x",
+            // the spectra with the linear model's modal frequencies and the run's shedding marked
+            panels(
+                "fig24_spectra",
+                &[
+                    spectrum(SPECTRA_X, "")
+                        .with_guides(s::FIG24_FREQUENCIES)
+                        .titled("X - X0"),
+                    spectrum(SPECTRA_Y, "")
+                        .with_guides(s::FIG24_FREQUENCIES)
+                        .titled("Y - Y0"),
+                    spectrum(SPECTRA_PHI, "")
+                        .with_guides(s::FIG24_FREQUENCIES)
+                        .titled("phi - phi0"),
+                ],
+                1,
             )
-            .titled("amplitude spectrum of X - X0, second half of the run"),
-            spectrum(
-                &["vortex_Y_amplitude_m", "quasi_Y_amplitude_m"],
-                "fig24_spectrum_y",
-            )
-            .titled("amplitude spectrum of Y - Y0, second half of the run"),
-            spectrum(
-                &["vortex_phi_amplitude_rad", "quasi_phi_amplitude_rad"],
-                "fig24_spectrum_phi",
-            )
-            .titled("amplitude spectrum of phi - phi0, second half of the run"),
+            .titled("amplitude spectra over the second half of the runs"),
         ],
     },
     Figure {

@@ -2,8 +2,18 @@
 //! write with them ([`super::Table::of`]), the registry lists them per figure, and a test checks
 //! that every plot reads columns its file has.
 
+use crate::reproduce::plot::GUIDE_COLUMNS;
+
 /// The columns of a stability map over (U, R_c) or (U, phi0).
-const MAP_COLUMNS: &[&str] = &["U_mps", "R_c_mm", "phi0_deg", "Lambda", "delta"];
+const MAP_COLUMNS: &[&str] = &[
+    "U_mps",
+    "R_c_mm",
+    "phi0_deg",
+    "Lambda",
+    "delta",
+    "Lambda_runner_up",
+    "delta_runner_up",
+];
 /// The columns of a linear history (deviations from the equilibrium).
 /// The growth envelopes are A e^(Lambda omega t) with the fitted rate Lambda omega, A the
 /// smallest that keeps the record's magnitude under the line.
@@ -18,6 +28,7 @@ const LINEAR_HISTORY_COLUMNS: &[&str] = &[
 /// The columns of a fixed-body vortex run's history.
 const VORTEX_HISTORY_COLUMNS: &[&str] = &[
     "time_s",
+    "t_U_over_D",
     "C_d",
     "C_l",
     "C_m",
@@ -170,6 +181,22 @@ pub const FIG22_HISTORY: CsvSchema = CsvSchema {
     file: "fig22_history.csv",
     columns: VORTEX_HISTORY_COLUMNS,
 };
+/// The guides of Figs 20-22 (the start-up window and each coefficient's mean with its 95 %
+/// interval), in t U / D and coefficient units.
+pub const FIG20_GUIDES: CsvSchema = CsvSchema {
+    file: "fig20_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
+/// Fig. 21's guides.
+pub const FIG21_GUIDES: CsvSchema = CsvSchema {
+    file: "fig21_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
+/// Fig. 22's guides.
+pub const FIG22_GUIDES: CsvSchema = CsvSchema {
+    file: "fig22_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
 /// Averages versus phi for three phi*.
 pub const FIG23_AVERAGES: CsvSchema = CsvSchema {
     file: "fig23_averages.csv",
@@ -190,14 +217,14 @@ pub const FIG24_HISTORIES: CsvSchema = CsvSchema {
     file: "fig24_histories.csv",
     columns: &[
         "time_s",
-        "vortex_X_minus_X0_m",
-        "vortex_Y_minus_Y0_m",
+        "vortex_X_minus_X0_mm",
+        "vortex_Y_minus_Y0_mm",
         "vortex_phi_minus_phi0_rad",
-        "quasi_X_minus_X0_m",
-        "quasi_Y_minus_Y0_m",
+        "quasi_X_minus_X0_mm",
+        "quasi_Y_minus_Y0_mm",
         "quasi_phi_minus_phi0_rad",
-        "linear_X_minus_X0_m",
-        "linear_Y_minus_Y0_m",
+        "linear_X_minus_X0_mm",
+        "linear_Y_minus_Y0_mm",
         "linear_phi_minus_phi0_rad",
     ],
 };
@@ -208,28 +235,34 @@ pub const FIG24_STOPS: CsvSchema = CsvSchema {
     columns: &[
         "model",
         "time_s",
-        "vortex_X_minus_X0_m",
-        "vortex_Y_minus_Y0_m",
+        "vortex_X_minus_X0_mm",
+        "vortex_Y_minus_Y0_mm",
         "vortex_phi_minus_phi0_rad",
-        "quasi_X_minus_X0_m",
-        "quasi_Y_minus_Y0_m",
+        "quasi_X_minus_X0_mm",
+        "quasi_Y_minus_Y0_mm",
         "quasi_phi_minus_phi0_rad",
-        "linear_Y_minus_Y0_m",
+        "linear_Y_minus_Y0_mm",
     ],
 };
 /// Amplitude spectra of the coupled runs over their second halves (Hann window; a sine of
-/// amplitude a on a bin reads a).
+/// amplitude a on a bin reads a), X and Y in mm.
 pub const FIG24_SPECTRA: CsvSchema = CsvSchema {
     file: "fig24_spectra.csv",
     columns: &[
         "frequency_Hz",
-        "vortex_X_amplitude_m",
-        "vortex_Y_amplitude_m",
+        "vortex_X_amplitude_mm",
+        "vortex_Y_amplitude_mm",
         "vortex_phi_amplitude_rad",
-        "quasi_X_amplitude_m",
-        "quasi_Y_amplitude_m",
+        "quasi_X_amplitude_mm",
+        "quasi_Y_amplitude_mm",
         "quasi_phi_amplitude_rad",
     ],
+};
+/// The frequencies marked on the Fig. 24 spectra (Hz): the linear model's modes at the run's
+/// phi0 and vortex shedding.
+pub const FIG24_FREQUENCIES: CsvSchema = CsvSchema {
+    file: "fig24_frequencies.csv",
+    columns: GUIDE_COLUMNS,
 };
 /// The loads of the vortex-driven run.
 pub const FIG25_LOADS: CsvSchema = CsvSchema {

@@ -16,6 +16,7 @@ use super::{Table, sidecar};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
+use crate::reproduce::plot::GuideKind;
 
 pub(super) use stay_cable::experiments::vortex::PAPER_WIND_SPEED as SPEED;
 /// phi* of the committed default set, degrees.
@@ -31,11 +32,13 @@ fn durations(inputs: &Inputs) -> Averaging {
     Averaging { transient, average }
 }
 
-fn history_table(run: &FixedBodyRun, csv: &CsvSchema) -> Table {
+/// The history of a fixed-body run; `flow_time` = D / U (s) makes time dimensionless.
+fn history_table(run: &FixedBodyRun, csv: &CsvSchema, flow_time: f64) -> Table {
     let mut t = Table::of(csv);
     for r in &run.records {
         t.row(&[
             r.time,
+            r.time / flow_time,
             r.c_d,
             r.c_l,
             r.c_m,
@@ -45,6 +48,33 @@ fn history_table(run: &FixedBodyRun, csv: &CsvSchema) -> Table {
         ]);
     }
     t
+}
+
+/// The guides of a fixed-body history in t U / D (`flow_time` = D / U): its start-up window and
+/// the means of C_l, C_d, C_m with their 95 % intervals.
+fn history_guides(run: &FixedBodyRun, csv: &CsvSchema, flow_time: f64) -> Table {
+    let mut t = Table::of(csv);
+    t.labelled_row(
+        &[
+            GuideKind::StartUp.name(),
+            "",
+            "start-up (left out of the averages)",
+        ],
+        &[0.0, run.average_from / flow_time],
+    );
+    for (column, m) in [("C_l", run.lift), ("C_d", run.drag), ("C_m", run.moment)] {
+        let label = format!("{column}: mean and 95 % interval");
+        t.labelled_row(
+            &[GuideKind::Mean.name(), column, &label],
+            &[m.mean - m.ci95, m.mean + m.ci95],
+        );
+    }
+    t
+}
+
+/// D / U of the fixed-body runs, s.
+fn flow_time(inputs: &Inputs) -> f64 {
+    inputs.scenario.cable().diameter / SPEED
 }
 
 /// "m +- ci" with the 95 % interval.
@@ -179,13 +209,17 @@ fn fixed_rivulet(
     inputs: &Inputs,
     out: &Path,
     id: &str,
-    csv: &CsvSchema,
+    (csv, guides): (&CsvSchema, Option<&CsvSchema>),
     index: usize,
 ) -> Result<FigureOutcome, ReportError> {
     let averaging = durations(inputs);
     let phi_deg = FIXED_ANGLES[index];
     let run = &fixed_runs(inputs)?[index];
-    let mut files = vec![history_table(run, csv).write(out)?];
+    let flow_time = flow_time(inputs);
+    let mut files = vec![history_table(run, csv, flow_time).write(out)?];
+    if let Some(guides) = guides {
+        files.push(history_guides(run, guides, flow_time).write(out)?);
+    }
     let vortex = inputs.scenario.vortex();
     let ratio = torque_ratio(run, averaging.transient);
     let findings = vec![
@@ -207,19 +241,22 @@ fn fixed_rivulet(
 
 /// Fig. 18: torque components at 40 deg.
 pub fn fig18(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
-    fixed_rivulet(i, o, "18", &schema::FIG18_HISTORY, 0)
+    fixed_rivulet(i, o, "18", (&schema::FIG18_HISTORY, None), 0)
 }
 /// Fig. 20: histories at 40 deg.
 pub fn fig20(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
-    fixed_rivulet(i, o, "20", &schema::FIG20_HISTORY, 0)
+    let files = (&schema::FIG20_HISTORY, Some(&schema::FIG20_GUIDES));
+    fixed_rivulet(i, o, "20", files, 0)
 }
 /// Fig. 21: histories at 50 deg.
 pub fn fig21(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
-    fixed_rivulet(i, o, "21", &schema::FIG21_HISTORY, 1)
+    let files = (&schema::FIG21_HISTORY, Some(&schema::FIG21_GUIDES));
+    fixed_rivulet(i, o, "21", files, 1)
 }
 /// Fig. 22: histories at 60 deg.
 pub fn fig22(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
-    fixed_rivulet(i, o, "22", &schema::FIG22_HISTORY, 2)
+    let files = (&schema::FIG22_HISTORY, Some(&schema::FIG22_GUIDES));
+    fixed_rivulet(i, o, "22", files, 2)
 }
 
 fn series_text(series: &AverageSeries, source: &str) -> String {
@@ -308,7 +345,8 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
 /// Beyond the paper: the plain cylinder (h_r = 0), against C_d about 1.2 and St about 0.2.
 pub fn plain(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
     let run = &fixed_runs(inputs)?[FIXED_ANGLES.len()];
-    let mut files = vec![history_table(run, &schema::PLAIN_HISTORY).write(out)?];
+    let history = history_table(run, &schema::PLAIN_HISTORY, flow_time(inputs));
+    let mut files = vec![history.write(out)?];
     files.push(sidecar(
         inputs,
         out,

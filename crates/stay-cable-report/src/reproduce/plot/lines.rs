@@ -16,6 +16,7 @@ use super::axes::{
     LOG_DECADES, along, chart, common_title, emptiest_position, legend_at, linear_chart,
     magnitude_floor, magnitude_title, padded, range, series_name,
 };
+use super::guides::{self, Guide, GuideKind};
 use super::{YScale, axis_label, drawing};
 
 /// The series colours (colour-blind safe, Tableau 10's first four), by position in a plot's list;
@@ -72,6 +73,18 @@ fn colour_of(columns: &[&str], k: usize) -> RGBColor {
             }
         }
         None => COLOURS[k % COLOURS.len()],
+    }
+}
+
+/// The dashes (dash, gap in pixels) of a coupled model's line: the vortex-driven run solid, the
+/// quasi-steady run dashed, the linearised model dotted; other columns solid.
+fn model_dashes(column: &str) -> Option<(u32, u32)> {
+    if column.starts_with("quasi_") {
+        Some((9, 5))
+    } else if column.starts_with("linear_") {
+        Some((2, 4))
+    } else {
+        None
     }
 }
 
@@ -153,6 +166,8 @@ pub(super) struct LinePlot<'a> {
     /// The y axis: linear, logarithmic (spectra) or the magnitudes on a logarithmic axis
     /// (growing histories).
     pub y_scale: YScale,
+    /// The start-up window, means and frequencies drawn with the lines.
+    pub guides: &'a [Guide],
 }
 
 pub(super) fn draw_lines<DB: DrawingBackend>(
@@ -258,21 +273,31 @@ where
                 format!("{v:.0e}")
             }
         };
+        let span = (lo / 10f64.powf(0.2), hi * 10f64.powf(0.2));
         let mut chart = chart(root, title, (xr, y_axis), &y_tick, titles)?;
-        draw_series(&mut chart, plot, |y| y >= lo && y <= hi, magnitudes)
+        let frame = (xr, span);
+        draw_series(
+            &mut chart,
+            plot,
+            (&|y| y >= lo && y <= hi, frame),
+            magnitudes,
+        )
     } else {
         let yr = padded(range(ys_drawn));
         let mut chart = linear_chart(root, title, (xr, yr), titles)?;
-        draw_series(&mut chart, plot, |_| true, magnitudes)
+        draw_series(&mut chart, plot, (&|_| true, (xr, yr)), magnitudes)
     }
 }
 
-/// The lines, error bars, overlaid points and legend of `plot` on `chart`; a y value that fails
-/// `drawable` is left out like a missing one.
+/// A chart's frame: its x range and its y range.
+type Frame = ((f64, f64), (f64, f64));
+
+/// The lines, error bars, overlaid points, guides and legend of `plot` on `chart`, whose frame is
+/// (x range, y range); a y value that fails `drawable` is left out like a missing one.
 fn draw_series<'a, DB, CT>(
     chart: &mut ChartContext<'a, DB, CT>,
     plot: &LinePlot<'_>,
-    drawable: impl Fn(f64) -> bool,
+    (drawable, (xr, yr)): (&dyn Fn(f64) -> bool, Frame),
     magnitudes: bool,
 ) -> Result<(), String>
 where
@@ -290,6 +315,16 @@ where
     } = *plot;
     // what is drawn and named, for the legend's place
     let (mut drawn, mut labels): (Vec<(f64, f64)>, Vec<String>) = (Vec::new(), Vec::new());
+    // the guides inside the frame: the start-up window under the lines, the rest over them
+    let inside = |g: &&Guide| g.kind != GuideKind::Frequency || (xr.0..=xr.1).contains(&g.from);
+    let shown: Vec<Guide> = plot.guides.iter().filter(inside).cloned().collect();
+    guides::draw_spans(chart, &shown, yr)?;
+    labels.extend(
+        shown
+            .iter()
+            .filter(|g| g.kind == GuideKind::StartUp)
+            .map(|g| g.label.clone()),
+    );
     for (k, name) in ys.iter().enumerate() {
         let colour = colour_of(ys, k);
         // one line per group value (all one group without a group column), and within it one
@@ -326,27 +361,34 @@ where
                     .map(|(a, b)| Circle::new((*a, *b), 3, colour.filled()));
                 chart.draw_series(marks).map_err(drawing)?;
             }
+            // a group's series, or a coupled model, by its dashes
+            let dashes = match group {
+                Some(_) => (gi > 0).then(|| (4 * gi as u32 + 2, 4)),
+                None => model_dashes(name),
+            };
             for (i, run) in runs(&xs, &yv, true).into_iter().enumerate() {
                 drawn.extend(along(&run));
                 let style = colour.stroke_width(2);
-                let series = if gi == 0 {
-                    chart.draw_series(solid_line(run, colour, 2))
-                } else {
-                    let width = if run.len() > DENSE { 1 } else { 2 };
-                    let dashes = colour.stroke_width(width);
-                    chart.draw_series(DashedLineSeries::new(run, 4 * gi as u32 + 2, 4, dashes))
+                let series = match dashes {
+                    None => chart.draw_series(solid_line(run, colour, 2)),
+                    Some((dash, gap)) => {
+                        let width = if run.len() > DENSE { 1 } else { 2 };
+                        let line = colour.stroke_width(width);
+                        chart.draw_series(DashedLineSeries::new(run, dash, gap, line))
+                    }
                 }
                 .map_err(drawing)?;
                 if i == 0 {
                     labels.push(label.clone());
-                    let dash = gi;
-                    series.label(label.clone()).legend(move |(x, y)| {
-                        if dash == 0 {
-                            PathElement::new(vec![(x, y), (x + 20, y)], style)
-                        } else {
-                            PathElement::new(vec![(x, y), (x + 8, y)], style)
-                        }
-                    });
+                    series
+                        .label(label.clone())
+                        .legend(move |(x, y)| match dashes {
+                            None => PathElement::new(vec![(x, y), (x + 20, y)], style),
+                            Some((dash, _)) => {
+                                let dash = dash.min(20) as i32;
+                                PathElement::new(vec![(x, y), (x + dash, y)], style)
+                            }
+                        });
                 }
             }
             if let Some(Some(ci)) = intervals.get(k) {
@@ -379,6 +421,12 @@ where
                 .map_err(drawing)?;
         }
     }
+    labels.extend(guides::draw_marks(
+        chart,
+        &shown,
+        (ys, &|k| colour_of(ys, k)),
+        (xr.1, yr),
+    )?);
     let position = emptiest_position(chart, &drawn, &labels);
     legend_at(chart, position)
 }
@@ -463,21 +511,21 @@ mod tests {
     fn a_model_keeps_its_colour_and_a_quantity_its_colour_in_every_plot() {
         use super::{COLOURS, colour_of, lighter};
         let nonlinear = [
-            "vortex_X_minus_X0_m",
-            "vortex_Y_minus_Y0_m",
-            "quasi_X_minus_X0_m",
-            "quasi_Y_minus_Y0_m",
+            "vortex_X_minus_X0_mm",
+            "vortex_Y_minus_Y0_mm",
+            "quasi_X_minus_X0_mm",
+            "quasi_Y_minus_Y0_mm",
         ];
         let got: Vec<_> = (0..4).map(|k| colour_of(&nonlinear, k)).collect();
         let (blue, red) = (COLOURS[0], COLOURS[1]);
         assert_eq!(got, vec![blue, lighter(blue), red, lighter(red)]);
         let all = [
-            "vortex_Y_minus_Y0_m",
-            "quasi_Y_minus_Y0_m",
-            "linear_Y_minus_Y0_m",
+            "vortex_Y_minus_Y0_mm",
+            "quasi_Y_minus_Y0_mm",
+            "linear_Y_minus_Y0_mm",
         ];
         assert_eq!(colour_of(&all, 2), COLOURS[2]);
-        assert_eq!(colour_of(&["linear_X_minus_X0_m"], 0), COLOURS[2]);
+        assert_eq!(colour_of(&["linear_X_minus_X0_mm"], 0), COLOURS[2]);
         assert_eq!(colour_of(&["C_l", "C_d"], 1), colour_of(&["C_d"], 0));
         assert_eq!(colour_of(&["M1_Nm_per_m", "M2_Nm_per_m"], 1), COLOURS[1]);
     }

@@ -16,6 +16,7 @@ use plotters::prelude::*;
 mod axes;
 mod colour_bar;
 mod contour;
+mod guides;
 mod key;
 mod lines;
 mod map;
@@ -24,6 +25,7 @@ mod shape;
 mod spec;
 
 pub(crate) use axes::legend;
+pub(crate) use guides::{GUIDE_COLUMNS, GuideKind};
 pub(crate) use lines::{COLOURS, solid_line};
 use rows::Rows;
 pub use spec::{Contour, Levels, Marks, Spec, YScale, map, panels};
@@ -67,6 +69,7 @@ pub(crate) fn drawing(e: impl std::fmt::Display) -> String {
 fn axis_label(column: &str) -> String {
     match column {
         "U_mps" => return "U (m/s)".into(),
+        "t_U_over_D" => return "t U / D".into(),
         "time_step_R_over_U" => return "Delta T (R/U)".into(),
         "shedding_rules" => return "shedding rules".into(),
         "P_unstable" => return "P(unstable)".into(),
@@ -144,6 +147,8 @@ struct Series {
     overlay: Option<Vec<Vec<f64>>>,
     /// The names of a shape's points (the first column of its points file).
     point_names: Option<Vec<String>>,
+    /// A line plot's guides, when its guides file exists.
+    guides: Vec<guides::Guide>,
 }
 
 /// Read what the single plot `spec` draws from its files in `out`.
@@ -152,18 +157,38 @@ fn load(out: &Path, spec: &Spec) -> Result<Series, ReportError> {
         return Err(incomplete_plot(out, spec));
     };
     let path = out.join(csv.file);
-    let (filter, group, until) = match spec {
+    let (filter, group, until, guides_file) = match spec {
         Spec::Lines {
             rows_where,
             group,
             until,
+            guides,
             ..
-        } => (*rows_where, *group, *until),
-        _ => (&[][..], None, None),
+        } => (*rows_where, *group, *until, *guides),
+        _ => (&[][..], None, None, None),
+    };
+    let guides = match guides_file.map(|g| out.join(g.file)) {
+        Some(path) if path.exists() => guides::read(&path)?,
+        _ => Vec::new(),
     };
     let mut rows = Rows::read(&path, filter)?;
     if let (Some(until), Some(x)) = (until, names.first()) {
-        rows.keep_up_to(x, until)?;
+        rows.keep_within(x, (f64::NEG_INFINITY, until))?;
+    }
+    if let Spec::Phase {
+        last_part: Some((column, fraction)),
+        ..
+    } = spec
+    {
+        let (lo, hi) = rows
+            .numbers(&[column])?
+            .iter()
+            .flatten()
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                (lo.min(v), hi.max(v))
+            });
+        rows.keep_within(column, (hi - fraction * (hi - lo), f64::INFINITY))?;
     }
     // the group column is text (a body's name) or a number (phi*), named as written
     let numeric: Vec<&str> = names.into_iter().filter(|n| Some(*n) != group).collect();
@@ -208,6 +233,7 @@ fn load(out: &Path, spec: &Spec) -> Result<Series, ReportError> {
         intervals,
         overlay,
         point_names,
+        guides,
     })
 }
 
@@ -246,6 +272,7 @@ where
                 intervals: &series.intervals,
                 overlay: series.overlay.as_deref(),
                 y_scale: *y_scale,
+                guides: &series.guides,
             };
             lines::draw_lines(root, &plot, title)
         }

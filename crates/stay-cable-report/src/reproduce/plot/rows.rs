@@ -73,15 +73,19 @@ impl<'a> Rows<'a> {
             .collect()
     }
 
-    /// Keep only the rows whose column `name` is at most `limit` (a cell that is not a number
-    /// is an error, as in [`Self::numbers`]).
-    pub(super) fn keep_up_to(&mut self, name: &str, limit: f64) -> Result<(), ReportError> {
+    /// Keep only the rows whose column `name` lies in `lo..=hi` (a cell that is not a number is
+    /// an error, as in [`Self::numbers`]).
+    pub(super) fn keep_within(
+        &mut self,
+        name: &str,
+        (lo, hi): (f64, f64),
+    ) -> Result<(), ReportError> {
         let values = self.numbers(&[name])?.pop().unwrap_or_default();
         let records = std::mem::take(&mut self.records);
         self.records = records
             .into_iter()
             .zip(values)
-            .filter(|(_, v)| *v <= limit)
+            .filter(|(_, v)| (lo..=hi).contains(v))
             .map(|(record, _)| record)
             .collect();
         Ok(())

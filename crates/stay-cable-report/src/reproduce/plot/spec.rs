@@ -31,6 +31,9 @@ pub enum Spec {
         rows_where: &'static [(&'static str, &'static str)],
         /// Only the rows with x up to this value (every row when `None`): the start of a history.
         until: Option<f64>,
+        /// A guides file: the start-up window, means with their intervals, marked frequencies
+        /// (`plot::guides`), drawn when that file exists.
+        guides: Option<CsvSchema>,
     },
     /// Phase portraits: for each (x, y) pair of columns, y against x in the order recorded.
     Phase {
@@ -38,6 +41,10 @@ pub enum Spec {
         csv: CsvSchema,
         /// The (x, y) column pairs, one curve each.
         pairs: &'static [(&'static str, &'static str)],
+        /// Only the last part of the record: the rows whose column (a time) lies in this
+        /// fraction of its range at its end. The last cycles of a long record; drawn whole, it is
+        /// a scribble.
+        last_part: Option<(&'static str, f64)>,
         /// The output stem.
         stem: &'static str,
         /// The plot's own title, in place of the figure's (a figure with several plots).
@@ -297,6 +304,14 @@ impl Spec {
     pub const fn until(mut self, x: f64) -> Self {
         if let Spec::Lines { until, .. } = &mut self {
             *until = Some(x);
+        }
+        self
+    }
+
+    /// This line plot with the guides of the file `guides` (other plots are returned as they are).
+    pub const fn with_guides(mut self, guides: CsvSchema) -> Self {
+        if let Spec::Lines { guides: g, .. } = &mut self {
+            *g = Some(guides);
         }
         self
     }

@@ -1,0 +1,201 @@
+//! Guides of a line plot, read from a figure's guides file: the start-up window shaded (left out
+//! of every average), a series' mean with its 95 % interval drawn as a band over the averaging
+//! window, and frequencies marked as vertical lines (the cable's and the rivulet's modes, vortex
+//! shedding). Each row of the file names its kind in words (`guide`), the y column it belongs to
+//! (`column`, empty for the whole plot), its legend text (`label`) and its values (`from`, `to`,
+//! in the unit of the axis it lies on).
+
+use std::path::Path;
+
+use plotters::prelude::*;
+
+use super::drawing;
+use super::rows::Rows;
+use crate::ReportError;
+
+/// The kind of a guide, as the guides file names it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum GuideKind {
+    /// x from `from` to `to` shaded: the start-up window.
+    StartUp,
+    /// The mean of `column` over the averaging window, `from` to `to` its 95 % interval.
+    Mean,
+    /// A vertical line at x = `from`.
+    Frequency,
+}
+
+impl GuideKind {
+    /// The words the guides file uses.
+    pub(crate) const fn name(self) -> &'static str {
+        match self {
+            Self::StartUp => "start-up",
+            Self::Mean => "mean with 95 % interval",
+            Self::Frequency => "frequency",
+        }
+    }
+
+    fn parse(text: &str) -> Option<Self> {
+        [Self::StartUp, Self::Mean, Self::Frequency]
+            .into_iter()
+            .find(|k| k.name() == text)
+    }
+}
+
+/// One guide of a plot.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Guide {
+    pub kind: GuideKind,
+    /// The y column it belongs to, or empty for the whole plot.
+    pub column: String,
+    pub label: String,
+    pub from: f64,
+    pub to: f64,
+}
+
+/// The columns of a guides file.
+pub(crate) const GUIDE_COLUMNS: &[&str] = &["guide", "column", "label", "from", "to"];
+
+/// The guides of the file at `path`; an unknown kind is an incomplete file.
+pub(super) fn read(path: &Path) -> Result<Vec<Guide>, ReportError> {
+    let rows = Rows::read(path, &[])?;
+    let kinds = rows.text("guide")?;
+    let columns = rows.text("column")?;
+    let labels = rows.text("label")?;
+    let values = rows.numbers(&["from", "to"])?;
+    kinds
+        .iter()
+        .zip(columns)
+        .zip(labels)
+        .enumerate()
+        .map(|(i, ((kind, column), label))| {
+            let kind = GuideKind::parse(kind).ok_or_else(|| ReportError::Incomplete {
+                path: path.to_owned(),
+                missing: format!("a known guide kind in row {} (read {kind:?})", i + 1),
+            })?;
+            Ok(Guide {
+                kind,
+                column,
+                label,
+                from: values[0][i],
+                to: values[1][i],
+            })
+        })
+        .collect()
+}
+
+/// The grey of the start-up window and the colours of the marked frequencies, by position.
+const SHADE: RGBColor = RGBColor(225, 225, 225);
+const MARK_COLOURS: [RGBColor; 4] = [
+    RGBColor(90, 90, 90),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(188, 189, 34),
+];
+
+/// The start-up windows, shaded over the y span `ys` (drawn before the lines).
+pub(super) fn draw_spans<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    guides: &[Guide],
+    (lo, hi): (f64, f64),
+) -> Result<(), String>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    CT: CoordTranslate<From = (f64, f64)>,
+{
+    for g in guides.iter().filter(|g| g.kind == GuideKind::StartUp) {
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(g.from, lo), (g.to, hi)],
+                SHADE.filled(),
+            )))
+            .map_err(drawing)?
+            .label(g.label.clone())
+            .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 20, y + 5)], SHADE.filled()));
+    }
+    Ok(())
+}
+
+/// The means of the plotted columns `ys` (in `colour(k)` of column k) across the averaging window
+/// (from the end of the start-up to `x_end`), and the frequencies over the y span: drawn over the
+/// lines. Returns the labels it put in the legend.
+pub(super) fn draw_marks<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    guides: &[Guide],
+    (ys, colour): (&[&str], &dyn Fn(usize) -> RGBColor),
+    (x_end, (lo, hi)): (f64, (f64, f64)),
+) -> Result<Vec<String>, String>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    CT: CoordTranslate<From = (f64, f64)>,
+{
+    let mut labels = Vec::new();
+    let averaged_from = guides
+        .iter()
+        .filter(|g| g.kind == GuideKind::StartUp)
+        .map(|g| g.to)
+        .fold(f64::NEG_INFINITY, f64::max);
+    for g in guides.iter().filter(|g| g.kind == GuideKind::Mean) {
+        let Some(k) = ys.iter().position(|y| *y == g.column) else {
+            continue;
+        };
+        let c = colour(k);
+        let x0 = if averaged_from.is_finite() {
+            averaged_from
+        } else {
+            x_end
+        };
+        let middle = 0.5 * (g.from + g.to);
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(x0, g.from), (x_end, g.to)],
+                c.mix(0.3).filled(),
+            )))
+            .map_err(drawing)?;
+        let line = BLACK.stroke_width(1);
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(x0, middle), (x_end, middle)],
+                6,
+                3,
+                line,
+            ))
+            .map_err(drawing)?
+            .label(g.label.clone())
+            .legend(move |(x, y)| {
+                Rectangle::new([(x, y - 4), (x + 20, y + 4)], c.mix(0.5).filled())
+            });
+        labels.push(g.label.clone());
+    }
+    let frequencies = guides.iter().filter(|g| g.kind == GuideKind::Frequency);
+    for (i, g) in frequencies.enumerate() {
+        let c = MARK_COLOURS[i % MARK_COLOURS.len()];
+        let style = c.stroke_width(2);
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(g.from, lo), (g.from, hi)],
+                8,
+                4,
+                style,
+            ))
+            .map_err(drawing)?
+            .label(g.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+        labels.push(g.label.clone());
+    }
+    Ok(labels)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::GuideKind;
+
+    #[test]
+    fn every_kind_reads_back_from_its_name() {
+        for kind in [GuideKind::StartUp, GuideKind::Mean, GuideKind::Frequency] {
+            assert_eq!(GuideKind::parse(kind.name()), Some(kind));
+        }
+        assert_eq!(GuideKind::parse("mean"), None);
+    }
+}
