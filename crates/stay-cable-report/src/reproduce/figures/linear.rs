@@ -15,7 +15,7 @@ use stay_cable::grid::{MAP_SPEED_RANGE as SPEEDS, PAPER_SPEED_RANGE, linspace};
 use stay_cable::{AeroCoefficients, Deviation, Evidence};
 
 use super::schema::{self, CsvSchema};
-use super::{Table, sidecar, speed_ranges_text};
+use super::{Table, sidecar, significant, speed_ranges_text};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::{Inputs, fit_in_words};
@@ -460,12 +460,14 @@ fn history(
     }
     let mut files = vec![t.write(out)?];
     let (y, phi) = (run.transverse_peaks(), run.rivulet_peaks());
+    let mm = |m: f64| significant(m * 1e3);
+    let signed = |v: f64| format!("{}{}", if v > 0.0 { "+" } else { "" }, significant(v));
     let findings = vec![
         format!(
-            "phi0 = {:.3} deg, Lambda = {:+.4e} ({:+.4e} 1/s), delta = {:.3}: {}",
+            "phi0 = {:.2} deg, Lambda = {} ({} 1/s), delta = {:.3}: {}",
             analysis.system.operating_point.phi0.to_degrees(),
-            analysis.stability_index(),
-            run.growth_rate,
+            signed(analysis.stability_index()),
+            signed(run.growth_rate),
             analysis.mode_character(),
             if analysis.modes.is_stable() {
                 "stable"
@@ -474,8 +476,11 @@ fn history(
             }
         ),
         format!(
-            "max abs(Y - Y0) {:.3e} m in the first tenth, {:.3e} m in the last tenth of {duration} s; max abs(phi - phi0) {:.3e} -> {:.3e} rad",
-            y.early, y.late, phi.early, phi.late
+            "max abs(Y - Y0) {} mm in the first tenth, {} mm in the last tenth of {duration} s; max abs(phi - phi0) {} rad in the first tenth, {} rad in the last",
+            mm(y.early),
+            mm(y.late),
+            significant(phi.early),
+            significant(phi.late)
         ),
     ];
     let parameters = json!({ "cable": scenario.cable(), "U_mps": u, "R_c_m": rc, "initial": initial,
