@@ -15,6 +15,8 @@ use crate::experiments::overlap::{OVERLAP_AGREES, OverlapNumbers, model_overlap}
 use cable_coupled::Trajectory;
 use cable_linear::Analysis;
 
+use crate::text::signed;
+
 /// The smallest relative effect a trend claim needs to agree (claims 5 and 14: the stable length
 /// must shrink by more than this fraction of its value at R_c = 0). A 0.1 % change is a trend of the
 /// numerics' size, not the material effect the paper describes.
@@ -380,7 +382,9 @@ impl Claim {
                 _ => None,
             },
             Self::GrowthAt9254 | Self::GrowthAt12605 => match growth()? {
-                E::Growth { lambda, .. } => Some((lambda > 0.0, format!("Lambda = {lambda:+.3e}"))),
+                E::Growth { lambda, .. } => {
+                    Some((lambda > 0.0, format!("Lambda = {}", signed(lambda))))
+                }
                 _ => None,
             },
             Self::MonotonicGrowthAt1268 => match growth()? {
@@ -391,7 +395,8 @@ impl Claim {
                 } => Some((
                     lambda > 0.0 && !oscillatory,
                     format!(
-                        "Lambda = {lambda:+.3e}, leading eigenvalue {}",
+                        "Lambda = {}, leading eigenvalue {}",
+                        signed(lambda),
                         if oscillatory { "complex" } else { "real" }
                     ),
                 )),
@@ -455,8 +460,9 @@ impl Claim {
                         (false, None) => "did not start".to_owned(),
                     };
                     let models = format!(
-                        "quasi-steady run {quasi}; linear Lambda = {lambda_linear:+.3e}; \
-                         vortex-driven rivulet ends {vortex_phi_late:.2} rad from phi0"
+                        "quasi-steady run {quasi}; linear Lambda = {}; \
+                         vortex-driven rivulet ends {vortex_phi_late:.2} rad from phi0",
+                        signed(lambda_linear)
                     );
                     Some(match overlap {
                         Some(o) => (
@@ -507,7 +513,9 @@ fn shrink_verdict(at_zero_radius: f64, at_largest_radius: f64) -> (bool, String)
 /// two nearly equal modes reads as such.
 fn growth_text((lambda, delta): (f64, f64), (runner_lambda, runner_delta): (f64, f64)) -> String {
     format!(
-        "Lambda = {lambda:+.3e}, delta = {delta:.3}; runner-up mode Lambda = {runner_lambda:+.3e}, delta = {runner_delta:.3} (gap {:.1} % of |Lambda|)",
+        "Lambda = {}, delta = {delta:.3}; runner-up mode Lambda = {}, delta = {runner_delta:.3} (gap {:.1} % of |Lambda|)",
+        signed(lambda),
+        signed(runner_lambda),
         100.0 * (lambda - runner_lambda) / lambda.abs().max(f64::MIN_POSITIVE)
     )
 }

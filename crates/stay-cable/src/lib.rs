@@ -45,6 +45,7 @@ pub mod experiments;
 pub mod grid;
 pub mod scenario;
 pub mod sweep;
+pub mod text;
 pub mod uncertainty;
 
 pub use aero_data;

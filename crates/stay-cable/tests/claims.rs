@@ -272,7 +272,7 @@ fn a_growth_verdict_names_the_runner_up_mode() {
     let v = Claim::StableAt105Rc0.verdict(&[growth(-4.7e-3, 0.803, true)]);
     assert!(
         v.ours
-            .contains("runner-up mode Lambda = -4.800e-3, delta = 0.100"),
+            .contains("runner-up mode Lambda = -0.00480, delta = 0.100"),
         "{}",
         v.ours
     );

@@ -40,6 +40,7 @@ const fn diagram(
         y_scale: YScale::Linear,
         rows_where,
         until: None,
+        last_part: None,
         guides: None,
     }
 }

@@ -63,12 +63,14 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "fig12",
         "The linear history at 10.5 m/s, R_c = 5 mm, laid out as Fig. 8. The paper finds it \
-         stable.",
+         stable. It looks like Fig. 11 because R_c moves Lambda by under 1 % here (the findings \
+         give both).",
     ),
     (
         "fig13",
         "The linear history at 10.5 m/s, R_c = 10 mm, laid out as Fig. 8. The paper finds an \
-         unstable rivulet mode.",
+         unstable rivulet mode; with the default set it decays like Figs 11 and 12, R_c moving \
+         Lambda by under 2 %.",
     ),
     (
         "fig14",
@@ -141,7 +143,9 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "fig25",
-        "The force and torque coefficients of the coupled vortex-driven run against time.",
+        "The force and torque coefficients of the coupled vortex-driven run, each on its own \
+         scale: the whole 60 s on the left (the start-up spike and the slow wandering of the \
+         means), the last 2 s on the right (the shedding cycles).",
     ),
     (
         "plain",

@@ -40,6 +40,7 @@ pub(super) const PLOTS: &[Spec] = &[
         y_scale: YScale::Linear,
         rows_where: &[],
         until: None,
+        last_part: None,
         guides: None,
     },
     lines(

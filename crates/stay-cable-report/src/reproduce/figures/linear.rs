@@ -12,10 +12,11 @@ use stay_cable::experiments::linear::{
 };
 use stay_cable::experiments::mode_swap::{DELTA_JUMP, JumpSummary, delta_jumps};
 use stay_cable::grid::{MAP_SPEED_RANGE as SPEEDS, PAPER_SPEED_RANGE, linspace};
+use stay_cable::text::{signed, significant};
 use stay_cable::{AeroCoefficients, Deviation, Evidence};
 
 use super::schema::{self, CsvSchema};
-use super::{Table, sidecar, significant, speed_ranges_text};
+use super::{Table, sidecar, speed_ranges_text};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::{Inputs, fit_in_words};
@@ -461,7 +462,6 @@ fn history(
     let mut files = vec![t.write(out)?];
     let (y, phi) = (run.transverse_peaks(), run.rivulet_peaks());
     let mm = |m: f64| significant(m * 1e3);
-    let signed = |v: f64| format!("{}{}", if v > 0.0 { "+" } else { "" }, significant(v));
     let findings = vec![
         format!(
             "phi0 = {:.2} deg, Lambda = {} ({} 1/s), delta = {:.3}: {}",

@@ -46,6 +46,8 @@ pub(super) const STOPS_PHI: &[&str] = &[
 pub(super) const SPECTRA_X: &[&str] = &["vortex_X_amplitude_mm", "quasi_X_amplitude_mm"];
 pub(super) const SPECTRA_Y: &[&str] = &["vortex_Y_amplitude_mm", "quasi_Y_amplitude_mm"];
 pub(super) const SPECTRA_PHI: &[&str] = &["vortex_phi_amplitude_rad", "quasi_phi_amplitude_rad"];
+/// Fig. 25's detail panels show this last part of the run (2 s of the 60 s run).
+pub(super) const LOADS_LAST_PART: f64 = 1.0 / 30.0;
 /// The phase portrait shows this last part of the run (10 s of the 60 s run).
 pub(super) const PHASE_LAST_PART: f64 = 1.0 / 6.0;
 
@@ -66,6 +68,7 @@ pub(super) const fn lines(
         y_scale: YScale::Linear,
         rows_where: &[],
         until: None,
+        last_part: None,
         guides: None,
     }
 }
@@ -103,6 +106,7 @@ pub(super) const fn convergence_study(
         y_scale: YScale::Linear,
         rows_where,
         until: None,
+        last_part: None,
         guides: None,
     }
 }

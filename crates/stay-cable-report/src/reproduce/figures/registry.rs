@@ -104,6 +104,7 @@ pub const FIGURES: &[Figure] = &[
             y_scale: YScale::Linear,
             rows_where: &[],
             until: None,
+            last_part: None,
             guides: None,
         }],
     },
@@ -297,6 +298,7 @@ pub const FIGURES: &[Figure] = &[
             y_scale: YScale::Linear,
             rows_where: &[],
             until: None,
+            last_part: None,
             guides: None,
         }],
     },
@@ -366,11 +368,25 @@ pub const FIGURES: &[Figure] = &[
         title: "Coupled nonlinear lift, drag and torque, U = 10.5 m/s",
         compute: coupled::fig25,
         csv: &[s::FIG25_LOADS],
-        plots: &[lines(
-            s::FIG25_LOADS,
-            "time_s",
-            &["C_x", "C_y", "C_m"],
+        // each coefficient on its own panel and scale (one axis drew C_m flat under the lift),
+        // the whole run on the left, its last 2 s on the right, where the shedding cycles show
+        plots: &[panels(
             "fig25",
+            &[
+                lines(s::FIG25_LOADS, "time_s", &["C_x"], "").titled("C_x, the whole run"),
+                lines(s::FIG25_LOADS, "time_s", &["C_x"], "")
+                    .last_part(LOADS_LAST_PART)
+                    .titled("C_x, the last 2 s"),
+                lines(s::FIG25_LOADS, "time_s", &["C_y"], "").titled("C_y, the whole run"),
+                lines(s::FIG25_LOADS, "time_s", &["C_y"], "")
+                    .last_part(LOADS_LAST_PART)
+                    .titled("C_y, the last 2 s"),
+                lines(s::FIG25_LOADS, "time_s", MOMENT, "").titled("C_m, the whole run"),
+                lines(s::FIG25_LOADS, "time_s", MOMENT, "")
+                    .last_part(LOADS_LAST_PART)
+                    .titled("C_m, the last 2 s"),
+            ],
+            2,
         )],
     },
     Figure {

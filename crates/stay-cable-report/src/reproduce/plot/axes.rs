@@ -158,9 +158,10 @@ where
         .map_err(drawing)
 }
 
-/// The legend position, among the corners and the middles of the edges of the plotting area,
-/// whose box (estimated from the `labels`) covers the fewest of the drawn `points`; ties go to
-/// the first in the order upper right, upper left, lower right, lower left, the middles.
+/// The legend position, among the corners, the middles of the edges and six places a quarter and
+/// three quarters of the way down the plotting area, whose box (estimated from the `labels`)
+/// covers the fewest of the drawn `points`; ties go to the first in the order upper right, upper
+/// left, lower right, lower left, the middles, the quarter places.
 pub(super) fn emptiest_position<DB, CT>(
     chart: &ChartContext<'_, DB, CT>,
     points: &[(f64, f64)],
@@ -182,15 +183,26 @@ where
         .iter()
         .map(|p| chart.as_coord_spec().translate(p))
         .collect();
-    let candidates = [
-        (P::UpperRight, xr.end - w - 5, yr.start + 5),
-        (P::UpperLeft, xr.start + 5, yr.start + 5),
-        (P::LowerRight, xr.end - w - 5, yr.end - h - 5),
-        (P::LowerLeft, xr.start + 5, yr.end - h - 5),
-        (P::MiddleRight, xr.end - w - 5, (yr.start + yr.end - h) / 2),
-        (P::UpperMiddle, (xr.start + xr.end - w) / 2, yr.start + 5),
-        (P::LowerMiddle, (xr.start + xr.end - w) / 2, yr.end - h - 5),
+    let (left, middle, right) = (xr.start + 5, (xr.start + xr.end - w) / 2, xr.end - w - 5);
+    let (top, bottom) = (yr.start + 5, yr.end - h - 5);
+    let mut candidates = vec![
+        (P::UpperRight, right, top),
+        (P::UpperLeft, left, top),
+        (P::LowerRight, right, bottom),
+        (P::LowerLeft, left, bottom),
+        (P::MiddleRight, right, (yr.start + yr.end - h) / 2),
+        (P::UpperMiddle, middle, top),
+        (P::LowerMiddle, middle, bottom),
+        (P::MiddleLeft, left, (yr.start + yr.end - h) / 2),
     ];
+    // then a quarter and three quarters of the way down, where data often leave a gap between
+    // series (the offsets are from the plotting area's corner)
+    for y0 in [top + (bottom - top) / 4, top + 3 * (bottom - top) / 4] {
+        for x0 in [right, left, middle] {
+            let at = P::Coordinate(x0 - xr.start, y0 - yr.start);
+            candidates.push((at, x0, y0));
+        }
+    }
     let covered = |x0: i32, y0: i32| {
         pixels
             .iter()

@@ -102,7 +102,8 @@ impl Scale {
         }
     }
 
-    /// The labelled values: zero and the decades of each sign (logarithmic), or five even steps.
+    /// The labelled values: zero and the decades of each sign (logarithmic), or the multiples of
+    /// a round step.
     pub(super) fn ticks(&self) -> Vec<f64> {
         match *self {
             Self::SymLog { max, linear } => {
@@ -113,9 +114,21 @@ impl Scale {
                 ticks.extend(decades);
                 ticks
             }
-            Self::Sequential { lo, hi } => (0..5)
-                .map(|k| lo + (hi - lo) * f64::from(k) / 4.0)
-                .collect(),
+            Self::Sequential { lo, hi } => {
+                // the multiples of a round step (1, 2, 2.5 or 5 x 10^k, the smallest at least a
+                // quarter of the span) inside the range: 0, 0.25, ..., 1 for delta, 60, 80, 100
+                // for 45-110 degrees
+                let quarter = (hi - lo) / 4.0;
+                let decade = 10f64.powi(quarter.log10().floor() as i32);
+                let step = [1.0, 2.0, 2.5, 5.0, 10.0]
+                    .iter()
+                    .map(|m| m * decade)
+                    .find(|s| *s >= quarter * (1.0 - 1e-9))
+                    .unwrap_or(10.0 * decade);
+                let first = (lo / step - 1e-9).ceil() as i64;
+                let last = (hi / step + 1e-9).floor() as i64;
+                (first..=last).map(|k| k as f64 * step).collect()
+            }
         }
     }
 
@@ -239,5 +252,16 @@ mod tests {
         let scale = scale_for("delta", &[0.1, 0.95]);
         assert_eq!(scale, Scale::Sequential { lo: 0.0, hi: 1.0 });
         assert_eq!(scale.ticks(), vec![0.0, 0.25, 0.5, 0.75, 1.0]);
+    }
+
+    #[test]
+    fn other_sequential_scales_tick_at_round_values() {
+        let scale = scale_for("zeta_minus_deg", &[45.0, 110.0]);
+        assert_eq!(scale.ticks(), vec![60.0, 80.0, 100.0]);
+        let scale = scale_for("upper_mass_kg_per_m", &[0.0012, 0.0093]);
+        // a quarter of the span is 0.002025, so the step is 0.0025
+        let ticks = scale.ticks();
+        assert_eq!(ticks.len(), 3, "{ticks:?}");
+        assert!((ticks[0] - 0.0025).abs() < 1e-12 && (ticks[2] - 0.0075).abs() < 1e-12);
     }
 }

@@ -61,6 +61,10 @@ fn colour_of(columns: &[&str], k: usize) -> RGBColor {
         "C_l" => return COLOURS[0],
         "C_d" => return COLOURS[1],
         "C_m" => return COLOURS[2],
+        // the force coefficients of the coupled run: across-wind as the lift, along-wind as the
+        // drag
+        "C_y" => return COLOURS[0],
+        "C_x" => return COLOURS[1],
         _ => {}
     }
     match MODELS.iter().position(|m| column.starts_with(m)) {

@@ -175,20 +175,17 @@ fn load(out: &Path, spec: &Spec) -> Result<Series, ReportError> {
     if let (Some(until), Some(x)) = (until, names.first()) {
         rows.keep_within(x, (f64::NEG_INFINITY, until))?;
     }
-    if let Spec::Phase {
-        last_part: Some((column, fraction)),
-        ..
-    } = spec
-    {
-        let (lo, hi) = rows
-            .numbers(&[column])?
-            .iter()
-            .flatten()
-            .filter(|v| v.is_finite())
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-                (lo.min(v), hi.max(v))
-            });
-        rows.keep_within(column, (hi - fraction * (hi - lo), f64::INFINITY))?;
+    let last_part = match spec {
+        Spec::Phase { last_part, .. } => *last_part,
+        Spec::Lines {
+            last_part: Some(fraction),
+            x,
+            ..
+        } => Some((*x, *fraction)),
+        _ => None,
+    };
+    if let Some((column, fraction)) = last_part {
+        rows.keep_last_part(column, fraction)?;
     }
     // the group column is text (a body's name) or a number (phi*), named as written
     let numeric: Vec<&str> = names.into_iter().filter(|n| Some(*n) != group).collect();

@@ -91,6 +91,20 @@ impl<'a> Rows<'a> {
         Ok(())
     }
 
+    /// Keep only the rows whose column `name` lies in the last `fraction` of its range of finite
+    /// values.
+    pub(super) fn keep_last_part(&mut self, name: &str, fraction: f64) -> Result<(), ReportError> {
+        let (lo, hi) = self
+            .numbers(&[name])?
+            .iter()
+            .flatten()
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                (lo.min(v), hi.max(v))
+            });
+        self.keep_within(name, (hi - fraction * (hi - lo), f64::INFINITY))
+    }
+
     /// The cells of the column `name` as text.
     pub(super) fn text(&self, name: &str) -> Result<Vec<String>, ReportError> {
         let i = self.index(name)?;

@@ -31,6 +31,9 @@ pub enum Spec {
         rows_where: &'static [(&'static str, &'static str)],
         /// Only the rows with x up to this value (every row when `None`): the start of a history.
         until: Option<f64>,
+        /// Only the rows whose x lies in this last fraction of its range: the end of a history,
+        /// its cycles resolved.
+        last_part: Option<f64>,
         /// A guides file: the start-up window, means with their intervals, marked frequencies
         /// (`plot::guides`), drawn when that file exists.
         guides: Option<CsvSchema>,
@@ -304,6 +307,15 @@ impl Spec {
     pub const fn until(mut self, x: f64) -> Self {
         if let Spec::Lines { until, .. } = &mut self {
             *until = Some(x);
+        }
+        self
+    }
+
+    /// This line plot with only the rows whose x lies in the last `fraction` of its range (other
+    /// plots are returned as they are).
+    pub const fn last_part(mut self, fraction: f64) -> Self {
+        if let Spec::Lines { last_part, .. } = &mut self {
+            *last_part = Some(fraction);
         }
         self
     }
