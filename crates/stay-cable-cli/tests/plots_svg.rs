@@ -1,7 +1,8 @@
 //! Every plot of the quick run, read back from its SVG and its PNG: no data point drawn outside
 //! the plotting areas, a colour bar beside every map, every line of a key drawn, no raw CSV
 //! column name left in any text, no tick label in exponent form but powers of ten, no two plots
-//! drawing the same, and Fig. 17's contour closed.
+//! drawing the same, no legend over a data line or marked frequency, and Fig. 17's contour
+//! closed.
 //!
 //! The facts come from the SVG that plotters writes: an axis is a black polyline of width 1
 //! (the frame is the leftmost vertical one and the longest horizontal one), data and contours
@@ -311,11 +312,65 @@ fn check(path: &Path, problems: &mut Vec<String>) {
             problems.push(format!("{name}: raw column name ({raw}) in a text"));
         }
     }
+    let covered = covered_by_legends(&svg);
+    if let Some(first) = covered.first() {
+        problems.push(format!(
+            "{name}: a legend covers {} sampled points of the data, the first at {first:?}",
+            covered.len()
+        ));
+    }
     for text in texts(&svg) {
         if needless_exponent(text) {
             problems.push(format!("{name}: the label {text:?} in exponent form"));
         }
     }
+}
+
+/// The legend boxes of a plot (plotters draws them as white rects at opacity 0.85), in pixels.
+fn legend_boxes(svg: &str) -> Vec<Area> {
+    elements(svg, "rect")
+        .into_iter()
+        .filter(|r| attr(r, "opacity") == Some("0.85") && attr(r, "fill") == Some("#FFFFFF"))
+        .map(|r| {
+            let (x, y) = (number(r, "x"), number(r, "y"));
+            (x, x + number(r, "width"), y, y + number(r, "height"))
+        })
+        .collect()
+}
+
+/// The points of a data line or guide that a legend box covers: the line sampled every 2
+/// pixels, against the box shrunk by 2 pixels for the stroke (a legend's own sample lines, wholly
+/// inside their box, are not data).
+fn covered_by_legends(svg: &str) -> Vec<(f64, f64)> {
+    let boxes = legend_boxes(svg);
+    let inside = |p: (f64, f64), b: Area, margin: f64| {
+        p.0 > b.0 + margin && p.0 < b.1 - margin && p.1 > b.2 + margin && p.1 < b.3 - margin
+    };
+    let mut covered = Vec::new();
+    for line in elements(svg, "polyline")
+        .into_iter()
+        .filter(|p| !is_axis(p))
+        .map(points)
+    {
+        if line
+            .iter()
+            .all(|p| boxes.iter().any(|b| inside(*p, *b, -1.0)))
+        {
+            continue;
+        }
+        for pair in line.windows(2) {
+            let ((x0, y0), (x1, y1)) = (pair[0], pair[1]);
+            let n = ((x1 - x0).hypot(y1 - y0) / 2.0).ceil().max(1.0) as usize;
+            for k in 0..=n {
+                let t = k as f64 / n as f64;
+                let p = (x0 + t * (x1 - x0), y0 + t * (y1 - y0));
+                if boxes.iter().any(|b| inside(p, *b, 2.0)) {
+                    covered.push(p);
+                }
+            }
+        }
+    }
+    covered
 }
 
 /// Fig. 17's contour is closed: its longest line (the mapped contour) ends where it starts.
@@ -408,6 +463,12 @@ fn every_plot_of_the_quick_run_stays_in_its_frame_and_every_map_has_a_colour_bar
         assert!(names.iter().any(|n| n == plot), "{plot} not drawn");
     }
     assert!(svgs.len() >= 35, "{} plots", svgs.len());
+    // the legend check has legends to check
+    let with_legends = svgs
+        .iter()
+        .filter(|p| !legend_boxes(&std::fs::read_to_string(p).unwrap()).is_empty())
+        .count();
+    assert!(with_legends >= 20, "{with_legends} plots with a legend");
     assert!(problems.is_empty(), "{}", problems.join("\n"));
     if given.is_none() {
         let _ = std::fs::remove_dir_all(&out);

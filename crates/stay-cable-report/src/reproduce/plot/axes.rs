@@ -158,6 +158,60 @@ where
         .map_err(drawing)
 }
 
+/// The pixel size of the legend box of `labels`: plotters' box holds the 14-pixel text, a
+/// 30-pixel sample and 10-pixel margins.
+fn legend_box(labels: &[String]) -> (i32, i32) {
+    let chars = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0);
+    (
+        (chars as f64 * 0.6 * 14.0) as i32 + 50,
+        18 * labels.len() as i32 + 20,
+    )
+}
+
+/// The y range `yr` with room for the legend of `labels` above the data: where both upper
+/// corners of the plotting area would cover a point of `points`, the top is raised just enough
+/// that the box fits above the data in the corner that needs less (unless the box takes half the
+/// plot). The plotting area is estimated from the drawing area's size `(width, height)` and the
+/// margins of [`chart`].
+pub(super) fn with_legend_room(
+    (width, height): (u32, u32),
+    (xr, yr): ((f64, f64), (f64, f64)),
+    points: &[(f64, f64)],
+    labels: &[String],
+) -> (f64, f64) {
+    let (w, h) = legend_box(labels);
+    let (w, h) = (f64::from(w), f64::from(h));
+    // margins 12, y labels 70, x labels 40, the caption about 30 pixels
+    let (x0, x1) = (82.0, f64::from(width) - 12.0);
+    let (y0, y1) = (42.0, f64::from(height) - 52.0);
+    if labels.is_empty() || x1 - x0 < w || y1 - y0 < 2.0 * h || xr.1 <= xr.0 || yr.1 <= yr.0 {
+        return yr;
+    }
+    let column = |x: f64| x0 + (x - xr.0) / (xr.1 - xr.0) * (x1 - x0);
+    // the highest point under the box's columns at the left and at the right: the box fits
+    // above it if it maps at least h + 10 pixels below the frame's top
+    let top_under = |left: f64| {
+        points
+            .iter()
+            .filter(|(x, _)| (left..=left + w).contains(&column(*x)))
+            .map(|p| p.1)
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let room = (h + 10.0) / (y1 - y0);
+    let needed = |top: f64| {
+        if top.is_finite() {
+            (top - room * yr.0) / (1.0 - room)
+        } else {
+            f64::NEG_INFINITY
+        }
+    };
+    let hi = needed(top_under(x1 - w - 5.0)).min(needed(top_under(x0 + 5.0)));
+    if hi <= yr.1 || room >= 0.5 {
+        return yr;
+    }
+    (yr.0, hi)
+}
+
 /// The legend position, among the corners, the middles of the edges and six places a quarter and
 /// three quarters of the way down the plotting area, whose box (estimated from the `labels`)
 /// covers the fewest of the drawn `points`; ties go to the first in the order upper right, upper
@@ -173,12 +227,7 @@ where
 {
     use SeriesLabelPosition as P;
     let (xr, yr) = chart.plotting_area().get_pixel_range();
-    let chars = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0);
-    // plotters' box: the text, a 30-pixel sample and 10-pixel margins; 14-pixel text
-    let (w, h) = (
-        (chars as f64 * 0.6 * 14.0) as i32 + 50,
-        18 * labels.len() as i32 + 20,
-    );
+    let (w, h) = legend_box(labels);
     let pixels: Vec<(i32, i32)> = points
         .iter()
         .map(|p| chart.as_coord_spec().translate(p))

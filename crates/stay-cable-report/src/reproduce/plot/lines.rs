@@ -1,6 +1,5 @@
 //! Line plots: columns against one column (histories, coefficients against the angle), with 95 %
-//! error bars where the file has them, and phase portraits (one column against another, in the
-//! order the rows were recorded).
+//! error bars where the file has them (the phase portraits are in `phase.rs`).
 //!
 //! Separate series are never joined: a line of a plot against x ends where x falls back or a
 //! value is missing, and a group column (Fig. 23's phi*) splits the rows into named series. The
@@ -14,7 +13,7 @@ use plotters::prelude::*;
 
 use super::axes::{
     LOG_DECADES, along, chart, common_title, emptiest_position, legend_at, linear_chart,
-    magnitude_floor, magnitude_title, padded, range, series_name,
+    magnitude_floor, magnitude_title, padded, range, series_name, with_legend_room,
 };
 use super::guides::{self, Guide, GuideKind};
 use super::{YScale, axis_label, drawing};
@@ -54,7 +53,7 @@ pub(crate) fn solid_line(
 /// appears: C_l, C_d, C_m in the order of Figs 3 and 23; a coupled model (`vortex_`, `quasi_`,
 /// `linear_`) in that order, a second quantity of the same model in a lighter shade of its
 /// colour; any other column by its position.
-fn colour_of(columns: &[&str], k: usize) -> RGBColor {
+pub(super) fn colour_of(columns: &[&str], k: usize) -> RGBColor {
     const MODELS: [&str; 3] = ["vortex_", "quasi_", "linear_"];
     let column = columns[k];
     match column {
@@ -134,7 +133,7 @@ fn group_value(cell: &str) -> String {
 
 /// The points (x, y) in runs, a run ending where a value is missing (not finite) and, when
 /// `increasing`, where x falls back.
-fn runs(x: &[f64], y: &[f64], increasing: bool) -> Vec<Vec<(f64, f64)>> {
+pub(super) fn runs(x: &[f64], y: &[f64], increasing: bool) -> Vec<Vec<(f64, f64)>> {
     let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
     for (&a, &b) in x.iter().zip(y) {
         let finite = a.is_finite() && b.is_finite();
@@ -266,7 +265,18 @@ where
         } else {
             hi * 10f64.powf(-LOG_DECADES)
         };
-        let y_axis = (lo / 10f64.powf(0.2)..hi * 10f64.powf(0.2)).log_scale();
+        // the frame: a fifth of a decade beyond the drawn values, raised in decades where the
+        // legend needs room above the data
+        let (points, labels) = legend_contents(plot);
+        let logged: Vec<(f64, f64)> = points
+            .iter()
+            .filter(|p| p.1 >= lo && p.1 <= hi)
+            .map(|&(x, y)| (x, y.log10()))
+            .collect();
+        let decades = (lo.log10() - 0.2, hi.log10() + 0.2);
+        let decades = with_legend_room(root.dim_in_pixel(), (xr, decades), &logged, &labels);
+        let span = (10f64.powf(decades.0), 10f64.powf(decades.1));
+        let y_axis = (span.0..span.1).log_scale();
         // plain decimals where the axis spans few decades of moderate values, powers of ten
         // otherwise
         let plain = hi / lo < 1e5 && lo >= 1e-4 && hi < 1e5;
@@ -277,7 +287,6 @@ where
                 format!("{v:.0e}")
             }
         };
-        let span = (lo / 10f64.powf(0.2), hi * 10f64.powf(0.2));
         let mut chart = chart(root, title, (xr, y_axis), &y_tick, titles)?;
         let frame = (xr, span);
         draw_series(
@@ -288,9 +297,43 @@ where
         )
     } else {
         let yr = padded(range(ys_drawn));
+        let (points, labels) = legend_contents(plot);
+        let yr = with_legend_room(root.dim_in_pixel(), (xr, yr), &points, &labels);
         let mut chart = linear_chart(root, title, (xr, yr), titles)?;
         draw_series(&mut chart, plot, (&|_| true, (xr, yr)), magnitudes)
     }
+}
+
+/// What a line plot's legend must not cover and what it names, before the chart exists: the
+/// points of its lines (along them where sparse) and error bars, and one label per series and
+/// guide (the labels' text as drawn only where it sets the box's width).
+fn legend_contents(plot: &LinePlot<'_>) -> (Vec<(f64, f64)>, Vec<String>) {
+    let LinePlot {
+        ys,
+        group,
+        data,
+        intervals,
+        guides,
+        ..
+    } = *plot;
+    let mut points = Vec::new();
+    for k in 0..ys.len() {
+        for run in runs(&data[0], &data[k + 1], group.is_none()) {
+            points.extend(along(&run));
+        }
+        if let Some(Some(ci)) = intervals.get(k) {
+            for ((x, y), c) in data[0].iter().zip(&data[k + 1]).zip(ci) {
+                points.extend(along(&[(*x, y - c), (*x, y + c)]));
+            }
+        }
+    }
+    let series = group_members(group.map(|g| g.1), data[0].len()).len();
+    let mut labels: Vec<String> = ys
+        .iter()
+        .flat_map(|y| std::iter::repeat_n(series_name(y), series))
+        .collect();
+    labels.extend(guides.iter().map(|g| g.label.clone()));
+    (points, labels)
 }
 
 /// A chart's frame: its x range and its y range.
@@ -397,15 +440,19 @@ where
             }
             if let Some(Some(ci)) = intervals.get(k) {
                 // the error bars of this series' points, in its colour
-                let bars = members
+                let bars: Vec<Vec<(f64, f64)>> = members
                     .iter()
                     .map(|&i| (data[0][i], data[k + 1][i], ci[i]))
                     .filter(|(a, b, c)| {
                         a.is_finite() && b.is_finite() && c.is_finite() && drawable(b - c)
                     })
-                    .map(|(a, b, c)| {
-                        PathElement::new(vec![(a, b - c), (a, b + c)], colour.stroke_width(1))
-                    });
+                    .map(|(a, b, c)| vec![(a, b - c), (a, b + c)])
+                    .collect();
+                // a legend must not cover an error bar either
+                drawn.extend(bars.iter().flat_map(|bar| along(bar)));
+                let bars = bars
+                    .into_iter()
+                    .map(|bar| PathElement::new(bar, colour.stroke_width(1)));
                 chart.draw_series(bars).map_err(drawing)?;
             }
         }
@@ -431,55 +478,12 @@ where
         (ys, &|k| colour_of(ys, k)),
         (xr.1, yr),
     )?);
+    // nor may it cover a marked frequency
+    for g in shown.iter().filter(|g| g.kind == GuideKind::Frequency) {
+        drawn.extend(along(&[(g.from, yr.0), (g.from, yr.1)]));
+    }
     let position = emptiest_position(chart, &drawn, &labels);
     legend_at(chart, position)
-}
-
-/// Phase portraits: for each pair (x, y) of columns, `data[2 k]` against `data[2 k + 1]` in the
-/// order recorded, its first point marked with a circle.
-pub(super) fn draw_phase<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    pairs: &[(&str, &str)],
-    data: &[Vec<f64>],
-    title: &str,
-) -> Result<(), String>
-where
-    DB::ErrorType: 'static,
-{
-    let xs: Vec<&str> = pairs.iter().map(|p| p.0).collect();
-    let ys: Vec<&str> = pairs.iter().map(|p| p.1).collect();
-    let xr = padded(range(data.iter().step_by(2).flatten().copied()));
-    let yr = padded(range(data.iter().skip(1).step_by(2).flatten().copied()));
-    let titles = (common_title(&xs), common_title(&ys));
-    let mut chart = linear_chart(root, title, (xr, yr), titles)?;
-    let (mut drawn, mut labels): (Vec<(f64, f64)>, Vec<String>) = (Vec::new(), Vec::new());
-    for (k, (_, y)) in pairs.iter().enumerate() {
-        let colour = colour_of(&ys, k);
-        let style = colour.stroke_width(1);
-        let name = series_name(y);
-        let model = name.split_once(": ").map_or(name.as_str(), |(m, _)| m);
-        for (i, run) in runs(&data[2 * k], &data[2 * k + 1], false)
-            .into_iter()
-            .enumerate()
-        {
-            let start = run[0];
-            drawn.extend(along(&run));
-            let series = chart
-                .draw_series(solid_line(run, colour, 1))
-                .map_err(drawing)?;
-            if i == 0 {
-                labels.push(model.to_owned());
-                series
-                    .label(model.to_owned())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
-                chart
-                    .draw_series(std::iter::once(Circle::new(start, 5, colour.filled())))
-                    .map_err(drawing)?;
-            }
-        }
-    }
-    let position = emptiest_position(&chart, &drawn, &labels);
-    legend_at(&mut chart, position)
 }
 
 #[cfg(test)]

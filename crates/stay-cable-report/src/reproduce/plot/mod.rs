@@ -20,6 +20,7 @@ mod guides;
 mod key;
 mod lines;
 mod map;
+mod phase;
 mod rows;
 mod shape;
 mod spec;
@@ -273,7 +274,7 @@ where
             };
             lines::draw_lines(root, &plot, title)
         }
-        Spec::Phase { pairs, .. } => lines::draw_phase(root, pairs, data, title),
+        Spec::Phase { pairs, .. } => phase::draw_phase(root, pairs, data, title),
         Spec::Map {
             x,
             y,
