@@ -161,11 +161,17 @@ where
 /// The pixel size of the legend box of `labels`: plotters' box holds the 14-pixel text, a
 /// 30-pixel sample and 10-pixel margins.
 fn legend_box(labels: &[String]) -> (i32, i32) {
-    let chars = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0);
-    (
-        (chars as f64 * 0.6 * 14.0) as i32 + 50,
-        18 * labels.len() as i32 + 20,
-    )
+    // the text's width as the embedded font lays it out (as plotters sizes the box), or 0.6 of
+    // the font size per character where the font cannot measure it
+    let font = ("sans-serif", 14).into_font();
+    let text_width = |l: &String| {
+        font.box_size(l).map_or_else(
+            |_| (l.chars().count() as f64 * 0.6 * 14.0) as i32,
+            |(w, _)| i32::try_from(w).unwrap_or(i32::MAX / 2),
+        )
+    };
+    let width = labels.iter().map(text_width).max().unwrap_or(0);
+    (width + 50, 18 * labels.len() as i32 + 20)
 }
 
 /// The y range `yr` with room for the legend of `labels` above the data: where both upper
