@@ -39,7 +39,7 @@
 
 use num_complex::Complex64;
 
-use crate::kernel::VortexSet;
+use crate::kernel::{Kernel, VortexSet};
 use crate::map::RivuletMap;
 use crate::surface::{Quadrature, SurfaceFlow};
 
@@ -79,9 +79,19 @@ pub fn contour_integrals(
     flow: &SurfaceFlow<'_>,
     quadrature: &Quadrature,
 ) -> ContourIntegrals {
+    // the vortex velocity at every quadrature point in one parallel sum (the same values as
+    // point by point)
+    let mut vortex_velocity = Vec::with_capacity(quadrature.points.len());
+    flow.vortices
+        .conj_velocities(&quadrature.points, Kernel::SINGULAR, &mut vortex_velocity);
     let mut out = ContourIntegrals::ZERO;
-    for (&z, &dz) in quadrature.points.iter().zip(&quadrature.weights) {
-        out.add(map, flow, z, dz, flow.vortex_conj_velocity(z));
+    for ((&z, &dz), &vv) in quadrature
+        .points
+        .iter()
+        .zip(&quadrature.weights)
+        .zip(&vortex_velocity)
+    {
+        out.add(map, flow, z, dz, vv);
     }
     out
 }

@@ -96,7 +96,7 @@ pub fn stagnation_point(
     time: f64,
 ) -> Result<f64> {
     let h = TAU / points as f64;
-    let u = |theta: f64| flow.tangential(theta).0;
+    let u = |theta: f64| flow.slip_velocity(theta);
     let theta = |k: usize| upwind - PI + h * k as f64;
     // Grid intervals [k - 1, k], k = 1..=points, visited in increasing distance |h (k - 1/2) - pi|
     // of their midpoints from the upwind point (ties: lower k first), so the first diverging
@@ -185,18 +185,20 @@ pub fn separation_points(
 ) -> Result<Separation> {
     let upwind = flow.incident.arg() + PI;
     let stagnation = stagnation_point(flow, upwind, points, time)?;
-    let lower_psi = thwaites_march(flow, stagnation, 1.0, points, lambda_separation).ok_or(
-        VortexError::NoSeparation {
-            side: "lower",
-            time,
-        },
-    )?;
-    let upper_psi = thwaites_march(flow, stagnation, -1.0, points, lambda_separation).ok_or(
-        VortexError::NoSeparation {
-            side: "upper",
-            time,
-        },
-    )?;
+    // the two sides' marches are independent and sequential within: run side by side, they give
+    // the same separation points as one after the other
+    let (lower_psi, upper_psi) = rayon::join(
+        || thwaites_march(flow, stagnation, 1.0, points, lambda_separation),
+        || thwaites_march(flow, stagnation, -1.0, points, lambda_separation),
+    );
+    let lower_psi = lower_psi.ok_or(VortexError::NoSeparation {
+        side: "lower",
+        time,
+    })?;
+    let upper_psi = upper_psi.ok_or(VortexError::NoSeparation {
+        side: "upper",
+        time,
+    })?;
     let lower = stagnation + lower_psi;
     let thwaites_upper = stagnation - upper_psi;
     let zeta_thwaites = wrap(upwind - thwaites_upper);

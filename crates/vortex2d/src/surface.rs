@@ -37,6 +37,14 @@ impl SurfaceFlow<'_> {
         self.vortices.conj_velocity(z, None, Kernel::SINGULAR)
     }
 
+    /// u_theta alone at the surface angle `theta`: the same value as the first of
+    /// [`Self::tangential`], without the derivative sum its gradient costs (the stagnation search
+    /// and the shedding flux need only the speed).
+    pub fn slip_velocity(&self, theta: f64) -> f64 {
+        let e = Complex64::from_polar(1.0, theta);
+        (self.conj_velocity(e * self.radius) * Complex64::i() * e).re
+    }
+
     /// u_theta and du_theta/dtheta at the surface angle `theta`.
     pub fn tangential(&self, theta: f64) -> (f64, f64) {
         let e = Complex64::from_polar(1.0, theta);

@@ -119,6 +119,20 @@ fn vortex_set_sums_match_the_one_point_loop() {
             set.at_points_with(set.positions(), kernel, summation, &mut out);
             assert!(relative_error(&out, &expected) < 1e-12, "{summation:?}");
         }
+        // all targets together (500 x 300 sources: the parallel path) give the one-point values
+        // to the bit
+        let targets: Vec<Complex64> = (0..500)
+            .map(|k| Complex64::from_polar(1.0, 0.013 * f64::from(k)))
+            .collect();
+        let mut together = Vec::new();
+        set.conj_velocities(&targets, kernel, &mut together);
+        for (t, v) in targets.iter().zip(&together) {
+            let one = set.conj_velocity(*t, None, kernel);
+            assert_eq!(
+                (v.re.to_bits(), v.im.to_bits()),
+                (one.re.to_bits(), one.im.to_bits())
+            );
+        }
         // the one-point fast path (no skip) and the surface derivative
         for t in [
             Complex64::new(1.0, 0.5),

@@ -105,6 +105,30 @@ fn surface_velocity_of_the_plain_cylinder() {
     }
 }
 
+#[test]
+fn the_slip_velocity_alone_is_the_first_half_of_the_tangential_pair_to_the_bit() {
+    // a few vortices near the surface, so the vortex sums are not trivial
+    let positions = vec![
+        Complex64::from_polar(1.2 * R, 0.3),
+        Complex64::from_polar(1.5 * R, 2.0),
+        Complex64::from_polar(2.5 * R, -1.1),
+    ];
+    let vortices = VortexSet::new(positions, vec![0.4, -0.7, 1.3], R);
+    let flow = SurfaceFlow {
+        radius: R,
+        incident: Complex64::new(9.0, 1.5),
+        vortices: &vortices,
+    };
+    for k in 0..72 {
+        let theta = 2.0 * PI * k as f64 / 72.0;
+        assert_eq!(
+            flow.slip_velocity(theta).to_bits(),
+            flow.tangential(theta).0.to_bits(),
+            "{theta}"
+        );
+    }
+}
+
 /// I(psi) = integral_0^psi sin^5 = 8/15 - cos + (2/3) cos^3 - (1/5) cos^5.
 fn sine_fifth_integral(psi: f64) -> f64 {
     let c = psi.cos();

@@ -146,6 +146,16 @@ impl VortexSet {
             * FACTOR
     }
 
+    /// [`VortexSet::conj_velocity`] without a skip at each of `targets`, into `out`: the same
+    /// values, target by target, computed together on the direct sum (in parallel above
+    /// [`direct::PARALLEL_WORK`] interactions; never the FMM, whose values differ).
+    pub fn conj_velocities(&self, targets: &[Complex64], kernel: Kernel, out: &mut Vec<Complex64>) {
+        direct::cauchy_sum(&self.sources, targets, kernel, self.backend, out);
+        for (v, t) in out.iter_mut().zip(targets) {
+            *v = (*v + self.central_term(*t)) * FACTOR;
+        }
+    }
+
     /// The plain complex loop of [`VortexSet::conj_velocity`]: the reference the fast paths are
     /// tested against.
     pub fn conj_velocity_reference(

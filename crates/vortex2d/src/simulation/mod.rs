@@ -408,7 +408,7 @@ impl VortexSimulation {
             (Side::Lower, separation.lower),
         ];
         for (side, theta) in sites.into_iter().filter(|_| self.params.shedding) {
-            let (u, _) = flow.tangential(theta);
+            let u = flow.slip_velocity(theta);
             let flux = 0.5 * u * u.abs() * dt;
             let circulation = survival * flux;
             cancelled[side.index()] = flux - circulation;
