@@ -174,7 +174,8 @@ pub fn reference_derivative(sources: &Sources, target: Complex64) -> Complex64 {
     sum
 }
 
-/// D(t) at one target on `backend` (AVX-512F where asked for and present, else the portable loop).
+/// D(t) at one target on `backend` (AVX-512F or AVX2 + FMA where asked for and present, else the
+/// portable loop).
 pub fn derivative_sum(sources: &Sources, target: Complex64, backend: Backend) -> Complex64 {
     let backend = if backend == Backend::Auto {
         Backend::detect()
@@ -184,10 +185,8 @@ pub fn derivative_sum(sources: &Sources, target: Complex64, backend: Backend) ->
     #[cfg(target_arch = "x86_64")]
     {
         let mut out = [[0.0; 2]];
-        if backend == Backend::Avx512
-            && super::simd::derivative_avx512(sources.all(), &[target.re], &[target.im], &mut out)
-                .is_some()
-        {
+        let (tx, ty) = ([target.re], [target.im]);
+        if super::simd::derivative_simd(backend, sources.all(), &tx, &ty, &mut out).is_some() {
             return Complex64::new(out[0][0], out[0][1]);
         }
     }
