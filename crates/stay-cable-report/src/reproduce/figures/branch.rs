@@ -10,12 +10,13 @@ use stay_cable::experiments::bifurcation::{
 };
 use stay_cable::grid::stepped;
 
+use super::plots::lines;
 use super::schema as s;
 use super::{Table, sidecar};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-use crate::reproduce::plot::{Spec, YScale};
+use crate::reproduce::plot::Spec;
 
 /// The characteristic radii of the study, m: 0 and the largest of the paper's light-damping
 /// sweep (Figs 5-6).
@@ -29,20 +30,9 @@ const fn diagram(
     stem: &'static str,
     ys: &'static [&'static str],
 ) -> Spec {
-    Spec::Lines {
-        csv: s::LIMIT_BRANCH,
-        x: "U_mps",
-        ys,
-        stem,
-        overlay: None,
-        group: Some("R_c_mm"),
-        plot_title: None,
-        y_scale: YScale::Linear,
-        rows_where,
-        until: None,
-        last_part: None,
-        guides: None,
-    }
+    lines(s::LIMIT_BRANCH, "U_mps", ys, stem)
+        .grouped_by("R_c_mm")
+        .where_rows(rows_where)
 }
 
 const LIGHT: &[(&str, &str)] = &[("damping", "light")];

@@ -18,7 +18,7 @@ use super::{Table, sidecar};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-use crate::reproduce::plot::{Spec, YScale, map};
+use crate::reproduce::plot::{Spec, map};
 
 /// The figure's plots (the registry lists them under `film`).
 pub(super) const PLOTS: &[Spec] = &[
@@ -28,21 +28,14 @@ pub(super) const PLOTS: &[Spec] = &[
         &["C_p", "cf_sqrt_Re_D"],
         "film_load",
     ),
-    Spec::Lines {
-        csv: s::FILM_PROFILES,
-        x: "phi_deg",
-        ys: &["thickness_mm"],
-        stem: "film_profiles",
-        overlay: None,
-        // one series per wind speed
-        group: Some("U_mps"),
-        plot_title: None,
-        y_scale: YScale::Linear,
-        rows_where: &[],
-        until: None,
-        last_part: None,
-        guides: None,
-    },
+    // one series per wind speed
+    lines(
+        s::FILM_PROFILES,
+        "phi_deg",
+        &["thickness_mm"],
+        "film_profiles",
+    )
+    .grouped_by("U_mps"),
     lines(
         s::FILM_UPPER,
         "U_mps",

@@ -95,20 +95,9 @@ pub(super) const fn convergence_study(
     group: &'static str,
     rows_where: &'static [(&'static str, &'static str)],
 ) -> Spec {
-    Spec::Lines {
-        csv: s::CONVERGENCE,
-        x: "time_step_R_over_U",
-        ys,
-        stem,
-        overlay: None,
-        group: Some(group),
-        plot_title: None,
-        y_scale: YScale::Linear,
-        rows_where,
-        until: None,
-        last_part: None,
-        guides: None,
-    }
+    lines(s::CONVERGENCE, "time_step_R_over_U", ys, stem)
+        .grouped_by(group)
+        .where_rows(rows_where)
 }
 
 /// Amplitude spectra of the Fig. 24 runs against frequency, on a logarithmic amplitude axis.

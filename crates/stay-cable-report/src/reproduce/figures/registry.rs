@@ -92,21 +92,11 @@ pub const FIGURES: &[Figure] = &[
         title: "Aerodynamic coefficients C_l, C_d, C_m versus alpha",
         compute: linear::fig3,
         csv: &[s::FIG3_DATA, s::FIG3_FIT],
-        plots: &[Spec::Lines {
-            csv: s::FIG3_FIT,
-            x: "alpha_deg",
-            ys: &["C_l", "C_d", "C_m"],
-            stem: "fig3",
-            // the tabulated values the curves were fitted to
-            overlay: Some((s::FIG3_DATA, &["alpha_deg", "C_l", "C_d", "C_m"])),
-            group: None,
-            plot_title: None,
-            y_scale: YScale::Linear,
-            rows_where: &[],
-            until: None,
-            last_part: None,
-            guides: None,
-        }],
+        // the tabulated values the curves were fitted to, as points
+        plots: &[
+            lines(s::FIG3_FIT, "alpha_deg", &["C_l", "C_d", "C_m"], "fig3")
+                .with_overlay((s::FIG3_DATA, &["alpha_deg", "C_l", "C_d", "C_m"])),
+        ],
     },
     Figure {
         id: "4",
@@ -286,21 +276,14 @@ pub const FIGURES: &[Figure] = &[
         title: "Time-averaged C_l, C_d, C_m versus rivulet angle",
         compute: vortex::fig23,
         csv: &[s::FIG23_AVERAGES],
-        plots: &[Spec::Lines {
-            csv: s::FIG23_AVERAGES,
-            x: "phi_deg",
-            ys: &["C_l", "C_d", "C_m"],
-            stem: "fig23",
-            overlay: None,
-            // one series per phi* (the runs and the committed default set)
-            group: Some("phi_star_deg"),
-            plot_title: None,
-            y_scale: YScale::Linear,
-            rows_where: &[],
-            until: None,
-            last_part: None,
-            guides: None,
-        }],
+        // one series per phi* (the runs and the committed default set)
+        plots: &[lines(
+            s::FIG23_AVERAGES,
+            "phi_deg",
+            &["C_l", "C_d", "C_m"],
+            "fig23",
+        )
+        .grouped_by("phi_star_deg")],
     },
     Figure {
         id: "24",

@@ -83,6 +83,13 @@ pub(super) fn tick_label(v: f64, span: f64) -> String {
     }
 }
 
+/// The line charts' margin round the drawing area, and the x and y label areas, pixels.
+const MARGIN: u32 = 12;
+const X_LABEL_AREA: u32 = 40;
+const Y_LABEL_AREA: u32 = 70;
+/// About the height of a 20-pixel caption with its gap, pixels.
+const CAPTION: u32 = 30;
+
 /// A chart with linear x over `xr` and the y axis `y_axis` (a linear or a logarithmic range),
 /// its mesh, axis titles and tick labels drawn.
 pub(super) fn chart<'a, DB, Y>(
@@ -99,9 +106,9 @@ where
 {
     let mut chart = ChartBuilder::on(root)
         .caption(title, ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
+        .margin(MARGIN)
+        .x_label_area_size(X_LABEL_AREA)
+        .y_label_area_size(Y_LABEL_AREA)
         .build_cartesian_2d(xr.0..xr.1, y_axis)
         .map_err(drawing)?;
     let x_tick = |v: &f64| tick_label(*v, xr.1 - xr.0);
@@ -187,9 +194,16 @@ pub(super) fn with_legend_room(
 ) -> (f64, f64) {
     let (w, h) = legend_box(labels);
     let (w, h) = (f64::from(w), f64::from(h));
-    // margins 12, y labels 70, x labels 40, the caption about 30 pixels
-    let (x0, x1) = (82.0, f64::from(width) - 12.0);
-    let (y0, y1) = (42.0, f64::from(height) - 52.0);
+    // the plotting area of `chart`: inside the margins, right of the y labels, below the caption
+    // and above the x labels
+    let (x0, x1) = (
+        f64::from(MARGIN + Y_LABEL_AREA),
+        f64::from(width) - f64::from(MARGIN),
+    );
+    let (y0, y1) = (
+        f64::from(MARGIN + CAPTION),
+        f64::from(height) - f64::from(MARGIN + X_LABEL_AREA),
+    );
     if labels.is_empty() || x1 - x0 < w || y1 - y0 < 2.0 * h || xr.1 <= xr.0 || yr.1 <= yr.0 {
         return yr;
     }

@@ -117,13 +117,13 @@ where
 }
 
 /// The means of the plotted columns `ys` (in `colour(k)` of column k) across the averaging window
-/// (from the end of the start-up to `x_end`), and the frequencies over the y span: drawn over the
-/// lines. Returns the labels it put in the legend.
+/// (from the end of the start-up, or the frame's left edge without one, to its right edge), and
+/// the frequencies over the y span: drawn over the lines. Returns the labels it put in the legend.
 pub(super) fn draw_marks<'a, DB, CT>(
     chart: &mut ChartContext<'a, DB, CT>,
     guides: &[Guide],
     (ys, colour): (&[&str], &dyn Fn(usize) -> RGBColor),
-    (x_end, (lo, hi)): (f64, (f64, f64)),
+    ((x_start, x_end), (lo, hi)): ((f64, f64), (f64, f64)),
 ) -> Result<Vec<String>, String>
 where
     DB: DrawingBackend + 'a,
@@ -144,7 +144,7 @@ where
         let x0 = if averaged_from.is_finite() {
             averaged_from
         } else {
-            x_end
+            x_start
         };
         let middle = 0.5 * (g.from + g.to);
         chart

@@ -476,7 +476,7 @@ where
         chart,
         &shown,
         (ys, &|k| colour_of(ys, k)),
-        (xr.1, yr),
+        (xr, yr),
     )?);
     // nor may it cover a marked frequency
     for g in shown.iter().filter(|g| g.kind == GuideKind::Frequency) {

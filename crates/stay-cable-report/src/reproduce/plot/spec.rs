@@ -311,6 +311,15 @@ impl Spec {
         self
     }
 
+    /// This line plot with only the rows whose text columns hold these values (other plots are
+    /// returned as they are).
+    pub const fn where_rows(mut self, filter: &'static [(&'static str, &'static str)]) -> Self {
+        if let Spec::Lines { rows_where, .. } = &mut self {
+            *rows_where = filter;
+        }
+        self
+    }
+
     /// This line plot with only the rows whose x lies in the last `fraction` of its range (other
     /// plots are returned as they are).
     pub const fn last_part(mut self, fraction: f64) -> Self {
