@@ -64,16 +64,8 @@ fn main() -> Result<(), vortex2d::VortexError> {
         "survival | C_d (impulse) | C_d (pressure) | C_pb (180 deg) | min C_p (deg) | rms C_l | St peak / centroid | zeta (deg) | |u_s|/U | shed / cancelled per side (U^2)"
     );
     for (survival, (run, pressure)) in &runs {
-        let n = pressure.angles.len();
-        let base = &pressure.pressure[n / 2];
-        let (k_min, min) = pressure
-            .pressure
-            .iter()
-            .enumerate()
-            .take(n / 2 + 1)
-            .min_by(|a, b| a.1.mean.total_cmp(&b.1.mean))
-            .map(|(k, m)| (k, *m))
-            .unwrap_or((0, *base));
+        let base = pressure.base();
+        let (min_angle, min) = pressure.upper_suction_peak();
         let d = &run.diagnostics;
         let st = run
             .strouhal
@@ -83,9 +75,9 @@ fn main() -> Result<(), vortex2d::VortexError> {
             "{survival:.2} | {} | {} | {} | {} ({:.0}) | {} | {st} | {:.1} | {:.3} | {:.3} / {:.3}",
             e(&run.drag),
             e(&pressure.pressure_drag),
-            e(base),
+            e(&base),
             e(&min),
-            pressure.angles[k_min].to_degrees(),
+            min_angle.to_degrees(),
             e(&run.lift_rms),
             0.5 * (d.zeta[0].mean + d.zeta[1].mean).to_degrees(),
             0.5 * (d.slip[0].mean + d.slip[1].mean),

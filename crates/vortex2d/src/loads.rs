@@ -15,9 +15,16 @@
 //!
 //! plus -i rho Gamma_c U for the circulation Gamma_c kept at the centre when vortices leave through
 //! the far field (they would go on carrying their impulse downstream at the relative wind U),
-//! with the rate taken over a whole step, births included (the impulse of a vortex born at the
-//! surface is part of the shedding), removals and merges excluded (docs/vortex2d.md, "Loads"). The
-//! acceleration (added-mass) part from a changing relative wind is not included, as in the paper.
+//! with the rate taken over a whole step, births included, removals and merges excluded
+//! (docs/vortex2d.md, "Loads"), **less the cut force** i rho sum Gamma' (z_b - z_s). The identity
+//! holds only if every singular element is force-free. A nascent vortex appears at z_b, h R off the
+//! wall, fed from the separation point z_s through a branch cut across which the potential jumps
+//! by its circulation; the pressure jump rho Gamma' across that cut pushes the fluid, not the body,
+//! with i rho Gamma' (z_b - z_s) (the force the Brown-Michael equation cancels by moving the vortex).
+//! The impulse counts it, the wall pressure does not: the body feels the impulse force less the
+//! cut force, which is what the library reports (`StepLoads::force`; the cut force is
+//! `StepLoads::cut_force`). The acceleration (added-mass) part from a changing relative wind is not
+//! included, as in the paper.
 //!
 //! **Contour integrals (eq. 45 ff., with dz in the second force integral, docs/vortex2d.md).**
 //!
@@ -25,17 +32,15 @@
 //!   k.M     = -M_1 + M_2,  M_1 = rho Re ∮ (f / 2f') V^2 dz,  M_2 = rho d/dT Re ∮ (f conj(f)/2) V_v dz.
 //!
 //! The derivation behind them assumes constant circulation. Their d/dT terms are therefore taken
-//! at constant circulation: over the vortices present during a step, with their strengths, at
-//! its start and its end, a vortex born in the step counted from its birth point (the creation
-//! of circulation and removals excluded). For h_r = 0 this makes M_1 = 0 and M_2 = 0, as the
-//! pressure on a circle passes through its centre; taken instead with the circulation fed in,
-//! M_2 would be -(rho R^2 / 2) d(sum Gamma)/dT, which no pressure on a circle can produce. With
-//! no vortices, -M_1 is the Munk moment of the mapped body.
-//!
-//! Why the newborns count from their birth points: every step sheds 2 vortices of strength
-//! O(Delta T) that move O(Delta T) in their birth step. Leaving that first move out of the
-//! difference loses O(Delta T^2) per vortex and 2 / Delta T vortices per unit time, a torque
-//! error of first order in Delta T (docs/vortex2d.md, "Loads").
+//! over the vortices present during a step, with their strengths, at its start and its end, and
+//! a vortex born in the step counted from its separation point z_s, where the pressure's potential
+//! appears with it: for a vortex and its image meeting at z_s the integral of g V_v dz tends to
+//! -Gamma g(z_s) (Plemelj), so the births subtract -Gamma i conj(f(z_s)) and -Gamma |f(z_s)|^2 / 2
+//! (tested against a vortex at (1 + eps) z_s). Then the torque is that of the surface pressure
+//! (tests/load_consistency.rs), and for h_r = 0, M_1 = 0 and M_2 = 0, as the pressure on a circle
+//! passes through its centre. With no vortices, -M_1 is the Munk moment of the mapped body.
+//! Counting a birth from its birth point z_b instead (as this library did before) leaves out the
+//! torque of its cut, about 7 % of C_m on the rivulet at 40 degrees.
 
 use num_complex::Complex64;
 
@@ -97,7 +102,7 @@ pub fn contour_integrals(
 }
 
 impl ContourIntegrals {
-    const ZERO: Self = Self {
+    pub(crate) const ZERO: Self = Self {
         blasius: Complex64::new(0.0, 0.0),
         force_potential: Complex64::new(0.0, 0.0),
         m1: 0.0,

@@ -21,11 +21,15 @@ use crate::separation::Separation;
 /// The loads over one step (SI, per unit length).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct StepLoads {
-    /// F = X + i Y from the impulse formula, N/m.
+    /// F = X + i Y on the body: the impulse formula less `cut_force` ([`crate::loads`]), N/m.
     pub force: Complex64,
-    /// The share of `force` from the impulse the nascent vortices bring at their birth points,
-    /// i rho sum Gamma_new (z_b - R^2 / conj z_b) / Delta T, N/m (it is in `force`).
+    /// The impulse the nascent vortices bring at their birth points,
+    /// i rho sum Gamma_new (z_b - R^2 / conj z_b) / Delta T, N/m (the image part of it,
+    /// i rho sum Gamma_new (z_s - R^2 / conj z_b) / Delta T, is in `force`).
     pub birth_force: Complex64,
+    /// The force on the nascent vortices' branch cuts, i rho sum Gamma_new (z_b - z_s) / Delta T,
+    /// N/m: it acts on the fluid, not on the body, and is not in `force`.
+    pub cut_force: Complex64,
     /// k.M = -M_1 + M_2, N m/m.
     pub torque: f64,
     /// M_1, N m/m (mean of the start and end of the step).

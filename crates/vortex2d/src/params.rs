@@ -42,6 +42,17 @@ pub enum NewbornStep {
     Half,
 }
 
+/// The speed u_s whose flux 1/2 u_s |u_s| (eq. 44) a separation point sheds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ShedFlux {
+    /// The slip of the full flow at the separation point (the paper's model): with the forming
+    /// sheet present it is the wall speed under the sheet, on its inner side.
+    WallSlip,
+    /// The slip of the boundary layer's outer flow, the flow the separation search uses
+    /// (without the forming sheet): the edge speed u_e the layer separates with.
+    BoundaryLayerEdge,
+}
+
 /// What becomes of the vorticity the boundary layer discharges at a separation point, the flux
 /// 1/2 u_s |u_s| of eq. (44).
 ///
@@ -103,6 +114,8 @@ pub struct VortexParams {
     pub newborn_step: NewbornStep,
     /// How much of the boundary layer's vorticity flux is shed ([`ShearLayer`]).
     pub shear_layer: ShearLayer,
+    /// The speed whose flux is shed ([`ShedFlux`]).
+    pub shed_flux: ShedFlux,
     /// An attached sheet fed for this long (R/U; its vortex count times Delta T) is cut
     /// regardless of the crossing criterion (30 R/U: 150 vortices at Delta T = 0.2 R/U).
     pub max_sheet_duration: f64,
@@ -137,6 +150,7 @@ impl Default for VortexParams {
             sheet_formation_time: 0.2,
             newborn_step: NewbornStep::Half,
             shear_layer: ShearLayer::Lossless,
+            shed_flux: ShedFlux::WallSlip,
             max_sheet_duration: 30.0,
             min_sheet_duration: 1.0,
             startup_angle: 5f64.to_radians(),
@@ -297,6 +311,7 @@ setters!(VortexParams {
     sheet_formation_time: f64 => with_sheet_formation_time,
     newborn_step: NewbornStep => with_newborn_step,
     shear_layer: ShearLayer => with_shear_layer,
+    shed_flux: ShedFlux => with_shed_flux,
     max_sheet_duration: f64 => with_max_sheet_duration,
     min_sheet_duration: f64 => with_min_sheet_duration,
     startup_angle: f64 => with_startup_angle,

@@ -15,9 +15,10 @@
 //!   dz_j*/dt = -R^2 conj(dz_j/dt) / conj(z_j)^2,
 //!
 //! with dz_j/dt the velocity that convects vortex j (eq. 45), plus the potential of the vortices
-//! shed in the last step divided by the step (their potential appears with them: the principal
-//! branch of arg((z - z_j)/(z - z_j*)) puts the cut between a newborn and its image across the
-//! wall at its birth point, as continuity in time requires). Merges and far-field removals are
+//! shed in the last step, at their birth points z_b, divided by the step (their potential appears
+//! with them: the principal branch of arg((z - z_b)/(z - z_b*)) puts the cut between a newborn and
+//! its image across the wall at its separation point, as continuity in time requires; their move
+//! since their birth is in the first term). Merges and far-field removals are
 //! left out: a merge keeps the merged vortices' circulation and first moment, and a vortex removed
 //! far downstream would, had it stayed, have gone on adding almost nothing (arg(z - z_j) no longer
 //! changes there); the centre's circulation does not move. This unsteady term is what makes the base pressure: the vortices
@@ -56,7 +57,7 @@ use crate::driver::{Averaging, FixedBodyRun, fixed_body_sampled};
 use crate::error::{Result, VortexError};
 use crate::map::RivuletMap;
 use crate::params::{Flow, VortexParams};
-use crate::simulation::{VortexKind, VortexSimulation};
+use crate::simulation::VortexSimulation;
 use crate::statistics::{MeanEstimate, mean_estimate};
 
 /// The mean surface pressure of a run.
@@ -70,8 +71,13 @@ pub struct SurfacePressure {
     pub pressure_drag: MeanEstimate,
     /// Mean lift coefficient of the pressure (k x wind).
     pub pressure_lift: MeanEstimate,
-    /// Mean of (pressure drag - impulse drag) per step.
+    /// Mean of (pressure drag - the library's drag, [`crate::loads`]) per step.
     pub drag_difference: MeanEstimate,
+    /// Mean torque coefficient of the pressure about the centre, counter-clockwise, on
+    /// 1/2 rho U^2 D^2.
+    pub pressure_torque: MeanEstimate,
+    /// Mean of (pressure C_m - the library's C_m, [`crate::loads`]) per step.
+    pub torque_difference: MeanEstimate,
     /// Mean drag coefficient of the forces on the vortices ([`PressureSampler::vortex_force`]).
     pub vortex_drag: MeanEstimate,
     /// Mean wall shear c_f sqrt(Re_D) at each angle, towards increasing phi (module docs), with
@@ -82,6 +88,26 @@ pub struct SurfacePressure {
     pub wall_shear_failures: usize,
 }
 
+impl SurfacePressure {
+    /// The mean C_p at the sample angle nearest the base (phi = 180 degrees).
+    pub fn base(&self) -> MeanEstimate {
+        self.pressure[self.angles.len() / 2]
+    }
+
+    /// The lowest mean C_p on the upper side (phi from 0 to 180 degrees) and its angle phi, rad.
+    pub fn upper_suction_peak(&self) -> (f64, MeanEstimate) {
+        let n = self.angles.len();
+        self.pressure
+            .iter()
+            .enumerate()
+            .take(n / 2 + 1)
+            .min_by(|a, b| a.1.mean.total_cmp(&b.1.mean))
+            .map_or((std::f64::consts::PI, self.base()), |(k, m)| {
+                (self.angles[k], *m)
+            })
+    }
+}
+
 /// Samples the surface pressure of a running simulation.
 #[derive(Debug, Clone)]
 pub struct PressureSampler {
@@ -89,12 +115,15 @@ pub struct PressureSampler {
     circle_angles: Vec<f64>,
     /// f'(z) z at each sample point, m (the force weights).
     weights: Vec<Complex64>,
+    /// Re(conj(f(z)) f'(z) i z) at each sample point, m^2 (the torque weights).
+    torque_weights: Vec<f64>,
     speed: f64,
     diameter: f64,
     /// C_p per step, per angle.
     series: Vec<Vec<f64>>,
     drag: Vec<f64>,
     lift: Vec<f64>,
+    torque: Vec<f64>,
     /// Drag coefficient of the forces on the vortices, i rho Gamma_j (dz_j/dt - w_j), per step.
     vortex_drag: Vec<f64>,
     /// c_f sqrt(Re_D) per step, per angle.
@@ -134,15 +163,24 @@ impl PressureSampler {
                 map.df(z) * z
             })
             .collect();
+        let torque_weights = circle_angles
+            .iter()
+            .map(|&theta| {
+                let z = Complex64::from_polar(map.radius(), theta);
+                (map.f(z).conj() * map.df(z) * Complex64::i() * z).re
+            })
+            .collect();
         Ok(Self {
             angles,
             circle_angles,
             weights,
+            torque_weights,
             speed,
             diameter: 2.0 * map.radius(),
             series: Vec::new(),
             drag: Vec::new(),
             lift: Vec::new(),
+            torque: Vec::new(),
             vortex_drag: Vec::new(),
             shear: Vec::new(),
             shear_failures: 0,
@@ -198,16 +236,12 @@ impl PressureSampler {
                 (v.position, *dz, image, d_image, strength)
             })
             .collect();
-        // the vortices shed in the last step: their potential appeared in it
-        let last = simulation.steps_taken().checked_sub(1);
+        // the vortices shed in the last step: their potential appeared in it, at their birth
+        // points (their move since is in the motion term)
         let newborns: Vec<(Complex64, Complex64, f64)> = simulation
-            .vortices()
+            .last_births()
             .iter()
-            .filter(|v| matches!(v.kind, VortexKind::Sheet { .. }) && Some(v.born) == last)
-            .map(|v| {
-                let image = r2 / v.position.conj();
-                (v.position, image, v.circulation / TAU)
-            })
+            .map(|b| (b.point, r2 / b.point.conj(), b.circulation / TAU))
             .collect();
         let dt = simulation.time_step();
         self.circle_angles
@@ -229,11 +263,25 @@ impl PressureSampler {
             .collect()
     }
 
+    /// The torque coefficient of a pressure distribution `cp` (at the sample angles) about the
+    /// centre, counter-clockwise: (1/D^2) closed-integral C_p Re(conj(f) f' i z) dtheta (the
+    /// moment Im(conj(z^) dF) of dF = i p dz^), by the trapezoidal rule.
+    pub fn torque_of(&self, cp: &[f64]) -> f64 {
+        let step = TAU / cp.len() as f64;
+        cp.iter()
+            .zip(&self.torque_weights)
+            .map(|(c, w)| c * w)
+            .sum::<f64>()
+            * step
+            / (self.diameter * self.diameter)
+    }
+
     /// Record one step.
     pub fn sample(&mut self, simulation: &VortexSimulation) {
         // one velocity sum per step serves the potential's rate and the vortices' force
         let velocities = simulation.vortex_velocities_now(Complex64::new(self.speed, 0.0));
         let (cp, force) = self.instantaneous_with(simulation, &velocities);
+        self.torque.push(self.torque_of(&cp));
         self.series.push(cp);
         self.drag.push(force.re);
         self.lift.push(force.im);
@@ -334,6 +382,17 @@ impl PressureSampler {
             .map(|r| r.c_d)
             .collect();
         let difference: Vec<f64> = self.drag.iter().zip(&impulse).map(|(p, i)| p - i).collect();
+        let library_torque = run
+            .records
+            .iter()
+            .filter(|r| r.time >= run.average_from)
+            .map(|r| r.c_m);
+        let torque_difference: Vec<f64> = self
+            .torque
+            .iter()
+            .zip(library_torque)
+            .map(|(p, l)| p - l)
+            .collect();
         let wall_shear = (0..n)
             .map(|k| {
                 let values: Vec<f64> = self.shear.iter().map(|row| row[k]).collect();
@@ -348,6 +407,8 @@ impl PressureSampler {
             pressure_drag: mean_estimate(&self.drag),
             pressure_lift: mean_estimate(&self.lift),
             drag_difference: mean_estimate(&difference),
+            pressure_torque: mean_estimate(&self.torque),
+            torque_difference: mean_estimate(&torque_difference),
             vortex_drag: mean_estimate(&self.vortex_drag),
         }
     }

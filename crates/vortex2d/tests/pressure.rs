@@ -62,10 +62,8 @@ fn without_vortices_the_pressure_is_the_potential_flows_and_exerts_no_force() {
 }
 
 /// What the test asserts is what the mean flow of a symmetric body must satisfy: upper and lower
-/// halves mirror each other and the mean lift of the pressure vanishes. The comparison of the
-/// pressure drag with the impulse drag is printed, not asserted: it does not close yet
-/// (docs/vortex2d.md, "Mean surface pressure": 0.78 against 0.93 at 0.05 R/U, a gap of
-/// -0.147 +- 0.004 that does not shrink with the step), and a test must not encode a known gap.
+/// halves mirror each other and the mean lift of the pressure vanishes. The pressure's drag and
+/// torque against the library's are asserted in tests/load_consistency.rs.
 #[test]
 fn the_mean_pressure_of_a_shedding_cylinder_is_symmetric_and_lifts_nothing() {
     let circle = RivuletMap::new(RADIUS, 0.0, 0.0).unwrap();

@@ -7,14 +7,17 @@
 //!    shear layer, see [`crate::params`]; if that search fails, on the full flow);
 //! 2. a nascent vortex at each, `birth_offset` R off the surface (on |z| = R it would cancel its
 //!    own image), with strength Gamma = 1/2 u_theta |u_theta| Delta T (eq. 44: the vorticity flux
-//!    of the boundary layer, its sign that of the slip velocity u_theta of the full flow: positive
-//!    from the lower side for wind along +x), times the surviving fraction of
+//!    of the boundary layer, its sign that of the slip velocity u_theta: positive from the lower
+//!    side for wind along +x; u_theta of the full flow or of the boundary layer's outer flow,
+//!    [`crate::params::ShedFlux`]), times the surviving fraction of
 //!    [`crate::params::ShearLayer`] (1 in the paper's model);
 //! 3. every vortex convected by eq. (45) (the velocity without its self term, its own image
 //!    included, desingularised kernel of core `core_radius` R) with Heun's method (explicit
 //!    trapezoidal rule, second order), a nascent vortex for Delta T / 2 with
 //!    [`crate::params::NewbornStep::Half`] (both stages use every vortex's predicted position);
-//! 4. the loads of [`crate::loads`] over the step;
+//! 4. the loads of [`crate::loads`] over the step, each birth counted from its separation point
+//!    (the impulse force less the cut force of the nascent vortices, the torque's births from
+//!    z_s), so that they are the loads of the surface pressure;
 //! 5. events: vortices inside the body (|z| < R) are removed with their images and their
 //!    circulation recorded as absorbed; vortices beyond `far_field` R are removed but their
 //!    images, which have reached the centre, are kept as one vortex at the origin (so the body
@@ -26,7 +29,10 @@
 //! Kelvin's theorem holds by construction: every vortex has its image of opposite strength. The
 //! diagnostics of [`crate::output`] are recorded at every step without changing the dynamics.
 
+mod births;
 mod sheets;
+
+pub use births::Birth;
 
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
@@ -36,7 +42,7 @@ use crate::kernel::{Kernel, VortexSet};
 use crate::loads::{ContourIntegrals, contour_integrals, impulse, impulse_of};
 use crate::map::{RivuletAngle, RivuletMap};
 use crate::output::{CirculationBudget, StepBudget, StepLoads, StepOutput};
-use crate::params::{Flow, NewbornStep, VortexParams};
+use crate::params::{Flow, NewbornStep, ShedFlux, VortexParams};
 use crate::separation::{Separation, separation_points};
 use crate::surface::{Quadrature, SurfaceFlow};
 
@@ -107,6 +113,8 @@ pub struct VortexSimulation {
     /// The contour integrals at the end of the last step and its wind, when no event changed
     /// the vortices after them: the next step's start-of-step integrals.
     end_integrals: Option<(Complex64, ContourIntegrals)>,
+    /// The vortices born in the last step.
+    births: Vec<Birth>,
 }
 
 /// The durations of [`VortexParams`] as step and vortex counts at this Delta T.
@@ -150,6 +158,7 @@ impl VortexSimulation {
             central: 0.0,
             velocity_scratch: Vec::new(),
             end_integrals: None,
+            births: Vec::new(),
         })
     }
 
@@ -172,6 +181,10 @@ impl VortexSimulation {
     /// The vortices alive.
     pub fn vortices(&self) -> &[Vortex] {
         &self.vortices
+    }
+    /// The vortices born in the last step, where they were born (they have moved since).
+    pub fn last_births(&self) -> &[Birth] {
+        &self.births
     }
 
     /// The vortices alive as a [`VortexSet`] with their images and the centre's circulation.
@@ -387,10 +400,19 @@ impl VortexSimulation {
             vortices: &start,
         };
         let rivulet = RivuletAngle(self.map.rivulet_angle()).relative_to(wind);
+        let outer = self.outer_set();
         let (separation, separation_fallback) = if self.params.shedding {
-            self.find_separation(&flow, self.outer_set().as_ref(), rivulet)?
+            self.find_separation(&flow, outer.as_ref(), rivulet)?
         } else {
             (Separation::default(), false)
+        };
+        // the flow whose slip is shed (ShedFlux): the full flow, or the one separation was found on
+        let edge_flow = match (&outer, self.params.shed_flux) {
+            (Some(outer), ShedFlux::BoundaryLayerEdge) if !separation_fallback => SurfaceFlow {
+                vortices: outer,
+                ..flow
+            },
+            _ => flow,
         };
         let at_start = match self.end_integrals.take() {
             Some((w, integrals)) if w == wind => integrals,
@@ -407,8 +429,9 @@ impl VortexSimulation {
             (Side::Upper, separation.upper),
             (Side::Lower, separation.lower),
         ];
+        self.births.clear();
         for (side, theta) in sites.into_iter().filter(|_| self.params.shedding) {
-            let u = flow.slip_velocity(theta);
+            let u = edge_flow.slip_velocity(theta);
             let flux = 0.5 * u * u.abs() * dt;
             let circulation = survival * flux;
             cancelled[side.index()] = flux - circulation;
@@ -416,8 +439,14 @@ impl VortexSimulation {
             shed[side.index()] = circulation;
             slip[side.index()] = u;
             self.budget.shed += circulation;
+            let point = Complex64::from_polar(radius * (1.0 + self.params.birth_offset), theta);
+            self.births.push(Birth {
+                point,
+                separation_point: Complex64::from_polar(radius, theta),
+                circulation,
+            });
             self.vortices.push(Vortex {
-                position: Complex64::from_polar(radius * (1.0 + self.params.birth_offset), theta),
+                position: point,
                 circulation,
                 kind: VortexKind::Sheet {
                     side,
@@ -429,17 +458,7 @@ impl VortexSimulation {
         let mut born = self.set_of(self.vortices[old..].iter());
         born.central = 0.0;
         let birth_impulse = impulse(&born);
-        // What the newborns add to the time-differentiated contour integrals at their birth
-        // points (both terms are linear in the vortex velocity, so the wind does not enter).
-        let born_at_birth = contour_integrals(
-            &self.map,
-            &SurfaceFlow {
-                radius,
-                incident: Complex64::new(0.0, 0.0),
-                vortices: &born,
-            },
-            &self.quadrature,
-        );
+        let (cut_moment, born_at_birth) = births::counted_from_separation(&self.map, &self.births);
         // 3. Heun's method; a newborn moves half a step with NewbornStep::Half
         let newborn_dt = match self.params.newborn_step {
             NewbornStep::Full => dt,
@@ -490,7 +509,9 @@ impl VortexSimulation {
         let far_wake = -Complex64::i() * rho * self.central * wind;
         // (summed in two parts, survivors then newborns, as it always was: same rounding)
         let impulse_end = impulse_of(&end, 0..old) + impulse_of(&end, old..end.positions().len());
-        let force = Complex64::i() * rho * (impulse_end - impulse_start) / dt + far_wake;
+        let cut_force = Complex64::i() * rho * cut_moment / dt;
+        let force =
+            Complex64::i() * rho * (impulse_end - impulse_start) / dt + far_wake - cut_force;
         let m1 = 0.5 * rho * (at_start.m1 + at_end.m1);
         let m2 =
             rho * (at_end.m2_potential - at_start.m2_potential - born_at_birth.m2_potential) / dt;
@@ -503,6 +524,7 @@ impl VortexSimulation {
         let loads = StepLoads {
             force,
             birth_force: Complex64::i() * rho * birth_impulse / dt,
+            cut_force,
             torque: -m1 + m2,
             m1,
             m2,

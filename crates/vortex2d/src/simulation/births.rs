@@ -1,0 +1,45 @@
+//! The vortices born in a step, and what the loads count of them: each birth from its separation
+//! point z_s (docs/vortex2d.md, "Loads").
+//!
+//! A nascent vortex appears at z_b = (1 + h) z_s, fed through a branch cut from z_s across which
+//! its potential jumps by its circulation. The pressure jump rho Gamma' across that cut pushes the
+//! fluid, not the body, with the cut force i rho Gamma' (z_b - z_s) (the force the Brown-Michael
+//! equation cancels), so the body's force is the impulse force less it. In the contour integrals
+//! of the torque the birth is counted from z_s too: for a vortex and its image meeting at z_s the
+//! integral of g V_v dz tends to -Gamma g(z_s) (Plemelj), g = i conj(f) for the force's potential
+//! and |f|^2 / 2 for M_2's.
+
+use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
+
+use crate::loads::ContourIntegrals;
+use crate::map::RivuletMap;
+
+/// A vortex born in the last step: where it was born, the separation point it was fed from, and
+/// its circulation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Birth {
+    /// The birth point z_b = R (1 + birth_offset) e^{i theta_s} (circle plane), m.
+    pub point: Complex64,
+    /// The separation point z_s = R e^{i theta_s} (circle plane), m.
+    pub separation_point: Complex64,
+    /// Its circulation, m^2/s.
+    pub circulation: f64,
+}
+
+/// The births' sum Gamma (z_b - z_s), m^3/s (i rho times it over Delta T is the cut force), and
+/// their contour integrals counted from their separation points (the Plemelj limit).
+pub(super) fn counted_from_separation(
+    map: &RivuletMap,
+    births: &[Birth],
+) -> (Complex64, ContourIntegrals) {
+    let mut at_separation = ContourIntegrals::ZERO;
+    let mut cut_moment = Complex64::new(0.0, 0.0);
+    for b in births {
+        cut_moment += (b.point - b.separation_point) * b.circulation;
+        let f = map.f(b.separation_point);
+        at_separation.force_potential -= Complex64::i() * f.conj() * b.circulation;
+        at_separation.m2_potential -= 0.5 * f.norm_sqr() * b.circulation;
+    }
+    (cut_moment, at_separation)
+}
