@@ -27,19 +27,30 @@ pub struct Birth {
     pub circulation: f64,
 }
 
-/// The births' sum Gamma (z_b - z_s), m^3/s (i rho times it over Delta T is the cut force), and
-/// their contour integrals counted from their separation points (the Plemelj limit).
-pub(super) fn counted_from_separation(
-    map: &RivuletMap,
-    births: &[Birth],
-) -> (Complex64, ContourIntegrals) {
-    let mut at_separation = ContourIntegrals::ZERO;
-    let mut cut_moment = Complex64::new(0.0, 0.0);
+/// What the loads of a step count of its births.
+pub(super) struct BirthLoads {
+    /// sum Gamma (z_b - R^2 / conj z_b): their impulse at their birth points, m^3/s.
+    pub impulse: Complex64,
+    /// sum Gamma (z_b - z_s), m^3/s: i rho times it over Delta T is the cut force.
+    pub cut_moment: Complex64,
+    /// Their contour integrals counted from their separation points (the Plemelj limit).
+    pub at_separation: ContourIntegrals,
+}
+
+/// The [`BirthLoads`] of `births` round the body `map`.
+pub(super) fn birth_loads(map: &RivuletMap, births: &[Birth]) -> BirthLoads {
+    let r2 = map.radius() * map.radius();
+    let mut loads = BirthLoads {
+        impulse: Complex64::new(0.0, 0.0),
+        cut_moment: Complex64::new(0.0, 0.0),
+        at_separation: ContourIntegrals::ZERO,
+    };
     for b in births {
-        cut_moment += (b.point - b.separation_point) * b.circulation;
+        loads.impulse += (b.point - r2 / b.point.conj()) * b.circulation;
+        loads.cut_moment += (b.point - b.separation_point) * b.circulation;
         let f = map.f(b.separation_point);
-        at_separation.force_potential -= Complex64::i() * f.conj() * b.circulation;
-        at_separation.m2_potential -= 0.5 * f.norm_sqr() * b.circulation;
+        loads.at_separation.force_potential -= Complex64::i() * f.conj() * b.circulation;
+        loads.at_separation.m2_potential -= 0.5 * f.norm_sqr() * b.circulation;
     }
-    (cut_moment, at_separation)
+    loads
 }

@@ -400,7 +400,7 @@ impl VortexSimulation {
             vortices: &start,
         };
         let rivulet = RivuletAngle(self.map.rivulet_angle()).relative_to(wind);
-        let outer = self.outer_set();
+        let outer = self.params.shedding.then(|| self.outer_set()).flatten();
         let (separation, separation_fallback) = if self.params.shedding {
             self.find_separation(&flow, outer.as_ref(), rivulet)?
         } else {
@@ -455,10 +455,7 @@ impl VortexSimulation {
                 born: self.step,
             });
         }
-        let mut born = self.set_of(self.vortices[old..].iter());
-        born.central = 0.0;
-        let birth_impulse = impulse(&born);
-        let (cut_moment, born_at_birth) = births::counted_from_separation(&self.map, &self.births);
+        let births = births::birth_loads(&self.map, &self.births);
         // 3. Heun's method; a newborn moves half a step with NewbornStep::Half
         let newborn_dt = match self.params.newborn_step {
             NewbornStep::Full => dt,
@@ -509,21 +506,22 @@ impl VortexSimulation {
         let far_wake = -Complex64::i() * rho * self.central * wind;
         // (summed in two parts, survivors then newborns, as it always was: same rounding)
         let impulse_end = impulse_of(&end, 0..old) + impulse_of(&end, old..end.positions().len());
-        let cut_force = Complex64::i() * rho * cut_moment / dt;
+        let cut_force = Complex64::i() * rho * births.cut_moment / dt;
         let force =
             Complex64::i() * rho * (impulse_end - impulse_start) / dt + far_wake - cut_force;
         let m1 = 0.5 * rho * (at_start.m1 + at_end.m1);
-        let m2 =
-            rho * (at_end.m2_potential - at_start.m2_potential - born_at_birth.m2_potential) / dt;
+        let m2 = rho
+            * (at_end.m2_potential - at_start.m2_potential - births.at_separation.m2_potential)
+            / dt;
         let contour_conj = 0.5 * rho * (at_start.blasius + at_end.blasius)
             - rho
                 * (at_end.force_potential
                     - at_start.force_potential
-                    - born_at_birth.force_potential)
+                    - births.at_separation.force_potential)
                 / dt;
         let loads = StepLoads {
             force,
-            birth_force: Complex64::i() * rho * birth_impulse / dt,
+            birth_force: Complex64::i() * rho * births.impulse / dt,
             cut_force,
             torque: -m1 + m2,
             m1,

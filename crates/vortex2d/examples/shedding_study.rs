@@ -1,13 +1,14 @@
-//! The nascent vortex (its birth offset and [`vortex2d::ShedFlux`]) on a fixed body:
-//! one run per configuration, printing the two routes to each load (impulse and surface pressure,
+//! The shedding model on a fixed body (the nascent vortex's birth offset, [`vortex2d::ShedFlux`],
+//! [`vortex2d::ShearLayer`]): one run per configuration, printing the two routes to each load (impulse and surface pressure,
 //! for the drag and the torque) and every quantity the validation compares with measurements:
 //!
 //! ```text
-//! cargo run --release -p vortex2d --example nascent_study -- SECONDS DT RIVULET_DEG CONFIG...
+//! cargo run --release -p vortex2d --example shedding_study -- SECONDS DT RIVULET_DEG CONFIG...
 //! ```
 //!
-//! CONFIG is `offset:H` (the paper's nascent vortex, H R off the wall, flux from the wall slip)
-//! or `edge:H` (the same fed by the boundary layer's edge speed). SECONDS includes 1 s of
+//! CONFIG is `offset:H` (the paper's nascent vortex, H R off the wall, flux from the wall slip),
+//! `edge:H` (the same fed by the boundary layer's edge speed) or `survival:S` (the default birth
+//! offset with the surviving fraction S of the flux, [`vortex2d::ShearLayer::Survival`]). SECONDS includes 1 s of
 //! start-up; RIVULET_DEG 0 is the plain cylinder (Thwaites on both sides), otherwise h_r = 0.2 at
 //! that angle. U = 10.5 m/s, R = 0.09 m (U D / nu = 1.3e5); 72 pressure angles (the environment
 //! variable PRESSURE_POINTS sets another number: a rivulet body needs about 1440).
@@ -15,7 +16,7 @@
 
 use rayon::prelude::*;
 use vortex2d::pressure::fixed_body_with_pressure;
-use vortex2d::{Averaging, Flow, MeanEstimate, RivuletMap, ShedFlux, VortexParams};
+use vortex2d::{Averaging, Flow, MeanEstimate, RivuletMap, ShearLayer, ShedFlux, VortexParams};
 
 fn parse(config: &str, base: VortexParams) -> Option<VortexParams> {
     let (kind, value) = config.split_once(':')?;
@@ -25,6 +26,8 @@ fn parse(config: &str, base: VortexParams) -> Option<VortexParams> {
         "edge" => base
             .with_birth_offset(value)
             .with_shed_flux(ShedFlux::BoundaryLayerEdge),
+        "survival" if value >= 1.0 => base.with_shear_layer(ShearLayer::Lossless),
+        "survival" => base.with_shear_layer(ShearLayer::Survival { survival: value }),
         _ => return None,
     })
 }
@@ -92,7 +95,7 @@ fn main() -> Result<(), vortex2d::VortexError> {
             .unwrap_or_default();
         println!("== {config} ({wall:.0} s)");
         println!(
-            "  C_d impulse {} | pressure {} | difference {} | vortex force {}",
+            "  C_d library (impulse less cut force) {} | pressure {} | difference {} | vortex force {}",
             e(&run.drag),
             e(&pressure.pressure_drag),
             e(&pressure.drag_difference),
@@ -113,23 +116,33 @@ fn main() -> Result<(), vortex2d::VortexError> {
             e(&run.lift_rms)
         );
         println!(
-            "  zeta {:.1} / {:.1} deg | |u_s|/U {:.3} | shed per side {:.3} U^2 | cuts {:.1}/s | vortices at end {}",
+            "  zeta {:.1} / {:.1} deg | |u_s|/U {:.3} | shed / cancelled per side {:.3} / {:.3} U^2 | cuts {:.1}/s | vortices at end {}",
             d.zeta[0].mean.to_degrees(),
             d.zeta[1].mean.to_degrees(),
             0.5 * (d.slip[0].mean + d.slip[1].mean),
             0.5 * (d.shed_rate[0] + d.shed_rate[1]),
+            0.5 * (d.cancelled_rate[0] + d.cancelled_rate[1]),
             d.cut_frequency,
             run.final_vortex_count
         );
         let every = pressure.angles.len() / 36;
-        let row: Vec<String> = pressure
-            .pressure
-            .iter()
-            .step_by(every)
-            .take(19)
-            .map(|m| format!("{:.2}", m.mean))
-            .collect();
-        println!("  C_p every 10 deg (upper side): {}", row.join(" "));
+        let row = |values: &[MeanEstimate]| {
+            values
+                .iter()
+                .step_by(every)
+                .take(19)
+                .map(|m| format!("{:.2}", m.mean))
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
+        println!(
+            "  C_p every 10 deg (upper side): {}",
+            row(&pressure.pressure)
+        );
+        println!(
+            "  wall shear c_f sqrt(Re_D), the same angles: {}",
+            row(&pressure.wall_shear)
+        );
     }
     Ok(())
 }
