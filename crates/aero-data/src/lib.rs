@@ -17,6 +17,8 @@
 //!
 //! * [`defaults`]: the embedded default set, computed by this project's vortex method (the
 //!   paper's wind-tunnel data are not available).
+//! * [`measured`]: measured values of the sub-critical smooth cylinder with their provenance, and
+//!   the bands the vortex method is validated against.
 //!
 //! Queries outside the data range are errors ([`AeroError::OutOfRange`]), never extrapolations.
 //!
@@ -41,6 +43,7 @@ pub mod equilibrium;
 pub mod error;
 pub mod fit;
 pub mod io;
+pub mod measured;
 pub mod provenance;
 pub mod roots;
 pub mod table;

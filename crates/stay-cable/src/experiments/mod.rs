@@ -9,7 +9,8 @@
 //! * [`default_set`]: the default coefficient set with its intervals;
 //! * [`mode_swap`]: jumps of delta over a map, told apart as swaps of two nearly equal modes;
 //! * [`probability`]: the linear verdicts over an ensemble of plausible coefficient sets;
-//! * [`mod@film`]: the rain's water film and its rivulets under the vortex method's mean load.
+//! * [`mod@film`]: the rain's water film and its rivulets under the vortex method's mean load;
+//! * [`validation`]: the vortex method's plain cylinder against the measured sub-critical flow.
 
 pub mod bifurcation;
 pub mod convergence;
@@ -20,4 +21,5 @@ pub mod linear;
 pub mod mode_swap;
 pub mod overlap;
 pub mod probability;
+pub mod validation;
 pub mod vortex;

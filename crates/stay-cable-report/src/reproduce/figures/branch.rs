@@ -63,8 +63,10 @@ pub(super) const PLOTS: &[Spec] = &[
 
 /// The study's parameters (shorter runs and fewer speeds for `--quick`).
 fn params(inputs: &Inputs) -> (Vec<f64>, BranchParams) {
+    // the quick run samples the start of the full study's range, where the default set's light
+    // cable is unstable (8.17-8.58 m/s), so that its diagrams show a branch
     let speeds = if inputs.quick {
-        stepped(9.5, 0.25, 3)
+        stepped(8.0, 0.25, 3)
     } else {
         stepped(8.0, 0.125, 49)
     };

@@ -148,6 +148,14 @@ const CAPTIONS: &[(&str, &str)] = &[
          means), the last 2 s on the right (the shedding cycles).",
     ),
     (
+        "validation_cp",
+        "The plain cylinder's mean pressure on the upper side (from the front, with 95 % intervals) \
+         against the measured distributions (Norberg at Re 3900, digitised twice; Stanton at Re 2.2e4, \
+         his values doubled to 1/2 rho U^2: crates/aero-data/data/measured/). Measured flows have \
+         their minimum of about -1.1 to -1.2 near 70-80 degrees and a flat base beyond 90; the \
+         table of the findings judges each quantity against its band.",
+    ),
+    (
         "plain",
         "The plain cylinder's drag and lift against time: the vortex method on a body whose \
          coefficients are measured (the findings compare them).",

@@ -11,6 +11,7 @@ mod plots;
 mod probability;
 mod registry;
 pub mod schema;
+mod validation;
 mod vortex;
 
 use std::path::Path;

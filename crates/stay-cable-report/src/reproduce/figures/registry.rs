@@ -8,7 +8,7 @@ use std::path::Path;
 
 use super::plots::*;
 use super::schema::{self as s, CsvSchema};
-use super::{branch, convergence, coupled, film, linear, probability, vortex};
+use super::{branch, convergence, coupled, film, linear, probability, validation, vortex};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
@@ -378,6 +378,17 @@ pub const FIGURES: &[Figure] = &[
         compute: vortex::plain,
         csv: &[s::PLAIN_HISTORY],
         plots: &[lines(s::PLAIN_HISTORY, "time_s", &["C_l", "C_d"], "plain")],
+    },
+    Figure {
+        id: "validation",
+        title: "Vortex method against the measured sub-critical cylinder: mean C_p, drag, St, base pressure, rms lift, separation",
+        compute: validation::validation,
+        csv: &[s::VALIDATION_CP, s::VALIDATION_TABLE],
+        plots: &[
+            lines(s::VALIDATION_CP, "phi_deg", &["C_p"], "validation_cp")
+                .grouped_by("source")
+                .titled("mean C_p on the upper side: the model and the measured distributions"),
+        ],
     },
     Figure {
         id: "conv",

@@ -444,6 +444,25 @@ pub const FILM_LOAD: CsvSchema = CsvSchema {
         "cf_sqrt_Re_D_ci95",
     ],
 };
+/// The validation figure: the model's mean C_p on the upper side and the measured distributions,
+/// one `source` each (the measured ones without an interval).
+pub const VALIDATION_CP: CsvSchema = CsvSchema {
+    file: "validation_cp.csv",
+    columns: &["source", "phi_deg", "C_p", "C_p_ci95", "reynolds_number"],
+};
+/// The validation table: each quantity, its verdict, the model's value with its 95 % half-width
+/// (empty for none) and the band (angles in degrees, as the quantity's name says).
+pub const VALIDATION_TABLE: CsvSchema = CsvSchema {
+    file: "validation.csv",
+    columns: &[
+        "quantity",
+        "verdict",
+        "model",
+        "model_ci95",
+        "band_low",
+        "band_high",
+    ],
+};
 /// The film figure: the steady film thickness round the section at each wind speed.
 pub const FILM_PROFILES: CsvSchema = CsvSchema {
     file: "film_profiles.csv",

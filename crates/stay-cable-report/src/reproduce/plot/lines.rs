@@ -113,6 +113,16 @@ fn group_members(column: Option<&[String]>, rows: usize) -> Vec<(Option<&str>, V
     groups
 }
 
+/// The legend label of column `name`'s series: with the group column's value where the rows are
+/// grouped, as a magnitude where the plot draws magnitudes.
+fn series_label(name: &str, group: Option<&str>, value: Option<&str>, magnitudes: bool) -> String {
+    match (group, value) {
+        (Some(g), Some(v)) => format!("{}, {}", series_name(name), group_label(g, v)),
+        _ if magnitudes => magnitude_title(&series_name(name)),
+        _ => series_name(name),
+    }
+}
+
 /// `phi* = 30 deg` for the column `phi_star_deg` and the cell `3.0000000000e1`: the column's
 /// title with the value before its unit.
 fn group_label(column: &str, cell: &str) -> String {
@@ -267,7 +277,7 @@ where
         };
         // the frame: a fifth of a decade beyond the drawn values, raised in decades where the
         // legend needs room above the data
-        let (points, labels) = legend_contents(plot);
+        let (points, labels) = legend_contents(plot, magnitudes);
         let logged: Vec<(f64, f64)> = points
             .iter()
             .filter(|p| p.1 >= lo && p.1 <= hi)
@@ -297,7 +307,7 @@ where
         )
     } else {
         let yr = padded(range(ys_drawn));
-        let (points, labels) = legend_contents(plot);
+        let (points, labels) = legend_contents(plot, magnitudes);
         let yr = with_legend_room(root.dim_in_pixel(), (xr, yr), &points, &labels);
         let mut chart = linear_chart(root, title, (xr, yr), titles)?;
         draw_series(&mut chart, plot, (&|_| true, (xr, yr)), magnitudes)
@@ -307,7 +317,7 @@ where
 /// What a line plot's legend must not cover and what it names, before the chart exists: the
 /// points of its lines (along them where sparse) and error bars, and one label per series and
 /// guide (the labels' text as drawn only where it sets the box's width).
-fn legend_contents(plot: &LinePlot<'_>) -> (Vec<(f64, f64)>, Vec<String>) {
+fn legend_contents(plot: &LinePlot<'_>, magnitudes: bool) -> (Vec<(f64, f64)>, Vec<String>) {
     let LinePlot {
         ys,
         group,
@@ -327,10 +337,14 @@ fn legend_contents(plot: &LinePlot<'_>) -> (Vec<(f64, f64)>, Vec<String>) {
             }
         }
     }
-    let series = group_members(group.map(|g| g.1), data[0].len()).len();
+    let groups = group_members(group.map(|g| g.1), data[0].len());
     let mut labels: Vec<String> = ys
         .iter()
-        .flat_map(|y| std::iter::repeat_n(series_name(y), series))
+        .flat_map(|y| {
+            groups
+                .iter()
+                .map(move |(value, _)| series_label(y, group.map(|g| g.0), *value, magnitudes))
+        })
         .collect();
     labels.extend(guides.iter().map(|g| g.label.clone()));
     (points, labels)
@@ -393,13 +407,7 @@ where
                 .map(|&i| data[k + 1][i])
                 .map(|y| if drawable(y) { y } else { f64::NAN })
                 .collect();
-            let label = match (group, value) {
-                (Some((g, _)), Some(v)) => {
-                    format!("{}, {}", series_name(name), group_label(g, v))
-                }
-                _ if magnitudes => magnitude_title(&series_name(name)),
-                _ => series_name(name),
-            };
+            let label = series_label(name, group.map(|g| g.0), value, magnitudes);
             if group.is_some() {
                 let marks = xs
                     .iter()

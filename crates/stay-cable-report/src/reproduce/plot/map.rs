@@ -145,7 +145,12 @@ where
         let mut shared: Vec<(Swatch, Vec<f64>)> = Vec::new();
         for level in levels {
             let swatch = line_style(contour.column, level);
-            lines.push((swatch, iso_segments(&xs, &ys, &field, level)));
+            let segments = iso_segments(&xs, &ys, &field, level);
+            // a level the field never crosses draws nothing and gets no key entry
+            if segments.is_empty() {
+                continue;
+            }
+            lines.push((swatch, segments));
             match shared.iter_mut().find(|(s, _)| *s == swatch) {
                 Some((_, ls)) => ls.push(level),
                 None => shared.push((swatch, vec![level])),
