@@ -80,6 +80,7 @@ fn main() -> Result<(), vortex2d::VortexError> {
         })
         .collect::<Result<_, _>>()?;
     let e = |m: &MeanEstimate| format!("{:.3} +- {:.3}", m.mean, m.ci95);
+    let e4 = |m: &MeanEstimate| format!("{:.4} +- {:.4}", m.mean, m.ci95);
     println!(
         "{} runs of {seconds} s at dT = {factor} R/U, rivulet {rivulet} deg, in {:.0} s wall",
         runs.len(),
@@ -103,9 +104,9 @@ fn main() -> Result<(), vortex2d::VortexError> {
         );
         println!(
             "  C_m library {} | pressure {} | difference {} | C_l {}",
-            e(&run.moment),
-            e(&pressure.pressure_torque),
-            e(&pressure.torque_difference),
+            e4(&run.moment),
+            e4(&pressure.pressure_torque),
+            e4(&pressure.torque_difference),
             e(&run.lift)
         );
         println!(
