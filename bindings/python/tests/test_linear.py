@@ -72,11 +72,16 @@ def test_equilibrium_marks_speeds_without_one(light):
 
 
 def test_fitted_coefficients_have_derivatives(light):
-    alpha = np.linspace(30.0, 90.0, 1201)
-    c = light.coefficients(alpha)
-    # the derivative per radian integrates back to the values
-    integral = np.concatenate([[0.0], np.cumsum(0.5 * (c["dC_m_dalpha_per_rad"][1:] + c["dC_m_dalpha_per_rad"][:-1]) * np.radians(0.05))])
-    np.testing.assert_allclose(c["C_m"] - c["C_m"][0], integral, atol=1e-4)
+    # the derivative per radian integrates back to the values, on each side of the fit's slope
+    # break at phi* = 35 degrees (the default fit's kink: the derivative jumps there, so a
+    # trapezoidal sum across it is off by half the jump times the step)
+    for start, stop in [(30.0, 35.0 - 1e-9), (35.0 + 1e-9, 90.0)]:
+        alpha = np.linspace(start, stop, 1201)
+        c = light.coefficients(alpha)
+        step = np.radians(alpha[1] - alpha[0])
+        slope = c["dC_m_dalpha_per_rad"]
+        integral = np.concatenate([[0.0], np.cumsum(0.5 * (slope[1:] + slope[:-1]) * step)])
+        np.testing.assert_allclose(c["C_m"] - c["C_m"][0], integral, atol=1e-4)
 
 
 def test_a_table_from_a_dataframe_builds_a_scenario():

@@ -94,17 +94,22 @@ impl SurfacePressure {
         self.pressure[self.angles.len() / 2]
     }
 
-    /// The lowest mean C_p on the upper side (phi from 0 to 180 degrees) and its angle phi, rad.
-    pub fn upper_suction_peak(&self) -> (f64, MeanEstimate) {
+    /// The mean C_p on the upper side, from the front (phi = 0) to the base (phi = pi): (phi,
+    /// rad; C_p with its interval).
+    pub fn upper_side(&self) -> impl Iterator<Item = (f64, MeanEstimate)> + '_ {
         let n = self.angles.len();
-        self.pressure
+        self.angles
             .iter()
-            .enumerate()
+            .copied()
+            .zip(self.pressure.iter().copied())
             .take(n / 2 + 1)
+    }
+
+    /// The lowest mean C_p on the upper side and its angle phi, rad.
+    pub fn upper_suction_peak(&self) -> (f64, MeanEstimate) {
+        self.upper_side()
             .min_by(|a, b| a.1.mean.total_cmp(&b.1.mean))
-            .map_or((std::f64::consts::PI, self.base()), |(k, m)| {
-                (self.angles[k], *m)
-            })
+            .unwrap_or((std::f64::consts::PI, self.base()))
     }
 }
 

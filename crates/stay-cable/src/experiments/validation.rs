@@ -80,19 +80,6 @@ pub struct Validation {
     pub reynolds_number: f64,
 }
 
-impl Validation {
-    /// The model's mean C_p on the upper side, from the front (0) to the base (pi): (phi, rad;
-    /// C_p with its interval).
-    pub fn upper_side(&self) -> impl Iterator<Item = (f64, MeanEstimate)> + '_ {
-        self.pressure
-            .angles
-            .iter()
-            .zip(&self.pressure.pressure)
-            .filter(|(phi, _)| **phi <= std::f64::consts::PI + 1e-9)
-            .map(|(phi, cp)| (*phi, *cp))
-    }
-}
-
 /// The two routes to the drag must agree to this (pressure drag minus the library's, per step).
 pub const DRAG_GAP_TOLERANCE: f64 = 0.01;
 
@@ -100,10 +87,8 @@ pub const DRAG_GAP_TOLERANCE: f64 = 0.01;
 fn plateau_deviation(pressure: &SurfacePressure, separation: f64) -> f64 {
     let base = pressure.base().mean;
     pressure
-        .angles
-        .iter()
-        .zip(&pressure.pressure)
-        .filter(|(phi, _)| **phi >= separation && **phi <= std::f64::consts::PI)
+        .upper_side()
+        .filter(|(phi, _)| *phi >= separation)
         .map(|(_, cp)| (cp.mean - base).abs())
         .fold(0.0, f64::max)
 }

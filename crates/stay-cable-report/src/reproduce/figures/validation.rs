@@ -81,7 +81,7 @@ pub fn validation(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportEr
     let mut cp = Table::of(&schema::VALIDATION_CP);
     let reynolds = v.reynolds_number;
     let model = format!("vortex model (Re {reynolds:.2e})");
-    for (phi, c) in v.upper_side() {
+    for (phi, c) in v.pressure.upper_side() {
         cp.labelled_row(&[&model], &[phi.to_degrees(), c.mean, c.ci95, reynolds]);
     }
     for p in &v.measured {
