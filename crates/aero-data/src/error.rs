@@ -236,6 +236,14 @@ pub enum AeroError {
         /// What it must satisfy.
         requirement: &'static str,
     },
+    /// A smoothing rule that needs the data's intervals was given data without them.
+    #[error("{method} fit: smoothing by {rule} needs the data's intervals, and none were given")]
+    IntervalsRequired {
+        /// The fit.
+        method: &'static str,
+        /// The smoothing rule.
+        rule: &'static str,
+    },
     /// The least-squares or spline system could not be solved.
     #[error("{method} fit: the linear system is singular")]
     SingularFit {

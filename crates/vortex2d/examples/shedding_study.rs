@@ -8,27 +8,48 @@
 //!
 //! CONFIG is `offset:H` (the paper's nascent vortex, H R off the wall, flux from the wall slip),
 //! `edge:H` (the same fed by the boundary layer's edge speed) or `survival:S` (the default birth
-//! offset with the surviving fraction S of the flux, [`vortex2d::ShearLayer::Survival`]). SECONDS includes 1 s of
+//! offset with the surviving fraction S of the flux, [`vortex2d::ShearLayer::Survival`]), followed by
+//! any of `core:D` (core radius, R), `rankine` (a Rankine core), `circle` (the flow evolved in the
+//! circle plane as the paper does, [`vortex2d::MapTreatment::CirclePlane`]), `dt:F` (this run's Delta T, R/U)
+//! and `points:N` (surface points), comma-separated (`offset:0.05,core:0.05,dt:0.0125,points:1440`
+//! refines the birth offset with everything it is resolved by). SECONDS includes 1 s of
 //! start-up; RIVULET_DEG 0 is the plain cylinder (Thwaites on both sides), otherwise h_r = 0.2 at
 //! that angle. U = 10.5 m/s, R = 0.09 m (U D / nu = 1.3e5); 72 pressure angles (the environment
 //! variable PRESSURE_POINTS sets another number: a rivulet body needs about 1440).
-#![allow(clippy::print_stdout)]
+#![allow(clippy::print_stdout, clippy::print_stderr)]
 
 use rayon::prelude::*;
+use vortex2d::kernel::CoreModel;
 use vortex2d::pressure::fixed_body_with_pressure;
-use vortex2d::{Averaging, Flow, MeanEstimate, RivuletMap, ShearLayer, ShedFlux, VortexParams};
+use vortex2d::{
+    Averaging, Flow, MapTreatment, MeanEstimate, RivuletMap, ShearLayer, ShedFlux, VortexParams,
+};
 
+/// One configuration: comma-separated settings applied in order to the base parameters.
 fn parse(config: &str, base: VortexParams) -> Option<VortexParams> {
-    let (kind, value) = config.split_once(':')?;
-    let value: f64 = value.parse().ok()?;
-    Some(match kind {
-        "offset" => base.with_birth_offset(value),
-        "edge" => base
-            .with_birth_offset(value)
-            .with_shed_flux(ShedFlux::BoundaryLayerEdge),
-        "survival" if value >= 1.0 => base.with_shear_layer(ShearLayer::Lossless),
-        "survival" => base.with_shear_layer(ShearLayer::Survival { survival: value }),
-        _ => return None,
+    config.split(',').try_fold(base, |params, setting| {
+        match setting {
+            "rankine" => return Some(params.with_core_model(CoreModel::Rankine)),
+            "circle" => return Some(params.with_map_treatment(MapTreatment::CirclePlane)),
+            "routh" => {
+                return Some(params.with_map_treatment(MapTreatment::PhysicalConvection));
+            }
+            _ => {}
+        }
+        let (kind, value) = setting.split_once(':')?;
+        let value: f64 = value.parse().ok()?;
+        Some(match kind {
+            "offset" => params.with_birth_offset(value),
+            "edge" => params
+                .with_birth_offset(value)
+                .with_shed_flux(ShedFlux::BoundaryLayerEdge),
+            "core" => params.with_core_radius(value),
+            "dt" => params.with_time_step(value),
+            "points" => params.with_surface_points(value as usize),
+            "survival" if value >= 1.0 => params.with_shear_layer(ShearLayer::Lossless),
+            "survival" => params.with_shear_layer(ShearLayer::Survival { survival: value }),
+            _ => return None,
+        })
     })
 }
 
@@ -63,7 +84,13 @@ fn main() -> Result<(), vortex2d::VortexError> {
     let started = std::time::Instant::now();
     let runs: Vec<_> = configs
         .par_iter()
-        .filter_map(|c| parse(c, base).map(|p| (c.clone(), p)))
+        .filter_map(|c| {
+            let parsed = parse(c, base);
+            if parsed.is_none() {
+                eprintln!("unknown configuration {c} (skipped)");
+            }
+            parsed.map(|p| (c.clone(), p))
+        })
         .map(|(config, params)| {
             let at = std::time::Instant::now();
             fixed_body_with_pressure(

@@ -44,10 +44,12 @@ pub fn shear_correlation(lambda: f64) -> f64 {
 /// over the first k steps is wrong by about 2.5 / k^2 of itself.
 #[derive(Debug, Clone, Copy)]
 pub struct ThwaitesMarch {
-    /// integral_0^psi u_e^5 dpsi by the trapezoidal rule, (m/s)^5.
+    /// integral_0^psi u_e^5 m dpsi by the trapezoidal rule, (m/s)^5 (m the metric ds / R dpsi).
     integral: f64,
     /// u_e at the last point, m/s.
     previous_speed: f64,
+    /// The metric at the last point (1 on the circle).
+    previous_metric: f64,
     /// (u_e^5)' = 5 u_e^4 du_e/dpsi at the first point.
     start_slope: f64,
     /// The step, rad.
@@ -70,6 +72,7 @@ impl ThwaitesMarch {
         Self {
             integral: 0.0,
             previous_speed: speed,
+            previous_metric: 1.0,
             start_slope: 5.0 * speed.powi(4) * gradient,
             step,
         }
@@ -78,9 +81,20 @@ impl ThwaitesMarch {
     /// Advance one step to a point of edge speed `speed` > 0 and gradient `gradient` (m/s per
     /// radian); returns lambda there on the trapezoidal integral.
     pub fn advance(&mut self, speed: f64, gradient: f64) -> f64 {
-        self.integral += 0.5 * self.step * (self.previous_speed.powi(5) + speed.powi(5));
+        self.advance_on(speed, gradient, 1.0)
+    }
+
+    /// [`Self::advance`] on a surface whose arc length is ds = `metric` R dpsi (the physical
+    /// surface of a mapped body: metric |f'|): lambda = 0.45 u_e^-6 (integral u_e^5 m dpsi)
+    /// (du_e/dpsi) / m, with `speed` and `gradient` the physical u_e and du_e/dpsi. (At the
+    /// stagnation point u_e = 0, so the first point's metric does not enter.)
+    pub fn advance_on(&mut self, speed: f64, gradient: f64, metric: f64) -> f64 {
+        self.integral += 0.5
+            * self.step
+            * (self.previous_speed.powi(5) * self.previous_metric + speed.powi(5) * metric);
         self.previous_speed = speed;
-        0.45 * self.integral * gradient / speed.powi(6)
+        self.previous_metric = metric;
+        0.45 * self.integral * gradient / (speed.powi(6) * metric)
     }
 
     /// lambda and theta~^2 at the last point (of edge speed `speed` and gradient `gradient`, as

@@ -65,7 +65,7 @@ pub use driver::Averaging;
 pub use error::{Result, VortexError};
 pub use map::{RivuletAngle, RivuletMap};
 pub use output::{CirculationBudget, StepBudget, StepLoads, StepOutput};
-pub use params::{Flow, NewbornStep, ShearLayer, ShedFlux, VortexParams};
+pub use params::{Flow, MapTreatment, NewbornStep, ShearLayer, ShedFlux, VortexParams};
 pub use separation::{Separation, UpperSeparation};
 pub use simulation::{Birth, Side, Vortex, VortexKind, VortexSimulation};
 pub use statistics::{AmplitudeSpectrum, MeanEstimate, StrouhalEstimate};

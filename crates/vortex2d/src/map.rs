@@ -8,7 +8,8 @@
 //! p +- sqrt(a h_r) R e^{i(pi-phi)}; both lie inside the circle (Fig. 17) exactly when
 //! b + sqrt(a h_r) < 1, which [`RivuletMap::new`] checks. h_r = 0 is the plain cylinder, f = z.
 //!
-//! Writing c = a h_r R^2 e^{2i(pi-phi)}: f = z + c/(z - p), f' = 1 - c/(z - p)^2.
+//! Writing c = a h_r R^2 e^{2i(pi-phi)}: f = z + c/(z - p), f' = 1 - c/(z - p)^2,
+//! f'' = 2c/(z - p)^3; f(z) = w is the quadratic (z - p)(z - w) + c = 0 ([`RivuletMap::inverse`]).
 
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
@@ -173,6 +174,30 @@ impl RivuletMap {
             let d = z - self.pole;
             Complex64::new(1.0, 0.0) - self.c / (d * d)
         }
+    }
+
+    /// f''(z) = 2 c / (z - p)^3.
+    pub fn d2f(&self, z: Complex64) -> Complex64 {
+        if self.relative_height == 0.0 {
+            Complex64::new(0.0, 0.0)
+        } else {
+            let d = z - self.pole;
+            2.0 * self.c / (d * d * d)
+        }
+    }
+
+    /// The circle-plane point z with f(z) = `w` outside the circle (|z| >= R): the root of
+    /// (z - p)(z - w) + c = 0 of larger modulus (the other lies inside, near the pole, for any
+    /// w outside the body). For h_r = 0, w itself.
+    pub fn inverse(&self, w: Complex64) -> Complex64 {
+        if self.relative_height == 0.0 {
+            return w;
+        }
+        // z^2 - (p + w) z + (p w + c) = 0
+        let sum = self.pole + w;
+        let root = (sum * sum - 4.0 * (self.pole * w + self.c)).sqrt();
+        let (a, b) = (0.5 * (sum + root), 0.5 * (sum - root));
+        if a.norm() >= b.norm() { a } else { b }
     }
 
     /// The zeros of f' (none for h_r = 0).

@@ -53,6 +53,48 @@ pub enum ShedFlux {
     BoundaryLayerEdge,
 }
 
+/// How the rivulet's conformal map f (eq. 41) enters the flow's evolution. The loads use the
+/// physical body either way.
+///
+/// The paper evolves the vortices by eq. (45), the circle plane's velocity with the pole taken
+/// out in the circle plane, and takes the nascent vortex's strength (44) and the boundary layer
+/// from the circle plane's slip "for simplicity", expecting the corrections to be minor (the
+/// remark after eq. 45); then the rivulet changes the flow only through the upper separation
+/// rule. [`MapTreatment::Exact`] makes them:
+///
+/// ```text
+/// conj(dz^_k/dT) = W~'(z_k) / f'(z_k) - (Gamma_k / 2 pi i) f''(z_k) / (2 f'(z_k)^2)   (Routh)
+/// dz_k/dT = conj(...) / f'(z_k)                                       (circle-plane motion)
+/// u_e = u_theta / |f'|,   ds = |f'| R dtheta                     (the physical surface's layer)
+/// ```
+///
+/// with W~' the circle plane's complex velocity less the vortex's own pole (its image kept).
+/// Then the vortices move with the physical fluid (force-free, so the impulse force is the body's
+/// force), the flux 1/2 u_s |u_s| is the physical layer's, and Thwaites' march runs on the
+/// physical arc length. For h_r = 0 (f = z) the two coincide.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum MapTreatment {
+    /// The circle plane, as the paper does (eq. 45 and the remark after it).
+    CirclePlane,
+    /// The vortices move in the physical plane (Routh's formula, and a turning rivulet leaves
+    /// them where they are physically); the layer, the flux and the birth point as the paper.
+    PhysicalConvection,
+    /// The physical plane throughout: Routh's formula, the physical slip, arc length and birth
+    /// offset.
+    Exact,
+}
+
+impl MapTreatment {
+    /// Whether the vortices move with the physical fluid.
+    pub fn physical_convection(self) -> bool {
+        matches!(self, Self::PhysicalConvection | Self::Exact)
+    }
+    /// Whether the boundary layer, the flux and the birth offset are the physical surface's.
+    pub fn physical_layer(self) -> bool {
+        self == Self::Exact
+    }
+}
+
 /// What becomes of the vorticity the boundary layer discharges at a separation point, the flux
 /// 1/2 u_s |u_s| of eq. (44).
 ///
@@ -116,6 +158,8 @@ pub struct VortexParams {
     pub shear_layer: ShearLayer,
     /// The speed whose flux is shed ([`ShedFlux`]).
     pub shed_flux: ShedFlux,
+    /// How the rivulet's map enters the evolution ([`MapTreatment`]).
+    pub map_treatment: MapTreatment,
     /// An attached sheet fed for this long (R/U; its vortex count times Delta T) is cut
     /// regardless of the crossing criterion (30 R/U: 150 vortices at Delta T = 0.2 R/U).
     pub max_sheet_duration: f64,
@@ -151,6 +195,7 @@ impl Default for VortexParams {
             newborn_step: NewbornStep::Half,
             shear_layer: ShearLayer::Lossless,
             shed_flux: ShedFlux::WallSlip,
+            map_treatment: MapTreatment::PhysicalConvection,
             max_sheet_duration: 30.0,
             min_sheet_duration: 1.0,
             startup_angle: 5f64.to_radians(),
@@ -169,11 +214,12 @@ impl VortexParams {
     }
 
     /// The model before the convergence work: Delta T = 0.2 R/U, separation on the full flow,
-    /// newborns convected a whole step. It does not converge in Delta T (docs/vortex2d.md).
+    /// newborns convected a whole step, the flow evolved in the circle plane. It does not converge in Delta T (docs/vortex2d.md).
     pub fn original() -> Self {
         Self {
             sheet_formation_time: 0.0,
             newborn_step: NewbornStep::Full,
+            map_treatment: MapTreatment::CirclePlane,
             ..Self::paper_step()
         }
     }
@@ -312,6 +358,7 @@ setters!(VortexParams {
     newborn_step: NewbornStep => with_newborn_step,
     shear_layer: ShearLayer => with_shear_layer,
     shed_flux: ShedFlux => with_shed_flux,
+    map_treatment: MapTreatment => with_map_treatment,
     max_sheet_duration: f64 => with_max_sheet_duration,
     min_sheet_duration: f64 => with_min_sheet_duration,
     startup_angle: f64 => with_startup_angle,

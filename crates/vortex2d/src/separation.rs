@@ -32,7 +32,10 @@ use std::f64::consts::{FRAC_PI_4, PI, TAU};
 use serde::{Deserialize, Serialize};
 
 use crate::boundary_layer::{STAGNATION_LAMBDA, ThwaitesMarch};
+use num_complex::Complex64;
+
 use crate::error::{Result, VortexError};
+use crate::map::RivuletMap;
 use crate::surface::SurfaceFlow;
 
 /// How the upper separation point is found.
@@ -134,30 +137,52 @@ pub fn stagnation_point(
 
 /// Thwaites' march from `stagnation` along one side (`direction` +1: increasing theta, the lower
 /// side for wind along +x; -1: the upper side). Returns the angle psi from the stagnation point.
+///
+/// With `body` the march runs on that mapped body's physical surface: u_e = u_theta / |f'| and
+/// ds = |f'| R dpsi ([`crate::MapTreatment::Exact`]); without, on the circle.
 pub fn thwaites_march(
     flow: &SurfaceFlow<'_>,
+    body: Option<&RivuletMap>,
     stagnation: f64,
     direction: f64,
     points: usize,
     lambda_separation: f64,
 ) -> Option<f64> {
     let h = TAU / points as f64;
+    let body = body.filter(|map| map.relative_height() > 0.0);
+    // (u_e, du_e/dpsi, metric) at psi
     let edge = |psi: f64| {
-        let (u, du) = flow.tangential(stagnation + direction * psi);
-        (direction * u, du)
+        let theta = stagnation + direction * psi;
+        let (u, du) = flow.tangential(theta);
+        let u = direction * u;
+        match body {
+            None => (u, du, 1.0),
+            Some(map) => {
+                let z = Complex64::from_polar(flow.radius, theta);
+                let df = map.df(z);
+                let metric = df.norm();
+                // dm/dpsi = direction Re(conj(f') f'' i z) / |f'|
+                let dmetric = direction * (df.conj() * map.d2f(z) * Complex64::i() * z).re / metric;
+                (
+                    u / metric,
+                    du / metric - u * dmetric / (metric * metric),
+                    metric,
+                )
+            }
+        }
     };
-    let (u0, du0) = edge(0.0);
+    let (u0, du0, _) = edge(0.0);
     let mut march = ThwaitesMarch::new(h, u0, du0);
     let mut u_prev = u0;
     let mut lambda_prev = STAGNATION_LAMBDA;
     for k in 1..=points / 2 {
         let psi = h * k as f64;
-        let (u, du) = edge(psi);
+        let (u, du, metric) = edge(psi);
         if u <= 0.0 {
             // the edge velocity falls back to zero: the layer separates at that stagnation point
             return Some(psi - h * u / (u - u_prev));
         }
-        let lambda = march.advance(u, du);
+        let lambda = march.advance_on(u, du, metric);
         if lambda < lambda_separation {
             let t = (lambda_prev - lambda_separation) / (lambda_prev - lambda);
             return Some(psi - h + t * h);
@@ -171,12 +196,13 @@ pub fn thwaites_march(
 /// Both separation points at one instant.
 ///
 /// `rivulet_angle` is phi (clockwise from the upwind direction of the relative wind), used only
-/// by the heuristic.
+/// by the heuristic; `body` as in [`thwaites_march`].
 ///
 /// # Errors
 /// [`VortexError::NoStagnationPoint`], [`VortexError::NoSeparation`].
 pub fn separation_points(
     flow: &SurfaceFlow<'_>,
+    body: Option<&RivuletMap>,
     upper_rule: UpperSeparation,
     rivulet_angle: f64,
     points: usize,
@@ -188,8 +214,8 @@ pub fn separation_points(
     // the two sides' marches are independent and sequential within: run side by side, they give
     // the same separation points as one after the other
     let (lower_psi, upper_psi) = rayon::join(
-        || thwaites_march(flow, stagnation, 1.0, points, lambda_separation),
-        || thwaites_march(flow, stagnation, -1.0, points, lambda_separation),
+        || thwaites_march(flow, body, stagnation, 1.0, points, lambda_separation),
+        || thwaites_march(flow, body, stagnation, -1.0, points, lambda_separation),
     );
     let lower_psi = lower_psi.ok_or(VortexError::NoSeparation {
         side: "lower",

@@ -169,7 +169,7 @@ fn thwaites_separates_at_103_1_degrees_in_potential_flow() {
         let stagnation = stagnation_point(&flow, wind.arg() + PI, 720, 0.0).unwrap();
         assert!((stagnation - (wind.arg() + PI)).abs() < 1e-10);
         for direction in [1.0, -1.0] {
-            let psi = thwaites_march(&flow, stagnation, direction, 720, -0.09)
+            let psi = thwaites_march(&flow, None, stagnation, direction, 720, -0.09)
                 .unwrap()
                 .to_degrees();
             assert!((psi - exact).abs() < 0.05, "march: {psi} vs {exact}");
@@ -182,7 +182,7 @@ fn thwaites_separates_at_103_1_degrees_in_potential_flow() {
         vortices: &none,
     };
     let error = |n| {
-        (thwaites_march(&flow, PI, 1.0, n, -0.09)
+        (thwaites_march(&flow, None, PI, 1.0, n, -0.09)
             .unwrap()
             .to_degrees()
             - exact)

@@ -1,5 +1,6 @@
 //! A weighted, penalised cubic smoothing spline with optional slope breaks (kinks), its
-//! smoothing chosen by generalised cross-validation (GCV).
+//! smoothing chosen by the unbiased risk estimate (UBRE) when the data carry intervals and by
+//! generalised cross-validation (GCV) when they do not.
 //!
 //! The curve g minimises
 //!
@@ -25,7 +26,17 @@
 //! V(lambda) = n RSS_w / (n - tr H)^2,   RSS_w = sum_i w_i (y_i - g(x_i))^2,
 //! ```
 //!
-//! minimised on a logarithmic grid refined by golden-section search. The fit reports tr H (the
+//! which estimates the noise from the residuals, so on smooth data with small noise it can
+//! choose to interpolate. When the data carry standard errors the noise is known, and the
+//! unbiased risk estimate (Craven and Wahba 1979; Mallows' C_L) uses it:
+//!
+//! ```text
+//! U(lambda) = RSS_w / n - 1 + 2 tr H / n,
+//! ```
+//!
+//! the expected mean square error at the data in units of the noise ([`Smoothing::Ubre`];
+//! [`Smoothing::Auto`] picks U with intervals and V without). Either is minimised on a
+//! logarithmic grid refined by golden-section search. The fit reports tr H (the
 //! effective number of parameters) and chi^2 per degree of freedom, RSS_w / (n - tr H): near 1
 //! when the residuals match the intervals, well above 1 when the curve cannot follow the data,
 //! well below 1 when the intervals are wider than the scatter.
@@ -52,8 +63,13 @@ use crate::error::{AeroError, Result};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "rule", rename_all = "snake_case")]
 pub enum Smoothing {
-    /// Chosen by generalised cross-validation.
+    /// Chosen by generalised cross-validation (the noise level estimated from the data).
     Gcv,
+    /// Chosen by the unbiased risk estimate with the standard errors given as the noise
+    /// (Craven and Wahba 1979; Mallows' C_L): needs the data's intervals.
+    Ubre,
+    /// [`Smoothing::Ubre`] when the data carry intervals, [`Smoothing::Gcv`] when they do not.
+    Auto,
     /// This lambda, in (units of x)^3 times the weights' units.
     Fixed {
         /// lambda >= 0.
@@ -305,6 +321,15 @@ impl Problem {
         Some((g.iter().copied().collect(), rss, trace))
     }
 
+    /// U(lambda) = RSS_w / n - 1 + 2 tr H / n: the expected mean square error of the fit at the
+    /// data, in units of the noise, when the weights are the inverse variances.
+    fn ubre(&self, lambda: f64) -> f64 {
+        let n = self.points as f64;
+        self.solve(lambda).map_or(f64::INFINITY, |(_, rss, trace)| {
+            rss / n - 1.0 + 2.0 * trace / n
+        })
+    }
+
     fn gcv(&self, lambda: f64) -> f64 {
         let n = self.points as f64;
         self.solve(lambda).map_or(f64::INFINITY, |(_, rss, trace)| {
@@ -452,7 +477,16 @@ impl PenalizedSpline {
                 }
                 lambda
             }
-            Smoothing::Gcv => select_by_gcv(&problem),
+            Smoothing::Gcv => select_by(&problem, Problem::gcv),
+            Smoothing::Ubre if sigma.is_none() => {
+                return Err(AeroError::IntervalsRequired {
+                    method: "penalised spline",
+                    rule: "the unbiased risk estimate",
+                });
+            }
+            Smoothing::Ubre => select_by(&problem, Problem::ubre),
+            Smoothing::Auto if sigma.is_some() => select_by(&problem, Problem::ubre),
+            Smoothing::Auto => select_by(&problem, Problem::gcv),
         };
         let (g, rss, trace) = problem.solve(lambda).ok_or(AeroError::SingularFit {
             method: "penalised spline",
@@ -490,12 +524,13 @@ impl PenalizedSpline {
     }
 }
 
-/// The lambda minimising V: a grid of 57 values a quarter decade apart over 1e-8 ... 1e6 times
-/// the natural scale, then golden-section search in log lambda around the best grid point.
-fn select_by_gcv(problem: &Problem) -> f64 {
+/// The lambda minimising `criterion` (V or U): a grid of 57 values a quarter decade apart over
+/// 1e-8 ... 1e6 times the natural scale, then golden-section search in log lambda around the best
+/// grid point.
+fn select_by(problem: &Problem, criterion: fn(&Problem, f64) -> f64) -> f64 {
     let scale = problem.lambda_scale();
     let grid: Vec<f64> = (0..=56).map(|k| -8.0 + 0.25 * k as f64).collect();
-    let v = |log: f64| problem.gcv(scale * 10f64.powf(log));
+    let v = |log: f64| criterion(problem, scale * 10f64.powf(log));
     let (best, _) =
         grid.iter()
             .map(|&g| (g, v(g)))

@@ -145,6 +145,13 @@ pub fn fit_in_words(fit: &FitMethod) -> String {
         FitMethod::PenalizedSpline { smoothing, kinks } => {
             let lambda = match smoothing {
                 Smoothing::Gcv => "smoothing chosen by generalised cross-validation".to_owned(),
+                Smoothing::Ubre => {
+                    "smoothing chosen by the unbiased risk estimate against the intervals"
+                        .to_owned()
+                }
+                Smoothing::Auto => "smoothing chosen by the unbiased risk estimate against the \
+                                    intervals, or by generalised cross-validation without them"
+                    .to_owned(),
                 Smoothing::Fixed { lambda } => format!("smoothing lambda {lambda:.3e}"),
             };
             let breaks = match kinks {

@@ -1,9 +1,10 @@
 //! The vortices born in a step, and what the loads count of them: each birth from its separation
 //! point z_s (docs/vortex2d.md, "Loads").
 //!
-//! A nascent vortex appears at z_b = (1 + h) z_s, fed through a branch cut from z_s across which
-//! its potential jumps by its circulation. The pressure jump rho Gamma' across that cut pushes the
-//! fluid, not the body, with the cut force i rho Gamma' (z_b - z_s) (the force the Brown-Michael
+//! A nascent vortex appears at z_b, h R off the wall, fed through a branch cut from z_s across
+//! which its potential jumps by its circulation. The pressure jump rho Gamma' across that cut
+//! pushes the fluid, not the body, with the cut force i rho Gamma' (f(z_b) - f(z_s)) in the
+//! physical plane, whatever the cut's shape (the force the Brown-Michael
 //! equation cancels), so the body's force is the impulse force less it. In the contour integrals
 //! of the torque the birth is counted from z_s too: for a vortex and its image meeting at z_s the
 //! integral of g V_v dz tends to -Gamma g(z_s) (Plemelj), g = i conj(f) for the force's potential
@@ -19,7 +20,8 @@ use crate::map::RivuletMap;
 /// its circulation.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Birth {
-    /// The birth point z_b = R (1 + birth_offset) e^{i theta_s} (circle plane), m.
+    /// The birth point z_b (circle plane), m: `birth_offset` R off the wall along the normal at
+    /// z_s (of the physical body with `MapTreatment::Exact`).
     pub point: Complex64,
     /// The separation point z_s = R e^{i theta_s} (circle plane), m.
     pub separation_point: Complex64,
@@ -31,7 +33,8 @@ pub struct Birth {
 pub(super) struct BirthLoads {
     /// sum Gamma (z_b - R^2 / conj z_b): their impulse at their birth points, m^3/s.
     pub impulse: Complex64,
-    /// sum Gamma (z_b - z_s), m^3/s: i rho times it over Delta T is the cut force.
+    /// sum Gamma (f(z_b) - f(z_s)), m^3/s: i rho times it over Delta T is the cut force (the
+    /// cut runs between the physical points).
     pub cut_moment: Complex64,
     /// Their contour integrals counted from their separation points (the Plemelj limit).
     pub at_separation: ContourIntegrals,
@@ -47,8 +50,8 @@ pub(super) fn birth_loads(map: &RivuletMap, births: &[Birth]) -> BirthLoads {
     };
     for b in births {
         loads.impulse += (b.point - r2 / b.point.conj()) * b.circulation;
-        loads.cut_moment += (b.point - b.separation_point) * b.circulation;
         let f = map.f(b.separation_point);
+        loads.cut_moment += (map.f(b.point) - f) * b.circulation;
         loads.at_separation.force_potential -= Complex64::i() * f.conj() * b.circulation;
         loads.at_separation.m2_potential -= 0.5 * f.norm_sqr() * b.circulation;
     }

@@ -6,13 +6,14 @@
 //!    flow without the attached-sheet vortices younger than `sheet_formation_time` (the forming
 //!    shear layer, see [`crate::params`]; if that search fails, on the full flow);
 //! 2. a nascent vortex at each, `birth_offset` R off the surface (on |z| = R it would cancel its
-//!    own image), with strength Gamma = 1/2 u_theta |u_theta| Delta T (eq. 44: the vorticity flux
+//!    own image; off the physical surface with [`crate::MapTreatment::Exact`]), with strength Gamma = 1/2 u_theta |u_theta| Delta T (eq. 44: the vorticity flux
 //!    of the boundary layer, its sign that of the slip velocity u_theta: positive from the lower
 //!    side for wind along +x; u_theta of the full flow or of the boundary layer's outer flow,
 //!    [`crate::params::ShedFlux`]), times the surviving fraction of
 //!    [`crate::params::ShearLayer`] (1 in the paper's model);
 //! 3. every vortex convected by eq. (45) (the velocity without its self term, its own image
-//!    included, desingularised kernel of core `core_radius` R) with Heun's method (explicit
+//!    included, desingularised kernel of core `core_radius` R), or by Routh's formula with the
+//!    pole taken out in the physical plane ([`crate::MapTreatment`], `motion.rs`), with Heun's method (explicit
 //!    trapezoidal rule, second order), a nascent vortex for Delta T / 2 with
 //!    [`crate::params::NewbornStep::Half`] (both stages use every vortex's predicted position);
 //! 4. the loads of [`crate::loads`] over the step, each birth counted from its separation point
@@ -30,6 +31,7 @@
 //! diagnostics of [`crate::output`] are recorded at every step without changing the dynamics.
 
 mod births;
+mod motion;
 mod sheets;
 
 pub use births::Birth;
@@ -38,7 +40,7 @@ use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, VortexError, positive};
-use crate::kernel::{Kernel, VortexSet};
+use crate::kernel::VortexSet;
 use crate::loads::{ContourIntegrals, contour_integrals, impulse, impulse_of};
 use crate::map::{RivuletAngle, RivuletMap};
 use crate::output::{CirculationBudget, StepBudget, StepLoads, StepOutput};
@@ -223,18 +225,6 @@ impl VortexSimulation {
         }
     }
 
-    /// Move the rivulet (the coupled model): the map turns, the vortices stay.
-    ///
-    /// # Errors
-    /// As [`RivuletMap::new`].
-    pub fn set_rivulet_angle(&mut self, rivulet_angle: f64) -> Result<()> {
-        if rivulet_angle.to_bits() != self.map.rivulet_angle().to_bits() {
-            self.map = self.map.rotated(rivulet_angle)?;
-            self.end_integrals = None;
-        }
-        Ok(())
-    }
-
     /// Add free vortices (for tests and initial conditions); they belong to no sheet.
     pub fn add_vortices(&mut self, vortices: impl IntoIterator<Item = (Complex64, f64)>) {
         self.end_integrals = None;
@@ -275,9 +265,11 @@ impl VortexSimulation {
         rivulet: f64,
     ) -> Result<(Separation, bool)> {
         let p = &self.params;
+        let body = p.map_treatment.physical_layer().then_some(&self.map);
         let search = |flow: &SurfaceFlow<'_>| {
             separation_points(
                 flow,
+                body,
                 p.upper_separation,
                 rivulet,
                 p.surface_points,
@@ -334,52 +326,6 @@ impl VortexSimulation {
         self.central
     }
 
-    /// The velocity dz/dT of every vortex at `positions` (eq. 45, without the self term).
-    fn vortex_velocities(
-        &mut self,
-        positions: &[Complex64],
-        incident: Complex64,
-        out: &mut Vec<Complex64>,
-    ) {
-        let mut scratch = std::mem::take(&mut self.velocity_scratch);
-        self.velocities_with(positions, incident, &mut scratch, out);
-        self.velocity_scratch = scratch;
-    }
-
-    /// The velocity dz/dT of every vortex alive now, at its position (eq. 45), m/s: what moves
-    /// them in the next step, for a relative wind `incident`.
-    pub fn vortex_velocities_now(&self, incident: Complex64) -> Vec<Complex64> {
-        let positions: Vec<Complex64> = self.vortices.iter().map(|v| v.position).collect();
-        let (mut scratch, mut out) = (Vec::new(), Vec::new());
-        self.velocities_with(&positions, incident, &mut scratch, &mut out);
-        out
-    }
-
-    fn velocities_with(
-        &self,
-        positions: &[Complex64],
-        incident: Complex64,
-        scratch: &mut Vec<Complex64>,
-        out: &mut Vec<Complex64>,
-    ) {
-        let r2 = self.map.radius() * self.map.radius();
-        let circulations = self.vortices.iter().map(|v| v.circulation).collect();
-        let mut set = VortexSet::new(positions.to_vec(), circulations, self.map.radius());
-        set.central = self.central;
-        let kernel = Kernel::new(
-            self.params.core_model,
-            self.params.core_radius * self.map.radius(),
-        );
-        set.at_points_with(positions, kernel, self.params.summation, scratch);
-        out.clear();
-        out.extend(
-            positions
-                .iter()
-                .zip(scratch.iter())
-                .map(|(z, induced)| (incident.conj() - incident * r2 / (z * z) + induced).conj()),
-        );
-    }
-
     /// Advance the flow by one step with relative wind `incident` (m/s, complex u + i v).
     ///
     /// # Errors
@@ -431,7 +377,14 @@ impl VortexSimulation {
         ];
         self.births.clear();
         for (side, theta) in sites.into_iter().filter(|_| self.params.shedding) {
-            let u = edge_flow.slip_velocity(theta);
+            let separation_point = Complex64::from_polar(radius, theta);
+            // the physical slip on a mapped body (MapTreatment::Exact), else the circle plane's
+            let metric = if self.params.map_treatment.physical_layer() {
+                self.map.df(separation_point).norm()
+            } else {
+                1.0
+            };
+            let u = edge_flow.slip_velocity(theta) / metric;
             let flux = 0.5 * u * u.abs() * dt;
             let circulation = survival * flux;
             cancelled[side.index()] = flux - circulation;
@@ -439,10 +392,10 @@ impl VortexSimulation {
             shed[side.index()] = circulation;
             slip[side.index()] = u;
             self.budget.shed += circulation;
-            let point = Complex64::from_polar(radius * (1.0 + self.params.birth_offset), theta);
+            let point = self.birth_point(separation_point);
             self.births.push(Birth {
                 point,
-                separation_point: Complex64::from_polar(radius, theta),
+                separation_point,
                 circulation,
             });
             self.vortices.push(Vortex {
