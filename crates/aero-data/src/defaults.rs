@@ -27,12 +27,14 @@ pub const VORTEX_DEFAULT_PHI_STAR: f64 = 35.0 * std::f64::consts::PI / 180.0;
 
 /// The fit used with the default set, extended to negative angles by its mirror symmetry
 /// ([`CoefficientTable::mirrored`]): a penalised cubic spline weighted by the intervals, with
-/// slope breaks at +-phi* (the kink of the separation heuristic) and its smoothing chosen by
-/// generalised cross-validation ([`crate::fit::PenalizedSpline`]). A low-order Fourier series, the
+/// slope breaks at +-phi* (the kink of the separation heuristic) and its smoothing chosen by the
+/// unbiased risk estimate against those intervals ([`crate::fit::Smoothing::Auto`]; generalised
+/// cross-validation, which estimates the noise from the residuals, interpolated the noise of C_l
+/// and C_m with 72 effective parameters of 73 points). A low-order Fourier series, the
 /// fit used before, smears the kink over 20 degrees (chi^2 per degree of freedom 49 for C_l
 /// against the intervals); docs/model.md compares the two.
 pub const VORTEX_DEFAULT_FIT: FitMethod = FitMethod::PenalizedSpline {
-    smoothing: Smoothing::Gcv,
+    smoothing: Smoothing::Auto,
     kinks: Kinks::Symmetric {
         x: VORTEX_DEFAULT_PHI_STAR,
     },

@@ -185,12 +185,35 @@ fn the_embedded_default_set_loads_and_says_where_it_comes_from() {
         .unwrap();
     for report in [fitted.lift.report, fitted.drag.report, fitted.moment.report] {
         assert!(report.rms_residual < 0.1, "{report:?}");
-        // weighted by the intervals, the fit follows the data within them (C_m is smooth enough
-        // that GCV interpolates it, leaving no degree of freedom for chi^2)
-        if let Some(chi2) = report.chi2_per_dof {
-            assert!(chi2 < 2.0, "{report:?}");
-        }
-        assert!(report.effective_parameters.unwrap() <= report.points as f64 + 1e-6);
+        // weighted by the intervals, the fit follows the data within them, and it smooths:
+        // a fit with intervals that interpolates (tr H -> n, as GCV did for C_l and C_m of the
+        // set of e11883f: 72.0 of 73) follows the noise the intervals describe
+        let chi2 = report
+            .chi2_per_dof
+            .expect("a smoothing fit leaves degrees of freedom");
+        assert!(chi2 < 2.0, "{report:?}");
+        let p = report.effective_parameters.unwrap();
+        assert!(
+            p <= 2.0 * report.points as f64 / 3.0,
+            "{p} effective parameters of {} points: the fit interpolates",
+            report.points
+        );
+    }
+}
+
+#[test]
+fn the_shipped_sets_fits_smooth_rather_than_interpolate() {
+    // the previous set too, which a user can name with --aero
+    let text = include_str!("../data/vortex-hr0.2-phistar35-765afeb.csv");
+    let table = CoefficientTable::from_csv_str(text, "765afeb set")
+        .unwrap()
+        .mirrored()
+        .unwrap();
+    let fitted = table.fit(aero_data::defaults::VORTEX_DEFAULT_FIT).unwrap();
+    for report in [fitted.lift.report, fitted.drag.report, fitted.moment.report] {
+        let p = report.effective_parameters.unwrap();
+        assert!(p <= 2.0 * report.points as f64 / 3.0, "{report:?}");
+        assert!(report.chi2_per_dof.is_some(), "{report:?}");
     }
 }
 

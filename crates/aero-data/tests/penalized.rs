@@ -1,4 +1,5 @@
-//! The penalised spline: GCV recovers the smoothing an oracle would choose, a kink is kept,
+//! The penalised spline: GCV and the unbiased risk estimate recover the smoothing an oracle
+//! would choose, the risk estimate needs intervals and uses them, a kink is kept,
 //! weights act as standard errors, and the limits of lambda are the interpolant and the line.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
@@ -194,4 +195,61 @@ fn the_limits_of_lambda_are_the_interpolant_and_the_least_squares_line() {
         .collect();
     let curve = FittedCurve::fit_with_errors(&x, &noisy, Some(&sigma), method).unwrap();
     assert!(curve.report.chi2_per_dof.is_some() && curve.report.lambda.is_some());
+}
+
+#[test]
+fn the_unbiased_risk_estimate_uses_the_intervals_it_is_given() {
+    let n = 40;
+    let sigma = 0.05;
+    let x: Vec<f64> = (0..n).map(|i| 2.5 * i as f64 / (n - 1) as f64).collect();
+    let dense: Vec<f64> = (0..400).map(|i| 2.5 * i as f64 / 399.0).collect();
+    for seed in [1u64, 2, 3] {
+        let noise = normals(seed, n);
+        let y: Vec<f64> = x
+            .iter()
+            .zip(&noise)
+            .map(|(&xi, e)| truth(xi) + sigma * e)
+            .collect();
+        let s = vec![sigma; n];
+        let ubre = PenalizedSpline::fit(&x, &y, Some(&s), Smoothing::Ubre, Kinks::None).unwrap();
+        assert!(
+            rms_error(&ubre, &dense) < sigma,
+            "seed {seed}: closer to the truth than the noise"
+        );
+        assert!(
+            (0.5..1.6).contains(&ubre.chi2_per_dof),
+            "{}",
+            ubre.chi2_per_dof
+        );
+        assert!(ubre.effective_parameters > 3.0 && ubre.effective_parameters < 20.0);
+        // Auto is the risk estimate when there are intervals
+        let auto = PenalizedSpline::fit(&x, &y, Some(&s), Smoothing::Auto, Kinks::None).unwrap();
+        assert_eq!(auto.lambda.to_bits(), ubre.lambda.to_bits());
+        // intervals stated four times too small: the risk estimate believes them and smooths
+        // less (GCV, which estimates the noise itself, does not change: the weights' scale
+        // cancels in V)
+        let tight: Vec<f64> = s.iter().map(|v| v / 4.0).collect();
+        let believed =
+            PenalizedSpline::fit(&x, &y, Some(&tight), Smoothing::Ubre, Kinks::None).unwrap();
+        assert!(believed.effective_parameters > ubre.effective_parameters + 2.0);
+        let gcv = PenalizedSpline::fit(&x, &y, Some(&s), Smoothing::Gcv, Kinks::None).unwrap();
+        let gcv_tight =
+            PenalizedSpline::fit(&x, &y, Some(&tight), Smoothing::Gcv, Kinks::None).unwrap();
+        assert!((gcv.effective_parameters - gcv_tight.effective_parameters).abs() < 1e-6);
+    }
+}
+
+#[test]
+fn the_unbiased_risk_estimate_without_intervals_is_refused() {
+    let x: Vec<f64> = (0..10).map(f64::from).collect();
+    let y: Vec<f64> = x.iter().map(|v| v.sin()).collect();
+    let err = PenalizedSpline::fit(&x, &y, None, Smoothing::Ubre, Kinks::None).unwrap_err();
+    assert!(
+        matches!(err, aero_data::AeroError::IntervalsRequired { .. }),
+        "{err}"
+    );
+    // Auto without intervals is GCV
+    let auto = PenalizedSpline::fit(&x, &y, None, Smoothing::Auto, Kinks::None).unwrap();
+    let gcv = PenalizedSpline::fit(&x, &y, None, Smoothing::Gcv, Kinks::None).unwrap();
+    assert_eq!(auto.lambda.to_bits(), gcv.lambda.to_bits());
 }

@@ -134,12 +134,13 @@ impl CoefficientSet {
 }
 
 /// The fit applied to a user's coefficient table: with interval columns, the penalised spline
-/// weighted by them with its smoothing chosen by generalised cross-validation (the data choose);
+/// weighted by them with its smoothing chosen by the unbiased risk estimate against them (the
+/// intervals are the noise);
 /// without, the interpolating natural cubic spline (nothing to weigh the scatter by).
 pub fn user_table_fit(table: &CoefficientTable) -> FitMethod {
     if table.intervals().is_some() {
         FitMethod::PenalizedSpline {
-            smoothing: aero_data::Smoothing::Gcv,
+            smoothing: aero_data::Smoothing::Auto,
             kinks: aero_data::Kinks::None,
         }
     } else {

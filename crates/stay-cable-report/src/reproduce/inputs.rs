@@ -145,13 +145,10 @@ pub fn fit_in_words(fit: &FitMethod) -> String {
         FitMethod::PenalizedSpline { smoothing, kinks } => {
             let lambda = match smoothing {
                 Smoothing::Gcv => "smoothing chosen by generalised cross-validation".to_owned(),
-                Smoothing::Ubre => {
+                Smoothing::Ubre | Smoothing::Auto => {
                     "smoothing chosen by the unbiased risk estimate against the intervals"
                         .to_owned()
                 }
-                Smoothing::Auto => "smoothing chosen by the unbiased risk estimate against the \
-                                    intervals, or by generalised cross-validation without them"
-                    .to_owned(),
                 Smoothing::Fixed { lambda } => format!("smoothing lambda {lambda:.3e}"),
             };
             let breaks = match kinks {
@@ -173,15 +170,15 @@ mod tests {
     #[test]
     fn the_fit_is_described_in_words_not_debug_output() {
         let default = FitMethod::PenalizedSpline {
-            smoothing: Smoothing::Gcv,
+            smoothing: Smoothing::Auto,
             kinks: Kinks::Symmetric {
                 x: 35f64.to_radians(),
             },
         };
         assert_eq!(
             super::fit_in_words(&default),
-            "a penalised cubic spline weighted by the intervals (smoothing chosen by generalised \
-             cross-validation, slope breaks at +-35.0 deg)"
+            "a penalised cubic spline weighted by the intervals (smoothing chosen by the unbiased \
+             risk estimate against the intervals, slope breaks at +-35.0 deg)"
         );
         for fit in [
             default,

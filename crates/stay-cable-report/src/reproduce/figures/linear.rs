@@ -80,7 +80,7 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
     .filter_map(|(name, r)| {
         let lambda = r
             .lambda
-            .map_or(String::new(), |l| format!(", lambda {l:.3e} (GCV)"));
+            .map_or(String::new(), |l| format!(", lambda {l:.3e}"));
         let p = r.effective_parameters?;
         Some(match r.chi2_per_dof {
             Some(chi2) => format!(
