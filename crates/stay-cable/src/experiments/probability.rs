@@ -133,6 +133,52 @@ pub fn speed_radius_probability(
     Ok(ProbabilityMap::from_verdicts(speeds, radii, &verdicts))
 }
 
+/// Where a set sits in its ensemble at each speed: the share of the members with an equilibrium
+/// whose growth rate Lambda is below the set's own, at characteristic radius `radius` (m), each
+/// member at its own phi0(U). 0.5 is the middle; a set more unstable than most members is near 1.
+/// `None` where the set or every member has no equilibrium.
+///
+/// # Errors
+/// An analysis failing.
+pub fn growth_rate_percentiles(
+    set: &Scenario,
+    members: &[Scenario],
+    speeds: &[f64],
+    radius: f64,
+) -> Result<Vec<Option<f64>>> {
+    let rates = |m: &Scenario| -> Result<Vec<Option<f64>>> {
+        let problem = cable_linear::StabilityProblem::new(*m.cable(), m.coefficients());
+        speeds
+            .iter()
+            .map(|&wind_speed| {
+                let Ok(phi0) = m.phi0_rule().phi0(wind_speed) else {
+                    return Ok(None);
+                };
+                let analysis = problem.analyse(cable_linear::OperatingPoint {
+                    wind_speed,
+                    characteristic_radius: radius,
+                    phi0,
+                })?;
+                Ok(Some(analysis.growth_rate()))
+            })
+            .collect()
+    };
+    let own = rates(set)?;
+    let all = members.par_iter().map(rates).collect::<Result<Vec<_>>>()?;
+    Ok(own
+        .iter()
+        .enumerate()
+        .map(|(i, lambda)| {
+            let lambda = (*lambda)?;
+            let member_rates: Vec<f64> = all.iter().filter_map(|m| m[i]).collect();
+            (!member_rates.is_empty()).then(|| {
+                member_rates.iter().filter(|&&r| r < lambda).count() as f64
+                    / member_rates.len() as f64
+            })
+        })
+        .collect())
+}
+
 /// Shares of unstable and stable members over (U, phi0) at R_c (no phi0(U) needed), by the
 /// sign-only decision.
 ///

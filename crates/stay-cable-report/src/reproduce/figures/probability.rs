@@ -8,7 +8,8 @@ use std::path::Path;
 
 use serde_json::json;
 use stay_cable::experiments::probability::{
-    ClaimGrid, claim_tallies, equilibrium_band, speed_angle_probability, speed_radius_probability,
+    ClaimGrid, ProbabilityMap, claim_tallies, equilibrium_band, growth_rate_percentiles,
+    speed_angle_probability, speed_radius_probability,
 };
 use stay_cable::grid::{MAP_SPEED_RANGE as SPEEDS, linspace};
 use stay_cable::uncertainty::{EnsembleParams, ensemble};
@@ -37,6 +38,68 @@ fn phi0_band_text(band: &stay_cable::experiments::probability::EquilibriumBand) 
         ),
         _ => "empty (no set has an equilibrium)".to_owned(),
     }
+}
+
+/// Where the default set sits in its ensemble at R_c = 0 (light damping): its stability
+/// boundary against the speeds where 25-75 % of the sets are unstable, and the share of sets
+/// whose growth rate lies below its own.
+fn centrality_text(
+    default: &Scenario,
+    members: &[Scenario],
+    rc: &ProbabilityMap,
+) -> Result<String, ReportError> {
+    let speeds = &rc.speeds;
+    let percentiles = growth_rate_percentiles(default, members, speeds, 0.0)?;
+    let own = speed_radius_probability(std::slice::from_ref(default), speeds, &[0.0])?;
+    // the default's boundary: where its own verdict changes between neighbouring grid speeds
+    let boundaries: Vec<f64> = (1..speeds.len())
+        .filter(|&i| {
+            let (a, b) = (own.unstable_at(i - 1, 0), own.unstable_at(i, 0));
+            (a - b).abs() > 0.5 && own.no_equilibrium[i - 1] == 0.0 && own.no_equilibrium[i] == 0.0
+        })
+        .map(|i| 0.5 * (speeds[i - 1] + speeds[i]))
+        .collect();
+    let middle = rc.uncertain_ranges(0, 0.25, 0.75);
+    let within = |u: f64| {
+        let step = speeds[1] - speeds[0];
+        middle
+            .iter()
+            .any(|&(a, b)| u >= a - 0.5 * step - 1e-9 && u <= b + 0.5 * step + 1e-9)
+    };
+    let boundary_text = if boundaries.is_empty() {
+        "no stability boundary on the speed grid".to_owned()
+    } else {
+        boundaries
+            .iter()
+            .map(|&u| {
+                format!(
+                    "{u:.3} m/s ({})",
+                    if within(u) {
+                        "within the ensemble's 25-75 % band"
+                    } else {
+                        "outside the ensemble's 25-75 % band"
+                    }
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut known: Vec<f64> = percentiles.iter().flatten().copied().collect();
+    if known.is_empty() {
+        return Ok(format!(
+            "the default set in its ensemble (R_c = 0, light damping): its stability boundary at {boundary_text}; no speed where it and a set have an equilibrium"
+        ));
+    }
+    known.sort_by(f64::total_cmp);
+    let share = |q: f64| stay_cable::experiments::probability::quantile(&known, q) * 100.0;
+    Ok(format!(
+        "the default set in its ensemble (R_c = 0, light damping): its stability boundary at {boundary_text}; the ensemble's 25-75 % band (0.25 < P(unstable) < 0.75): {}; the share of sets less unstable than the default (Lambda below its own), over {} speeds: median {:.0} %, 10-90 % of speeds {:.0}-{:.0} %",
+        speed_ranges_text(&middle, "none"),
+        known.len(),
+        share(0.5),
+        share(0.1),
+        share(0.9)
+    ))
 }
 
 /// The ensemble figure.
@@ -120,6 +183,7 @@ pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportE
         );
     }
     files.push(t.write(out)?);
+    let centrality = centrality_text(&inputs.scenario, &light, &rc)?;
     let last = rc.second.len() - 1;
     let sure: Vec<String> = band
         .speeds
@@ -149,6 +213,7 @@ pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportE
                 .map_or(String::new(), |first| format!(" (from {first} m/s)")),
             phi0_band_text(&band)
         ),
+        centrality,
     ];
     files.push(sidecar(
         inputs,
