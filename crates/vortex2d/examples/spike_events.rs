@@ -1,12 +1,15 @@
 //! What is behind the spikes of a fixed body's force and torque histories: every step whose C_m
-//! or C_d lies more than K robust deviations (1.4826 x the median absolute deviation) from the
-//! median is listed with the events of that step (vortices removed inside the body or far away,
+//! or C_d jumps off its neighbours by more than K robust deviations of the coefficient itself
+//! (1.4826 x its median absolute deviation): its second difference x_k - (x_(k-1) + x_(k+1)) / 2,
+//! so that a peak of the flow, which lasts many steps, is not one, and a jump of the size of the
+//! signal's own spread (K = 1) is a spike a figure shows. Each is listed with the events of that
+//! step (vortices removed inside the body or far away,
 //! sheet cuts) and how close the nearest vortex came to the physical wall (in R, from the
 //! circle-plane radius scaled by |f'|, to first order), and a tally says which event explains how
 //! many spikes:
 //!
 //! ```text
-//! cargo run --release -p vortex2d --example spike_events -- SECONDS RIVULET_DEG [K]
+//! cargo run --release -p vortex2d --example spike_events -- SECONDS RIVULET_DEG [K, default 1]
 //! ```
 //!
 //! The default set's flow: h_r = 0.2 (0 for RIVULET_DEG 0, the plain cylinder), phi* = 35 degrees,
@@ -28,6 +31,9 @@ struct StepRecord {
 }
 
 fn median(values: &mut [f64]) -> f64 {
+    if values.is_empty() {
+        return f64::NAN;
+    }
     values.sort_by(f64::total_cmp);
     values[values.len() / 2]
 }
@@ -38,7 +44,7 @@ fn main() -> Result<(), vortex2d::VortexError> {
         |k: usize, default: f64| args.get(k).and_then(|s| s.parse().ok()).unwrap_or(default);
     let seconds = number(0, 5.0);
     let phi = number(1, 60.0);
-    let threshold = number(2, 8.0);
+    let threshold = number(2, 1.0);
     let (radius, speed, density) = (0.09, 10.5, 1.293);
     let (map, params) = if phi == 0.0 {
         (
@@ -71,23 +77,31 @@ fn main() -> Result<(), vortex2d::VortexError> {
             nearest_wall: nearest_before.min(nearest_wall(&sim)),
         });
     }
-    let judged: Vec<&StepRecord> = records.iter().filter(|r| r.time > 1.0).collect();
-    let spread = |get: fn(&StepRecord) -> f64| {
-        let mut values: Vec<f64> = judged.iter().map(|r| get(r)).collect();
+    let judged: Vec<usize> = (1..records.len() - 1)
+        .filter(|&k| records[k].time > 1.0)
+        .collect();
+    let jump = |k: usize, get: fn(&StepRecord) -> f64| {
+        get(&records[k]) - 0.5 * (get(&records[k - 1]) + get(&records[k + 1]))
+    };
+    let scale = |get: fn(&StepRecord) -> f64| {
+        let mut values: Vec<f64> = judged.iter().map(|&k| get(&records[k])).collect();
         let centre = median(&mut values);
         let mut deviations: Vec<f64> = values.iter().map(|v| (v - centre).abs()).collect();
-        (centre, 1.4826 * median(&mut deviations))
+        1.4826 * median(&mut deviations)
     };
-    let (cm_centre, cm_scale) = spread(|r| r.c_m);
-    let (cd_centre, cd_scale) = spread(|r| r.c_d);
+    let (cm_scale, cd_scale) = (scale(|r| r.c_m), scale(|r| r.c_d));
     println!(
-        "{} steps judged; C_m median {cm_centre:.4}, robust sd {cm_scale:.4}; C_d median {cd_centre:.3}, robust sd {cd_scale:.3}; threshold {threshold} sd",
+        "{} steps judged; robust sd: C_m {cm_scale:.2e}, C_d {cd_scale:.2e}; a spike is a one-step jump of {threshold} of them",
         judged.len()
     );
     let (mut spikes, mut removal, mut cut, mut grazing, mut none) = (0, 0, 0, 0, 0);
-    for r in &judged {
-        let cm = (r.c_m - cm_centre) / cm_scale;
-        let cd = (r.c_d - cd_centre) / cd_scale;
+    for &k in &judged {
+        let r = &records[k];
+        // a coefficient that does not vary (C_m of the plain cylinder, zero to rounding) has no
+        // spikes to find
+        let relative = |value: f64, scale: f64| if scale > 1e-9 { value / scale } else { 0.0 };
+        let cm = relative(jump(k, |r| r.c_m), cm_scale);
+        let cd = relative(jump(k, |r| r.c_d), cd_scale);
         if cm.abs() < threshold && cd.abs() < threshold {
             continue;
         }

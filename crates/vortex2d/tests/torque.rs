@@ -23,10 +23,11 @@ use vortex2d::{Averaging, Flow, RivuletMap, VortexParams, VortexSimulation, driv
 const DENSITY: f64 = 1.293;
 const SPEED: f64 = 10.5;
 const RADIUS: f64 = 0.09;
-/// A vortex this far from the wall (in R) keeps the trapezoidal error of the 720-point contour
-/// integrals at rounding (it falls like exp(-N d / R): e^-36 at d = 0.05 R); a vortex swept
-/// closer makes the per-step M_2, a difference of two such integrals, carry that error.
-const CLEAR_OF_THE_WALL: f64 = 0.05;
+/// The trapezoidal error of the contour integrals falls like exp(-N d / R) for a vortex d R off
+/// the wall; the simulation refines its 720-point grid up to 128 times for the nearest vortex
+/// (N d >= 36), so a vortex this far from the wall (in R) keeps the per-step M_2, a difference
+/// of two such integrals, at rounding. (Without the refinement the limit was 0.05 R.)
+const CLEAR_OF_THE_WALL: f64 = 36.0 / (720.0 * 128.0);
 
 /// The smallest distance of a vortex from the wall, in R.
 fn closest_to_the_wall(sim: &VortexSimulation) -> f64 {
@@ -55,8 +56,11 @@ fn shedding_from_a_circle_gives_no_torque() {
             out.loads.m1,
             out.time
         );
-        if clear_before && closest_to_the_wall(&sim) >= CLEAR_OF_THE_WALL && out.removed_inside == 0
-        {
+        // a vortex that ends the step inside the body is counted at the wall point it crossed,
+        // so a removal step is no exception
+        let clear_after =
+            sim.vortices().is_empty() || closest_to_the_wall(&sim) >= CLEAR_OF_THE_WALL;
+        if clear_before && clear_after {
             clear_steps += 1;
             assert!(
                 out.loads.m2.abs() < 1e-10 * scale,
@@ -108,6 +112,51 @@ fn the_rivulet_torque_converges_in_the_time_step() {
             &format!("C_m at {rivulet_angle_deg} degrees, Delta T = 0.2 against 0.1 R/U"),
             &coarse.moment,
             &fine.moment,
+        );
+    }
+}
+
+/// The robust spread of `values`: 1.4826 times the median absolute deviation from the median.
+fn robust_spread(values: &[f64]) -> f64 {
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let centre = median(&mut values.to_vec());
+    1.4826 * median(&mut values.iter().map(|v| (v - centre).abs()).collect())
+}
+
+#[test]
+fn the_rivulet_torque_has_no_one_step_spikes() {
+    // At 40 degrees this run's torque had a one-step spike of C_m -0.564 at t = 2.124 s (102
+    // robust deviations): a vortex absorbed by the body, its pole crossing the contour of the
+    // integrals; at 60 degrees vortices grazing the wall (0.002 R) gave spikes of 11-19
+    // deviations. With the wall point counted for an absorbed vortex and the grid refined for a
+    // grazing one, no step jumps off its neighbours by 4 deviations
+    // (crates/vortex2d/examples/spike_events.rs).
+    let map = RivuletMap::new(RADIUS, 0.2, 40f64.to_radians()).unwrap();
+    let mut sim =
+        VortexSimulation::new(VortexParams::default(), map, Flow::new(DENSITY, SPEED)).unwrap();
+    let scale = 0.5 * DENSITY * SPEED * SPEED * (2.0 * RADIUS).powi(2);
+    let steps = (2.3 / sim.time_step()).round() as usize;
+    let mut c_m = Vec::with_capacity(steps);
+    let mut times = Vec::with_capacity(steps);
+    for _ in 0..steps {
+        let out = sim.step(Complex64::new(SPEED, 0.0)).unwrap();
+        c_m.push(out.loads.torque / scale);
+        times.push(out.time);
+    }
+    let from = times.iter().position(|&t| t > 1.0).unwrap();
+    let spread = robust_spread(&c_m[from..]);
+    for k in from..c_m.len() - 1 {
+        let jump = c_m[k] - 0.5 * (c_m[k - 1] + c_m[k + 1]);
+        assert!(
+            jump.abs() < 4.0 * spread,
+            "t = {} s: C_m {} jumps {} off its neighbours ({} robust deviations)",
+            times[k],
+            c_m[k],
+            jump,
+            jump / spread
         );
     }
 }

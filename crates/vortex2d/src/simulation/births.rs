@@ -52,8 +52,28 @@ pub(super) fn birth_loads(map: &RivuletMap, births: &[Birth]) -> BirthLoads {
         loads.impulse += (b.point - r2 / b.point.conj()) * b.circulation;
         let f = map.f(b.separation_point);
         loads.cut_moment += (map.f(b.point) - f) * b.circulation;
-        loads.at_separation.force_potential -= Complex64::i() * f.conj() * b.circulation;
-        loads.at_separation.m2_potential -= 0.5 * f.norm_sqr() * b.circulation;
+        add_wall_limit(
+            &mut loads.at_separation,
+            map,
+            b.separation_point,
+            b.circulation,
+        );
     }
     loads
+}
+
+/// Add to `integrals` the limit of a vortex of `circulation` and its image meeting at the wall
+/// point `wall` (circle plane): the integral of g V_v dz tends to -Gamma g(wall) (Plemelj), for
+/// g = i conj(f) (the force's potential) and |f|^2 / 2 (M_2's). A birth is counted from it, and a
+/// vortex that ends a step inside the body is counted at the wall point it crossed, so that it
+/// leaves the torque's derivative as a newborn enters it.
+pub(super) fn add_wall_limit(
+    integrals: &mut ContourIntegrals,
+    map: &RivuletMap,
+    wall: Complex64,
+    circulation: f64,
+) {
+    let f = map.f(wall);
+    integrals.force_potential -= Complex64::i() * f.conj() * circulation;
+    integrals.m2_potential -= 0.5 * f.norm_sqr() * circulation;
 }

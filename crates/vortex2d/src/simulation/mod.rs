@@ -41,7 +41,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, VortexError, positive};
 use crate::kernel::VortexSet;
-use crate::loads::{ContourIntegrals, contour_integrals, impulse, impulse_of};
+use crate::loads::{ContourIntegrals, impulse, impulse_of};
 use crate::map::{RivuletAngle, RivuletMap};
 use crate::output::{CirculationBudget, StepBudget, StepLoads, StepOutput};
 use crate::params::{Flow, NewbornStep, ShedFlux, VortexParams};
@@ -362,7 +362,7 @@ impl VortexSimulation {
         };
         let at_start = match self.end_integrals.take() {
             Some((w, integrals)) if w == wind => integrals,
-            _ => contour_integrals(&self.map, &flow, &self.quadrature),
+            _ => self.integrals_of(&flow),
         };
         let kelvin_residual =
             at_start.bound_circulation + start.circulations().iter().sum::<f64>() - self.central;
@@ -442,17 +442,30 @@ impl VortexSimulation {
             return Err(VortexError::NonFinite { step: self.step });
         }
         // 4. loads over the step; the d/dT terms over the vortices present during it, the
-        //    newborns from their birth points (births and removals themselves excluded)
+        //    newborns from their separation points and a vortex that ends the step inside the
+        //    body at the wall point it crossed (births and removals themselves excluded: a pole
+        //    crossing the contour would make the contour integrals jump by its residue)
         let end = self.set_of(self.vortices.iter());
-        let at_end = contour_integrals(
-            &self.map,
-            &SurfaceFlow {
+        let inside = self.vortices.iter().any(|v| v.position.norm() < radius);
+        let at_end = if inside {
+            let outside = self.set_of(self.vortices.iter().filter(|v| v.position.norm() >= radius));
+            let mut at = self.integrals_of(&SurfaceFlow {
+                radius,
+                incident: wind,
+                vortices: &outside,
+            });
+            for v in self.vortices.iter().filter(|v| v.position.norm() < radius) {
+                let wall = v.position * (radius / v.position.norm().max(f64::MIN_POSITIVE));
+                births::add_wall_limit(&mut at, &self.map, wall, v.circulation);
+            }
+            at
+        } else {
+            self.integrals_of(&SurfaceFlow {
                 radius,
                 incident: wind,
                 vortices: &end,
-            },
-            &self.quadrature,
-        );
+            })
+        };
         let rho = self.density;
         // The vortices removed far away would go on carrying their impulse downstream at the
         // relative wind: the Kutta-Joukowski force of the circulation kept at the centre.

@@ -1,12 +1,30 @@
 //! How the vortices move (eq. 45, or Routh's formula on the physical body,
-//! [`crate::MapTreatment`]), where a nascent vortex is born, and what turning the rivulet does to
-//! the vortices.
+//! [`crate::MapTreatment`]), where a nascent vortex is born, what turning the rivulet does to
+//! the vortices, and the surface grid the load integrals need near a vortex.
+//!
+//! **The load integrals near the wall.** The trapezoidal rule on N points of the circle is
+//! exact to (R / |z_k|)^N ~ e^(-N d) for a vortex d R off the wall (its pole outside the circle
+//! and its image's inside straddle the contour). The surface grid of N = 720 points is good to
+//! e^-36 down to d = 0.05 R; a vortex swept closer made the torque's contour integrals spike (at
+//! 60 degrees, 14 of 16 steps more than 8 robust deviations off the median had a vortex within
+//! 0.005 R of the wall and no other event; `crates/vortex2d/examples/spike_events.rs`). So each
+//! evaluation takes the surface grid times the smallest whole factor that gives N d >= 36 for the nearest vortex,
+//! at most [`MAX_REFINEMENT`] (d >= 3.9e-4 R at N = 720). A vortex that ends a step inside the
+//! body is left out of that step's end integrals and counted at the wall point it crossed
+//! (`births::add_wall_limit`), as a newborn is counted from its separation point.
 
 use num_complex::Complex64;
 
 use super::VortexSimulation;
 use crate::error::Result;
 use crate::kernel::{Kernel, VortexSet};
+use crate::loads::{ContourIntegrals, contour_integrals};
+use crate::surface::{Quadrature, SurfaceFlow};
+
+/// N d of the nearest vortex that the load integrals' grid keeps (module docs): e^-36.
+const WALL_RESOLUTION: f64 = 36.0;
+/// The most the surface grid is refined for one evaluation.
+const MAX_REFINEMENT: usize = 128;
 
 impl VortexSimulation {
     /// Move the rivulet (the coupled model): the map turns. With
@@ -109,5 +127,24 @@ impl VortexSimulation {
             }
             _ => separation_point * (1.0 + height / self.map.radius()),
         }
+    }
+
+    /// The contour integrals of `flow` on the surface grid, refined for a vortex close to the
+    /// wall (module docs).
+    pub(super) fn integrals_of(&self, flow: &SurfaceFlow<'_>) -> ContourIntegrals {
+        let radius = self.map.radius();
+        let nearest = flow
+            .vortices
+            .positions()
+            .iter()
+            .map(|z| (z.norm() / radius - 1.0).abs())
+            .fold(f64::INFINITY, f64::min);
+        let base = self.quadrature.points.len();
+        let factor = (WALL_RESOLUTION / (nearest * base as f64)).ceil();
+        if factor.is_nan() || factor <= 1.0 {
+            return contour_integrals(&self.map, flow, &self.quadrature);
+        }
+        let factor = (factor as usize).min(MAX_REFINEMENT);
+        contour_integrals(&self.map, flow, &Quadrature::new(radius, base * factor))
     }
 }
