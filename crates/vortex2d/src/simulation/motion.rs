@@ -8,8 +8,8 @@
 //! e^-36 down to d = 0.05 R; a vortex swept closer made the torque's contour integrals spike (at
 //! 60 degrees, 14 of 16 steps more than 8 robust deviations off the median had a vortex within
 //! 0.005 R of the wall and no other event; `crates/vortex2d/examples/spike_events.rs`). So each
-//! evaluation takes the surface grid times the smallest whole factor that gives N d >= 36 for the nearest vortex,
-//! at most [`MAX_REFINEMENT`] (d >= 3.9e-4 R at N = 720). A vortex that ends a step inside the
+//! evaluation takes the surface grid times the smallest whole factor that gives N d >= 36 for
+//! the nearest vortex, at most [`MAX_REFINEMENT`] (d >= 3.9e-4 R at N = 720). A vortex that ends a step inside the
 //! body is left out of that step's end integrals and counted at the wall point it crossed
 //! (`births::add_wall_limit`), as a newborn is counted from its separation point.
 
