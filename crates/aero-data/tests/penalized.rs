@@ -37,20 +37,26 @@ fn rms_error(s: &PenalizedSpline, x: &[f64]) -> f64 {
     (sum / x.len() as f64).sqrt()
 }
 
-#[test]
-fn gcv_recovers_the_smoothing_an_oracle_would_choose() {
+/// The noisy samples of `truth` both smoothing criteria are tried on: 40 points on [0, 2.5]
+/// with standard error `SIGMA` and the seed's noise, their sigmas, and a dense grid to judge on.
+const SIGMA: f64 = 0.05;
+fn noisy_truth(seed: u64) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
     let n = 40;
-    let sigma = 0.05;
     let x: Vec<f64> = (0..n).map(|i| 2.5 * i as f64 / (n - 1) as f64).collect();
     let dense: Vec<f64> = (0..400).map(|i| 2.5 * i as f64 / 399.0).collect();
+    let y: Vec<f64> = x
+        .iter()
+        .zip(&normals(seed, n))
+        .map(|(&xi, e)| truth(xi) + SIGMA * e)
+        .collect();
+    (x, y, vec![SIGMA; n], dense)
+}
+
+#[test]
+fn gcv_recovers_the_smoothing_an_oracle_would_choose() {
+    let sigma = SIGMA;
     for seed in [1u64, 2, 3] {
-        let noise = normals(seed, n);
-        let y: Vec<f64> = x
-            .iter()
-            .zip(&noise)
-            .map(|(&xi, e)| truth(xi) + sigma * e)
-            .collect();
-        let s = vec![sigma; n];
+        let (x, y, s, dense) = noisy_truth(seed);
         let gcv = PenalizedSpline::fit(&x, &y, Some(&s), Smoothing::Gcv, Kinks::None).unwrap();
         // the oracle: the lambda with the smallest true error on a fine log grid
         let (oracle_error, oracle_lambda) = (0..=80)
@@ -199,18 +205,9 @@ fn the_limits_of_lambda_are_the_interpolant_and_the_least_squares_line() {
 
 #[test]
 fn the_unbiased_risk_estimate_uses_the_intervals_it_is_given() {
-    let n = 40;
-    let sigma = 0.05;
-    let x: Vec<f64> = (0..n).map(|i| 2.5 * i as f64 / (n - 1) as f64).collect();
-    let dense: Vec<f64> = (0..400).map(|i| 2.5 * i as f64 / 399.0).collect();
+    let sigma = SIGMA;
     for seed in [1u64, 2, 3] {
-        let noise = normals(seed, n);
-        let y: Vec<f64> = x
-            .iter()
-            .zip(&noise)
-            .map(|(&xi, e)| truth(xi) + sigma * e)
-            .collect();
-        let s = vec![sigma; n];
+        let (x, y, s, dense) = noisy_truth(seed);
         let ubre = PenalizedSpline::fit(&x, &y, Some(&s), Smoothing::Ubre, Kinks::None).unwrap();
         assert!(
             rms_error(&ubre, &dense) < sigma,

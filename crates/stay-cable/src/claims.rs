@@ -469,13 +469,22 @@ impl Claim {
                             o.agrees(),
                             format!(
                                 "over {:.3}-{:.3} s the ranges of Y - Y0 overlap {:.2} and of \
-                                 phi - phi0 {:.2} (agree at {OVERLAP_AGREES} and above); rms \
-                                 quasi/vortex {:.2} (Y), {:.2} (phi); mean phi {:.2} rad \
-                                 (vortex) against {:.2} rad (quasi); {models}",
+                                 phi - phi0 {:.2} (intersection over union; agree at \
+                                 {OVERLAP_AGREES} and above); read as containment (the \
+                                 narrower range's share inside the wider) {:.2} and {:.2}, which \
+                                 would {}; rms quasi/vortex {:.2} (Y), {:.2} (phi); mean phi \
+                                 {:.2} rad (vortex) against {:.2} rad (quasi); {models}",
                                 o.window.0,
                                 o.window.1,
                                 o.overlaps.0,
                                 o.overlaps.1,
+                                o.containments.0,
+                                o.containments.1,
+                                if o.agrees_as_containment() {
+                                    "agree"
+                                } else {
+                                    "differ"
+                                },
                                 o.rms_ratios.0,
                                 o.rms_ratios.1,
                                 o.mean_phi.0,

@@ -245,7 +245,10 @@ proptest! {
 
     /// The required damping is where Lambda changes sign: stable just above it, unstable just
     /// below (eigenvalues, independent of the Routh test the search uses), and no scanned
-    /// ratio above it is unstable.
+    /// ratio above it is unstable. Damping can destabilise a coupled system (the section stable
+    /// without it and unstable with a little): the search then reports the smaller stable ratio
+    /// beside the required one, and it must be stable. (The regression file holds such a case:
+    /// D 0.184 m, m 32.6 kg/m, f 1.78 Hz, gamma 1.43, U 15.3 m/s: stable at 0 and from 0.063 %.)
     #[test]
     fn the_required_damping_is_where_lambda_changes_sign(
         diameter in 0.1..0.25f64,
@@ -274,7 +277,13 @@ proptest! {
                 for r in [ratio * 1.5, ratio * 3.0, search.max_ratio] {
                     prop_assert!(lambda(&member, &section, r, point) < 0.0, "unstable at {r}");
                 }
-                prop_assert!(also_stable_at.is_none(), "stable at {also_stable_at:?} below {ratio}");
+                if let Some(lower) = also_stable_at {
+                    prop_assert!(lower < ratio);
+                    prop_assert!(
+                        lambda(&member, &section, lower, point) < 1e-12,
+                        "reported stable at {lower} below {ratio}, but unstable there"
+                    );
+                }
             }
             RequiredDamping::Unreachable { max_ratio } => {
                 prop_assert!(lambda(&member, &section, max_ratio, point) > 0.0);

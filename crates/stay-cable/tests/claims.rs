@@ -3,7 +3,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use stay_cable::claims::Basis;
-use stay_cable::experiments::overlap::{OverlapNumbers, interval_overlap};
+use stay_cable::experiments::overlap::{OverlapNumbers, interval_containment, interval_overlap};
 use stay_cable::{Claim, Evidence, Outcome};
 
 /// Evidence that satisfies the claim, and evidence that contradicts it.
@@ -117,6 +117,7 @@ fn overlap(transverse: f64, rivulet: f64) -> OverlapNumbers {
     OverlapNumbers {
         window: (30.0, 60.0),
         overlaps: (transverse, rivulet),
+        containments: (1.0, 1.0),
         rms_ratios: (1.0, 1.0),
         mean_phi: (1.0, 1.1),
     }
@@ -306,4 +307,20 @@ fn the_overlap_of_two_ranges_is_their_intersection_over_their_union() {
     assert!(interval_overlap((0.0, 1.0), (2.0, 3.0)).abs() < 1e-15);
     assert!((interval_overlap((0.0, 4.0), (1.0, 2.0)) - 0.25).abs() < 1e-15);
     assert!((interval_overlap((0.5, 0.5), (0.5, 0.5)) - 1.0).abs() < 1e-15);
+}
+
+#[test]
+fn the_containment_of_two_ranges_is_the_narrower_ones_share_inside_the_wider() {
+    // one inside the other: containment 1 where the overlap is 0.25
+    assert!((interval_containment((0.0, 4.0), (1.0, 2.0)) - 1.0).abs() < 1e-15);
+    assert!((interval_containment((0.0, 2.0), (1.0, 3.0)) - 0.5).abs() < 1e-15);
+    assert!(interval_containment((0.0, 1.0), (2.0, 3.0)).abs() < 1e-15);
+    assert!((interval_containment((0.5, 0.5), (0.0, 1.0)) - 1.0).abs() < 1e-15);
+    assert!(interval_containment((1.5, 1.5), (0.0, 1.0)).abs() < 1e-15);
+    // the claim names both readings and keeps the overlap's verdict
+    let numbers = OverlapNumbers {
+        containments: (1.0, 0.9),
+        ..overlap(0.25, 0.3)
+    };
+    assert!(!numbers.agrees() && numbers.agrees_as_containment());
 }

@@ -8,8 +8,13 @@
 //!
 //! ```text
 //!   overlap = |R_v ∩ R_q| / |R_v ∪ R_q|      (1: the same range; 0: disjoint ranges)
+//!   containment = |R_v ∩ R_q| / min(|R_v|, |R_q|)   (1: one range inside the other)
 //!   rms ratio = rms_q / rms_v                 (rms about the mean over W)
 //! ```
+//!
+//! The overlap is the verdict's reading (the ranges are alike); the containment is the other
+//! reading the paper's words allow (one model's motion lies within the other's), reported beside
+//! it with its own verdict at the same threshold.
 //!
 //! beside the mean rivulet angle of each run over W and the dominant frequencies of Y and phi
 //! (the spectral peak over W). Claim 24 agrees when both overlaps reach [`OVERLAP_AGREES`]: the
@@ -37,6 +42,8 @@ pub struct ComponentOverlap {
     pub quasi_range: (f64, f64),
     /// |R_v ∩ R_q| / |R_v ∪ R_q|, in [0, 1].
     pub overlap: f64,
+    /// |R_v ∩ R_q| / min(|R_v|, |R_q|), in [0, 1].
+    pub containment: f64,
     /// rms about the mean of the quasi-steady run over that of the vortex-driven run.
     pub rms_ratio: f64,
     /// Dominant frequency of the vortex-driven run, Hz.
@@ -67,6 +74,9 @@ pub struct OverlapNumbers {
     pub window: (f64, f64),
     /// The overlaps of Y - Y0 and phi - phi0.
     pub overlaps: (f64, f64),
+    /// The containments of Y - Y0 and phi - phi0 (the other reading, module docs).
+    #[serde(default)]
+    pub containments: (f64, f64),
     /// The rms ratios (quasi-steady over vortex-driven) of Y - Y0 and phi - phi0.
     pub rms_ratios: (f64, f64),
     /// The mean rivulet angles of the vortex-driven and the quasi-steady run, rad.
@@ -78,6 +88,11 @@ impl OverlapNumbers {
     pub fn agrees(&self) -> bool {
         self.overlaps.0 >= OVERLAP_AGREES && self.overlaps.1 >= OVERLAP_AGREES
     }
+
+    /// Whether both containments reach [`OVERLAP_AGREES`] (the other reading).
+    pub fn agrees_as_containment(&self) -> bool {
+        self.containments.0 >= OVERLAP_AGREES && self.containments.1 >= OVERLAP_AGREES
+    }
 }
 
 impl ModelOverlap {
@@ -86,6 +101,7 @@ impl ModelOverlap {
         OverlapNumbers {
             window: self.window,
             overlaps: (self.transverse.overlap, self.rivulet.overlap),
+            containments: (self.transverse.containment, self.rivulet.containment),
             rms_ratios: (self.transverse.rms_ratio, self.rivulet.rms_ratio),
             mean_phi: (self.mean_phi_vortex, self.mean_phi_quasi),
         }
@@ -106,6 +122,17 @@ pub fn interval_overlap(a: (f64, f64), b: (f64, f64)) -> f64 {
     (a.1.min(b.1) - a.0.max(b.0)).max(0.0) / union
 }
 
+/// |a ∩ b| / min(|a|, |b|) of two intervals: the share of the narrower inside the wider (1 for a
+/// point inside the other interval, 0 for one outside).
+pub fn interval_containment(a: (f64, f64), b: (f64, f64)) -> f64 {
+    let narrower = (a.1 - a.0).min(b.1 - b.0);
+    let common = a.1.min(b.1) - a.0.max(b.0);
+    if narrower <= 0.0 {
+        return if common >= 0.0 { 1.0 } else { 0.0 };
+    }
+    common.max(0.0) / narrower
+}
+
 fn range(values: &[f64]) -> (f64, f64) {
     values
         .iter()
@@ -120,6 +147,7 @@ fn component(vortex: &[f64], quasi: &[f64], step: f64) -> ComponentOverlap {
         vortex_range,
         quasi_range,
         overlap: interval_overlap(vortex_range, quasi_range),
+        containment: interval_containment(vortex_range, quasi_range),
         rms_ratio: rms_estimate(quasi).mean / rms_estimate(vortex).mean,
         vortex_frequency: vortex2d::statistics::spectral_peak(vortex, step),
         quasi_frequency: vortex2d::statistics::spectral_peak(quasi, step),
