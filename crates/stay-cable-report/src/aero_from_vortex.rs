@@ -122,8 +122,7 @@ fn provenance(scenario: &Scenario, averaging: Averaging) -> Provenance {
     provenance.angle_convention =
         "alpha = rivulet angle phi, clockwise from the upwind direction".into();
     provenance.units = "alpha in degrees; coefficients on 1/2 rho U^2 D (C_m on D^2)".into();
-    let command: Vec<String> = std::env::args().skip(1).collect();
-    provenance.set("command", format!("cargo xtask {}", command.join(" ")));
+    provenance.set("command", crate::output::command_as_typed());
     provenance.set(
         "parameters",
         serde_json::to_string(&scenario.vortex().params).unwrap_or_default(),

@@ -126,3 +126,27 @@ pub fn revision() -> String {
         None => "unknown".into(),
     }
 }
+
+/// The command line of this process as a user types it: the program by its name (`cargo xtask`
+/// for the xtask binary, else the binary's file name, e.g. `stay-cable`), not the path of a build
+/// folder, then the arguments.
+pub fn command_as_typed() -> String {
+    let mut args = std::env::args();
+    let program = args
+        .next()
+        .map(|p| {
+            Path::new(&p)
+                .file_stem()
+                .map_or(p.clone(), |s| s.to_string_lossy().into_owned())
+        })
+        .unwrap_or_default();
+    let program = if program == "xtask" {
+        "cargo xtask".to_owned()
+    } else {
+        program
+    };
+    std::iter::once(program)
+        .chain(args)
+        .collect::<Vec<_>>()
+        .join(" ")
+}

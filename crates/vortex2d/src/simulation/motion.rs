@@ -34,7 +34,7 @@ impl VortexSimulation {
     /// points stay, so the physical ones move with the rivulet.
     ///
     /// # Errors
-    /// As [`RivuletMap::new`].
+    /// As [`crate::RivuletMap::new`].
     pub fn set_rivulet_angle(&mut self, rivulet_angle: f64) -> Result<()> {
         if rivulet_angle.to_bits() != self.map.rivulet_angle().to_bits() {
             let moved = self.map.rotated(rivulet_angle)?;

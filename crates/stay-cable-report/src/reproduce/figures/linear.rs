@@ -7,13 +7,10 @@ use std::sync::OnceLock;
 use serde_json::json;
 use stay_cable::aero_data::roots::RootScanParams;
 use stay_cable::cable_linear::{PointResult, StabilityMap};
-use stay_cable::experiments::linear::{
-    self as experiment, RadiusBoundaries, SpeedRadiusStudy, analyse, linear_history_of,
-};
+use stay_cable::experiments::linear::{self as experiment, RadiusBoundaries, SpeedRadiusStudy};
 use stay_cable::experiments::mode_swap::{DELTA_JUMP, JumpSummary, delta_jumps};
 use stay_cable::grid::{MAP_SPEED_RANGE as SPEEDS, PAPER_SPEED_RANGE, linspace};
-use stay_cable::text::{signed, significant};
-use stay_cable::{AeroCoefficients, Deviation, Evidence};
+use stay_cable::{AeroCoefficients, Evidence};
 
 use super::schema::{self, CsvSchema};
 use super::{Table, sidecar, speed_ranges_text};
@@ -29,12 +26,19 @@ pub fn fig3(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
     let set = inputs.scenario.coefficient_set();
     let (table, fit) = (set.table(), set.fitted_curves());
     let mut points = Table::of(&schema::FIG3_DATA);
+    // each value's 95 % half-width (NaN where the table has no intervals: nothing is drawn)
+    let half_width = |pick: fn(&stay_cable::aero_data::CoefficientIntervals) -> &Vec<f64>, i| {
+        table.intervals().map_or(f64::NAN, |ci| pick(ci)[i])
+    };
     for i in 0..table.alpha().len() {
         points.row(&[
             table.alpha()[i].to_degrees(),
             table.lift()[i],
             table.drag()[i],
             table.moment()[i],
+            half_width(|c| &c.lift, i),
+            half_width(|c| &c.drag, i),
+            half_width(|c| &c.moment, i),
         ]);
     }
     let (lo, hi) = fit.alpha_range();
@@ -418,143 +422,6 @@ pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
         FigureOutcome::computed(files, findings).with_evidence([Evidence::CableModes {
             points: flagged_total,
         }]),
-    )
-}
-
-/// A linear history of Figs 8-13 (light damping).
-fn history(
-    inputs: &Inputs,
-    out: &Path,
-    id: &str,
-    csv: &CsvSchema,
-    u: f64,
-    rc: f64,
-    initial: Deviation,
-) -> Result<FigureOutcome, ReportError> {
-    let scenario = &inputs.scenario;
-    let analysis = match analyse(scenario, u, rc) {
-        Ok(a) => a,
-        Err(e) => {
-            return Ok(FigureOutcome::not_computed(format!(
-                "no analysis at U = {u} m/s: {e}"
-            )));
-        }
-    };
-    let (duration, step) = if inputs.quick {
-        (20.0, 0.05)
-    } else {
-        (100.0, 0.02)
-    };
-    let run = linear_history_of(scenario, analysis, initial, duration, step)?;
-    let (h, analysis) = (&run.history, &run.analysis);
-    let (envelope_y, envelope_phi) = (run.growth_envelope(|s| s.y), run.growth_envelope(|s| s.phi));
-    let mut t = Table::of(csv);
-    for (k, (time, s)) in h.time.iter().zip(&h.states).enumerate() {
-        t.row(&[
-            *time,
-            s.x * 1e3,
-            s.y * 1e3,
-            s.phi,
-            envelope_y[k] * 1e3,
-            envelope_phi[k],
-        ]);
-    }
-    let mut files = vec![t.write(out)?];
-    let (y, phi) = (run.transverse_peaks(), run.rivulet_peaks());
-    let mm = |m: f64| significant(m * 1e3);
-    let findings = vec![
-        format!(
-            "phi0 = {:.2} deg, Lambda = {} ({} 1/s), delta = {:.3}: {}",
-            analysis.system.operating_point.phi0.to_degrees(),
-            signed(analysis.stability_index()),
-            signed(run.growth_rate),
-            analysis.mode_character(),
-            if analysis.modes.is_stable() {
-                "stable"
-            } else {
-                "unstable"
-            }
-        ),
-        format!(
-            "max abs(Y - Y0) {} mm in the first tenth, {} mm in the last tenth of {duration} s; max abs(phi - phi0) {} rad in the first tenth, {} rad in the last",
-            mm(y.early),
-            mm(y.late),
-            significant(phi.early),
-            significant(phi.late)
-        ),
-    ];
-    let parameters = json!({ "cable": scenario.cable(), "U_mps": u, "R_c_m": rc, "initial": initial,
-        "duration_s": duration, "step_s": step, "eigenvalues": analysis.modes.eigenvalues,
-        "delta": analysis.modes.delta });
-    files.push(sidecar(inputs, out, id, &files, &parameters)?);
-    Ok(FigureOutcome::computed(files, findings).with_evidence([Evidence::of_history(&run)]))
-}
-
-const PHI_ONLY: Deviation = Deviation {
-    x: 0.0,
-    y: 0.0,
-    phi: 0.1,
-    x_rate: 0.0,
-    y_rate: 0.0,
-    phi_rate: 0.0,
-};
-/// The captions of Figs 11-13 give X - X0 = 0.0072 m, Y - Y0 = 0.009 m (the text says 0, 0).
-const CAPTION_11_13: Deviation = Deviation {
-    x: 0.0072,
-    y: 0.009,
-    ..PHI_ONLY
-};
-
-/// Fig. 8.
-pub fn fig8(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
-    history(i, o, "8", &schema::FIG8_HISTORY, 9.254, 0.0, PHI_ONLY)
-}
-/// Fig. 9.
-pub fn fig9(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
-    history(i, o, "9", &schema::FIG9_HISTORY, 12.605, 0.0, PHI_ONLY)
-}
-/// Fig. 10.
-pub fn fig10(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
-    history(
-        i,
-        o,
-        "10",
-        &schema::FIG10_HISTORY,
-        12.68,
-        0.0,
-        Deviation {
-            x: 0.009,
-            y: 0.009,
-            ..PHI_ONLY
-        },
-    )
-}
-/// Fig. 11.
-pub fn fig11(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
-    history(i, o, "11", &schema::FIG11_HISTORY, 10.5, 0.0, CAPTION_11_13)
-}
-/// Fig. 12.
-pub fn fig12(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
-    history(
-        i,
-        o,
-        "12",
-        &schema::FIG12_HISTORY,
-        10.5,
-        0.005,
-        CAPTION_11_13,
-    )
-}
-/// Fig. 13.
-pub fn fig13(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
-    history(
-        i,
-        o,
-        "13",
-        &schema::FIG13_HISTORY,
-        10.5,
-        0.01,
-        CAPTION_11_13,
     )
 }
 

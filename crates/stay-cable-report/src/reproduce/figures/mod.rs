@@ -7,6 +7,7 @@ mod convergence;
 mod coupled;
 mod film;
 mod linear;
+mod linear_history;
 mod plots;
 mod probability;
 mod registry;
@@ -97,7 +98,7 @@ pub fn sidecar(
         "phi0": inputs.phi0_text(),
         "quick": inputs.quick,
         "code_revision": inputs.revision,
-        "command": std::env::args().collect::<Vec<_>>().join(" "),
+        "command": crate::output::command_as_typed(),
     });
     let text = serde_json::to_string_pretty(&value)?;
     write_atomic(&out.join(&name), text.as_bytes())?;

@@ -8,7 +8,9 @@ use std::path::Path;
 
 use super::plots::*;
 use super::schema::{self as s, CsvSchema};
-use super::{branch, convergence, coupled, film, linear, probability, validation, vortex};
+use super::{
+    branch, convergence, coupled, film, linear, linear_history, probability, validation, vortex,
+};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
@@ -30,12 +32,12 @@ pub struct Figure {
 }
 
 macro_rules! history {
-    ($id:literal, $title:literal, $compute:path, $csv:path) => {
+    ($id:literal, $title:literal, $compute:path, ($csv:path, $guides:path)) => {
         Figure {
             id: $id,
             title: $title,
             compute: $compute,
-            csv: &[$csv],
+            csv: &[$csv, $guides],
             // the first 30 s on the left, the whole record's magnitudes on a log axis on the
             // right, where the envelope's slope is the growth rate Lambda omega
             plots: &[panels(
@@ -46,12 +48,14 @@ macro_rules! history {
                         .titled("cable displacements, first 30 s"),
                     lines($csv, "time_s", ENVELOPE_Y, "")
                         .with_y_scale(YScale::LogMagnitude)
+                        .with_guides($guides)
                         .titled("|Y - Y0| and the envelope at the rate Lambda omega"),
                     lines($csv, "time_s", HISTORY_PHI, "")
                         .until(HISTORY_START_S)
                         .titled("rivulet angle, first 30 s"),
                     lines($csv, "time_s", ENVELOPE_PHI, "")
                         .with_y_scale(YScale::LogMagnitude)
+                        .with_guides($guides)
                         .titled("|phi - phi0| and the envelope at the rate Lambda omega"),
                 ],
                 2,
@@ -154,38 +158,38 @@ pub const FIGURES: &[Figure] = &[
     history!(
         "8",
         "Linear history, U = 9.254 m/s, R_c = 0",
-        linear::fig8,
-        s::FIG8_HISTORY
+        linear_history::fig8,
+        (s::FIG8_HISTORY, s::FIG8_GUIDES)
     ),
     history!(
         "9",
         "Linear history, U = 12.605 m/s, R_c = 0",
-        linear::fig9,
-        s::FIG9_HISTORY
+        linear_history::fig9,
+        (s::FIG9_HISTORY, s::FIG9_GUIDES)
     ),
     history!(
         "10",
         "Linear history, U = 12.68 m/s, R_c = 0",
-        linear::fig10,
-        s::FIG10_HISTORY
+        linear_history::fig10,
+        (s::FIG10_HISTORY, s::FIG10_GUIDES)
     ),
     history!(
         "11",
         "Linear history, U = 10.5 m/s, R_c = 0",
-        linear::fig11,
-        s::FIG11_HISTORY
+        linear_history::fig11,
+        (s::FIG11_HISTORY, s::FIG11_GUIDES)
     ),
     history!(
         "12",
         "Linear history, U = 10.5 m/s, R_c = 0.005 m",
-        linear::fig12,
-        s::FIG12_HISTORY
+        linear_history::fig12,
+        (s::FIG12_HISTORY, s::FIG12_GUIDES)
     ),
     history!(
         "13",
         "Linear history, U = 10.5 m/s, R_c = 0.01 m",
-        linear::fig13,
-        s::FIG13_HISTORY
+        linear_history::fig13,
+        (s::FIG13_HISTORY, s::FIG13_GUIDES)
     ),
     Figure {
         id: "14",

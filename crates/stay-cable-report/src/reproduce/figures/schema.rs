@@ -49,7 +49,15 @@ pub struct CsvSchema {
 /// The coefficient table in use, as tabulated.
 pub const FIG3_DATA: CsvSchema = CsvSchema {
     file: "fig3_data.csv",
-    columns: &["alpha_deg", "C_l", "C_d", "C_m"],
+    columns: &[
+        "alpha_deg",
+        "C_l",
+        "C_d",
+        "C_m",
+        "C_l_ci95",
+        "C_d_ci95",
+        "C_m_ci95",
+    ],
 };
 /// Its fit with first derivatives.
 pub const FIG3_FIT: CsvSchema = CsvSchema {
@@ -130,6 +138,36 @@ pub const FIG12_HISTORY: CsvSchema = CsvSchema {
 pub const FIG13_HISTORY: CsvSchema = CsvSchema {
     file: "fig13_history.csv",
     columns: LINEAR_HISTORY_COLUMNS,
+};
+/// Fig. 8's guides: where the linear model stops being valid.
+pub const FIG8_GUIDES: CsvSchema = CsvSchema {
+    file: "fig8_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
+/// Fig. 9's guides: where the linear model stops being valid.
+pub const FIG9_GUIDES: CsvSchema = CsvSchema {
+    file: "fig9_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
+/// Fig. 10's guides: where the linear model stops being valid.
+pub const FIG10_GUIDES: CsvSchema = CsvSchema {
+    file: "fig10_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
+/// Fig. 11's guides: where the linear model stops being valid.
+pub const FIG11_GUIDES: CsvSchema = CsvSchema {
+    file: "fig11_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
+/// Fig. 12's guides: where the linear model stops being valid.
+pub const FIG12_GUIDES: CsvSchema = CsvSchema {
+    file: "fig12_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
+/// Fig. 13's guides: where the linear model stops being valid.
+pub const FIG13_GUIDES: CsvSchema = CsvSchema {
+    file: "fig13_guides.csv",
+    columns: GUIDE_COLUMNS,
 };
 /// Lambda and delta over (U, R_c), heavy damping.
 pub const FIG14_MAP: CsvSchema = CsvSchema {

@@ -22,6 +22,10 @@ pub(crate) enum GuideKind {
     Mean,
     /// A vertical line at x = `from`.
     Frequency,
+    /// A vertical line at x = `from` past which the plotted model is no longer valid (a linear
+    /// history whose rivulet has moved more than 1 rad: amplitudes of a linearisation, not a
+    /// motion).
+    ValidityLimit,
 }
 
 impl GuideKind {
@@ -31,13 +35,24 @@ impl GuideKind {
             Self::StartUp => "start-up",
             Self::Mean => "mean with 95 % interval",
             Self::Frequency => "frequency",
+            Self::ValidityLimit => "validity limit",
         }
     }
 
+    /// Whether the guide is a vertical line at x = `from`.
+    pub(crate) const fn is_vertical_line(self) -> bool {
+        matches!(self, Self::Frequency | Self::ValidityLimit)
+    }
+
     fn parse(text: &str) -> Option<Self> {
-        [Self::StartUp, Self::Mean, Self::Frequency]
-            .into_iter()
-            .find(|k| k.name() == text)
+        [
+            Self::StartUp,
+            Self::Mean,
+            Self::Frequency,
+            Self::ValidityLimit,
+        ]
+        .into_iter()
+        .find(|k| k.name() == text)
     }
 }
 
@@ -184,6 +199,18 @@ where
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
         labels.push(g.label.clone());
     }
+    for g in guides.iter().filter(|g| g.kind == GuideKind::ValidityLimit) {
+        let style = BLACK.stroke_width(2);
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(g.from, lo), (g.from, hi)],
+                style,
+            )))
+            .map_err(drawing)?
+            .label(g.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+        labels.push(g.label.clone());
+    }
     Ok(labels)
 }
 
@@ -193,7 +220,12 @@ mod tests {
 
     #[test]
     fn every_kind_reads_back_from_its_name() {
-        for kind in [GuideKind::StartUp, GuideKind::Mean, GuideKind::Frequency] {
+        for kind in [
+            GuideKind::StartUp,
+            GuideKind::Mean,
+            GuideKind::Frequency,
+            GuideKind::ValidityLimit,
+        ] {
             assert_eq!(GuideKind::parse(kind.name()), Some(kind));
         }
         assert_eq!(GuideKind::parse("mean"), None);

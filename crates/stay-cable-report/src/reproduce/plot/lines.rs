@@ -176,6 +176,8 @@ pub(super) struct LinePlot<'a> {
     pub intervals: &'a [Option<Vec<f64>>],
     /// Points drawn over the lines: x, then one column per line.
     pub overlay: Option<&'a [Vec<f64>]>,
+    /// The 95 % half-widths of the overlay's points, per line, where known.
+    pub overlay_intervals: &'a [Option<Vec<f64>>],
     /// The y axis: linear, logarithmic (spectra) or the magnitudes on a logarithmic axis
     /// (growing histories).
     pub y_scale: YScale,
@@ -250,12 +252,19 @@ where
         .filter_map(|(k, ci)| ci.as_ref().map(|ci| (k, ci)))
         .flat_map(|(k, ci)| data[k + 1].iter().zip(ci).flat_map(|(y, c)| [y - c, y + c]));
     let marked = marks.iter().skip(1).flatten().copied();
+    let mark_bar_ends = plot
+        .overlay_intervals
+        .iter()
+        .enumerate()
+        .filter_map(|(k, ci)| ci.as_ref().zip(marks.get(k + 1)))
+        .flat_map(|(ci, y)| y.iter().zip(ci).flat_map(|(y, c)| [y - c, y + c]));
     let ys_drawn = data[1..=ys.len()]
         .iter()
         .flatten()
         .copied()
         .chain(bar_ends)
-        .chain(marked);
+        .chain(marked)
+        .chain(mark_bar_ends);
     let y_title = common_title(ys);
     let y_title = if magnitudes {
         magnitude_title(&y_title)
@@ -372,12 +381,13 @@ where
         data,
         intervals,
         overlay,
+        overlay_intervals,
         ..
     } = *plot;
     // what is drawn and named, for the legend's place
     let (mut drawn, mut labels): (Vec<(f64, f64)>, Vec<String>) = (Vec::new(), Vec::new());
     // the guides inside the frame: the start-up window under the lines, the rest over them
-    let inside = |g: &&Guide| g.kind != GuideKind::Frequency || (xr.0..=xr.1).contains(&g.from);
+    let inside = |g: &&Guide| !g.kind.is_vertical_line() || (xr.0..=xr.1).contains(&g.from);
     let shown: Vec<Guide> = plot.guides.iter().filter(inside).cloned().collect();
     guides::draw_spans(chart, &shown, yr)?;
     labels.extend(
@@ -478,6 +488,25 @@ where
             chart
                 .draw_series(marks.map(|p| Circle::new(p, 4, colour.filled())))
                 .map_err(drawing)?;
+            if let Some(Some(ci)) = overlay_intervals.get(k - 1) {
+                // each point's 95 % interval, in its colour
+                let bars: Vec<Vec<(f64, f64)>> = points[0]
+                    .iter()
+                    .zip(&points[k])
+                    .zip(ci)
+                    .filter(|((a, b), c)| {
+                        a.is_finite() && b.is_finite() && c.is_finite() && drawable(**b - **c)
+                    })
+                    .map(|((a, b), c)| vec![(*a, b - c), (*a, b + c)])
+                    .collect();
+                drawn.extend(bars.iter().flat_map(|bar| along(bar)));
+                chart
+                    .draw_series(
+                        bars.into_iter()
+                            .map(|bar| PathElement::new(bar, colour.stroke_width(1))),
+                    )
+                    .map_err(drawing)?;
+            }
         }
     }
     labels.extend(guides::draw_marks(
@@ -487,7 +516,7 @@ where
         (xr, yr),
     )?);
     // nor may it cover a marked frequency
-    for g in shown.iter().filter(|g| g.kind == GuideKind::Frequency) {
+    for g in shown.iter().filter(|g| g.kind.is_vertical_line()) {
         drawn.extend(along(&[(g.from, yr.0), (g.from, yr.1)]));
     }
     let position = emptiest_position(chart, &drawn, &labels);

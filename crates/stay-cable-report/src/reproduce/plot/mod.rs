@@ -146,6 +146,8 @@ struct Series {
     intervals: Vec<Option<Vec<f64>>>,
     /// The overlay's columns, when its file exists.
     overlay: Option<Vec<Vec<f64>>>,
+    /// The 95 % half-widths of the overlay's y columns, where its file has them (`_ci95`).
+    overlay_intervals: Vec<Option<Vec<f64>>>,
     /// The names of a shape's points (the first column of its points file).
     point_names: Option<Vec<String>>,
     /// A line plot's guides, when its guides file exists.
@@ -211,6 +213,7 @@ fn load(out: &Path, spec: &Spec) -> Result<Series, ReportError> {
     // a shape's points file starts with the points' names
     let named = matches!(spec, Spec::Shape { .. });
     let mut point_names = None;
+    let mut overlay_intervals = Vec::new();
     let overlay = overlay
         .filter(|(o, _)| out.join(o.file).exists())
         .map(|(o, names)| {
@@ -221,7 +224,18 @@ fn load(out: &Path, spec: &Spec) -> Result<Series, ReportError> {
                     point_names = Some(rows.text(label)?);
                     rows.numbers(numbers)
                 }
-                _ => rows.numbers(names),
+                _ => {
+                    // the points' error bars, for each y column (after the x column)
+                    for y in names.iter().skip(1) {
+                        let bar = format!("{y}_ci95");
+                        overlay_intervals.push(if rows.has(&bar) {
+                            rows.numbers(&[bar.as_str()])?.pop()
+                        } else {
+                            None
+                        });
+                    }
+                    rows.numbers(names)
+                }
             }
         })
         .transpose()?;
@@ -230,6 +244,7 @@ fn load(out: &Path, spec: &Spec) -> Result<Series, ReportError> {
         groups,
         intervals,
         overlay,
+        overlay_intervals,
         point_names,
         guides,
     })
@@ -269,6 +284,7 @@ where
                 data,
                 intervals: &series.intervals,
                 overlay: series.overlay.as_deref(),
+                overlay_intervals: &series.overlay_intervals,
                 y_scale: *y_scale,
                 guides: &series.guides,
             };

@@ -44,6 +44,11 @@ impl<'a> Rows<'a> {
         Ok(rows)
     }
 
+    /// Whether the file has the column `name`.
+    pub(super) fn has(&self, name: &str) -> bool {
+        self.header.iter().any(|h| h == name)
+    }
+
     fn index(&self, name: &str) -> Result<usize, ReportError> {
         self.header
             .iter()
