@@ -127,8 +127,10 @@ const CAPTIONS: &[(&str, &str)] = &[
         "fig24",
         "X - X0, Y - Y0 and phi - phi0 of the three models at 10.5 m/s on one time axis: \
          vortex-driven solid blue, quasi-steady dashed red, linearised dotted green; a circle \
-         marks where a run stopped. Both nonlinear rivulets leave phi0 within seconds while the \
-         linearised one stays near it.",
+         marks where the normal force on a nonlinear run's rivulet first fell below zero (without \
+         adhesion the rivulet would leave the cable there; the run goes on with the rivulet held \
+         to the surface) and where a run stopped, if one did. Compare where each rivulet settles \
+         against phi0 and how the cable's motion grows or decays after the circle.",
     ),
     (
         "fig24_phase",

@@ -146,24 +146,29 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
         ]);
     }
     let mut files = vec![t.write(out)?];
-    // where a run stopped early (written always, so a stale file is never drawn)
-    let mut stops = Table::of(&schema::FIG24_STOPS);
-    // the stop's deviations go in the columns of its model (vortex first), the others empty
+    // where N first fell below zero and where a run stopped early (written always, so a stale
+    // file is never drawn)
+    let mut events = Table::of(&schema::FIG24_EVENTS);
+    // an event's deviations go in the columns of its model (vortex first), the others empty
     for (model, run, column) in [
         ("vortex-driven", Some(vortex), 0),
         ("quasi-steady", c.quasi.as_ref().ok(), 3),
     ] {
-        let stopped = run.filter(|r| matches!(r.stop, Stop::Failed { .. }));
-        let Some(last) = stopped.and_then(|r| r.samples.last()) else {
-            continue;
-        };
-        let mut row = [f64::NAN; 8];
-        row[0] = last.time;
-        let [x, y, phi] = s.deviation(&last.state);
-        row[1 + column..4 + column].copy_from_slice(&[MM * x, MM * y, phi]);
-        stops.labelled_row(&[model], &row);
+        let Some(run) = run else { continue };
+        let detached = run.samples.iter().find(|p| p.normal_force < 0.0);
+        let stopped = matches!(run.stop, Stop::Failed { .. })
+            .then(|| run.samples.last())
+            .flatten();
+        for (what, sample) in [("N < 0 first", detached), ("stopped", stopped)] {
+            let Some(sample) = sample else { continue };
+            let mut row = [f64::NAN; 8];
+            row[0] = sample.time;
+            let [x, y, phi] = s.deviation(&sample.state);
+            row[1 + column..4 + column].copy_from_slice(&[MM * x, MM * y, phi]);
+            events.labelled_row(&[&format!("{model}: {what}")], &row);
+        }
     }
-    files.push(stops.write(out)?);
+    files.push(events.write(out)?);
     // written always (without rows when the record is too short for a spectrum), so a stale
     // file of an earlier run is never plotted
     let mut t = Table::of(&schema::FIG24_SPECTRA);

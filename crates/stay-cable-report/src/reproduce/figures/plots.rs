@@ -31,14 +31,14 @@ pub(super) const COUPLED_PHI: &[&str] = &[
     "quasi_phi_minus_phi0_rad",
     "linear_phi_minus_phi0_rad",
 ];
-pub(super) const STOPS_X: &[&str] = &["time_s", "vortex_X_minus_X0_mm", "quasi_X_minus_X0_mm"];
-pub(super) const STOPS_Y: &[&str] = &[
+pub(super) const EVENTS_X: &[&str] = &["time_s", "vortex_X_minus_X0_mm", "quasi_X_minus_X0_mm"];
+pub(super) const EVENTS_Y: &[&str] = &[
     "time_s",
     "vortex_Y_minus_Y0_mm",
     "quasi_Y_minus_Y0_mm",
     "linear_Y_minus_Y0_mm",
 ];
-pub(super) const STOPS_PHI: &[&str] = &[
+pub(super) const EVENTS_PHI: &[&str] = &[
     "time_s",
     "vortex_phi_minus_phi0_rad",
     "quasi_phi_minus_phi0_rad",

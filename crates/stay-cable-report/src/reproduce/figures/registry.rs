@@ -295,30 +295,33 @@ pub const FIGURES: &[Figure] = &[
         compute: coupled::fig24,
         csv: &[
             s::FIG24_HISTORIES,
-            s::FIG24_STOPS,
+            s::FIG24_EVENTS,
             s::FIG24_SPECTRA,
             s::FIG24_FREQUENCIES,
         ],
         plots: &[
             // one figure: X, Y and phi of the three models on one time axis, a model in one
             // colour and line style throughout (vortex-driven solid blue, quasi-steady dashed
-            // red, linearised dotted green), a circle where a run stopped
+            // red, linearised dotted green), a circle where N first fell below zero or a run
+            // stopped
             panels(
                 "fig24",
                 &[
                     lines(s::FIG24_HISTORIES, "time_s", COUPLED_X, "")
-                        .with_overlay((s::FIG24_STOPS, STOPS_X))
+                        .with_overlay((s::FIG24_EVENTS, EVENTS_X))
                         .titled("along-wind displacement X - X0"),
                     lines(s::FIG24_HISTORIES, "time_s", COUPLED_Y, "")
-                        .with_overlay((s::FIG24_STOPS, STOPS_Y))
+                        .with_overlay((s::FIG24_EVENTS, EVENTS_Y))
                         .titled("across-wind displacement Y - Y0"),
                     lines(s::FIG24_HISTORIES, "time_s", COUPLED_PHI, "")
-                        .with_overlay((s::FIG24_STOPS, STOPS_PHI))
+                        .with_overlay((s::FIG24_EVENTS, EVENTS_PHI))
                         .titled("rivulet angle phi - phi0"),
                 ],
                 1,
             )
-            .titled("the three models at 10.5 m/s, heavy damping (o: where a run stopped)"),
+            .titled(
+                "the three models at 10.5 m/s, heavy damping (o: N < 0 first, or a run's stop)",
+            ),
             Spec::Phase {
                 csv: s::FIG24_HISTORIES,
                 pairs: &[

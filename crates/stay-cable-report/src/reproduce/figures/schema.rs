@@ -266,12 +266,13 @@ pub const FIG24_HISTORIES: CsvSchema = CsvSchema {
         "linear_phi_minus_phi0_rad",
     ],
 };
-/// Where a run of Fig. 24 stopped early: its last sample (the other models' columns empty), one
-/// row per stopped run, drawn as a circle over the histories.
-pub const FIG24_STOPS: CsvSchema = CsvSchema {
-    file: "fig24_stops.csv",
+/// The events of Fig. 24's nonlinear runs, drawn as circles over the histories: where the normal
+/// force on the rivulet first fell below zero (without adhesion it would leave the cable there)
+/// and where a run stopped early, one row each (the other model's columns empty).
+pub const FIG24_EVENTS: CsvSchema = CsvSchema {
+    file: "fig24_events.csv",
     columns: &[
-        "model",
+        "event",
         "time_s",
         "vortex_X_minus_X0_mm",
         "vortex_Y_minus_Y0_mm",
