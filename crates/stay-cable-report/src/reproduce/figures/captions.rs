@@ -159,8 +159,11 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "plain",
-        "The plain cylinder's drag and lift against time: the vortex method on a body whose \
-         coefficients are measured (the findings compare them).",
+        "The plain cylinder's drag and lift against the dimensionless time t U / D: the vortex \
+         method on a body whose coefficients are measured. The grey span is the start-up, left \
+         out of the averages; each band is a coefficient's mean with its 95 % interval (the \
+         findings give them, the rms lift and St, and the validation figure compares them with \
+         measurements).",
     ),
     (
         "conv_time_step_C_d",

@@ -381,10 +381,13 @@ pub const FIGURES: &[Figure] = &[
     },
     Figure {
         id: "plain",
-        title: "Plain cylinder: C_d, C_l histories, mean C_d, rms C_l, Strouhal number",
+        title: "Plain cylinder: C_d, C_l histories and their means",
         compute: vortex::plain,
-        csv: &[s::PLAIN_HISTORY],
-        plots: &[lines(s::PLAIN_HISTORY, "time_s", &["C_l", "C_d"], "plain")],
+        csv: &[s::PLAIN_HISTORY, s::PLAIN_GUIDES],
+        // as Figs 20-22: time in t U / D, the start-up shaded, each mean with its interval
+        plots: &[
+            lines(s::PLAIN_HISTORY, "t_U_over_D", LIFT_DRAG, "plain").with_guides(s::PLAIN_GUIDES)
+        ],
     },
     Figure {
         id: "validation",

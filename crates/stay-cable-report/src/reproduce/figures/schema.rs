@@ -322,6 +322,11 @@ pub const PLAIN_HISTORY: CsvSchema = CsvSchema {
     file: "plain_history.csv",
     columns: VORTEX_HISTORY_COLUMNS,
 };
+/// The plain cylinder's guides: the start-up window and each mean with its 95 % interval.
+pub const PLAIN_GUIDES: CsvSchema = CsvSchema {
+    file: "plain_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
 /// Every run of the quasi-steady limit-cycle branch: how its envelope ended.
 pub const LIMIT_CYCLES: CsvSchema = CsvSchema {
     file: "limit_cycles.csv",

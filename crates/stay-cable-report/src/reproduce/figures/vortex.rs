@@ -349,8 +349,10 @@ pub fn fig23(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
 /// Beyond the paper: the plain cylinder (h_r = 0), against C_d about 1.2 and St about 0.2.
 pub fn plain(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
     let run = &fixed_runs(inputs)?[FIXED_ANGLES.len()];
-    let history = history_table(run, &schema::PLAIN_HISTORY, flow_time(inputs));
+    let flow_time = flow_time(inputs);
+    let history = history_table(run, &schema::PLAIN_HISTORY, flow_time);
     let mut files = vec![history.write(out)?];
+    files.push(history_guides(run, &schema::PLAIN_GUIDES, flow_time).write(out)?);
     files.push(sidecar(
         inputs,
         out,
