@@ -207,8 +207,10 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "prob_map_rc",
-        "The share of coefficient sets for which a point is unstable, with the 5 %, 50 % and 95 % \
-         lines: the band between the outer lines is the 90 % band of the boundary.",
+        "The share of coefficient sets for which a point is unstable, with the 50 % line (solid) \
+         and the 5 % and 95 % lines (dashed): the band between the dashed lines is the 90 % band \
+         of the boundary. Grey where no set has a rivulet equilibrium (nothing there can be \
+         unstable, which is not the same as stable).",
     ),
     (
         "prob_map_phi0",

@@ -152,6 +152,11 @@ pub(super) const PROBABILITY_BAND: &[Contour] = &[Contour {
     column: "P_unstable",
     levels: Levels::At(&[0.05, 0.5, 0.95]),
 }];
+/// The same lines on a map blank where no set has an equilibrium.
+pub(super) const PROBABILITY_BAND_WHERE_EQUILIBRIUM: &[Contour] = &[Contour {
+    column: "P_unstable_where_equilibrium",
+    levels: Levels::At(&[0.05, 0.5, 0.95]),
+}];
 
 /// Fig. 7's `ys` against U over one narrow range, one line per R_c.
 pub(super) const fn narrow_range(

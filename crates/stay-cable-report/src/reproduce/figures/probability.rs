@@ -125,12 +125,19 @@ pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportE
     for (i, &u) in rc.speeds.iter().enumerate() {
         for (j, &r) in rc.second.iter().enumerate() {
             let k = i * rc.second.len() + j;
+            // no set with an equilibrium: nothing can be unstable, and the map leaves it blank
+            let shown = if rc.no_equilibrium[k] >= 1.0 {
+                f64::NAN
+            } else {
+                rc.unstable[k]
+            };
             t.row(&[
                 u,
                 r * 1e3,
                 rc.unstable[k],
                 rc.stable[k],
                 rc.no_equilibrium[k],
+                shown,
             ]);
         }
     }

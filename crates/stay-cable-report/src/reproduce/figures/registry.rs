@@ -455,11 +455,13 @@ pub const FIGURES: &[Figure] = &[
             s::PROB_CLAIMS,
         ],
         plots: &[
-            speed_radius_map(s::PROB_SPEED_RADIUS, "P_unstable", "prob_map_rc")
-                .with_contours(PROBABILITY_BAND)
-                .titled(
-                    "P(unstable) over (U, R_c), light damping, with its 5 %, 50 % and 95 % lines",
-                ),
+            speed_radius_map(
+                s::PROB_SPEED_RADIUS,
+                "P_unstable_where_equilibrium",
+                "prob_map_rc",
+            )
+            .with_contours(PROBABILITY_BAND_WHERE_EQUILIBRIUM)
+            .titled("P(unstable) over (U, R_c), light damping, with its 5 %, 50 % and 95 % lines"),
             map(
                 s::PROB_SPEED_ANGLE,
                 ("U_mps", "phi0_deg", "P_unstable"),

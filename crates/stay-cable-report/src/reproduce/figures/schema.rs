@@ -433,7 +433,9 @@ pub const CONVERGENCE: CsvSchema = CsvSchema {
         "final_vortices",
     ],
 };
-/// P(unstable), P(stable), P(no equilibrium) over (U, R_c), light damping, across the ensemble.
+/// P(unstable), P(stable), P(no equilibrium) over (U, R_c), light damping, across the ensemble;
+/// the map draws `P_unstable_where_equilibrium`, P(unstable) where at least one set has an
+/// equilibrium and NaN where none has (there P(unstable) = 0 says nothing about stability).
 pub const PROB_SPEED_RADIUS: CsvSchema = CsvSchema {
     file: "prob_map_rc.csv",
     columns: &[
@@ -442,6 +444,7 @@ pub const PROB_SPEED_RADIUS: CsvSchema = CsvSchema {
         "P_unstable",
         "P_stable",
         "P_no_equilibrium",
+        "P_unstable_where_equilibrium",
     ],
 };
 /// P(unstable), P(stable) over (U, phi0) at R_c = 0 across the ensemble.

@@ -57,7 +57,9 @@ pub(super) fn scale_for(z: &str, values: &[f64]) -> Scale {
                 linear: max / 100.0,
             }
         }
-        "delta" | "P_unstable" | "P_equilibrium" => Scale::Sequential { lo: 0.0, hi: 1.0 },
+        "delta" | "P_unstable" | "P_unstable_where_equilibrium" | "P_equilibrium" => {
+            Scale::Sequential { lo: 0.0, hi: 1.0 }
+        }
         _ => {
             let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
                 (a.min(v), b.max(v))

@@ -6,8 +6,9 @@
 //! lines only, the cells without a value still shaded.
 //!
 //! Line styles: Lambda = 0 (the stability boundary) solid black; other Lambda levels thin, blue
-//! below zero and red above; delta dashed green (0.9 bold, other levels thin and lighter); any
-//! other contour solid black.
+//! below zero and red above; delta dashed green (0.9 bold, other levels thin and lighter);
+//! P(unstable) = 0.5 solid black, its outer levels thin dashed black; any other contour solid
+//! black.
 
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
@@ -67,6 +68,11 @@ fn line_style(column: &str, level: f64) -> Swatch {
         // the rivulet-mode threshold bold, other delta levels thin and lighter
         "delta" if level >= 0.9 => (RGBColor(0, 128, 64), 2, true),
         "delta" => (RGBColor(102, 189, 99), 1, true),
+        // a probability's middle line bold, its outer lines (a band's edges) thin and dashed
+        "P_unstable" | "P_unstable_where_equilibrium" if (level - 0.5).abs() < 1e-12 => {
+            (BLACK, 3, false)
+        }
+        "P_unstable" | "P_unstable_where_equilibrium" => (BLACK, 1, true),
         _ => (BLACK, 2, false),
     };
     Swatch::Line {

@@ -73,7 +73,7 @@ fn axis_label(column: &str) -> String {
         "t_U_over_D" => return "t U / D".into(),
         "time_step_R_over_U" => return "Delta T (R/U)".into(),
         "shedding_rules" => return "shedding rules".into(),
-        "P_unstable" => return "P(unstable)".into(),
+        "P_unstable" | "P_unstable_where_equilibrium" => return "P(unstable)".into(),
         "P_equilibrium" => return "P(equilibrium exists)".into(),
         "cf_sqrt_Re_D" => return "c_f sqrt(Re_D)".into(),
         "thickness_mm" => return "film thickness (mm)".into(),
