@@ -63,14 +63,14 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "fig12",
         "The linear history at 10.5 m/s, R_c = 5 mm, laid out as Fig. 8. The paper finds it \
-         stable. It looks like Fig. 11 because R_c moves Lambda by under 1 % here (the findings \
-         give both).",
+         stable. Compare it with Fig. 11: R_c moves Lambda very little here, so the two look \
+         alike (the findings give both Lambdas).",
     ),
     (
         "fig13",
         "The linear history at 10.5 m/s, R_c = 10 mm, laid out as Fig. 8. The paper finds an \
-         unstable rivulet mode; with the default set it decays like Figs 11 and 12, R_c moving \
-         Lambda by under 2 %.",
+         unstable rivulet mode. Compare it with Figs 11 and 12: whether R_c changes the verdict \
+         is the question, and the findings give Lambda and delta at each R_c.",
     ),
     (
         "fig14",
@@ -202,7 +202,8 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "map_rc0mm",
-        "Lambda over (U, phi0) at R_c = 0, on the scale of Fig. 5, with the phi0(U) in use \
+        "Lambda over (U, phi0) at R_c = 0, on a symmetric-log colour scale of its own (its \
+         colour bar; the scale of Fig. 5 is set by Fig. 5's values), with the phi0(U) in use \
          (orange): the verdict at a speed is the colour under the curve.",
     ),
     (
