@@ -392,7 +392,7 @@ impl VortexSimulation {
             shed[side.index()] = circulation;
             slip[side.index()] = u;
             self.budget.shed += circulation;
-            let point = self.birth_point(separation_point);
+            let point = self.birth_point(separation_point, theta);
             self.births.push(Birth {
                 point,
                 separation_point,

@@ -113,11 +113,12 @@ impl VortexSimulation {
         }
     }
 
-    /// The birth point of a nascent vortex separating at `separation_point` (circle plane):
+    /// The birth point of a nascent vortex separating at `separation_point` = R e^{i theta}
+    /// (circle plane):
     /// `birth_offset` R off the wall along its normal, on the physical body with
     /// [`crate::MapTreatment::Exact`] (z_b = f^-1(f(z_s) + h R n), n the physical outward normal
     /// z_s f'(z_s) / |z_s f'(z_s)|), in the circle plane otherwise (z_b = (1 + h) z_s).
-    pub(super) fn birth_point(&self, separation_point: Complex64) -> Complex64 {
+    pub(super) fn birth_point(&self, separation_point: Complex64, theta: f64) -> Complex64 {
         let height = self.params.birth_offset * self.map.radius();
         match self.params.map_treatment {
             treatment if treatment.physical_layer() && self.map.relative_height() > 0.0 => {
@@ -125,7 +126,9 @@ impl VortexSimulation {
                 let physical = self.map.f(separation_point) + normal * (height / normal.norm());
                 self.map.inverse(physical)
             }
-            _ => separation_point * (1.0 + height / self.map.radius()),
+            // from the angle, as the paper's birth point always was (the same point; a product
+            // rounds differently, and the shedding is chaotic)
+            _ => Complex64::from_polar(self.map.radius() * (1.0 + self.params.birth_offset), theta),
         }
     }
 

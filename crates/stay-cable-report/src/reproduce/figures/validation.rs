@@ -22,18 +22,10 @@ use crate::reproduce::inputs::Inputs;
 /// Pressure angles round the body (every 5 degrees).
 const POINTS: usize = 72;
 
-/// (start-up, averaging) in seconds: 1 s of start-up (0.5 s is too short for the plain cylinder
-/// at the converged step, docs/vortex2d.md), 3 s (about 40 shedding periods) or, with `--long`,
-/// 7 s averaged.
+/// (start-up, averaging) in seconds: [`super::vortex::run_durations`] with 3 s averaged (about 40
+/// shedding periods).
 fn durations(inputs: &Inputs) -> Averaging {
-    let (transient, average) = if inputs.quick {
-        (0.05, 0.1)
-    } else if inputs.long {
-        (1.0, 7.0)
-    } else {
-        (1.0, 3.0)
-    };
-    Averaging { transient, average }
+    super::vortex::run_durations(inputs, 3.0)
 }
 
 fn verdict_name(v: BandVerdict) -> &'static str {

@@ -22,18 +22,24 @@ pub(super) use stay_cable::experiments::vortex::PAPER_WIND_SPEED as SPEED;
 /// phi* of the committed default set, degrees.
 const DEFAULT_PHI_STAR: f64 = 35.0;
 
-/// (transient, averaging interval) in seconds: 1 s of start-up (0.5 s is too short for the
-/// plain cylinder at the converged step, docs/vortex2d.md) and 4 s averaged, about 58 shedding
-/// periods at St 0.25 (an average needs at least 50), or 7 s with `--long`.
-fn durations(inputs: &Inputs) -> Averaging {
+/// (transient, averaging interval) of a fixed-body run in seconds: 1 s of start-up (0.5 s is too
+/// short for the plain cylinder at the converged step, docs/vortex2d.md) and `average` s
+/// averaged, or 7 s with `--long` (0.05 and 0.1 s with `--quick`).
+pub(super) fn run_durations(inputs: &Inputs, average: f64) -> Averaging {
     let (transient, average) = if inputs.quick {
         (0.05, 0.1)
     } else if inputs.long {
         (1.0, 7.0)
     } else {
-        (1.0, 4.0)
+        (1.0, average)
     };
     Averaging { transient, average }
+}
+
+/// The vortex figures' durations: 4 s averaged, about 58 shedding periods at St 0.25 (an average
+/// needs at least 50).
+fn durations(inputs: &Inputs) -> Averaging {
+    run_durations(inputs, 4.0)
 }
 
 /// The history of a fixed-body run; `flow_time` = D / U (s) makes time dimensionless.
