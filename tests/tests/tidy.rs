@@ -209,15 +209,40 @@ const MATH_CALLS: &[&str] = &[
     "FRAC_PI",
 ];
 
-/// Command-crate files that may do arithmetic of their own: the plots (axis ranges, colour scales)
-/// and the benchmark summary (throughput from measured times). Neither touches a physical quantity.
-const ARITHMETIC_ALLOWED: &[&str] = &[
-    "crates/stay-cable-report/src/reproduce/plot/",
-    "xtask/src/bench/",
-];
+/// Command-crate files that may do arithmetic of their own: the benchmark summary (throughput
+/// from measured times), which touches no physical quantity. (The plots' axis ranges and colour
+/// scales are in `crates/stay-cable-plot`, which depends on no crate of the model.)
+const ARITHMETIC_ALLOWED: &[&str] = &["xtask/src/bench/"];
 
 /// The crates that parse, write and draw but compute nothing (docs/architecture.md).
 const COMMAND_CRATES: &[&str] = &["xtask", "crates/stay-cable-report", "crates/stay-cable-cli"];
+
+/// The workspace's own crates, by the name their dependents use.
+const WORKSPACE_CRATES: &[&str] = &[
+    "aero-data",
+    "cable-linear",
+    "vortex2d",
+    "film",
+    "cable-coupled",
+    "stay-cable",
+    "stay-cable-plot",
+    "stay-cable-report",
+    "stay-cable-cli",
+];
+
+/// Architecture invariant: the plotting layer knows nothing of the model or the report; it draws
+/// what a spec names from CSV files (docs/architecture.md).
+#[test]
+fn the_plot_crate_depends_on_no_crate_of_ours() {
+    let manifest =
+        std::fs::read_to_string(root().join("crates/stay-cable-plot/Cargo.toml")).unwrap();
+    for krate in WORKSPACE_CRATES {
+        assert!(
+            !manifest.contains(&format!("\n{krate}.workspace")),
+            "crates/stay-cable-plot depends on {krate}"
+        );
+    }
+}
 
 #[test]
 fn xtask_holds_no_numerics() {

@@ -10,7 +10,6 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use plotters::prelude::*;
 use rayon::prelude::*;
 use stay_cable::assess::inventory::{InventoryEntry, read_csv, read_toml};
 use stay_cable::assess::{
@@ -19,6 +18,7 @@ use stay_cable::assess::{
 };
 use stay_cable::uncertainty::{EnsembleParams, ensemble};
 use stay_cable::{Scenario, StayCableError};
+use stay_cable_plot::{Chart, ChartLevel, ChartSeries, LevelStyle, render_chart};
 
 mod rain;
 
@@ -27,7 +27,6 @@ use rain::{rain, rivulet_source, rivulet_text, with_rain};
 use crate::ReportError;
 use crate::output::{revision, write_atomic};
 use crate::reproduce::figures::speed_ranges_text;
-use crate::reproduce::plot::{COLOURS, drawing, legend, publish, register_font, solid_line};
 
 /// Arguments of `assess`.
 #[derive(clap::Args)]
@@ -345,23 +344,38 @@ fn speeds_csv(assessments: &[CableAssessment]) -> Result<Vec<u8>, ReportError> {
 
 /// Required damping ratio (%) against U for each mode, with the cable's own damping and the
 /// Sc = 10 damping as horizontal lines; speeds without an equilibrium or beyond reach are gaps.
+/// Writes the SVG and the PNG; returns the SVG's name (the report links it).
 fn plot_required_damping(
     out: &Path,
     a: &CableAssessment,
     params: &AssessParams,
 ) -> Result<String, ReportError> {
-    register_font();
     let own = 100.0 * a.cable.damping.out_of_plane.min(a.cable.damping.in_plane);
     let criterion = 100.0 * SCRUTON_CRITERION / scruton(&a.cable, 1.0, params.air_density);
-    let finite: Vec<f64> = a
+    let series: Vec<ChartSeries> = a
         .modes
         .iter()
-        .flat_map(|m| m.speeds.iter().map(|v| 100.0 * v.required_ratio()))
-        .filter(|r| r.is_finite())
+        .map(|m| {
+            // one run per stretch of speeds with a finite requirement: gaps are not joined
+            let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+            for v in &m.speeds {
+                let r = 100.0 * v.required_ratio();
+                let analysed = matches!(v.outcome, SpeedOutcome::Analysed { .. });
+                match (analysed && r.is_finite(), runs.last_mut()) {
+                    (true, Some(run)) => run.push((v.wind_speed, r)),
+                    (false, Some(run)) if !run.is_empty() => runs.push(Vec::new()),
+                    _ => {}
+                }
+            }
+            ChartSeries {
+                label: format!("mode {}", m.section.mode),
+                runs,
+            }
+        })
         .collect();
-    let top = finite
+    let top = series
         .iter()
-        .copied()
+        .flat_map(|s| s.runs.iter().flatten().map(|&(_, r)| r))
         .fold(own.max(criterion), f64::max)
         .max(1e-3)
         * 1.15;
@@ -377,78 +391,35 @@ fn plot_required_damping(
         .chars()
         .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
         .collect();
-    let name = format!("required_damping_{stem}.svg");
-    let path = out.join(&name);
-    let tmp = out.join(format!(".{name}.tmp"));
-    let title = format!(
-        "{}: damping needed against rain-wind instability",
-        a.cable.name
-    );
-    let drawn = (|| -> Result<(), String> {
-        let root = SVGBackend::new(&tmp, (900, 520)).into_drawing_area();
-        root.fill(&WHITE).map_err(drawing)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(&title, ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(70)
-            .build_cartesian_2d(u_lo..u_hi, 0.0..top)
-            .map_err(drawing)?;
-        chart
-            .configure_mesh()
-            .x_desc("U, free stream (m/s)")
-            .y_desc("required damping ratio (% of critical)")
-            .label_style(("sans-serif", 14))
-            .draw()
-            .map_err(drawing)?;
-        for (k, m) in a.modes.iter().enumerate() {
-            let colour = COLOURS[k % COLOURS.len()];
-            // one line per run of speeds with a finite requirement: gaps are not joined
-            let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
-            for v in &m.speeds {
-                let r = 100.0 * v.required_ratio();
-                let analysed = matches!(v.outcome, SpeedOutcome::Analysed { .. });
-                match (analysed && r.is_finite(), runs.last_mut()) {
-                    (true, Some(run)) => run.push((v.wind_speed, r)),
-                    (false, Some(run)) if !run.is_empty() => runs.push(Vec::new()),
-                    _ => {}
-                }
-            }
-            for (i, run) in runs.into_iter().filter(|r| !r.is_empty()).enumerate() {
-                let series = chart
-                    .draw_series(solid_line(run, colour, 2))
-                    .map_err(drawing)?;
-                if i == 0 {
-                    series
-                        .label(format!("mode {}", m.section.mode))
-                        .legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
-                        });
-                }
-            }
-        }
-        for (level, label, colour) in [
-            (own, "cable's own damping", BLACK),
-            (criterion, "Sc = 10 (FHWA)", RGBColor(127, 127, 127)),
-        ] {
-            chart
-                .draw_series(DashedLineSeries::new(
-                    [(u_lo, level), (u_hi, level)],
-                    6,
-                    4,
-                    colour.stroke_width(1),
-                ))
-                .map_err(drawing)?
-                .label(label)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(1))
-                });
-        }
-        legend(&mut chart)?;
-        root.present().map_err(drawing)
-    })();
-    publish(drawn, &tmp, &path)?;
-    Ok(name)
+    let chart = Chart {
+        stem: format!("required_damping_{stem}"),
+        title: format!(
+            "{}: damping needed against rain-wind instability",
+            a.cable.name
+        ),
+        x_title: "U, free stream (m/s)".to_owned(),
+        y_title: "required damping ratio (% of critical)".to_owned(),
+        x_range: (u_lo, u_hi),
+        y_range: (0.0, top),
+        series,
+        levels: vec![
+            ChartLevel {
+                value: own,
+                label: "cable's own damping".to_owned(),
+                style: LevelStyle::Own,
+            },
+            ChartLevel {
+                value: criterion,
+                label: "Sc = 10 (FHWA)".to_owned(),
+                style: LevelStyle::Criterion,
+            },
+        ],
+    };
+    let files = render_chart(&chart)?;
+    for file in &files {
+        write_atomic(&out.join(&file.name), &file.bytes)?;
+    }
+    Ok(format!("{}.svg", chart.stem))
 }
 
 fn report(

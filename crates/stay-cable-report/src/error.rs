@@ -72,14 +72,9 @@ pub enum ReportError {
         /// Its exit status.
         status: std::process::ExitStatus,
     },
-    /// Drawing a plot failed: exit code 1.
-    #[error("plot {path}: {message}")]
-    Plot {
-        /// The plot file.
-        path: std::path::PathBuf,
-        /// The drawing backend's message.
-        message: String,
-    },
+    /// A plot's data could not be read back or its drawing failed: exit code 1.
+    #[error(transparent)]
+    Plot(#[from] stay_cable_plot::PlotError),
     /// A thread pool could not be built: exit code 1.
     #[error(transparent)]
     ThreadPool(#[from] rayon::ThreadPoolBuildError),

@@ -15,17 +15,17 @@
 pub(crate) mod figures;
 pub(crate) mod inputs;
 pub(crate) mod lock;
-pub(crate) mod plot;
 pub mod publish;
 mod report;
 mod resume;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use crate::ReportError;
 use crate::case::CaseError;
 use crate::output::write_atomic;
+use figures::Figure;
 
 /// Arguments of `reproduce`.
 #[derive(clap::Args)]
@@ -160,7 +160,7 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
         outcome.id = figure.id;
         outcome.title = figure.title;
         if outcome.missing.is_none() {
-            outcome.files.extend(plot::plot_figure(&args.out, figure)?);
+            outcome.files.extend(plot_figure(&args.out, figure)?);
         }
         outcome.seconds = start.elapsed().as_secs_f64();
         resume::record(&args.out, &key, &outcome)?;
@@ -184,4 +184,24 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
     }
     eprintln!("report: {}", args.out.join("report.md").display());
     Ok(())
+}
+
+/// Draw every plot of `figure` from its CSVs in `out` and write them there; returns the files
+/// written. Figs 3, 4 and the (U, phi0) map say in their titles that the data are ours, not the
+/// paper's.
+fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, ReportError> {
+    let mut files = Vec::new();
+    for spec in figure.plots {
+        let (id, title) = (figure.id, figure.title);
+        let caption = match (id, spec.plot_title()) {
+            ("3" | "4" | "map", _) => format!("Fig. {id}: {title} [our data, not the paper's]"),
+            (_, Some(plot_title)) => format!("Fig. {id}: {plot_title}"),
+            (_, None) => format!("Fig. {id}: {title}"),
+        };
+        for file in stay_cable_plot::render(out, spec, &caption)? {
+            write_atomic(&out.join(&file.name), &file.bytes)?;
+            files.push(file.name);
+        }
+    }
+    Ok(files)
 }

@@ -16,7 +16,7 @@ use super::{Table, sidecar};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-use crate::reproduce::plot::Spec;
+use stay_cable_plot::Spec;
 
 /// The characteristic radii of the study, m: 0 and the largest of the paper's light-damping
 /// sweep (Figs 5-6).

@@ -26,7 +26,7 @@ use super::{Table, sidecar};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-use crate::reproduce::plot::GuideKind;
+use stay_cable_plot::GuideKind;
 
 const INITIAL: Deviation = Deviation {
     x: 0.02,

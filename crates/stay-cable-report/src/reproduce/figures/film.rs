@@ -18,7 +18,7 @@ use super::{Table, sidecar};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-use crate::reproduce::plot::{Spec, map};
+use stay_cable_plot::{Spec, map};
 
 /// The figure's plots (the registry lists them under `film`).
 pub(super) const PLOTS: &[Spec] = &[

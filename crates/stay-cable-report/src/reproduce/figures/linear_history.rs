@@ -14,7 +14,7 @@ use super::{Table, sidecar};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-use crate::reproduce::plot::GuideKind;
+use stay_cable_plot::GuideKind;
 
 /// A linear history of Figs 8-13 (light damping).
 fn history(

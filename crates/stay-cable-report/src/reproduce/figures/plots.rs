@@ -2,7 +2,8 @@
 //! levels and marks, and the macros of the figures that repeat one layout (Figs 8-13, 20-22).
 
 use super::schema::{self as s, CsvSchema};
-use crate::reproduce::plot::{Contour, Levels, Marks, Spec, YScale, map};
+pub(super) use stay_cable_plot::lines;
+use stay_cable_plot::{Contour, Levels, Marks, Spec, YScale, map};
 
 pub(super) const HISTORY_XY: &[&str] = &["X_minus_X0_mm", "Y_minus_Y0_mm"];
 pub(super) const HISTORY_PHI: &[&str] = &["phi_minus_phi0_rad"];
@@ -50,28 +51,6 @@ pub(super) const SPECTRA_PHI: &[&str] = &["vortex_phi_amplitude_rad", "quasi_phi
 pub(super) const LOADS_LAST_PART: f64 = 1.0 / 30.0;
 /// The phase portrait shows this last part of the run (10 s of the 60 s run).
 pub(super) const PHASE_LAST_PART: f64 = 1.0 / 6.0;
-
-pub(super) const fn lines(
-    csv: CsvSchema,
-    x: &'static str,
-    ys: &'static [&'static str],
-    stem: &'static str,
-) -> Spec {
-    Spec::Lines {
-        csv,
-        x,
-        ys,
-        stem,
-        overlay: None,
-        group: None,
-        plot_title: None,
-        y_scale: YScale::Linear,
-        rows_where: &[],
-        until: None,
-        last_part: None,
-        guides: None,
-    }
-}
 
 /// One mean of the convergence study against the time step, one series per body, converged
 /// shedding rules (with its 95 % intervals).

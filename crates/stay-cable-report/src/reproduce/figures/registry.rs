@@ -14,7 +14,7 @@ use super::{
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-use crate::reproduce::plot::{Spec, YScale, map, panels};
+use stay_cable_plot::{Spec, YScale, map, panels};
 
 /// One figure: its id, title, computation, files and plots.
 pub struct Figure {

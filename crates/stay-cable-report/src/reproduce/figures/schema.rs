@@ -2,7 +2,8 @@
 //! write with them ([`super::Table::of`]), the registry lists them per figure, and a test checks
 //! that every plot reads columns its file has.
 
-use crate::reproduce::plot::GUIDE_COLUMNS;
+pub use stay_cable_plot::CsvSchema;
+use stay_cable_plot::GUIDE_COLUMNS;
 
 /// The columns of a stability map over (U, R_c) or (U, phi0).
 const MAP_COLUMNS: &[&str] = &[
@@ -36,15 +37,6 @@ const VORTEX_HISTORY_COLUMNS: &[&str] = &[
     "M2_Nm_per_m",
     "vortices",
 ];
-
-/// One CSV file: its name in the output folder and its header (units in the names).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct CsvSchema {
-    /// File name.
-    pub file: &'static str,
-    /// Column names, in order.
-    pub columns: &'static [&'static str],
-}
 
 /// The coefficient table in use, as tabulated.
 pub const FIG3_DATA: CsvSchema = CsvSchema {

@@ -16,7 +16,7 @@ use super::{Table, sidecar};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-use crate::reproduce::plot::GuideKind;
+use stay_cable_plot::GuideKind;
 
 pub(super) use stay_cable::experiments::vortex::PAPER_WIND_SPEED as SPEED;
 /// phi* of the committed default set, degrees.

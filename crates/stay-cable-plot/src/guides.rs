@@ -11,11 +11,11 @@ use plotters::prelude::*;
 
 use super::drawing;
 use super::rows::Rows;
-use crate::ReportError;
+use crate::PlotError;
 
-/// The kind of a guide, as the guides file names it.
+/// The kind of a guide, as the guides file names it (its `guide` column).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum GuideKind {
+pub enum GuideKind {
     /// x from `from` to `to` shaded: the start-up window.
     StartUp,
     /// The mean of `column` over the averaging window, `from` to `to` its 95 % interval.
@@ -30,7 +30,7 @@ pub(crate) enum GuideKind {
 
 impl GuideKind {
     /// The words the guides file uses.
-    pub(crate) const fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             Self::StartUp => "start-up",
             Self::Mean => "mean with 95 % interval",
@@ -68,10 +68,10 @@ pub(crate) struct Guide {
 }
 
 /// The columns of a guides file.
-pub(crate) const GUIDE_COLUMNS: &[&str] = &["guide", "column", "label", "from", "to"];
+pub const GUIDE_COLUMNS: &[&str] = &["guide", "column", "label", "from", "to"];
 
 /// The guides of the file at `path`; an unknown kind is an incomplete file.
-pub(super) fn read(path: &Path) -> Result<Vec<Guide>, ReportError> {
+pub(super) fn read(path: &Path) -> Result<Vec<Guide>, PlotError> {
     let rows = Rows::read(path, &[])?;
     let kinds = rows.text("guide")?;
     let columns = rows.text("column")?;
@@ -83,9 +83,9 @@ pub(super) fn read(path: &Path) -> Result<Vec<Guide>, ReportError> {
         .zip(labels)
         .enumerate()
         .map(|(i, ((kind, column), label))| {
-            let kind = GuideKind::parse(kind).ok_or_else(|| ReportError::Incomplete {
+            let kind = GuideKind::parse(kind).ok_or_else(|| PlotError::Data {
                 path: path.to_owned(),
-                missing: format!("a known guide kind in row {} (read {kind:?})", i + 1),
+                problem: format!("a known guide kind in row {} (read {kind:?})", i + 1),
             })?;
             Ok(Guide {
                 kind,

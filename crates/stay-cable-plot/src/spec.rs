@@ -1,7 +1,14 @@
 //! The plots a figure declares: line plots, phase portraits, maps and multi-panel figures, with
 //! their builders (the figure registry writes them as constants).
 
-use super::super::figures::schema::CsvSchema;
+/// One CSV file a plot reads: its name in the data folder and its header (units in the names).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct CsvSchema {
+    /// File name.
+    pub file: &'static str,
+    /// Column names, in order.
+    pub columns: &'static [&'static str],
+}
 
 /// One plot of a figure, naming the CSV schema it reads.
 #[derive(Clone, Copy)]
@@ -141,6 +148,30 @@ pub struct Marks {
     pub xs: &'static [f64],
     /// What they are.
     pub label: &'static str,
+}
+
+/// A line plot of the columns `ys` of `csv` against `x`, written as `stem`: linear axes, every
+/// row, no overlay, group or guides (the builders add them).
+pub const fn lines(
+    csv: CsvSchema,
+    x: &'static str,
+    ys: &'static [&'static str],
+    stem: &'static str,
+) -> Spec {
+    Spec::Lines {
+        csv,
+        x,
+        ys,
+        stem,
+        overlay: None,
+        group: None,
+        plot_title: None,
+        y_scale: YScale::Linear,
+        rows_where: &[],
+        until: None,
+        last_part: None,
+        guides: None,
+    }
 }
 
 /// A map of `z` over (`x`, `y`) from `csv`, its cells coloured, without contours or marks.
@@ -345,6 +376,7 @@ impl Spec {
         self
     }
 
+    /// The output stem: the plot is written as `stem.svg` and `stem.png`.
     pub fn stem(&self) -> &'static str {
         match self {
             Spec::Lines { stem, .. }
@@ -355,7 +387,8 @@ impl Spec {
         }
     }
 
-    pub(super) fn plot_title(&self) -> Option<&'static str> {
+    /// The plot's own title, where it has one in place of its figure's.
+    pub fn plot_title(&self) -> Option<&'static str> {
         match self {
             Spec::Lines { plot_title, .. }
             | Spec::Phase { plot_title, .. }

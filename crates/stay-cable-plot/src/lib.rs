@@ -1,19 +1,41 @@
-//! Plots of the figures' CSV data as SVG and PNG (plotters, with the embedded DejaVu Sans font,
-//! `crates/stay-cable-report/assets/DejaVuSans-LICENSE.txt`, so no system fontconfig is needed).
+//! Plots of CSV data as SVG and PNG: the stay-cable project's plotting layer. A figure says what
+//! to draw, as a [`Spec`] naming its CSV files and columns; this crate reads those files and
+//! draws them with plotters and the embedded DejaVu Sans font
+//! (`crates/stay-cable-plot/assets/DejaVuSans-LICENSE.txt`), so no system fontconfig is needed.
 //!
-//! Each figure's plots are described in the figure registry ([`Spec`]): line plots of chosen columns against one
-//! column, or a colour map of one column over two others (the stability maps). Fig. 3 shows the
-//! tabulated averages as points on the fitted curves the linear model uses; the (U, phi0) map
-//! carries the phi0(U) curve in use; Figs 3, 4 and the map say in their titles that the data are
-//! ours, not the paper's. Files are written
-//! to temporary names and renamed, like every output.
+//! Plots are rendered in memory ([`render`], [`render_chart`]) and returned as bytes: the caller
+//! writes them, atomically, with the rest of its outputs; this crate writes no file.
+//!
+//! The kinds of plot: line plots of chosen columns against one column, with error bars from
+//! `_ci95` columns, overlaid points and guides (start-up windows, means with their intervals,
+//! marked frequencies and validity limits, read from a guides file with [`GUIDE_COLUMNS`]);
+//! phase portraits; colour maps of one column over two others with contour lines and a colour
+//! bar; closed shapes with named points; panels of any of these under one title; and a plain
+//! chart of given runs of points with horizontal reference levels ([`Chart`]).
+//!
+//! ```
+//! use stay_cable_plot::{CsvSchema, Spec, YScale, lines, render};
+//!
+//! const DATA: CsvSchema = CsvSchema { file: "decay.csv", columns: &["time_s", "X_mm"] };
+//! const PLOT: Spec = lines(DATA, "time_s", &["X_mm"], "decay").with_y_scale(YScale::Log);
+//! let folder = std::env::temp_dir().join(format!("stay-cable-plot-doc-{}", std::process::id()));
+//! std::fs::create_dir_all(&folder)?;
+//! std::fs::write(folder.join("decay.csv"), "time_s,X_mm\n0,1\n1,0.5\n2,0.25\n")?;
+//! let files = render(&folder, &PLOT, "A decay")?;
+//! assert_eq!(files[0].name, "decay.svg");
+//! assert!(String::from_utf8_lossy(&files[0].bytes).contains("A decay"));
+//! assert_eq!(&files[1].bytes[1..4], b"PNG");
+//! # std::fs::remove_dir_all(&folder)?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::Once;
 
 use plotters::prelude::*;
 
 mod axes;
+mod chart;
 mod colour_bar;
 mod contour;
 mod guides;
@@ -25,44 +47,110 @@ mod rows;
 mod shape;
 mod spec;
 
-pub(crate) use axes::legend;
-pub(crate) use guides::{GUIDE_COLUMNS, GuideKind};
-pub(crate) use lines::{COLOURS, solid_line};
+pub use chart::{Chart, ChartLevel, ChartSeries, LevelStyle, render_chart};
+pub use guides::{GUIDE_COLUMNS, GuideKind};
 use rows::Rows;
-pub use spec::{Contour, Levels, Marks, Spec, YScale, map, panels};
+pub use spec::{Contour, CsvSchema, Levels, Marks, Spec, YScale, lines, map, panels};
 
-use super::figures::Figure;
-use crate::ReportError;
+/// Why a plot could not be drawn.
+#[derive(Debug, thiserror::Error)]
+pub enum PlotError {
+    /// A file the plot reads is missing, unreadable, or lacks what the plot draws.
+    #[error("{path}: {problem}")]
+    Data {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with it, in words.
+        problem: String,
+    },
+    /// The drawing itself failed.
+    #[error("plot {name}: {message}")]
+    Draw {
+        /// The plot's file name.
+        name: String,
+        /// The drawing backend's message.
+        message: String,
+    },
+}
 
-const FONT: &[u8] = include_bytes!("../../../assets/DejaVuSans.ttf");
+/// One rendered file: its name (the plot's stem with `.svg` or `.png`) and contents.
+#[derive(Debug, Clone)]
+pub struct RenderedFile {
+    /// The file name.
+    pub name: String,
+    /// The file's bytes.
+    pub bytes: Vec<u8>,
+}
+
+const FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 
 /// Register the embedded font as "sans-serif" (once per process).
-pub(crate) fn register_font() {
+fn register_font() {
     static FONT_ONCE: Once = Once::new();
     FONT_ONCE.call_once(|| {
         let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
     });
 }
 
-/// Move a drawn plot from its temporary file to `path`, or report the drawing error for it.
-pub(crate) fn publish(
-    drawn: Result<(), String>,
-    tmp: &Path,
-    path: &Path,
-) -> Result<(), ReportError> {
-    drawn.map_err(|message| ReportError::Plot {
-        path: path.to_owned(),
-        message,
-    })?;
-    std::fs::rename(tmp, path).map_err(|source| ReportError::Write {
-        path: path.to_owned(),
-        source,
-    })
+/// The drawing backend's message (the caller names the plot).
+fn drawing(e: impl std::fmt::Display) -> String {
+    e.to_string()
 }
 
-/// The drawing backend's message (the caller names the plot file).
-pub(crate) fn drawing(e: impl std::fmt::Display) -> String {
-    e.to_string()
+/// Something drawn the same way on any backend: a plot spec with its data, or a chart.
+trait Drawable {
+    /// Draw on `root`.
+    fn draw_on<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, plotters::coord::Shift>,
+    ) -> Result<(), String>
+    where
+        DB::ErrorType: 'static;
+}
+
+/// `drawable` rendered as `stem.svg` and `stem.png` of `size` pixels.
+fn render_both(
+    stem: &str,
+    size: (u32, u32),
+    drawable: &impl Drawable,
+) -> Result<Vec<RenderedFile>, PlotError> {
+    register_font();
+    let failed = |name: &str| {
+        let name = name.to_owned();
+        move |message| PlotError::Draw { name, message }
+    };
+    let svg_name = format!("{stem}.svg");
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        drawable.draw_on(&root).map_err(failed(&svg_name))?;
+    }
+    let png_name = format!("{stem}.png");
+    let (width, height) = size;
+    let mut pixels = vec![0_u8; 3 * width as usize * height as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut pixels, size).into_drawing_area();
+        drawable.draw_on(&root).map_err(failed(&png_name))?;
+    }
+    let mut png = Vec::new();
+    image::ImageEncoder::write_image(
+        image::codecs::png::PngEncoder::new(&mut png),
+        &pixels,
+        width,
+        height,
+        image::ColorType::Rgb8,
+    )
+    .map_err(|e| failed(&png_name)(e.to_string()))?;
+    Ok(vec![
+        RenderedFile {
+            name: svg_name,
+            bytes: svg.into_bytes(),
+        },
+        RenderedFile {
+            name: png_name,
+            bytes: png,
+        },
+    ])
 }
 
 /// An axis title with symbol and unit for a CSV column: `U_mps` -> `U (m/s)`,
@@ -155,7 +243,7 @@ struct Series {
 }
 
 /// Read what the single plot `spec` draws from its files in `out`.
-fn load(out: &Path, spec: &Spec) -> Result<Series, ReportError> {
+fn load(out: &Path, spec: &Spec) -> Result<Series, PlotError> {
     let Some((csv, names, overlay)) = spec.reads().into_iter().next() else {
         return Err(incomplete_plot(out, spec));
     };
@@ -251,10 +339,10 @@ fn load(out: &Path, spec: &Spec) -> Result<Series, ReportError> {
 }
 
 /// A panel figure nested in a panel figure (the registry's test keeps them out).
-fn incomplete_plot(out: &Path, spec: &Spec) -> ReportError {
-    ReportError::Incomplete {
+fn incomplete_plot(out: &Path, spec: &Spec) -> PlotError {
+    PlotError::Data {
         path: out.join(spec.stem()),
-        missing: "a single plot (a panel figure cannot be a panel)".to_owned(),
+        problem: "a single plot (a panel figure cannot be a panel)".to_owned(),
     }
 }
 
@@ -374,44 +462,44 @@ fn size(spec: &Spec) -> (u32, u32) {
     }
 }
 
-/// Draw every plot of `figure` from its CSVs in `out`; returns the files written. A plotted
-/// file that is missing is an error; an overlay whose file is missing (the phi0 curve when Fig. 4
-/// was not run) is left out.
-pub fn plot_figure(out: &Path, figure: &Figure) -> Result<Vec<String>, ReportError> {
-    register_font();
-    let (id, title) = (figure.id, figure.title);
-    let mut files = Vec::new();
-    for spec in figure.plots {
-        let loaded: Vec<Series> = spec
-            .parts()
-            .iter()
-            .map(|part| load(out, part))
-            .collect::<Result<_, _>>()?;
-        let caption = match (id, spec.plot_title()) {
-            ("3" | "4" | "map", _) => {
-                format!("Fig. {id}: {title} [our data, not the paper's]")
-            }
-            (_, Some(plot_title)) => format!("Fig. {id}: {plot_title}"),
-            (_, None) => format!("Fig. {id}: {title}"),
-        };
-        let stem = spec.stem();
-        let dimensions = size(spec);
-        let svg_name = format!("{stem}.svg");
-        let svg_tmp = out.join(format!(".{svg_name}.tmp"));
-        let svg = SVGBackend::new(&svg_tmp, dimensions).into_drawing_area();
-        let drawn = draw(&svg, spec, &loaded, &caption);
-        drop(svg);
-        publish(drawn, &svg_tmp, &out.join(&svg_name))?;
-        let png_name = format!("{stem}.png");
-        let png_tmp = out.join(format!(".{stem}.tmp.png"));
-        let png = BitMapBackend::new(&png_tmp, dimensions).into_drawing_area();
-        let drawn = draw(&png, spec, &loaded, &caption);
-        drop(png);
-        publish(drawn, &png_tmp, &out.join(&png_name))?;
-        files.push(svg_name);
-        files.push(png_name);
+/// A spec with its data read, ready to draw under its caption.
+struct Loaded<'a> {
+    spec: &'a Spec,
+    parts: Vec<Series>,
+    caption: &'a str,
+}
+
+impl Drawable for Loaded<'_> {
+    fn draw_on<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, plotters::coord::Shift>,
+    ) -> Result<(), String>
+    where
+        DB::ErrorType: 'static,
+    {
+        draw(root, self.spec, &self.parts, self.caption)
     }
-    Ok(files)
+}
+
+/// Render the plot `spec` from its CSV files in `folder` under the title `caption`: its SVG and
+/// its PNG, named by the spec's stem. A plotted file that is missing is an error; an overlay or
+/// a guides file that is missing (the phi0 curve when Fig. 4 was not run) is left out.
+///
+/// # Errors
+/// [`PlotError::Data`] naming a file the plot reads and what is wrong with it;
+/// [`PlotError::Draw`] when the drawing fails.
+pub fn render(folder: &Path, spec: &Spec, caption: &str) -> Result<Vec<RenderedFile>, PlotError> {
+    let parts: Vec<Series> = spec
+        .parts()
+        .iter()
+        .map(|part| load(folder, part))
+        .collect::<Result<_, _>>()?;
+    let loaded = Loaded {
+        spec,
+        parts,
+        caption,
+    };
+    render_both(spec.stem(), size(spec), &loaded)
 }
 
 #[cfg(test)]

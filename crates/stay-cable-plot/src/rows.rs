@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use crate::ReportError;
+use crate::PlotError;
 
 /// The rows of a CSV written by the figures whose text columns equal the given values (every row
 /// without a filter), read with the `csv` crate. A missing column or a cell that is not a number
@@ -16,7 +16,7 @@ pub(super) struct Rows<'a> {
 }
 
 impl<'a> Rows<'a> {
-    pub(super) fn read(path: &'a Path, filter: &[(&str, &str)]) -> Result<Self, ReportError> {
+    pub(super) fn read(path: &'a Path, filter: &[(&str, &str)]) -> Result<Self, PlotError> {
         let mut reader =
             csv::Reader::from_path(path).map_err(|e| incomplete(path, e.to_string()))?;
         let header = reader
@@ -49,7 +49,7 @@ impl<'a> Rows<'a> {
         self.header.iter().any(|h| h == name)
     }
 
-    fn index(&self, name: &str) -> Result<usize, ReportError> {
+    fn index(&self, name: &str) -> Result<usize, PlotError> {
         self.header
             .iter()
             .position(|h| h == name)
@@ -57,7 +57,7 @@ impl<'a> Rows<'a> {
     }
 
     /// The cells of the columns `names` as numbers.
-    pub(super) fn numbers(&self, names: &[&str]) -> Result<Vec<Vec<f64>>, ReportError> {
+    pub(super) fn numbers(&self, names: &[&str]) -> Result<Vec<Vec<f64>>, PlotError> {
         names
             .iter()
             .map(|name| {
@@ -84,7 +84,7 @@ impl<'a> Rows<'a> {
         &mut self,
         name: &str,
         (lo, hi): (f64, f64),
-    ) -> Result<(), ReportError> {
+    ) -> Result<(), PlotError> {
         let values = self.numbers(&[name])?.pop().unwrap_or_default();
         let records = std::mem::take(&mut self.records);
         self.records = records
@@ -98,7 +98,7 @@ impl<'a> Rows<'a> {
 
     /// Keep only the rows whose column `name` lies in the last `fraction` of its range of finite
     /// values.
-    pub(super) fn keep_last_part(&mut self, name: &str, fraction: f64) -> Result<(), ReportError> {
+    pub(super) fn keep_last_part(&mut self, name: &str, fraction: f64) -> Result<(), PlotError> {
         let (lo, hi) = self
             .numbers(&[name])?
             .iter()
@@ -111,7 +111,7 @@ impl<'a> Rows<'a> {
     }
 
     /// The cells of the column `name` as text.
-    pub(super) fn text(&self, name: &str) -> Result<Vec<String>, ReportError> {
+    pub(super) fn text(&self, name: &str) -> Result<Vec<String>, PlotError> {
         let i = self.index(name)?;
         Ok(self
             .records
@@ -121,9 +121,9 @@ impl<'a> Rows<'a> {
     }
 }
 
-fn incomplete(path: &Path, missing: String) -> ReportError {
-    ReportError::Incomplete {
+fn incomplete(path: &Path, problem: String) -> PlotError {
+    PlotError::Data {
         path: path.to_owned(),
-        missing,
+        problem,
     }
 }

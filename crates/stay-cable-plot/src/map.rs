@@ -264,7 +264,7 @@ where
             })
             .collect();
         chart
-            .draw_series(super::solid_line(line, CURVE_COLOUR, 3))
+            .draw_series(super::lines::solid_line(line, CURVE_COLOUR, 3))
             .map_err(drawing)?;
     }
     key::draw(&key_area, &entries, 82)?;

@@ -8,7 +8,8 @@ use plotters::prelude::*;
 
 use super::axes::{linear_chart, tick_label};
 use super::key::{self, Entry, Swatch};
-use super::{COLOURS, axis_label, drawing};
+use super::lines::COLOURS;
+use super::{axis_label, drawing};
 
 /// What a shape plot draws.
 pub(super) struct ShapePlot<'a> {
