@@ -33,9 +33,34 @@ fn cases(claim: Claim) -> (Vec<Evidence>, Vec<Evidence>) {
                 ],
             );
         }
+        // a rivulet mode grows, and the cable's motion does not
+        Claim::RivuletModeAt105Rc10 => {
+            return (
+                vec![growth(1e-3, 0.95, true), trend(0.010, 0.0102)],
+                vec![growth(1e-3, 0.95, true), trend(0.010, 0.03)],
+            );
+        }
         other => single_cases(other),
     };
     (vec![good], vec![bad])
+}
+
+/// The cable-motion trend of claim 13 with these peaks over 0-25 s and 25-50 s, m.
+fn trend(first_half: f64, second_half: f64) -> Evidence {
+    Evidence::CableMotionTrend {
+        first_half,
+        second_half,
+    }
+}
+
+/// Cable-mode bands: `count` of them, the widest `width` m/s wide.
+fn bands(count: usize, width: f64) -> Evidence {
+    Evidence::CableModeBands {
+        count,
+        widest: (count > 0).then_some(((9.25, 9.25 + width - 0.0025), width)),
+        step: 0.0025,
+        range: (6.0, 18.0),
+    }
 }
 
 fn growth(lambda: f64, delta: f64, oscillatory: bool) -> Evidence {
@@ -60,15 +85,15 @@ fn single_cases(claim: Claim) -> (Evidence, Evidence) {
                 fraction: Some(0.2),
             },
         ),
-        Claim::NarrowCableModeRanges => (E::CableModes { points: 3 }, E::CableModes { points: 0 }),
+        Claim::NarrowCableModeRanges => (bands(2, 0.04), bands(3, 1.2)),
+        // a cable mode must grow: a growing rivulet mode is contrary evidence
         Claim::GrowthAt9254 | Claim::GrowthAt12605 => {
-            (growth(1e-3, 0.5, true), growth(-1e-3, 0.5, true))
+            (growth(1e-3, 0.5, true), growth(1e-3, 0.99, true))
         }
         Claim::MonotonicGrowthAt1268 => (growth(1e-3, 0.99, false), growth(1e-3, 0.99, true)),
         Claim::StableAt105Rc0 | Claim::StableAt105Rc5 => {
             (growth(-1e-3, 0.5, true), growth(1e-3, 0.5, true))
         }
-        Claim::RivuletModeAt105Rc10 => (growth(1e-3, 0.95, true), growth(1e-3, 0.5, true)),
         Claim::HeavyDampingRadius => (
             E::StableLengths {
                 at_zero_radius: 3.0,
@@ -108,7 +133,9 @@ fn single_cases(claim: Claim) -> (Evidence, Evidence) {
                 overlap: Some(overlap(0.8, 0.3)),
             },
         ),
-        Claim::StableRangeLightDamping => unreachable!("two pieces of evidence"),
+        Claim::StableRangeLightDamping | Claim::RivuletModeAt105Rc10 => {
+            unreachable!("two pieces of evidence")
+        }
     }
 }
 
@@ -146,7 +173,7 @@ fn a_claim_without_its_evidence_cannot_be_compared() {
     for claim in Claim::ALL {
         // evidence of another kind only
         let other = if matches!(claim, Claim::TorqueM1Dominates) {
-            Evidence::CableModes { points: 1 }
+            bands(1, 0.01)
         } else {
             Evidence::TorqueRatio { m1_over_m2: 2.0 }
         };
@@ -323,4 +350,34 @@ fn the_containment_of_two_ranges_is_the_narrower_ones_share_inside_the_wider() {
         ..overlap(0.25, 0.3)
     };
     assert!(!numbers.agrees() && numbers.agrees_as_containment());
+}
+
+#[test]
+fn claim_7_refuses_no_band_a_wide_band_and_too_many_bands() {
+    let claim = Claim::NarrowCableModeRanges;
+    for (evidence, outcome) in [
+        (bands(1, 0.01), Outcome::Agrees),
+        (bands(2, 0.1), Outcome::Agrees),
+        (bands(0, 0.0), Outcome::Differs),
+        (bands(2, 0.11), Outcome::Differs),
+        (bands(3, 0.01), Outcome::Differs),
+    ] {
+        let v = claim.verdict(&[evidence]);
+        assert_eq!(v.outcome, outcome, "{evidence:?}: {v:?}");
+    }
+}
+
+#[test]
+fn claims_about_a_mode_name_its_character_and_claim_13_needs_both_halves() {
+    let v = Claim::GrowthAt9254.verdict(&[growth(1e-3, 0.99, true)]);
+    assert!(v.ours.contains("a rivulet mode grows"), "{v:?}");
+    let v = Claim::MonotonicGrowthAt1268.verdict(&[growth(1e-3, 0.5, false)]);
+    assert!(v.ours.contains("a cable mode grows"), "{v:?}");
+    // the mode agrees, but the cable history is missing: differs, and says so
+    let v = Claim::RivuletModeAt105Rc10.verdict(&[growth(1e-3, 0.95, true)]);
+    assert_eq!(v.outcome, Outcome::Differs);
+    assert!(v.ours.contains("no cable history"), "{v:?}");
+    // the cable's motion agrees, but the growing mode is a cable mode
+    let v = Claim::RivuletModeAt105Rc10.verdict(&[growth(1e-3, 0.5, true), trend(0.01, 0.009)]);
+    assert_eq!(v.outcome, Outcome::Differs);
 }

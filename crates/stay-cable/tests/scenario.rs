@@ -7,7 +7,8 @@ use stay_cable::aero_data::{AnalyticCoefficients, Provenance};
 use stay_cable::cable_linear::StabilityProblem;
 use stay_cable::experiments::coupled::coupled_setup;
 use stay_cable::experiments::linear::{
-    analyse, equilibrium_bracket, linear_history_of, speed_radius_study,
+    RIVULET_MODE_CHARACTER, analyse, cable_mode_bands, equilibrium_bracket, linear_history_of,
+    speed_radius_study,
 };
 use stay_cable::grid::linspace;
 use stay_cable::{
@@ -262,4 +263,35 @@ fn the_growth_envelope_bounds_the_record_and_touches_it_at_the_fitted_rate() {
         let slope = (w[1] / w[0]).ln() / dt;
         assert!((slope - run.growth_rate).abs() < 1e-9 * run.growth_rate.abs().max(1.0));
     }
+}
+
+#[test]
+fn cable_mode_bands_are_the_runs_of_flagged_grid_speeds() {
+    // the embedded default set: the test set has no cable-mode band
+    let s = Scenario::paper_light().unwrap();
+    let speeds = linspace(6.0, 18.0, 241);
+    let found = cable_mode_bands(&s, &speeds, 0.0).unwrap();
+    assert!(!found.bands.is_empty(), "the test set has cable-mode bands");
+    assert!((found.step - 0.05).abs() < 1e-12);
+    assert_eq!(found.range, (6.0, 18.0));
+    // each grid speed is flagged (a cable mode grows there) exactly when it lies in a band,
+    // and the speeds between two bands include an unflagged one
+    let flagged = |u: f64| {
+        analyse(&s, u, 0.0)
+            .is_ok_and(|a| a.stability_index() > 0.0 && a.mode_character() < RIVULET_MODE_CHARACTER)
+    };
+    for &u in &speeds {
+        let inside = found
+            .bands
+            .iter()
+            .any(|&(a, b)| u >= a - 1e-9 && u <= b + 1e-9);
+        assert_eq!(inside, flagged(u), "U = {u}");
+    }
+    for pair in found.bands.windows(2) {
+        assert!(pair[1].0 - pair[0].1 > 1.5 * found.step);
+    }
+    if let Some(((a, b), width)) = found.widest() {
+        assert!((width - (b - a + found.step)).abs() < 1e-12);
+    }
+    assert!(cable_mode_bands(&s, &speeds[..1], 0.0).is_err());
 }

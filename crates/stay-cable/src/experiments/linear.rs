@@ -17,6 +17,25 @@ use crate::scenario::Scenario;
 /// delta above which an unstable mode counts as a rivulet mode (the paper's Figs 6-7).
 pub const RIVULET_MODE_CHARACTER: f64 = 0.9;
 
+/// The start of the histories of Figs 8-9: the rivulet displaced by 0.1 rad, the cable at rest at
+/// its equilibrium.
+pub const RIVULET_START: Deviation = Deviation {
+    x: 0.0,
+    y: 0.0,
+    phi: 0.1,
+    x_rate: 0.0,
+    y_rate: 0.0,
+    phi_rate: 0.0,
+};
+
+/// The start of the histories of Figs 11-13 as their captions give it: X - X0 = 0.0072 m,
+/// Y - Y0 = 0.009 m, phi - phi0 = 0.1 rad (the text says X - X0 = Y - Y0 = 0).
+pub const FIGS_11_13_START: Deviation = Deviation {
+    x: 0.0072,
+    y: 0.009,
+    ..RIVULET_START
+};
+
 /// The fitted coefficients sampled at `alphas` (radians): values and derivatives (Fig. 3).
 ///
 /// # Errors
@@ -286,6 +305,66 @@ pub fn narrow_range(scenario: &Scenario, speeds: &[f64], radii: &[f64]) -> Resul
     Ok(NarrowRange {
         map,
         cable_mode_speeds,
+    })
+}
+
+/// The speed bands where a cable mode grows (Lambda > 0 with delta < 0.9) at one R_c, found on a
+/// grid of speeds: the paper's "two small ranges" of Fig. 7, sought over the whole grid rather
+/// than inside the paper's two windows.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CableModeBands {
+    /// Each band's first and last flagged grid speed, m/s, in order. A band's true edges lie
+    /// within one grid step outside these.
+    pub bands: Vec<(f64, f64)>,
+    /// The grid's step, m/s (its resolution).
+    pub step: f64,
+    /// The speeds searched, m/s.
+    pub range: (f64, f64),
+}
+
+impl CableModeBands {
+    /// The widest band with its width to within a grid step (last - first + step), m/s.
+    pub fn widest(&self) -> Option<((f64, f64), f64)> {
+        self.bands
+            .iter()
+            .map(|&(a, b)| ((a, b), b - a + self.step))
+            .max_by(|x, y| x.1.total_cmp(&y.1))
+    }
+}
+
+/// The cable-mode bands at R_c = `characteristic_radius` (m) on the uniform grid `speeds` (m/s,
+/// increasing); speeds without an equilibrium are gaps.
+///
+/// # Errors
+/// Fewer than two speeds; a failed analysis.
+pub fn cable_mode_bands(
+    scenario: &Scenario,
+    speeds: &[f64],
+    characteristic_radius: f64,
+) -> Result<CableModeBands> {
+    let flagged = narrow_range(scenario, speeds, &[characteristic_radius])?.cable_mode_speeds;
+    let step = match speeds {
+        [first, .., last] => (last - first) / (speeds.len() - 1) as f64,
+        _ => {
+            return Err(cable_linear::LinearError::InvalidGrid {
+                axis: "cable-mode band speeds",
+                problem: "fewer than two values",
+            }
+            .into());
+        }
+    };
+    let mut bands: Vec<(f64, f64)> = Vec::new();
+    for u in flagged {
+        match bands.last_mut() {
+            // the next grid speed continues the band
+            Some(band) if u - band.1 < 1.5 * step => band.1 = u,
+            _ => bands.push((u, u)),
+        }
+    }
+    Ok(CableModeBands {
+        bands,
+        step,
+        range: (speeds[0], speeds[speeds.len() - 1]),
     })
 }
 

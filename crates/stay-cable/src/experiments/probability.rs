@@ -11,10 +11,12 @@
 use aero_data::roots::RootScanParams;
 use rayon::prelude::*;
 
-use super::linear::{analyse, narrow_range, speed_radius_study};
-use crate::claims::{Basis, Claim, Evidence, Outcome};
+use super::linear::{
+    FIGS_11_13_START, analyse, cable_mode_bands, linear_history_of, speed_radius_study,
+};
+use crate::claims::{Basis, CABLE_TREND_SPAN, Claim, Evidence, Outcome};
 use crate::error::{Result, StayCableError};
-use crate::grid::{PAPER_SPEED_RANGE, linspace};
+use crate::grid::{MAP_SPEED_RANGE, PAPER_SPEED_RANGE, linspace};
 use crate::scenario::Scenario;
 
 /// Shares of members over a grid, row-major like `cable_linear::StabilityMap`.
@@ -281,6 +283,9 @@ impl ClaimTally {
     }
 }
 
+/// The time step of claim 13's cable history per member, s (the figures' is 0.02 s).
+const CABLE_TREND_STEP: f64 = 0.05;
+
 /// The resolution of the per-member claim experiments (coarser than the figures').
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ClaimGrid {
@@ -288,8 +293,8 @@ pub struct ClaimGrid {
     pub speeds: usize,
     /// Radii for the rivulet-mode share.
     pub radii: usize,
-    /// Speeds in each narrow range of Fig. 7.
-    pub narrow_speeds: usize,
+    /// Speeds over the map's 6-18 m/s searched for cable-mode bands (claim 7).
+    pub band_speeds: usize,
 }
 
 impl Default for ClaimGrid {
@@ -297,7 +302,7 @@ impl Default for ClaimGrid {
         Self {
             speeds: 57,
             radii: 7,
-            narrow_speeds: 41,
+            band_speeds: 2401,
         }
     }
 }
@@ -343,21 +348,31 @@ pub fn linear_evidence(
         C::StableRangeLightDamping | C::MostlyRivuletModes => pick(light, 0.012)?,
         C::HeavyDampingRadius => pick(heavy, 0.03)?,
         C::NarrowCableModeRanges => {
-            let mut points = 0;
-            for (lo, hi) in [(9.2, 9.3), (12.55, 12.70)] {
-                let speeds = linspace(lo, hi, grid.narrow_speeds);
-                points += narrow_range(light, &speeds, &[0.0])?
-                    .cable_mode_speeds
-                    .len();
-            }
-            vec![Evidence::CableModes { points }]
+            let speeds = linspace(MAP_SPEED_RANGE.0, MAP_SPEED_RANGE.1, grid.band_speeds);
+            vec![Evidence::of_cable_mode_bands(&cable_mode_bands(
+                light, &speeds, 0.0,
+            )?)]
         }
         C::GrowthAt9254 => growth(9.254, 0.0),
         C::GrowthAt12605 => growth(12.605, 0.0),
         C::MonotonicGrowthAt1268 => growth(12.68, 0.0),
         C::StableAt105Rc0 => growth(10.5, 0.0),
         C::StableAt105Rc5 => growth(10.5, 0.005),
-        C::RivuletModeAt105Rc10 => growth(10.5, 0.01),
+        C::RivuletModeAt105Rc10 => match analyse(light, 10.5, 0.01) {
+            Ok(analysis) => {
+                let mut evidence = vec![Evidence::of_analysis(&analysis)];
+                let history = linear_history_of(
+                    light,
+                    analysis,
+                    FIGS_11_13_START,
+                    CABLE_TREND_SPAN,
+                    CABLE_TREND_STEP,
+                )?;
+                evidence.extend(Evidence::of_cable_motion(&history));
+                evidence
+            }
+            Err(_) => Vec::new(),
+        },
         C::TorqueM1Dominates | C::PhiStarInsensitive | C::CoupledOverlap => Vec::new(),
     })
 }

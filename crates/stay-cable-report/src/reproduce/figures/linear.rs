@@ -337,6 +337,17 @@ fn speed_radius(
             100.0 * fraction
         ));
     }
+    // the paper's statement covers its figures' range; the whole map is given beside it
+    if let Some(fraction) = study.rivulet_mode_fraction() {
+        findings.push(format!(
+            "on the whole {}-{} m/s: {} of {} analysed grid points unstable; delta > 0.9 at {:.1} % of them",
+            SPEEDS.0,
+            SPEEDS.1,
+            study.unstable_points(),
+            study.analysed_points(),
+            100.0 * fraction
+        ));
+    }
     Ok(FigureOutcome::computed(files, findings).with_evidence(Evidence::of_speed_radius(&paper)))
 }
 
@@ -411,18 +422,40 @@ pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
             _ => format!("{lo}-{hi} m/s, R_c = 0: no point with Lambda > 0 and delta < 0.9"),
         });
     }
+    // the claim covers the whole unstable region: its bands are sought over the map's speeds
+    let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(4801, 241));
+    let bands = match experiment::cable_mode_bands(&inputs.scenario, &speeds, 0.0) {
+        Ok(bands) => bands,
+        Err(e) => {
+            return Ok(FigureOutcome::not_computed(format!(
+                "the search for cable-mode bands failed: {e}"
+            )));
+        }
+    };
+    let listed: Vec<String> = bands
+        .bands
+        .iter()
+        .map(|(a, b)| format!("{a:.4}-{b:.4}"))
+        .collect();
+    findings.push(format!(
+        "over {}-{} m/s at R_c = 0 (step {:.4} m/s), Lambda > 0 with delta < 0.9 in {} band(s){}{}",
+        SPEEDS.0,
+        SPEEDS.1,
+        bands.step,
+        bands.bands.len(),
+        if listed.is_empty() { "" } else { ": " },
+        listed.join(", ")
+    ));
     files.push(sidecar(
         inputs,
         out,
         "7",
         &files,
-        &json!({ "cable": inputs.scenario.cable() }),
+        &json!({ "cable": inputs.scenario.cable(), "cable_mode_bands_mps": bands.bands,
+            "band_search_step_mps": bands.step, "cable_mode_points_in_paper_ranges": flagged_total }),
     )?);
-    Ok(
-        FigureOutcome::computed(files, findings).with_evidence([Evidence::CableModes {
-            points: flagged_total,
-        }]),
-    )
+    Ok(FigureOutcome::computed(files, findings)
+        .with_evidence([Evidence::of_cable_mode_bands(&bands)]))
 }
 
 /// Beyond the paper: Lambda and delta over (U, phi0), which needs no phi0(U); the curve in use is

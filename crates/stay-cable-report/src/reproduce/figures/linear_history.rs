@@ -5,7 +5,10 @@
 use std::path::Path;
 
 use serde_json::json;
-use stay_cable::experiments::linear::{analyse, linear_history_of};
+use stay_cable::claims::CABLE_TREND_SPAN;
+use stay_cable::experiments::linear::{
+    FIGS_11_13_START, RIVULET_START, analyse, linear_history_of,
+};
 use stay_cable::text::{signed, significant};
 use stay_cable::{Deviation, Evidence};
 
@@ -35,8 +38,9 @@ fn history(
             )));
         }
     };
+    // the quick run still covers the 50 s of claim 13's cable-motion trend
     let (duration, step) = if inputs.quick {
-        (20.0, 0.05)
+        (CABLE_TREND_SPAN, 0.05)
     } else {
         (100.0, 0.02)
     };
@@ -111,27 +115,14 @@ fn history(
         "duration_s": duration, "step_s": step, "eigenvalues": analysis.modes.eigenvalues,
         "delta": analysis.modes.delta });
     files.push(sidecar(inputs, out, id, &files, &parameters)?);
-    Ok(FigureOutcome::computed(files, findings).with_evidence([Evidence::of_history(&run)]))
+    Ok(FigureOutcome::computed(files, findings).with_evidence(
+        std::iter::once(Evidence::of_history(&run)).chain(Evidence::of_cable_motion(&run)),
+    ))
 }
 
 /// The rivulet's departure from phi0 (rad) past which a linear history is marked as outside the
 /// linear model's validity.
 const LINEAR_VALIDITY_RAD: f64 = 1.0;
-
-const PHI_ONLY: Deviation = Deviation {
-    x: 0.0,
-    y: 0.0,
-    phi: 0.1,
-    x_rate: 0.0,
-    y_rate: 0.0,
-    phi_rate: 0.0,
-};
-/// The captions of Figs 11-13 give X - X0 = 0.0072 m, Y - Y0 = 0.009 m (the text says 0, 0).
-const CAPTION_11_13: Deviation = Deviation {
-    x: 0.0072,
-    y: 0.009,
-    ..PHI_ONLY
-};
 
 /// Fig. 8.
 pub fn fig8(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
@@ -142,7 +133,7 @@ pub fn fig8(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
         (&schema::FIG8_HISTORY, &schema::FIG8_GUIDES),
         9.254,
         0.0,
-        PHI_ONLY,
+        RIVULET_START,
     )
 }
 /// Fig. 9.
@@ -154,7 +145,7 @@ pub fn fig9(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
         (&schema::FIG9_HISTORY, &schema::FIG9_GUIDES),
         12.605,
         0.0,
-        PHI_ONLY,
+        RIVULET_START,
     )
 }
 /// Fig. 10.
@@ -169,7 +160,7 @@ pub fn fig10(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
         Deviation {
             x: 0.009,
             y: 0.009,
-            ..PHI_ONLY
+            ..RIVULET_START
         },
     )
 }
@@ -182,7 +173,7 @@ pub fn fig11(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
         (&schema::FIG11_HISTORY, &schema::FIG11_GUIDES),
         10.5,
         0.0,
-        CAPTION_11_13,
+        FIGS_11_13_START,
     )
 }
 /// Fig. 12.
@@ -194,7 +185,7 @@ pub fn fig12(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
         (&schema::FIG12_HISTORY, &schema::FIG12_GUIDES),
         10.5,
         0.005,
-        CAPTION_11_13,
+        FIGS_11_13_START,
     )
 }
 /// Fig. 13.
@@ -206,6 +197,6 @@ pub fn fig13(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
         (&schema::FIG13_HISTORY, &schema::FIG13_GUIDES),
         10.5,
         0.01,
-        CAPTION_11_13,
+        FIGS_11_13_START,
     )
 }

@@ -171,7 +171,7 @@ pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportE
         ClaimGrid {
             speeds: 15,
             radii: 3,
-            narrow_speeds: 11,
+            band_speeds: 121,
         }
     } else {
         ClaimGrid::default()
@@ -229,7 +229,7 @@ pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportE
         &files,
         &json!({ "ensemble": params, "speeds_mps": [SPEEDS.0, SPEEDS.1, speeds.len()],
             "radii_m": [0.0, 0.012, radii.len()], "angles": angles.len(),
-            "claim_grid": { "speeds": grid.speeds, "radii": grid.radii, "narrow_speeds": grid.narrow_speeds } }),
+            "claim_grid": { "speeds": grid.speeds, "radii": grid.radii, "band_speeds": grid.band_speeds } }),
     )?);
     let mut outcome = FigureOutcome::computed(files, findings);
     outcome.claim_tallies = tallies;

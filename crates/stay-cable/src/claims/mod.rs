@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::experiments::coupled::ModelComparison;
 use crate::experiments::linear::{
-    LinearHistory, RIVULET_MODE_CHARACTER, SpeedRadiusStudy, is_oscillatory,
+    CableModeBands, LinearHistory, RIVULET_MODE_CHARACTER, SpeedRadiusStudy, is_oscillatory,
 };
 use crate::experiments::overlap::{OVERLAP_AGREES, OverlapNumbers, model_overlap};
 use cable_coupled::Trajectory;
@@ -17,10 +17,22 @@ use cable_linear::Analysis;
 
 use crate::text::signed;
 
+mod words;
+
+use words::{cable_trend_verdict, growth_text, mode_words, narrow_bands_verdict, shrink_verdict};
+
 /// The smallest relative effect a trend claim needs to agree (claims 5 and 14: the stable length
 /// must shrink by more than this fraction of its value at R_c = 0). A 0.1 % change is a trend of the
 /// numerics' size, not the material effect the paper describes.
 pub const MATERIAL_EFFECT: f64 = 0.05;
+
+/// The widest a band of cable-mode instability may be and still count as one of the paper's
+/// "small ranges" (claim 7), m/s: the paper's are 0.01 and 0.04 m/s wide; 0.1 m/s allows a
+/// different coefficient set bands more than twice as wide, and is 1.4 % of the paper's 9-16 m/s.
+pub const NARROW_BAND: f64 = 0.1;
+
+/// The span of claim 13's cable-motion trend, s ("in the first 50 s").
+pub const CABLE_TREND_SPAN: f64 = 50.0;
 
 /// Why our numbers may differ from the paper's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -58,10 +70,26 @@ pub enum Evidence {
         /// The share, if any point is unstable.
         fraction: Option<f64>,
     },
-    /// Grid points with Lambda > 0 and delta < 0.9 in the narrow ranges of Fig. 7.
-    CableModes {
-        /// Their number.
-        points: usize,
+    /// The speed bands at R_c = 0 where a cable mode grows (Lambda > 0, delta < 0.9), sought over
+    /// the whole speed range (Fig. 7; [`crate::experiments::linear::cable_mode_bands`]).
+    CableModeBands {
+        /// The number of bands.
+        count: usize,
+        /// The widest band's first and last flagged speed, m/s, and its width to within a grid
+        /// step, m/s.
+        widest: Option<((f64, f64), f64)>,
+        /// The grid step, m/s.
+        step: f64,
+        /// The speeds searched, m/s.
+        range: (f64, f64),
+    },
+    /// The cable's motion over the first 50 s of a linear history (Fig. 13): the peak of
+    /// sqrt((X - X0)^2 + (Y - Y0)^2) over 0-25 s and over 25-50 s, m.
+    CableMotionTrend {
+        /// Over the first half.
+        first_half: f64,
+        /// Over the second half.
+        second_half: f64,
     },
     /// The linear analysis of one history (Figs 8-13).
     Growth {
@@ -143,6 +171,38 @@ impl Evidence {
             runner_up_lambda: runner_up.stability_index,
             runner_up_delta: runner_up.mode_character,
         }
+    }
+
+    /// The evidence of a search for cable-mode bands (claim 7).
+    pub fn of_cable_mode_bands(bands: &CableModeBands) -> Self {
+        Self::CableModeBands {
+            count: bands.bands.len(),
+            widest: bands.widest(),
+            step: bands.step,
+            range: bands.range,
+        }
+    }
+
+    /// The cable's motion over the first 50 s of `history` (claim 13); `None` when the history is
+    /// shorter than 50 s.
+    pub fn of_cable_motion(history: &LinearHistory) -> Option<Self> {
+        let h = &history.history;
+        if h.time.last().is_none_or(|&t| t < CABLE_TREND_SPAN) {
+            return None;
+        }
+        let peak = |lo: f64, hi: f64| {
+            h.time
+                .iter()
+                .zip(&h.states)
+                .filter(|(t, _)| (lo..=hi).contains(*t))
+                .map(|(_, s)| s.x.hypot(s.y))
+                .fold(0.0, f64::max)
+        };
+        let half = CABLE_TREND_SPAN / 2.0;
+        Some(Self::CableMotionTrend {
+            first_half: peak(0.0, half),
+            second_half: peak(half, CABLE_TREND_SPAN),
+        })
     }
 
     /// The evidence of the coupled comparison.
@@ -372,54 +432,85 @@ impl Claim {
                 )),
                 _ => Some((false, "no unstable grid point".into())),
             },
-            Self::NarrowCableModeRanges => match find(|e| matches!(e, E::CableModes { .. }))? {
-                E::CableModes { points } => Some((
-                    points > 0,
-                    format!(
-                        "{points} grid points with Lambda > 0 and delta < 0.9 in the two ranges"
-                    ),
-                )),
+            Self::NarrowCableModeRanges => match find(|e| matches!(e, E::CableModeBands { .. }))? {
+                E::CableModeBands {
+                    count,
+                    widest,
+                    step,
+                    range,
+                } => Some(narrow_bands_verdict(count, widest, step, range)),
                 _ => None,
             },
+            // "growing transverse oscillations of the cable", at speeds the paper places in its
+            // region of delta <= 0.9: a cable mode must grow
             Self::GrowthAt9254 | Self::GrowthAt12605 => match growth()? {
-                E::Growth { lambda, .. } => {
-                    Some((lambda > 0.0, format!("Lambda = {}", signed(lambda))))
-                }
+                E::Growth { lambda, delta, .. } => Some((
+                    lambda > 0.0 && delta <= RIVULET_MODE_CHARACTER,
+                    format!(
+                        "Lambda = {}, delta = {delta:.3}: {}",
+                        signed(lambda),
+                        mode_words(lambda, delta)
+                    ),
+                )),
                 _ => None,
             },
             Self::MonotonicGrowthAt1268 => match growth()? {
                 E::Growth {
                     lambda,
                     oscillatory,
+                    delta,
                     ..
                 } => Some((
                     lambda > 0.0 && !oscillatory,
                     format!(
-                        "Lambda = {}, leading eigenvalue {}",
+                        "Lambda = {}, leading eigenvalue {}, delta = {delta:.3}: {}",
                         signed(lambda),
-                        if oscillatory { "complex" } else { "real" }
+                        if oscillatory { "complex" } else { "real" },
+                        mode_words(lambda, delta)
                     ),
                 )),
                 _ => None,
             },
-            Self::StableAt105Rc0 | Self::StableAt105Rc5 | Self::RivuletModeAt105Rc10 => {
-                match growth()? {
+            Self::StableAt105Rc0 | Self::StableAt105Rc5 => match growth()? {
+                E::Growth {
+                    lambda,
+                    delta,
+                    runner_up_lambda,
+                    runner_up_delta,
+                    ..
+                } => Some((
+                    lambda < 0.0,
+                    growth_text((lambda, delta), (runner_up_lambda, runner_up_delta)),
+                )),
+                _ => None,
+            },
+            // both halves: a rivulet mode grows, and the cable's motion does not grow in 50 s
+            Self::RivuletModeAt105Rc10 => {
+                let (mode_agrees, mode_text) = match growth()? {
                     E::Growth {
                         lambda,
                         delta,
                         runner_up_lambda,
                         runner_up_delta,
                         ..
-                    } => Some((
-                        if self == Self::RivuletModeAt105Rc10 {
-                            lambda > 0.0 && delta > RIVULET_MODE_CHARACTER
-                        } else {
-                            lambda < 0.0
-                        },
+                    } => (
+                        lambda > 0.0 && delta > RIVULET_MODE_CHARACTER,
                         growth_text((lambda, delta), (runner_up_lambda, runner_up_delta)),
-                    )),
-                    _ => None,
-                }
+                    ),
+                    _ => return None,
+                };
+                let (trend_agrees, trend_text) =
+                    match find(|e| matches!(e, E::CableMotionTrend { .. })) {
+                        Some(E::CableMotionTrend {
+                            first_half,
+                            second_half,
+                        }) => cable_trend_verdict(first_half, second_half),
+                        _ => (false, "no cable history over the first 50 s".to_owned()),
+                    };
+                Some((
+                    mode_agrees && trend_agrees,
+                    format!("{mode_text}; {trend_text}"),
+                ))
             }
             Self::HeavyDampingRadius => match find(|e| matches!(e, E::StableLengths { .. }))? {
                 E::StableLengths {
@@ -501,30 +592,4 @@ impl Claim {
             },
         }
     }
-}
-
-/// A trend in R_c judged by its size: (agrees, words). The stable length must shrink by more
-/// than [`MATERIAL_EFFECT`] of its value at R_c = 0.
-fn shrink_verdict(at_zero_radius: f64, at_largest_radius: f64) -> (bool, String) {
-    let shrink = (at_zero_radius - at_largest_radius) / at_zero_radius;
-    (
-        at_zero_radius > 0.0 && shrink > MATERIAL_EFFECT,
-        format!(
-            "stable length {at_zero_radius:.3} m/s at R_c = 0, {at_largest_radius:.3} m/s at the largest R_c: {} by {:.1} % (material above {:.0} %)",
-            if shrink > 0.0 { "shrinks" } else { "grows" },
-            100.0 * shrink.abs(),
-            100.0 * MATERIAL_EFFECT
-        ),
-    )
-}
-
-/// Lambda and delta of the leading mode with those of the runner-up, so that a delta decided by
-/// two nearly equal modes reads as such.
-fn growth_text((lambda, delta): (f64, f64), (runner_lambda, runner_delta): (f64, f64)) -> String {
-    format!(
-        "Lambda = {}, delta = {delta:.3}; runner-up mode Lambda = {}, delta = {runner_delta:.3} (gap {:.1} % of |Lambda|)",
-        signed(lambda),
-        signed(runner_lambda),
-        100.0 * (lambda - runner_lambda) / lambda.abs().max(f64::MIN_POSITIVE)
-    )
 }
