@@ -5,7 +5,7 @@
 use plotters::prelude::*;
 
 use crate::axes::legend;
-use crate::lines::{COLOURS, solid_line};
+use crate::style::{COLOURS, solid_line};
 use crate::{Drawable, PlotError, RenderedFile, drawing, render_both};
 
 /// One series: its legend label and its runs of points (a gap between runs is not joined).

@@ -26,6 +26,12 @@ pub enum GuideKind {
     /// history whose rivulet has moved more than 1 rad: amplitudes of a linearisation, not a
     /// motion).
     ValidityLimit,
+    /// A vertical line at x = `from` where the linear model's stability changes (Lambda = 0):
+    /// the boundary a bifurcation diagram's branches start from.
+    StabilityBoundary,
+    /// A horizontal line at y = `from` across the plot: a threshold the plotted quantity is
+    /// judged against (Lambda = 0, delta = 0.9). The y axis always reaches it.
+    Threshold,
 }
 
 impl GuideKind {
@@ -36,12 +42,17 @@ impl GuideKind {
             Self::Mean => "mean with 95 % interval",
             Self::Frequency => "frequency",
             Self::ValidityLimit => "validity limit",
+            Self::StabilityBoundary => "stability boundary",
+            Self::Threshold => "threshold",
         }
     }
 
     /// Whether the guide is a vertical line at x = `from`.
     pub(crate) const fn is_vertical_line(self) -> bool {
-        matches!(self, Self::Frequency | Self::ValidityLimit)
+        matches!(
+            self,
+            Self::Frequency | Self::ValidityLimit | Self::StabilityBoundary
+        )
     }
 
     fn parse(text: &str) -> Option<Self> {
@@ -50,6 +61,8 @@ impl GuideKind {
             Self::Mean,
             Self::Frequency,
             Self::ValidityLimit,
+            Self::StabilityBoundary,
+            Self::Threshold,
         ]
         .into_iter()
         .find(|k| k.name() == text)
@@ -211,6 +224,43 @@ where
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
         labels.push(g.label.clone());
     }
+    for g in guides.iter().filter(|g| g.kind == GuideKind::Threshold) {
+        let style = BLACK.stroke_width(2);
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(x_start, g.from), (x_end, g.from)],
+                10,
+                4,
+                style,
+            ))
+            .map_err(drawing)?
+            .label(g.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+        labels.push(g.label.clone());
+    }
+    // the boundaries: grey dash-dot lines, one key entry per label
+    let mut boundary_labels: Vec<&str> = Vec::new();
+    for g in guides
+        .iter()
+        .filter(|g| g.kind == GuideKind::StabilityBoundary)
+    {
+        let style = RGBColor(110, 110, 110).stroke_width(2);
+        let drawn = chart
+            .draw_series(DashedLineSeries::new(
+                [(g.from, lo), (g.from, hi)],
+                3,
+                5,
+                style,
+            ))
+            .map_err(drawing)?;
+        if !boundary_labels.contains(&g.label.as_str()) {
+            boundary_labels.push(&g.label);
+            drawn
+                .label(g.label.clone())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+            labels.push(g.label.clone());
+        }
+    }
     Ok(labels)
 }
 
@@ -225,6 +275,8 @@ mod tests {
             GuideKind::Mean,
             GuideKind::Frequency,
             GuideKind::ValidityLimit,
+            GuideKind::StabilityBoundary,
+            GuideKind::Threshold,
         ] {
             assert_eq!(GuideKind::parse(kind.name()), Some(kind));
         }

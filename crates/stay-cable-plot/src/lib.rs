@@ -46,6 +46,7 @@ mod phase;
 mod rows;
 mod shape;
 mod spec;
+mod style;
 
 pub use chart::{Chart, ChartLevel, ChartSeries, LevelStyle, render_chart};
 pub use guides::{GUIDE_COLUMNS, GuideKind};

@@ -16,86 +16,8 @@ use super::axes::{
     magnitude_floor, magnitude_title, padded, range, series_name, with_legend_room,
 };
 use super::guides::{self, Guide, GuideKind};
+use super::style::{COLOURS, DENSE, colour_of, model_dashes, sequential_colour, solid_line};
 use super::{YScale, axis_label, drawing};
-
-/// The series colours (colour-blind safe, Tableau 10's first four), by position in a plot's list;
-/// the coupled plots list vortex, quasi-steady, linear in that order, so a model keeps its colour.
-pub(crate) const COLOURS: [RGBColor; 4] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-];
-
-/// Runs with more points than this are drawn one pixel wide (dense records look solid at one
-/// pixel; see [`solid_line`]).
-const DENSE: usize = 500;
-
-/// A solid line through `run` in `colour`, `width` pixels wide, as elements to draw: one
-/// segment per pair of points, so there are no joins. The bitmap backend draws wide polylines
-/// with miter joins that throw spikes far outside the frame where a record turns sharply
-/// (plotters issue 549); separate segments have no joins, and a dense run is drawn one pixel wide
-/// (plotters draws those as plain lines).
-pub(crate) fn solid_line(
-    run: Vec<(f64, f64)>,
-    colour: RGBColor,
-    width: u32,
-) -> Vec<PathElement<(f64, f64)>> {
-    if run.len() > DENSE || width <= 1 {
-        return vec![PathElement::new(run, colour.stroke_width(1))];
-    }
-    run.windows(2)
-        .map(|pair| PathElement::new(pair.to_vec(), colour.stroke_width(width)))
-        .collect()
-}
-
-/// The colour of column `k` of `columns`, the same for a quantity or a model wherever it
-/// appears: C_l, C_d, C_m in the order of Figs 3 and 23; a coupled model (`vortex_`, `quasi_`,
-/// `linear_`) in that order, a second quantity of the same model in a lighter shade of its
-/// colour; any other column by its position.
-pub(super) fn colour_of(columns: &[&str], k: usize) -> RGBColor {
-    const MODELS: [&str; 3] = ["vortex_", "quasi_", "linear_"];
-    let column = columns[k];
-    match column {
-        "C_l" => return COLOURS[0],
-        "C_d" => return COLOURS[1],
-        "C_m" => return COLOURS[2],
-        // the force coefficients of the coupled run: across-wind as the lift, along-wind as the
-        // drag
-        "C_y" => return COLOURS[0],
-        "C_x" => return COLOURS[1],
-        _ => {}
-    }
-    match MODELS.iter().position(|m| column.starts_with(m)) {
-        Some(model) => {
-            let earlier = columns[..k].iter().any(|c| c.starts_with(MODELS[model]));
-            if earlier {
-                lighter(COLOURS[model])
-            } else {
-                COLOURS[model]
-            }
-        }
-        None => COLOURS[k % COLOURS.len()],
-    }
-}
-
-/// The dashes (dash, gap in pixels) of a coupled model's line: the vortex-driven run solid, the
-/// quasi-steady run dashed, the linearised model dotted; other columns solid.
-fn model_dashes(column: &str) -> Option<(u32, u32)> {
-    if column.starts_with("quasi_") {
-        Some((9, 5))
-    } else if column.starts_with("linear_") {
-        Some((2, 4))
-    } else {
-        None
-    }
-}
-
-/// Half way from `c` to white.
-pub(crate) fn lighter(c: RGBColor) -> RGBColor {
-    let half = |v: u8| ((u16::from(v) + 255) / 2) as u8;
-    RGBColor(half(c.0), half(c.1), half(c.2))
-}
 
 /// The row indices of each value of the group column, in order of first appearance (one group of
 /// all rows, value `None`, without a column).
@@ -258,13 +180,20 @@ where
         .enumerate()
         .filter_map(|(k, ci)| ci.as_ref().zip(marks.get(k + 1)))
         .flat_map(|(ci, y)| y.iter().zip(ci).flat_map(|(y, c)| [y - c, y + c]));
+    // a threshold the quantity is judged against is always in the frame
+    let thresholds = plot
+        .guides
+        .iter()
+        .filter(|g| g.kind == GuideKind::Threshold)
+        .map(|g| g.from);
     let ys_drawn = data[1..=ys.len()]
         .iter()
         .flatten()
         .copied()
         .chain(bar_ends)
         .chain(marked)
-        .chain(mark_bar_ends);
+        .chain(mark_bar_ends)
+        .chain(thresholds);
     let y_title = common_title(ys);
     let y_title = if magnitudes {
         magnitude_title(&y_title)
@@ -346,6 +275,11 @@ fn legend_contents(plot: &LinePlot<'_>, magnitudes: bool) -> (Vec<(f64, f64)>, V
             }
         }
     }
+    // nor a threshold's line
+    let (x_lo, x_hi) = range(data[0].iter().copied());
+    for g in guides.iter().filter(|g| g.kind == GuideKind::Threshold) {
+        points.extend(along(&[(x_lo, g.from), (x_hi, g.from)]));
+    }
     let groups = group_members(group.map(|g| g.1), data[0].len());
     let mut labels: Vec<String> = ys
         .iter()
@@ -401,12 +335,16 @@ where
         // one line per group value (all one group without a group column), and within it one
         // per run of increasing x: separate series and gaps are never joined
         let groups = group_members(group.map(|g| g.1), data[0].len());
+        // more groups than colours (film_profiles' speeds): each its own shade of one sequential
+        // scale in the groups' order, all solid, so that no two series share a colour
+        let sequential = groups.len() > COLOURS.len();
+        let group_count = groups.len();
         for (gi, (value, mut members)) in groups.into_iter().enumerate() {
             // one column in several series: a colour per series, the quantity is on the axis
-            let colour = if ys.len() == 1 && group.is_some() {
-                COLOURS[gi % COLOURS.len()]
-            } else {
-                colour
+            let colour = match (ys.len() == 1 && group.is_some(), sequential) {
+                (true, true) => sequential_colour(gi, group_count),
+                (true, false) => COLOURS[gi % COLOURS.len()],
+                _ => colour,
             };
             if group.is_some() {
                 members.sort_by(|&a, &b| data[0][a].total_cmp(&data[0][b]));
@@ -428,6 +366,7 @@ where
             }
             // a group's series, or a coupled model, by its dashes
             let dashes = match group {
+                Some(_) if sequential => None,
                 Some(_) => (gi > 0).then(|| (4 * gi as u32 + 2, 4)),
                 None => model_dashes(name),
             };
@@ -550,29 +489,6 @@ mod tests {
             super::group_label("body", "plain cylinder"),
             "body = plain cylinder"
         );
-    }
-
-    #[test]
-    fn a_model_keeps_its_colour_and_a_quantity_its_colour_in_every_plot() {
-        use super::{COLOURS, colour_of, lighter};
-        let nonlinear = [
-            "vortex_X_minus_X0_mm",
-            "vortex_Y_minus_Y0_mm",
-            "quasi_X_minus_X0_mm",
-            "quasi_Y_minus_Y0_mm",
-        ];
-        let got: Vec<_> = (0..4).map(|k| colour_of(&nonlinear, k)).collect();
-        let (blue, red) = (COLOURS[0], COLOURS[1]);
-        assert_eq!(got, vec![blue, lighter(blue), red, lighter(red)]);
-        let all = [
-            "vortex_Y_minus_Y0_mm",
-            "quasi_Y_minus_Y0_mm",
-            "linear_Y_minus_Y0_mm",
-        ];
-        assert_eq!(colour_of(&all, 2), COLOURS[2]);
-        assert_eq!(colour_of(&["linear_X_minus_X0_mm"], 0), COLOURS[2]);
-        assert_eq!(colour_of(&["C_l", "C_d"], 1), colour_of(&["C_d"], 0));
-        assert_eq!(colour_of(&["M1_Nm_per_m", "M2_Nm_per_m"], 1), COLOURS[1]);
     }
 
     #[test]

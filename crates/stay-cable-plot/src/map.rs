@@ -93,6 +93,44 @@ fn level_label(column: &str, levels: &[f64]) -> String {
     }
 }
 
+/// The levels a contour draws over `values`.
+fn levels_of(contour: &Contour, values: &[f64]) -> Vec<f64> {
+    match contour.levels {
+        Levels::At(levels) => levels.to_vec(),
+        Levels::Signed => {
+            let finite = values.iter().copied().filter(|v| v.is_finite());
+            let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            });
+            signed_levels(lo, hi, 3)
+        }
+    }
+}
+
+/// The largest magnitude among `levels` (the precision of their labels).
+fn levels_span(levels: &[f64]) -> f64 {
+    levels.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+}
+
+/// The text written on a contour line: its level, with the quantity's name where the map draws
+/// more than one (delta beside Lambda).
+fn inline_label(column: &str, level: f64, span: f64) -> String {
+    let value = tick_label(level, span);
+    match column {
+        "Lambda" => value,
+        other => format!("{} {value}", axis_label(other)),
+    }
+}
+
+/// `segments` joined into polylines (as they are drawn).
+fn polylines_of(segments: &[Segment]) -> Vec<Vec<(f64, f64)>> {
+    let scale = segments
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, p| m.max(p.0.abs()).max(p.1.abs()));
+    chain(segments, 1e-9 * scale.max(f64::MIN_POSITIVE))
+}
+
 /// Draw `plot` with `title`.
 pub(super) fn draw_map<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -131,22 +169,14 @@ where
     let scale = scale_for(z, &data[2]);
 
     // the contour lines, grouped into key entries by style
-    let mut lines: Vec<(Swatch, Vec<Segment>)> = Vec::new();
+    let mut lines: Vec<(Swatch, Vec<Segment>, String)> = Vec::new();
     let mut entries: Vec<Entry> = Vec::new();
     for contour in plot.contours {
         let Some(values) = plot.column(contour.column) else {
             return Err(format!("no column {}", contour.column));
         };
-        let levels = match contour.levels {
-            Levels::At(levels) => levels.to_vec(),
-            Levels::Signed => {
-                let finite = values.iter().copied().filter(|v| v.is_finite());
-                let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                    (a.min(v), b.max(v))
-                });
-                signed_levels(lo, hi, 3)
-            }
-        };
+        let levels = levels_of(contour, values);
+        let span = levels_span(&levels);
         let field = gridded(values);
         let mut shared: Vec<(Swatch, Vec<f64>)> = Vec::new();
         for level in levels {
@@ -156,7 +186,7 @@ where
             if segments.is_empty() {
                 continue;
             }
-            lines.push((swatch, segments));
+            lines.push((swatch, segments, inline_label(contour.column, level, span)));
             match shared.iter_mut().find(|(s, _)| *s == swatch) {
                 Some((_, ls)) => ls.push(level),
                 None => shared.push((swatch, vec![level])),
@@ -244,8 +274,36 @@ where
             )
         }))
         .map_err(drawing)?;
-    for (swatch, segments) in &lines {
+    for (swatch, segments, _) in &lines {
         draw_segments(&mut chart, *swatch, segments)?;
+    }
+    // every long line labelled with its level on a translucent white box (0.75, not the 0.85 of
+    // a legend, which must cover no data), staggered along it so that neighbouring parallel
+    // lines do not put their labels side by side; short pieces (a level's islands) are not
+    let polylines: Vec<(Vec<(f64, f64)>, &String)> = lines
+        .iter()
+        .flat_map(|(_, segments, label)| {
+            polylines_of(segments).into_iter().map(move |p| (p, label))
+        })
+        .collect();
+    let longest = polylines.iter().map(|(p, _)| p.len()).max().unwrap_or(0);
+    let labelled = polylines
+        .iter()
+        .filter(|(p, _)| 4 * p.len() >= longest && p.len() > 1);
+    for (k, (line, label)) in labelled.enumerate() {
+        let fraction = [0.2, 0.5, 0.8, 0.35, 0.65][k % 5];
+        let at = line[((line.len() - 1) as f64 * fraction).round() as usize];
+        let width = 7 * label.chars().count() as i32 + 4;
+        let element = EmptyElement::at(at)
+            + Rectangle::new([(-width / 2, -8), (width / 2, 8)], WHITE.mix(0.75).filled())
+            + Text::new(
+                (*label).clone(),
+                (-width / 2 + 2, -7),
+                ("sans-serif", 12).into_font().color(&BLACK),
+            );
+        chart
+            .draw_series(std::iter::once(element))
+            .map_err(drawing)?;
     }
     if let Some(marks) = plot.marks {
         let (lo, hi) = (ys[0] - dy / 2.0, ys[ys.len() - 1] + dy / 2.0);
@@ -264,7 +322,7 @@ where
             })
             .collect();
         chart
-            .draw_series(super::lines::solid_line(line, CURVE_COLOUR, 3))
+            .draw_series(super::style::solid_line(line, CURVE_COLOUR, 3))
             .map_err(drawing)?;
     }
     key::draw(&key_area, &entries, 82)?;
@@ -308,12 +366,7 @@ where
     };
     let style = colour.stroke_width(width);
     // joined into polylines, so a dashed line keeps its rhythm across the cells
-    let scale = segments
-        .iter()
-        .flatten()
-        .fold(0.0f64, |m, p| m.max(p.0.abs()).max(p.1.abs()));
-    let polylines = chain(segments, 1e-9 * scale.max(f64::MIN_POSITIVE));
-    for line in polylines {
+    for line in polylines_of(segments) {
         if dashed {
             chart
                 .draw_series(std::iter::once(DashedPathElement::new(line, 6, 4, style)))

@@ -8,7 +8,8 @@ use super::axes::{
     along, common_title, emptiest_position, legend_at, linear_chart, padded, range, series_name,
 };
 use super::drawing;
-use super::lines::{colour_of, runs, solid_line};
+use super::lines::runs;
+use super::style::{colour_of, solid_line};
 
 /// Phase portraits: for each pair (x, y) of columns, `data[2 k]` against `data[2 k + 1]` in the
 /// order recorded, its first point marked with a circle.

@@ -8,7 +8,7 @@ use plotters::prelude::*;
 
 use super::axes::{linear_chart, tick_label};
 use super::key::{self, Entry, Swatch};
-use super::lines::COLOURS;
+use super::style::COLOURS;
 use super::{axis_label, drawing};
 
 /// What a shape plot draws.

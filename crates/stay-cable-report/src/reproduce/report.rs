@@ -4,7 +4,8 @@
 
 use std::path::Path;
 
-use stay_cable::{Claim, Outcome, Verdict};
+use stay_cable::claims::Basis;
+use stay_cable::{Claim, Evidence, Outcome, Verdict};
 
 use super::FigureOutcome;
 use super::figures::captions::caption;
@@ -175,9 +176,66 @@ fn tally_text(t: &VerdictTally) -> String {
     text
 }
 
+/// The outcome in plain words, for the top of the report: which claims agree, why the others
+/// differ, and the light cable's stable range at R_c = 0 beside the paper's (Fig. 5).
+fn outcome_statement(outcomes: &[FigureOutcome]) -> String {
+    let (mut agree, mut linear, mut vortex, mut open) = (Vec::new(), 0, 0, 0);
+    for claim in Claim::ALL {
+        match (claim_row(claim, outcomes).outcome, claim.basis()) {
+            (Some(Outcome::Agrees), _) => agree.push(figure_name(claim.figure())),
+            (Some(Outcome::Differs), Basis::Linear) => linear += 1,
+            (Some(Outcome::Differs), Basis::Vortex) => vortex += 1,
+            _ => open += 1,
+        }
+    }
+    let judged = agree.len() + linear + vortex;
+    let mut text = format!(
+        "In short: {} of the {judged} claims judged agree with the paper{}; {} differ, {linear} of \
+         them resting on the linear model with our vortex-derived coefficient set in place of the \
+         paper's wind-tunnel data (which are not available as numbers) and {vortex} on the vortex \
+         method, whose numerical choices the paper does not state.",
+        agree.len(),
+        if agree.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", agree.join(", ").replace('`', ""))
+        },
+        linear + vortex,
+    );
+    if open > 0 {
+        text.push_str(&format!(
+            " {open} could not be judged (not run or without evidence)."
+        ));
+    }
+    let stable = outcomes
+        .iter()
+        .find(|o| o.id == "5" && o.missing.is_none())
+        .and_then(|o| {
+            o.evidence.iter().find_map(|e| match e {
+                Evidence::StableRange {
+                    widest_at_zero_radius,
+                } => Some(*widest_at_zero_radius),
+                _ => None,
+            })
+        });
+    match stable {
+        Some(Some((a, b))) => text.push_str(&format!(
+            " The light cable's widest stable interval at R_c = 0 on the paper's 9-16 m/s is \
+             {a:.2}-{b:.2} m/s; the paper's is 9.3-12.5 m/s (Fig. 5)."
+        )),
+        Some(None) => text.push_str(
+            " The light cable has no stable speed at R_c = 0 on the paper's 9-16 m/s; the \
+             paper's is stable for 9.3-12.5 m/s (Fig. 5).",
+        ),
+        None => {}
+    }
+    text
+}
+
 /// Render the report of the run in `out`.
 pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome], out: &Path) -> String {
     let mut md = String::from("# Reproduction report\n\n");
+    md.push_str(&format!("{}\n\n", outcome_statement(outcomes)));
     md.push_str(&format!(
         "Code revision `{}`{}.\n\nCoefficients: {}.\n\nphi0(U): {}.\n\n",
         inputs.revision,
@@ -275,18 +333,23 @@ pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome], out: &Path) -> S
     let mut html = String::from(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
          <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"><title>Reproduction report</title>\n\
-         <style>body{font-family:sans-serif;max-width:1000px;margin:auto;padding:0 1em} \
+         <style>body{font-family:sans-serif;max-width:1400px;margin:auto;padding:0 1em} \
+         .statement{font-size:1.1em;padding:0.5em 0.8em;background:#f4f6fa;border-left:0.4em solid #36c} \
          img{max-width:100%;display:block;margin:0.5em 0} li{margin:0.2em 0} \
          .verdict{padding:0.3em 0.6em;border-left:0.4em solid #999;margin:0.4em 0} \
          .agrees{border-color:#1a7f37;background:#eef8f0} .differs{border-color:#b31b1b;background:#fbeeee} \
          .open{border-color:#888;background:#f3f3f3} .tag{font-size:0.85em;padding:0 0.4em;border-radius:0.3em} \
          .tag.agrees{background:#1a7f37;color:white} .tag.differs{background:#b31b1b;color:white} \
          .tag.open{background:#888;color:white} nav ul{columns:2;list-style:none;padding:0} \
-         .plots{display:grid;grid-template-columns:repeat(auto-fit,minmax(min(420px,100%),1fr));gap:1em} \
+         .plots{display:grid;grid-template-columns:repeat(auto-fit,minmax(min(660px,100%),1fr));gap:1em} \
          @media (max-width:600px){nav ul{columns:1}} \
          figure{margin:0} figcaption{font-size:0.9em;color:#333}</style></head><body>\n\
          <h1>Reproduction report</h1>\n",
     );
+    html.push_str(&format!(
+        "<p class=\"statement\">{}</p>\n",
+        escape(&outcome_statement(outcomes))
+    ));
     html.push_str(&format!(
         "<p>Code revision <code>{}</code>{}.</p><p>Coefficients: {}.</p><p>phi0(U): {}.</p>\n",
         escape(&inputs.revision),
@@ -355,7 +418,8 @@ pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome], out: &Path) -> S
             html.push_str("<div class=\"plots\">\n");
             for file in pngs {
                 html.push_str(&format!(
-                    "<figure><img src=\"{file}\" alt=\"{file}\"><figcaption>{}</figcaption></figure>\n",
+                    "<figure><a href=\"{file}\" title=\"open full size\"><img src=\"{file}\" \
+                     alt=\"{file}\"></a><figcaption>{}</figcaption></figure>\n",
                     escape(caption_of(file))
                 ));
             }

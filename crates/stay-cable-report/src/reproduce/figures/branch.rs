@@ -16,7 +16,7 @@ use super::{Table, sidecar};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-use stay_cable_plot::Spec;
+use stay_cable_plot::{CsvSchema, GuideKind, Spec};
 
 /// The characteristic radii of the study, m: 0 and the largest of the paper's light-damping
 /// sweep (Figs 5-6).
@@ -25,18 +25,20 @@ const RADII: [f64; 2] = [0.0, 0.012];
 /// One bifurcation diagram of one damping, a series per R_c: the stable and unstable cycles'
 /// amplitude, and the equilibrium (amplitude 0) where the linear model finds it stable and where
 /// unstable, so that the linear stability boundary is where one line ends and the other starts.
+/// The boundary is also drawn, from the guides file `guides`, where Lambda changes sign at R_c = 0.
 const fn diagram(
-    rows_where: &'static [(&'static str, &'static str)],
+    (rows_where, guides): (&'static [(&'static str, &'static str)], CsvSchema),
     stem: &'static str,
     ys: &'static [&'static str],
 ) -> Spec {
     lines(s::LIMIT_BRANCH, "U_mps", ys, stem)
         .grouped_by("R_c_mm")
         .where_rows(rows_where)
+        .with_guides(guides)
 }
 
-const LIGHT: &[(&str, &str)] = &[("damping", "light")];
-const HEAVY: &[(&str, &str)] = &[("damping", "heavy")];
+const LIGHT: (&[(&str, &str)], CsvSchema) = (&[("damping", "light")], s::LIMIT_GUIDES_LIGHT);
+const HEAVY: (&[(&str, &str)], CsvSchema) = (&[("damping", "heavy")], s::LIMIT_GUIDES_HEAVY);
 const PHI: &[&str] = &[
     "stable_cycle_phi_rad",
     "unstable_cycle_phi_rad",
@@ -195,6 +197,10 @@ pub fn limit_branch_figure(inputs: &Inputs, out: &Path) -> Result<FigureOutcome,
     let mut runs = Table::of(&s::LIMIT_CYCLES);
     let mut branch = Table::of(&s::LIMIT_BRANCH);
     let mut findings = Vec::new();
+    let mut guides = [
+        ("light", Table::of(&s::LIMIT_GUIDES_LIGHT)),
+        ("heavy", Table::of(&s::LIMIT_GUIDES_HEAVY)),
+    ];
     let nan = f64::NAN;
     for ((damping, _), case) in cases.iter().zip(&branches) {
         let rc_mm = case.case.characteristic_radius * 1e3;
@@ -247,8 +253,25 @@ pub fn limit_branch_figure(inputs: &Inputs, out: &Path) -> Result<FigureOutcome,
             );
         }
         findings.push(case_text(damping, case));
+        let table = guides.iter_mut().find(|(d, _)| d == damping);
+        let at_zero_radius = case.case.characteristic_radius.total_cmp(&0.0).is_eq();
+        if let (Some((_, table)), true) = (table, at_zero_radius) {
+            for u in case.linear_boundaries() {
+                table.labelled_row(
+                    &[
+                        GuideKind::StabilityBoundary.name(),
+                        "",
+                        "linear stability boundary, R_c = 0 mm",
+                    ],
+                    &[u, u],
+                );
+            }
+        }
     }
     let mut files = vec![runs.write(out)?, branch.write(out)?];
+    for (_, table) in &guides {
+        files.push(table.write(out)?);
+    }
     files.push(sidecar(
         inputs,
         out,

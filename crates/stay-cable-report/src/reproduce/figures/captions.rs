@@ -185,8 +185,10 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "limit_branch_light_phi",
-        "Light damping: the half-range of phi of the quasi-steady runs against U, with the linear \
-         boundary; stable cycles, equilibria and unstable cycles told apart.",
+        "Light damping: the half-range of phi of the quasi-steady runs against U, one colour per \
+         category in every diagram (stable cycle, bracketed unstable cycle, equilibrium linearly \
+         stable, linearly unstable), solid for R_c = 0 and dashed for 12 mm; the grey dash-dot \
+         lines are the linear model's stability boundaries at R_c = 0.",
     ),
     (
         "limit_branch_light_Y",

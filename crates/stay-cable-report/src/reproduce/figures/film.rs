@@ -27,7 +27,8 @@ pub(super) const PLOTS: &[Spec] = &[
         "phi_deg",
         &["C_p", "cf_sqrt_Re_D"],
         "film_load",
-    ),
+    )
+    .titled("the air's load on the film: mean C_p and wall shear round the plain cylinder"),
     // one series per wind speed
     lines(
         s::FILM_PROFILES,
@@ -35,25 +36,29 @@ pub(super) const PLOTS: &[Spec] = &[
         &["thickness_mm"],
         "film_profiles",
     )
-    .grouped_by("U_mps"),
+    .grouped_by("U_mps")
+    .titled("the steady film's thickness round the cable, one line per wind speed"),
     lines(
         s::FILM_UPPER,
         "U_mps",
         &["upper_mass_kg_per_m"],
         "film_upper_mass",
-    ),
+    )
+    .titled("water in the film's upper rivulet against U"),
     lines(
         s::FILM_UPPER,
         "U_mps",
         &["upper_phi_deg", "frictionless_phi0_deg"],
         "film_upper_angle",
-    ),
+    )
+    .titled("the film's upper rivulet angle against U, beside the frictionless phi0"),
     lines(
         s::FILM_UPPER,
         "U_mps",
         &["stability_index_with_film_rivulet"],
         "film_stability_index",
-    ),
+    )
+    .titled("Lambda of the linear model with the film's rivulet in place of the assumed one"),
     map(
         s::FILM_RAIN_MAP,
         ("U_mps", "rain_mm_per_h", "upper_mass_kg_per_m"),

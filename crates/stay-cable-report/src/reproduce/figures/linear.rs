@@ -7,7 +7,9 @@ use std::sync::OnceLock;
 use serde_json::json;
 use stay_cable::aero_data::roots::RootScanParams;
 use stay_cable::cable_linear::{PointResult, StabilityMap};
-use stay_cable::experiments::linear::{self as experiment, RadiusBoundaries, SpeedRadiusStudy};
+use stay_cable::experiments::linear::{
+    self as experiment, RIVULET_MODE_CHARACTER, RadiusBoundaries, SpeedRadiusStudy,
+};
 use stay_cable::experiments::mode_swap::{DELTA_JUMP, JumpSummary, delta_jumps};
 use stay_cable::grid::{MAP_SPEED_RANGE as SPEEDS, PAPER_SPEED_RANGE, linspace};
 use stay_cable::{AeroCoefficients, Evidence};
@@ -17,6 +19,7 @@ use super::{Table, sidecar, speed_ranges_text};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::{Inputs, fit_in_words};
+use stay_cable_plot::GuideKind;
 
 /// What an empty list of speed ranges says.
 const NO_SPEED: &str = "no speed in 6-18 m/s";
@@ -421,6 +424,23 @@ pub fn fig7(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
             (Some(a), Some(b)) => format!("{lo}-{hi} m/s, R_c = 0: Lambda > 0 with delta < 0.9 for U in {a:.4}-{b:.4} m/s ({} grid points)", flagged.len()),
             _ => format!("{lo}-{hi} m/s, R_c = 0: no point with Lambda > 0 and delta < 0.9"),
         });
+    }
+    // the thresholds the panels are read against, always on their axes
+    for (schema, label, level) in [
+        (
+            &schema::FIG7_LAMBDA_GUIDES,
+            "Lambda = 0: stability boundary",
+            0.0,
+        ),
+        (
+            &schema::FIG7_DELTA_GUIDES,
+            "delta = 0.9: rivulet mode above; cable mode below",
+            RIVULET_MODE_CHARACTER,
+        ),
+    ] {
+        let mut t = Table::of(schema);
+        t.labelled_row(&[GuideKind::Threshold.name(), "", label], &[level, level]);
+        files.push(t.write(out)?);
     }
     // the claim covers the whole unstable region: its bands are sought over the map's speeds
     let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(4801, 241));

@@ -138,12 +138,14 @@ pub(super) const PROBABILITY_BAND_WHERE_EQUILIBRIUM: &[Contour] = &[Contour {
 }];
 
 /// Fig. 7's `ys` against U over one narrow range, one line per R_c.
+/// Its threshold (Lambda = 0 or delta = 0.9) is drawn from `guides`, so the axis reaches it.
 pub(super) const fn narrow_range(
-    csv: CsvSchema,
+    (csv, guides): (CsvSchema, CsvSchema),
     ys: &'static [&'static str],
     title: &'static str,
 ) -> Spec {
     lines(csv, "U_mps", ys, "fig7")
         .grouped_by("R_c_mm")
         .titled(title)
+        .with_guides(guides)
 }

@@ -143,14 +143,35 @@ pub const FIGURES: &[Figure] = &[
         id: "7",
         title: "Lambda and delta near U = 9.25 and 12.6 m/s, light damping",
         compute: linear::fig7,
-        csv: &[s::FIG7A_MAP, s::FIG7B_MAP],
+        csv: &[
+            s::FIG7A_MAP,
+            s::FIG7B_MAP,
+            s::FIG7_LAMBDA_GUIDES,
+            s::FIG7_DELTA_GUIDES,
+        ],
         plots: &[panels(
             "fig7",
             &[
-                narrow_range(s::FIG7A_MAP, &["Lambda"], "Lambda, 9.2-9.3 m/s"),
-                narrow_range(s::FIG7B_MAP, &["Lambda"], "Lambda, 12.55-12.70 m/s"),
-                narrow_range(s::FIG7A_MAP, &["delta"], "delta, 9.2-9.3 m/s"),
-                narrow_range(s::FIG7B_MAP, &["delta"], "delta, 12.55-12.70 m/s"),
+                narrow_range(
+                    (s::FIG7A_MAP, s::FIG7_LAMBDA_GUIDES),
+                    &["Lambda"],
+                    "Lambda, 9.2-9.3 m/s",
+                ),
+                narrow_range(
+                    (s::FIG7B_MAP, s::FIG7_LAMBDA_GUIDES),
+                    &["Lambda"],
+                    "Lambda, 12.55-12.70 m/s",
+                ),
+                narrow_range(
+                    (s::FIG7A_MAP, s::FIG7_DELTA_GUIDES),
+                    &["delta"],
+                    "delta, 9.2-9.3 m/s",
+                ),
+                narrow_range(
+                    (s::FIG7B_MAP, s::FIG7_DELTA_GUIDES),
+                    &["delta"],
+                    "delta, 12.55-12.70 m/s",
+                ),
             ],
             2,
         )],
@@ -428,7 +449,12 @@ pub const FIGURES: &[Figure] = &[
         id: "limit",
         title: "Quasi-steady limit-cycle branch: bifurcation diagrams of light and heavy damping",
         compute: branch::limit_branch_figure,
-        csv: &[s::LIMIT_CYCLES, s::LIMIT_BRANCH],
+        csv: &[
+            s::LIMIT_CYCLES,
+            s::LIMIT_BRANCH,
+            s::LIMIT_GUIDES_LIGHT,
+            s::LIMIT_GUIDES_HEAVY,
+        ],
         plots: branch::PLOTS,
     },
     Figure {

@@ -91,6 +91,16 @@ pub const FIG6_MAP: CsvSchema = CsvSchema {
     file: "fig6_map.csv",
     columns: MAP_COLUMNS,
 };
+/// Fig. 7's Lambda panels' threshold: Lambda = 0.
+pub const FIG7_LAMBDA_GUIDES: CsvSchema = CsvSchema {
+    file: "fig7_lambda_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
+/// Fig. 7's delta panels' threshold: delta = 0.9.
+pub const FIG7_DELTA_GUIDES: CsvSchema = CsvSchema {
+    file: "fig7_delta_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
 /// The narrow range near 9.25 m/s.
 pub const FIG7A_MAP: CsvSchema = CsvSchema {
     file: "fig7a_map.csv",
@@ -355,6 +365,16 @@ pub const LIMIT_BRANCH: CsvSchema = CsvSchema {
         "stable_equilibrium_mm",
         "unstable_equilibrium_mm",
     ],
+};
+/// The light-damping diagrams' guides: the linear stability boundaries at R_c = 0.
+pub const LIMIT_GUIDES_LIGHT: CsvSchema = CsvSchema {
+    file: "limit_guides_light.csv",
+    columns: GUIDE_COLUMNS,
+};
+/// The heavy-damping diagrams' guides: the linear stability boundaries at R_c = 0.
+pub const LIMIT_GUIDES_HEAVY: CsvSchema = CsvSchema {
+    file: "limit_guides_heavy.csv",
+    columns: GUIDE_COLUMNS,
 };
 /// Lambda and delta over (U, phi0), R_c = 0.
 pub const MAP_RC0: CsvSchema = CsvSchema {
