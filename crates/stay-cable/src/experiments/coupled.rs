@@ -304,6 +304,18 @@ impl ModelComparison {
             })
     }
 
+    /// The mean rivulet angle phi (rad, from the wind) over the second half of the vortex-driven
+    /// run and of the quasi-steady run (where that ran), beside phi0: where the rivulets sat
+    /// while the spectra were taken, which the linear modes at phi0 do not describe once they
+    /// have moved far from it.
+    pub fn mean_rivulet_angles_second_half(&self) -> (f64, Option<f64>) {
+        let mean = |t: &Trajectory| {
+            let half = second_half(t);
+            half.iter().map(|s| s.state.phi).sum::<f64>() / half.len().max(1) as f64
+        };
+        (mean(&self.vortex), self.quasi.as_ref().ok().map(mean))
+    }
+
     /// The dominant frequencies (Hz) of X, Y and phi of the vortex run over its second half.
     pub fn vortex_frequencies(&self) -> [Option<f64>; 3] {
         let half = second_half(&self.vortex);

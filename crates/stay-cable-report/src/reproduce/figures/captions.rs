@@ -140,8 +140,9 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "fig24_spectra",
         "Amplitude spectra of X - X0, Y - Y0 and phi - phi0 over the second half of the runs, \
-         with the linear model's modal frequencies at phi0 and the run's vortex shedding \
-         marked: which peaks are the cable's, the rivulet's and the wake's.",
+         with the linear model's modal frequencies at phi0 (the run's start; the findings give \
+         the rivulets' mean angles, far from phi0 where the runs left it) and the run's vortex \
+         shedding marked: which peaks are the cable's, the rivulet's and the wake's.",
     ),
     (
         "fig25",

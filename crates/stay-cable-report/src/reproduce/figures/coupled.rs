@@ -219,6 +219,18 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
     if spectra.is_none() {
         findings.push("no amplitude spectra: the second half of the run is too short".into());
     }
+    let (vortex_phi, quasi_phi) = c.mean_rivulet_angles_second_half();
+    findings.push(format!(
+        "mean rivulet angle over the second half: {:.1} deg (vortex-driven), {} (quasi-steady), \
+         against phi0 = {:.2} deg: the spectra's marked modes are the linearisation at phi0, which \
+         describes a rivulet near phi0 only",
+        vortex_phi.to_degrees(),
+        quasi_phi.map_or("not run".to_owned(), |p| format!(
+            "{:.1} deg",
+            p.to_degrees()
+        )),
+        s.phi0.to_degrees()
+    ));
     match &c.quasi {
         Ok(q) => {
             let qp = s.late_peaks(q);
@@ -257,7 +269,7 @@ fn frequencies(c: &ModelComparison) -> Table {
         } else {
             "cable"
         };
-        let label = format!("linear {kind} mode at {hz:.2} Hz (delta = {delta:.2})");
+        let label = format!("linear {kind} mode at phi0: {hz:.2} Hz (delta = {delta:.2})");
         t.labelled_row(&[GuideKind::Frequency.name(), "", &label], &[hz, hz]);
     }
     if let Some(hz) = c.shedding_frequency() {
