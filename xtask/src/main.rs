@@ -15,7 +15,11 @@ use clap::{Parser, Subcommand};
 use stay_cable_report::ReportError;
 
 #[derive(Parser)]
-#[command(name = "cargo xtask", about = "Stay-cable rain-wind project commands")]
+#[command(
+    name = "cargo xtask",
+    about = "Stay-cable rain-wind project commands",
+    after_help = stay_cable_cli::EXIT_CODES_HELP
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -305,9 +305,10 @@ impl PyScenario {
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let speeds = finite_values("U_mps", &U_mps, false)?;
-        let rain = stay_cable::film::RainSupply::new(
+        // refusals in the units given: mm/h and degrees
+        let rain = stay_cable::film::RainSupply::with_inclination_deg(
             rain_mm_per_h,
-            inclination_deg.to_radians(),
+            inclination_deg,
             station_m,
         )
         .py_err()?;

@@ -59,6 +59,19 @@ pub struct RainSupply {
     pub station: f64,
 }
 
+/// An intensity in mm/h, refused as given when negative or not finite.
+fn check_intensity_mm_per_hour(value: f64) -> Result<()> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(FilmError::InvalidParameter {
+            name: "rain intensity (mm/h)",
+            value,
+            expected: "finite and >= 0",
+        })
+    }
+}
+
 /// What the rain supplies to a section.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FilmSupply {
@@ -82,7 +95,10 @@ impl RainSupply {
     /// [`FilmError::InvalidParameter`] for an intensity or a station that is negative or not
     /// finite, or an inclination outside (0, pi/2): a horizontal cable has no axial drainage, a
     /// vertical one no section film.
+    ///
+    /// A refusal names the value in the unit it was given: the intensity in mm/h.
     pub fn new(intensity_mm_per_hour: f64, inclination_rad: f64, station_m: f64) -> Result<Self> {
+        check_intensity_mm_per_hour(intensity_mm_per_hour)?;
         let supply = Self {
             intensity: intensity_mm_per_hour / MM_PER_HOUR,
             inclination: inclination_rad,
@@ -90,6 +106,31 @@ impl RainSupply {
         };
         supply.validate()?;
         Ok(supply)
+    }
+
+    /// [`RainSupply::new`] with the inclination in degrees (0 < alpha < 90), the units of a
+    /// cable's drawings and of the Python package; a refusal names the intensity in mm/h and the
+    /// inclination in degrees, as given.
+    ///
+    /// # Errors
+    /// As [`RainSupply::new`].
+    pub fn with_inclination_deg(
+        intensity_mm_per_hour: f64,
+        inclination_deg: f64,
+        station_m: f64,
+    ) -> Result<Self> {
+        if !(inclination_deg.is_finite() && inclination_deg > 0.0 && inclination_deg < 90.0) {
+            return Err(FilmError::InvalidParameter {
+                name: "cable inclination (deg)",
+                value: inclination_deg,
+                expected: "between 0 and 90, exclusive",
+            });
+        }
+        Self::new(
+            intensity_mm_per_hour,
+            inclination_deg.to_radians(),
+            station_m,
+        )
     }
 
     /// Check every value (see [`RainSupply::new`]).
@@ -121,6 +162,8 @@ impl RainSupply {
     }
 
     /// The rain intensity in mm/h.
+    ///
+    /// (The struct's own fields are SI: [`RainSupply::validate`] names them in m/s and rad.)
     pub fn intensity_mm_per_hour(&self) -> f64 {
         self.intensity * MM_PER_HOUR
     }

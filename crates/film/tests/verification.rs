@@ -379,6 +379,18 @@ fn the_rain_supplys_film_carries_the_rain_caught_upstream() {
         let error = RainSupply::new(intensity, inclination, station).unwrap_err();
         assert!(error.to_string().contains(name), "{error}");
     }
+    // a refusal names the value in the unit it was given: mm/h, and degrees where given so
+    let error = RainSupply::new(-1.0, alpha, 10.0).unwrap_err().to_string();
+    assert!(error.contains("rain intensity (mm/h) = -1 "), "{error}");
+    let error = RainSupply::with_inclination_deg(10.0, 90.0, 10.0)
+        .unwrap_err()
+        .to_string();
+    assert!(error.contains("cable inclination (deg) = 90 "), "{error}");
+    let by_degrees = RainSupply::with_inclination_deg(10.0, 30.0, 100.0).unwrap();
+    assert_eq!(
+        by_degrees,
+        RainSupply::new(10.0, 30f64.to_radians(), 100.0).unwrap()
+    );
 }
 
 /// Under the vortex method's mean pressure and shear at 12 m/s, the rain's film (10 mm/h on the

@@ -5,7 +5,8 @@
 //! bench, long-tests).
 //!
 //! [`Command`] is the command line; [`run`] runs one; [`main_with`] parses, runs and maps a
-//! failure to the exit code (2 for bad input, 1 otherwise; clap's 2 for a usage error).
+//! failure to the exit code (2 for bad input, 3 for an output that could not be written, 1 for
+//! any other failure; clap's 2 for a usage error).
 //!
 //! ```no_run
 //! use clap::Parser;
@@ -23,18 +24,29 @@
 
 use stay_cable_report::{ReportError, aero_from_vortex, assess, linear, reproduce, sweep};
 
+/// The exit codes, as `--help` gives them (every command, `stay-cable` and `cargo xtask`).
+pub const EXIT_CODES_HELP: &str = "Exit codes: 0 success; 2 bad input (a file or value refused, \
+an output folder that cannot be created or written), refused before any work; 3 an output could \
+not be written once the run had started (a full disk, an I/O error), with no temporary or \
+truncated file left; 1 any other failure (a computation that broke down).";
+
 /// The commands of `stay-cable`.
 #[derive(clap::Subcommand)]
 pub enum Command {
     /// Linear stability analysis of one case (TOML).
+    #[command(after_help = EXIT_CODES_HELP)]
     Linear(linear::Args),
     /// Regenerate the paper's results as data and a report.
+    #[command(after_help = EXIT_CODES_HELP)]
     Reproduce(reproduce::Args),
     /// Compute the default coefficient set with the vortex method and write it.
+    #[command(after_help = EXIT_CODES_HELP)]
     AeroFromVortex(aero_from_vortex::Args),
     /// Assess the rain-wind risk of every cable of an inventory (CSV or TOML).
+    #[command(after_help = EXIT_CODES_HELP)]
     Assess(assess::Args),
     /// Sweep a grid of operating points into a Parquet table, whole or one shard; or merge shards.
+    #[command(after_help = EXIT_CODES_HELP)]
     Sweep(sweep::Args),
 }
 

@@ -2,7 +2,8 @@
 //!
 //! `stay-cable assess --cables FILE`, `stay-cable sweep --grid FILE.toml`, `stay-cable linear
 //! --case FILE.toml`, `stay-cable reproduce`, `stay-cable aero-from-vortex`; `stay-cable --help`
-//! for the options. Exit codes: 0 success, 2 bad input, 1 any other failure.
+//! for the options. Exit codes: 0 success, 2 bad input, 3 an output that could not be
+//! written (a full disk), 1 any other failure.
 
 use clap::Parser;
 use stay_cable_cli::{Command, main_with, run};
@@ -19,7 +20,8 @@ const VERSION: &str = concat!(
 #[command(
     name = "stay-cable",
     version = VERSION,
-    about = "Rain-wind induced vibration of bridge stay cables: assess cables, sweep operating points, reproduce the paper"
+    about = "Rain-wind induced vibration of bridge stay cables: assess cables, sweep operating points, reproduce the paper",
+    after_help = stay_cable_cli::EXIT_CODES_HELP
 )]
 struct Cli {
     #[command(subcommand)]

@@ -124,7 +124,10 @@ fn a_rain_intensity_forms_every_rivulet_from_the_film() {
     assert_eq!(refused.status.code(), Some(2));
     let message = String::from_utf8_lossy(&refused.stderr);
     assert!(
-        message.contains("rain_intensity_mm_per_h") && message.contains("-1"),
+        // named as the user gave it: the flag, in mm/h
+        message.contains("--rain-intensity")
+            && message.contains("= -1")
+            && message.contains("mm/h"),
         "{message}"
     );
 }
@@ -152,6 +155,62 @@ fn a_bad_inventory_is_refused_with_exit_code_2_naming_row_column_and_value() {
     let missing = dir.join("no-such-file.csv");
     let out = stay_cable_command(&["assess", "--cables", missing.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn a_refusal_names_the_value_in_the_unit_and_column_the_user_gave() {
+    let dir = scratch("units");
+    let text = std::fs::read_to_string(example()).unwrap();
+    let mut lines: Vec<String> = text
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(str::to_owned)
+        .collect();
+    lines.truncate(2);
+    let header: Vec<&str> = lines[0].split(',').collect();
+    let column = header.iter().position(|h| *h == "inclination_deg").unwrap();
+    let mut cells: Vec<String> = lines[1].split(',').map(str::to_owned).collect();
+    cells[column] = "95".to_owned();
+    lines[1] = cells.join(",");
+    let bad = dir.join("steep.csv");
+    std::fs::write(&bad, lines.join("\n")).unwrap();
+    let cables = bad.to_str().unwrap().to_owned();
+    let out_dir = dir.join("out").display().to_string();
+    for (args, words) in [
+        // degrees as the inventory gives them, not radians converted back
+        (
+            vec![
+                "assess",
+                "--cables",
+                cables.as_str(),
+                "--out",
+                out_dir.as_str(),
+            ],
+            ["inclination_deg", "95 is out of range", "degrees"],
+        ),
+        // mm/h as the flag gives it
+        (
+            vec![
+                "assess",
+                "--cables",
+                example().to_str().unwrap(),
+                "--rain-intensity=-1",
+                "--out",
+                out_dir.as_str(),
+            ],
+            ["--rain-intensity", "= -1", "mm/h"],
+        ),
+    ] {
+        let out = stay_cable_command(&args);
+        let message = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{message}");
+        for w in words {
+            assert!(message.contains(w), "{w}: {message}");
+        }
+        for foreign in ["rad", "1.658", "e-7", "m/s"] {
+            assert!(!message.contains(foreign), "{foreign}: {message}");
+        }
+    }
 }
 
 #[test]

@@ -362,7 +362,7 @@ fn bad_flags_of_aero_from_vortex_exit_with_code_2_before_any_run() {
 }
 
 #[test]
-fn a_failure_of_ours_exits_with_code_1() {
+fn a_write_that_fails_midway_exits_with_code_3() {
     // the output folder is fine, but a file the run must write is blocked by a folder of its
     // name: the write fails midway, which is not the user's input
     let out = scratch("code1");
@@ -377,7 +377,7 @@ fn a_failure_of_ours_exits_with_code_1() {
     ]);
     assert_eq!(
         run.status.code(),
-        Some(1),
+        Some(3),
         "{}",
         String::from_utf8_lossy(&run.stderr)
     );

@@ -20,7 +20,7 @@ use stay_cable::grid::stepped;
 
 use crate::ReportError;
 use crate::case::CaseError;
-use crate::output::{revision, write_atomic};
+use crate::output::{prepare_output_folder, revision, write_atomic};
 
 /// The committed default coefficient file, relative to the workspace root.
 pub const DEFAULT_FILE: &str = "crates/aero-data/data/vortex-hr0.2-phistar35.csv";
@@ -150,6 +150,10 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
         .unwrap_or_default();
     let out = args.out.clone().unwrap_or_else(|| root.join(DEFAULT_FILE));
     validate(args)?;
+    // a folder that cannot take the set is refused now, not after minutes of vortex runs
+    if let Some(folder) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
+        prepare_output_folder(folder)?;
+    }
     let started = std::time::Instant::now();
     let base = Scenario::paper_light()?;
     let scenario = base.with_vortex(base.vortex().with_phi_star(args.phi_star))?;

@@ -25,7 +25,8 @@ mod rain;
 use rain::{rain, rivulet_source, rivulet_text, with_rain};
 
 use crate::ReportError;
-use crate::output::{revision, write_atomic};
+use crate::case::CaseError;
+use crate::output::{prepare_output_folder, revision, write_atomic};
 use crate::reproduce::figures::speed_ranges_text;
 
 /// Arguments of `assess`.
@@ -61,6 +62,17 @@ pub struct Args {
 
 /// Run the command.
 pub fn run(args: &Args) -> Result<(), ReportError> {
+    // the flag is refused as given, in mm/h, before anything is read or computed
+    if let Some(intensity) = args.rain_intensity
+        && !(intensity.is_finite() && intensity > 0.0)
+    {
+        return Err(CaseError::InvalidFlag {
+            flag: "rain-intensity",
+            value: intensity,
+            requirement: "finite and > 0 (mm/h)",
+        }
+        .into());
+    }
     let text = std::fs::read_to_string(&args.cables).map_err(|source| ReportError::InputFile {
         path: args.cables.clone(),
         source,
@@ -72,6 +84,8 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
         read_csv(&text)?
     };
     let entries = with_rain(entries, args.rain_intensity);
+    // a folder that cannot take the outputs is refused before the assessment runs
+    prepare_output_folder(&args.out)?;
     let params = AssessParams::default()
         .with_wind_speeds(speed_grid(args.speed_step, args.max_speed))
         .with_characteristic_radius(args.characteristic_radius)

@@ -68,7 +68,7 @@ pub enum CaseError {
         source: stay_cable::cable_linear::LinearError,
     },
     /// A command-line value is outside its range.
-    #[error("--{flag} = {value}: must be {requirement}")]
+    #[error("--{flag} = {}: must be {requirement}", stay_cable::text::as_given(*value))]
     InvalidFlag {
         /// The flag, without dashes.
         flag: &'static str,

@@ -130,11 +130,26 @@ impl From<stay_cable::cable_linear::LinearError> for ReportError {
     }
 }
 
+/// The exit code of bad input: a file or value refused, an output folder that cannot be used.
+pub const EXIT_BAD_INPUT: u8 = 2;
+/// The exit code of an output that could not be written once the run had started.
+pub const EXIT_WRITE_FAILED: u8 = 3;
+/// The exit code of any other failure (a computation that broke down).
+pub const EXIT_FAILURE: u8 = 1;
+
 impl ReportError {
-    /// The process exit code of this error: 2 for bad input, 1 for any other failure.
+    /// The process exit code of this error: [`EXIT_BAD_INPUT`] (2) for bad input,
+    /// [`EXIT_WRITE_FAILED`] (3) for an output that could not be written (a full disk, an I/O
+    /// error midway), [`EXIT_FAILURE`] (1) for any other failure.
     pub fn exit_code(&self) -> u8 {
         match self {
-            ReportError::Input(_) | ReportError::Data(_) | ReportError::InputFile { .. } => 2,
+            ReportError::Write { .. } => EXIT_WRITE_FAILED,
+            ReportError::Sweep(e) if matches!(**e, crate::sweep::SweepError::Write { .. }) => {
+                EXIT_WRITE_FAILED
+            }
+            ReportError::Input(_) | ReportError::Data(_) | ReportError::InputFile { .. } => {
+                EXIT_BAD_INPUT
+            }
             ReportError::Model(e)
                 if matches!(
                     **e,
@@ -146,10 +161,10 @@ impl ReportError {
                         | stay_cable::StayCableError::Shard { .. }
                 ) =>
             {
-                2
+                EXIT_BAD_INPUT
             }
-            ReportError::Sweep(e) if e.is_bad_input() => 2,
-            _ => 1,
+            ReportError::Sweep(e) if e.is_bad_input() => EXIT_BAD_INPUT,
+            _ => EXIT_FAILURE,
         }
     }
 }

@@ -12,7 +12,8 @@
 //!   schemas, the plots (pure-Rust SVG and PNG with an embedded font), the report writer;
 //! * [`aero_from_vortex`]: the default coefficient set from the vortex method;
 //! * [`output`]: atomic file writing and CSV helpers shared by all of them;
-//! * [`error`]: [`ReportError`] and its exit code (2 for bad input, 1 otherwise).
+//! * [`error`]: [`ReportError`] and its exit code (2 for bad input, 3 for an output that could
+//!   not be written, 1 for any other failure).
 //!
 //! Each command is an `Args` struct (clap, so front ends share the options and their help) and a
 //! `run(&Args)`:
@@ -40,4 +41,4 @@ pub mod output;
 pub mod reproduce;
 pub mod sweep;
 
-pub use error::ReportError;
+pub use error::{EXIT_BAD_INPUT, EXIT_FAILURE, EXIT_WRITE_FAILED, ReportError};

@@ -2,6 +2,8 @@
 
 use thiserror::Error;
 
+use crate::text::as_given;
+
 /// Everything an experiment can fail with. Each model crate's error passes through unchanged, so
 /// a caller can match on the layer that failed; the variants of this crate name the value refused.
 #[derive(Debug, Error)]
@@ -32,7 +34,7 @@ pub enum StayCableError {
     #[error(transparent)]
     Film(#[from] film::FilmError),
     /// An experiment's own parameter is outside its range (an empty grid, a negative duration).
-    #[error("{name} = {value}: must be {requirement}")]
+    #[error("{name} = {}: must be {requirement}", as_given(*value))]
     InvalidParameter {
         /// The parameter.
         name: &'static str,
@@ -42,13 +44,14 @@ pub enum StayCableError {
         requirement: &'static str,
     },
     /// A field of a cable description is outside its range.
-    #[error("cable {cable}: {field} = {value}: must be {requirement}")]
+    #[error("cable {cable}: {field} = {}: must be {requirement}", as_given(*value))]
     InvalidCable {
         /// The cable's name.
         cable: String,
         /// The field.
         field: CableField,
-        /// The value given (a count for list fields).
+        /// The value given, in the unit its field is named in (degrees for the angles; a count
+        /// for list fields).
         value: f64,
         /// What it must satisfy.
         requirement: &'static str,
@@ -184,7 +187,7 @@ pub enum InventoryProblem {
         value: String,
     },
     /// A value outside its range, with the field's requirement.
-    #[error("{value} is out of range: must be {requirement}")]
+    #[error("{} is out of range: must be {requirement}", as_given(*value))]
     OutOfRange {
         /// The value (in the column's units).
         value: f64,
@@ -342,13 +345,13 @@ pub enum SweepProblem {
     #[error("the axis has no values")]
     Empty,
     /// A value that is NaN or infinite.
-    #[error("{value} is not finite")]
+    #[error("{} is not finite", as_given(*value))]
     NotFinite {
         /// The value.
         value: f64,
     },
     /// A value outside the axis's range.
-    #[error("{value} is out of range: must be {requirement}")]
+    #[error("{} is out of range: must be {requirement}", as_given(*value))]
     OutOfRange {
         /// The value.
         value: f64,

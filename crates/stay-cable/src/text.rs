@@ -18,6 +18,37 @@ pub fn significant(v: f64) -> String {
     }
 }
 
+/// `v` as a refusal names it: at most 7 significant digits, trailing zeros dropped, in plain
+/// decimals from 1e-4 to below 1e7 (30, 0.1, -1, 12.60417) and as a power of ten outside
+/// (-2.777778e-7, 1e-320); NaN and infinities as Rust writes them.
+pub fn as_given(v: f64) -> String {
+    if !v.is_finite() {
+        return v.to_string();
+    }
+    let scientific = format!("{v:.6e}");
+    let Some((mantissa, exponent)) = scientific.split_once('e') else {
+        return scientific;
+    };
+    let exponent: i32 = exponent.parse().unwrap_or(0);
+    let trim = |digits: &str| -> String {
+        if digits.contains('.') {
+            digits
+                .trim_end_matches('0')
+                .trim_end_matches('.')
+                .to_owned()
+        } else {
+            digits.to_owned()
+        }
+    };
+    // zero writes as 0e0: plain
+    if (-4..7).contains(&exponent) {
+        let decimals = usize::try_from(6 - exponent).unwrap_or(0);
+        trim(&format!("{v:.decimals$}"))
+    } else {
+        format!("{}e{exponent}", trim(mantissa))
+    }
+}
+
 /// [`significant`] with a `+` before a positive value (a growth rate, Lambda).
 pub fn signed(v: f64) -> String {
     let sign = if v > 0.0 { "+" } else { "" };
@@ -26,6 +57,26 @@ pub fn signed(v: f64) -> String {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_refused_value_reads_as_given_with_at_most_seven_significant_digits() {
+        for (v, text) in [
+            (30.0, "30"),
+            (0.1, "0.1"),
+            (-1.0, "-1"),
+            (0.0, "0"),
+            (90.0, "90"),
+            (12.604_166_666, "12.60417"),
+            (-1.0 / 3.6e6, "-2.777778e-7"),
+            (1e-300, "1e-300"),
+            (2.5e9, "2.5e9"),
+            (0.000_123_456_789, "0.0001234568"),
+            (f64::NAN, "NaN"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            assert_eq!(super::as_given(v), text, "{v:e}");
+        }
+    }
+
     #[test]
     fn numbers_read_with_three_significant_digits() {
         let cases = [

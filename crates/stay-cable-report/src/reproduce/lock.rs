@@ -7,6 +7,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use crate::case::CaseError;
+use crate::output::prepare_output_folder;
 
 const LOCK: &str = ".lock";
 
@@ -30,29 +31,13 @@ fn alive(pid: u32) -> bool {
     }
 }
 
-/// Check that `out` is a folder or can be made one, and make it (`reproduce` and `sweep`).
-///
-/// # Errors
-/// [`CaseError::OutputNotFolder`], [`CaseError::OutputNotWritable`] (bad input, exit code 2).
-pub fn ensure_folder(out: &Path) -> Result<(), CaseError> {
-    if out.exists() && !out.is_dir() {
-        return Err(CaseError::OutputNotFolder {
-            path: out.to_owned(),
-        });
-    }
-    std::fs::create_dir_all(out).map_err(|source| CaseError::OutputNotWritable {
-        path: out.to_owned(),
-        source,
-    })
-}
-
 /// Check `out` and lock it.
 ///
 /// # Errors
 /// [`CaseError::OutputNotFolder`], [`CaseError::OutputNotWritable`], [`CaseError::OutputLocked`]
 /// (all bad input, exit code 2).
 pub fn prepare(out: &Path) -> Result<OutputLock, CaseError> {
-    ensure_folder(out)?;
+    prepare_output_folder(out)?;
     let not_writable = |source| CaseError::OutputNotWritable {
         path: out.to_owned(),
         source,

@@ -30,9 +30,9 @@ use stay_cable::sweep::{PointOutcome, SweepGrid, SweepRows, SweepSpec};
 
 use crate::ReportError;
 use crate::case::CaseError;
+use crate::output::prepare_output_folder;
 use crate::output::{AtomicFile, revision, write_atomic};
 use crate::reproduce::inputs::load_scenario;
-use crate::reproduce::lock::ensure_folder;
 
 pub use error::SweepError;
 use shard::Shard;
@@ -188,7 +188,7 @@ pub fn with_shard_keys(
 
 /// Make the output folder and the temporary file of `path`: bad input if either fails.
 pub(crate) fn open_output(out: &Path, path: &Path) -> Result<AtomicFile, ReportError> {
-    ensure_folder(out)?;
+    prepare_output_folder(out)?;
     AtomicFile::create(path).map_err(|source| {
         CaseError::OutputNotWritable {
             path: out.to_owned(),

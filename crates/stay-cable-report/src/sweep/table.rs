@@ -68,9 +68,12 @@ const OUTCOMES: [PointOutcome; 3] = [
 /// A failure to write or read a sweep table.
 #[derive(Debug, thiserror::Error)]
 pub enum TableError {
-    /// The Parquet library failed (an I/O error, a corrupt or truncated file).
+    /// The Parquet library failed (a corrupt or truncated file).
     #[error("parquet: {0}")]
-    Parquet(#[from] ParquetError),
+    Parquet(ParquetError),
+    /// Reading or writing the file failed (a full disk): the cause in words.
+    #[error("{0}")]
+    Io(std::io::Error),
     /// Writing CSV failed.
     #[error("csv: {0}")]
     Csv(#[from] csv::Error),
@@ -80,6 +83,19 @@ pub enum TableError {
         /// What differs.
         detail: String,
     },
+}
+
+impl From<ParquetError> for TableError {
+    /// An I/O error the Parquet library passes on is the I/O error, said as such.
+    fn from(e: ParquetError) -> Self {
+        match e {
+            ParquetError::External(inner) => match inner.downcast::<std::io::Error>() {
+                Ok(io) => Self::Io(*io),
+                Err(other) => Self::Parquet(ParquetError::External(other)),
+            },
+            other => Self::Parquet(other),
+        }
+    }
 }
 
 fn not_sweep(detail: impl Into<String>) -> TableError {

@@ -221,10 +221,19 @@ impl Cable {
         }
         let quarter = 0.5 * PI;
         if !(self.inclination.is_finite() && (0.0..=quarter).contains(&self.inclination)) {
-            return bad(Field::Inclination, self.inclination, "0 to 90 degrees");
+            // angles are refused in the degrees their fields are named in
+            return bad(
+                Field::Inclination,
+                self.inclination.to_degrees(),
+                "0 to 90 degrees",
+            );
         }
         if !(self.wind_yaw.is_finite() && (0.0..=quarter).contains(&self.wind_yaw)) {
-            return bad(Field::WindYaw, self.wind_yaw, "0 to 90 degrees");
+            return bad(
+                Field::WindYaw,
+                self.wind_yaw.to_degrees(),
+                "0 to 90 degrees",
+            );
         }
         for (field, value) in [
             (Field::DampingOutOfPlane, self.damping.out_of_plane),
@@ -257,7 +266,7 @@ impl Cable {
                 if !(self.inclination > 0.0 && self.inclination < quarter) {
                     return bad(
                         Field::Inclination,
-                        self.inclination,
+                        self.inclination.to_degrees(),
                         "between 0 and 90 degrees, exclusive, for the rain's drainage film",
                     );
                 }

@@ -266,13 +266,15 @@ fn entry(row: usize, data: &dyn Row) -> Result<InventoryEntry> {
             ));
         }
     };
+    // the angles as the inventory gives them, for a refusal in its own degrees
+    let (inclination_deg, wind_yaw_deg) = (number("inclination_deg")?, number("wind_yaw_deg")?);
     let cable = Cable {
         name,
         diameter: number("diameter_m")?,
         mass: number("mass_kg_per_m")?,
         length,
-        inclination: number("inclination_deg")?.to_radians(),
-        wind_yaw: number("wind_yaw_deg")?.to_radians(),
+        inclination: inclination_deg.to_radians(),
+        wind_yaw: wind_yaw_deg.to_radians(),
         frequencies,
         damping: Damping {
             out_of_plane,
@@ -290,17 +292,15 @@ fn entry(row: usize, data: &dyn Row) -> Result<InventoryEntry> {
             requirement,
             ..
         } => {
-            // report angles in the inventory's degrees
-            let degrees = matches!(
-                field,
-                crate::error::CableField::Inclination | crate::error::CableField::WindYaw
-            );
+            // angles as the inventory's degrees gave them, not converted back
+            let value = match field {
+                crate::error::CableField::Inclination => inclination_deg,
+                crate::error::CableField::WindYaw => wind_yaw_deg,
+                _ => value,
+            };
             fail(
                 field.column(),
-                InventoryProblem::OutOfRange {
-                    value: if degrees { value.to_degrees() } else { value },
-                    requirement,
-                },
+                InventoryProblem::OutOfRange { value, requirement },
             )
         }
         other => other,
