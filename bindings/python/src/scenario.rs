@@ -292,8 +292,12 @@ impl PyScenario {
     /// steady water film under the vortex method's mean load (embedded), its upper rivulet
     /// (`upper_phi_deg` NaN and `upper_mass_kg_per_m` 0 where there is none) and Lambda with it
     /// (NaN without a rivulet); the water supplied in `film_thickness_m` and
-    /// `water_kg_per_m`.
-    #[pyo3(signature = (U_mps, rain_mm_per_h, *, inclination_deg = 30.0, station_m = 100.0, threads = None))]
+    /// `water_kg_per_m`. `mean_load` names the air's load on the film: `"vortex"` (the default,
+    /// the vortex method's plain cylinder), `"measured:SET"` (a measured C_p set with the vortex
+    /// method's wall shear, e.g. `"measured:norberg1994_mesnardo"`) or the path of a CSV with
+    /// phi_deg, C_p and (optional) cf_sqrt_Re_D; the dict's `mean_load` says which was used.
+    #[pyo3(signature = (U_mps, rain_mm_per_h, *, inclination_deg = 30.0, station_m = 100.0, mean_load = "vortex", threads = None))]
+    #[allow(clippy::too_many_arguments)] // the Python keywords are its parameters
     #[allow(non_snake_case)]
     fn film_rule<'py>(
         &self,
@@ -302,6 +306,7 @@ impl PyScenario {
         rain_mm_per_h: f64,
         inclination_deg: f64,
         station_m: f64,
+        mean_load: &str,
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let speeds = finite_values("U_mps", &U_mps, false)?;
@@ -312,7 +317,7 @@ impl PyScenario {
             station_m,
         )
         .py_err()?;
-        let load = stay_cable::film::reference::vortex_mean_load_table().py_err()?;
+        let load = stay_cable::experiments::film_load::mean_load(mean_load).py_err()?;
         let (supply, points) = compute(py, threads, || {
             film_rule(
                 &self.inner,
@@ -326,6 +331,7 @@ impl PyScenario {
         let column =
             |f: &dyn Fn(&FilmRuleAt) -> f64| PyArray1::from_vec(py, points.iter().map(f).collect());
         let d = PyDict::new(py);
+        d.set_item("mean_load", load.provenance())?;
         d.set_item("U_mps", column(&|p| p.film.speed))?;
         d.set_item("froude_number", column(&|p| p.film.froude))?;
         d.set_item(

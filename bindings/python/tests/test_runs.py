@@ -44,3 +44,25 @@ def test_the_film_rule_gives_the_upper_rivulet_and_its_stability(light):
     assert film["steady"].dtype == bool
     with pytest.raises(sc.errors.InvalidParameterError, match="rain intensity"):
         light.film_rule(speeds, -1.0)
+
+
+def test_the_film_rule_takes_its_mean_load_from_any_source(light, tmp_path):
+    speeds = [12.0]
+    vortex = light.film_rule(speeds, 10.0)
+    measured = light.film_rule(speeds, 10.0, mean_load="measured:norberg1994_mesnardo")
+    assert "vortex method" in vortex["mean_load"]
+    assert "norberg1994_mesnardo" in measured["mean_load"]
+    # the measured C_p moves the upper rivulet forward from the vortex method's suction peak
+    assert vortex["upper_phi_deg"][0] > 80.0
+    assert measured["upper_phi_deg"][0] < 70.0
+    # a file of the same format; a C_p without shear gathers no upper rivulet there
+    table = tmp_path / "load.csv"
+    table.write_text("# no shear\nphi_deg,C_p\n" + "".join(
+        f"{a},{c}\n" for a, c in [(0, 1.0), (60, -1.0), (120, -0.9), (180, -0.9), (240, -0.9), (300, -1.0)]
+    ))
+    from_file = light.film_rule(speeds, 10.0, mean_load=str(table))
+    assert "no wall shear" in from_file["mean_load"]
+    with pytest.raises(sc.errors.InvalidParameterError, match="nobody"):
+        light.film_rule(speeds, 10.0, mean_load="measured:nobody")
+    with pytest.raises(sc.errors.DataFileError, match="missing.csv"):
+        light.film_rule(speeds, 10.0, mean_load=str(tmp_path / "missing.csv"))

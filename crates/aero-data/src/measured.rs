@@ -96,6 +96,18 @@ pub enum HowRead {
     CorrelationEvaluated,
 }
 
+impl HowRead {
+    /// How the value was read, in words (as the data files tag it).
+    pub fn words(self) -> &'static str {
+        match self {
+            Self::QuotedByThirdParty => "quoted by a third party",
+            Self::DigitisedByThirdParty => "digitised by a third party",
+            Self::TranscribedByThirdParty => "transcribed by a third party",
+            Self::CorrelationEvaluated => "a third party's fit, evaluated here",
+        }
+    }
+}
+
 /// One measured value.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct Reference {

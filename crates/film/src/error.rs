@@ -36,7 +36,9 @@ pub enum FilmError {
         expected: &'static str,
     },
     /// A mean-load CSV lacks one of its columns.
-    #[error("mean load table: missing column `{column}` (needs phi_deg, C_p, cf_sqrt_Re_D)")]
+    #[error(
+        "mean load table: missing column `{column}` (needs phi_deg and C_p; cf_sqrt_Re_D optional)"
+    )]
     MeanLoadColumn {
         /// The column looked for.
         column: &'static str,

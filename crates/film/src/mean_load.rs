@@ -90,7 +90,9 @@ impl MeanLoad {
     }
 
     /// Parse a CSV with the header columns [`MEAN_LOAD_COLUMNS`] (in any order, other columns
-    /// ignored, angles in degrees); its `#` lines become the provenance.
+    /// ignored, angles in degrees); its `#` lines become the provenance. Without the
+    /// `cf_sqrt_Re_D` column the table has no wall shear (a measured C_p alone), which its
+    /// provenance then says.
     ///
     /// # Errors
     /// [`FilmError::MeanLoadColumn`] for a missing column; [`FilmError::MeanLoadCell`] for a cell
@@ -116,23 +118,35 @@ impl MeanLoad {
                 .position(|h| *h == name)
                 .ok_or(FilmError::MeanLoadColumn { column: name })
         };
-        let index = [column("phi_deg")?, column("C_p")?, column("cf_sqrt_Re_D")?];
+        // a table without a wall-shear column (a measured C_p) has no shear
+        let shear_column = column("cf_sqrt_Re_D").ok();
+        let index = [column("phi_deg")?, column("C_p")?];
         let mut columns: [Vec<f64>; 3] = Default::default();
         for (row, line) in rows.enumerate() {
             let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-            for ((&i, values), name) in index.iter().zip(&mut columns).zip(MEAN_LOAD_COLUMNS) {
+            let read = |i: usize, name: &'static str| {
                 let text = cells.get(i).copied().unwrap_or("");
-                let value = text.parse::<f64>().map_err(|_| FilmError::MeanLoadCell {
+                text.parse::<f64>().map_err(|_| FilmError::MeanLoadCell {
                     row: row + 1,
                     column: name,
                     text: text.to_owned(),
-                })?;
-                values.push(value);
+                })
+            };
+            for ((&i, values), name) in index.iter().zip(&mut columns).zip(MEAN_LOAD_COLUMNS) {
+                values.push(read(i, name)?);
             }
+            columns[2].push(match shear_column {
+                Some(i) => read(i, MEAN_LOAD_COLUMNS[2])?,
+                None => 0.0,
+            });
         }
         let [degrees, pressure, shear] = columns;
         let angles = degrees.iter().map(|d| d.to_radians()).collect();
-        Self::new(angles, pressure, shear, provenance.join(" "))
+        let mut provenance = provenance.join(" ");
+        if shear_column.is_none() {
+            provenance.push_str(" [no cf_sqrt_Re_D column: no wall shear]");
+        }
+        Self::new(angles, pressure, shear, provenance.trim_start())
     }
 
     /// The angles, rad.

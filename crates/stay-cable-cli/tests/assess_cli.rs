@@ -120,6 +120,77 @@ fn a_rain_intensity_forms_every_rivulet_from_the_film() {
     let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
     assert!(report.contains("Rivulet formed by rain"), "{report}");
 
+    // phi0 at the film's onset, from the report's table, for the default load
+    let onset_angle = |report: &str| -> f64 {
+        let row = report
+            .lines()
+            .find(|l| l.starts_with("| Stavanger C1 | 10 |"))
+            .unwrap_or_else(|| panic!("{report}"));
+        row.trim_end_matches('|')
+            .rsplit('|')
+            .next()
+            .unwrap()
+            .trim()
+            .parse()
+            .unwrap()
+    };
+    let under_vortex = onset_angle(&report);
+    assert!(
+        report.contains("Mean load (`--mean-load`): The mean surface load of the vortex method")
+    );
+
+    // a measured C_p (with the vortex method's shear) moves the rivulet forward, to where
+    // rivulets are seen: the report names the load
+    let measured = stay_cable_command(&[
+        "assess",
+        "--cables",
+        cables.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+        "--speed-step",
+        "1",
+        "--max-speed",
+        "16",
+        "--members",
+        "0",
+        "--rain-intensity",
+        "10",
+        "--mean-load",
+        "measured:norberg1994_mesnardo",
+    ]);
+    assert!(
+        measured.status.success(),
+        "{}",
+        String::from_utf8_lossy(&measured.stderr)
+    );
+    let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(
+        report.contains("measured mean C_p, set norberg1994_mesnardo"),
+        "{report}"
+    );
+    let under_norberg = onset_angle(&report);
+    assert!(
+        under_vortex > 80.0 && under_norberg < 70.0,
+        "{under_vortex} {under_norberg}"
+    );
+    for bad in ["measured:nobody", "/no/such/load.csv"] {
+        let refused = stay_cable_command(&[
+            "assess",
+            "--cables",
+            cables.to_str().unwrap(),
+            "--mean-load",
+            bad,
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        let message = String::from_utf8_lossy(&refused.stderr);
+        assert_eq!(refused.status.code(), Some(2), "{message}");
+        assert!(
+            message.contains(bad.trim_start_matches("measured:")),
+            "{message}"
+        );
+    }
+
     let refused = run("-1");
     assert_eq!(refused.status.code(), Some(2));
     let message = String::from_utf8_lossy(&refused.stderr);

@@ -16,6 +16,7 @@ use stay_cable::assess::{
     AssessParams, CableAssessment, ModeAssessment, RequiredDamping, RivuletInput,
     SCRUTON_CRITERION, SpeedOutcome, assess_cable_with_ensemble, scruton, speed_grid,
 };
+use stay_cable::experiments::film_load::mean_load;
 use stay_cable::uncertainty::{EnsembleParams, ensemble};
 use stay_cable::{Scenario, StayCableError};
 use stay_cable_plot::{Chart, ChartLevel, ChartSeries, LevelStyle, render_chart};
@@ -58,6 +59,12 @@ pub struct Args {
     /// place of its assumed `rivulet_mass_kg_per_m`.
     #[arg(long, allow_hyphen_values = true)]
     rain_intensity: Option<f64>,
+    /// The air's mean load on the rain's film: `vortex` (the vortex method's plain cylinder,
+    /// the default), `measured:SET` (a measured C_p set of crates/aero-data/data/measured with
+    /// the vortex method's wall shear, e.g. `measured:norberg1994_mesnardo`), or a CSV file with
+    /// the columns phi_deg, C_p and (optional) cf_sqrt_Re_D, `#` lines its provenance.
+    #[arg(long)]
+    mean_load: Option<String>,
 }
 
 /// Run the command.
@@ -84,12 +91,16 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
         read_csv(&text)?
     };
     let entries = with_rain(entries, args.rain_intensity);
+    let load = args.mean_load.as_deref().map(mean_load).transpose()?;
     // a folder that cannot take the outputs is refused before the assessment runs
     prepare_output_folder(&args.out)?;
-    let params = AssessParams::default()
+    let mut params = AssessParams::default()
         .with_wind_speeds(speed_grid(args.speed_step, args.max_speed))
         .with_characteristic_radius(args.characteristic_radius)
         .with_air_density(args.air_density);
+    if let Some(load) = load {
+        params = params.with_mean_load(load);
+    }
     let scenario = Scenario::paper_light()?;
     let started = std::time::Instant::now();
     let members = match args.members {

@@ -157,6 +157,9 @@ impl ReportError {
                         | stay_cable::StayCableError::Inventory { .. }
                         | stay_cable::StayCableError::InvalidCable { .. }
                         | stay_cable::StayCableError::InvalidParameter { .. }
+                        | stay_cable::StayCableError::UnknownMeasuredSet { .. }
+                        | stay_cable::StayCableError::MeanLoadFile { .. }
+                        | stay_cable::StayCableError::MeanLoadTable { .. }
                         | stay_cable::StayCableError::Sweep { .. }
                         | stay_cable::StayCableError::Shard { .. }
                 ) =>

@@ -100,6 +100,30 @@ pub enum StayCableError {
         /// The number of points.
         expected: usize,
     },
+    /// A measured C_p set that the measured data do not hold.
+    #[error("no measured C_p set `{set}` (known: {known})")]
+    UnknownMeasuredSet {
+        /// The set asked for.
+        set: String,
+        /// The sets there are.
+        known: String,
+    },
+    /// A mean-load file that cannot be read.
+    #[error("cannot read the mean load {path}: {source}")]
+    MeanLoadFile {
+        /// The file.
+        path: std::path::PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// A mean-load file that does not parse.
+    #[error("mean load {path}: {source}")]
+    MeanLoadTable {
+        /// The file.
+        path: std::path::PathBuf,
+        /// Why.
+        source: film::FilmError,
+    },
     /// One point of a batch failed.
     #[error("point {index}: {source}")]
     BatchPoint {
@@ -299,7 +323,10 @@ impl StayCableError {
             | Self::CableSection { .. }
             | Self::Sweep { .. }
             | Self::Shard { .. }
-            | Self::LengthMismatch { .. } => ErrorKind::InvalidParameter,
+            | Self::LengthMismatch { .. }
+            | Self::UnknownMeasuredSet { .. } => ErrorKind::InvalidParameter,
+            Self::MeanLoadFile { .. } => ErrorKind::File,
+            Self::MeanLoadTable { .. } => ErrorKind::Data,
         }
     }
 }

@@ -67,12 +67,21 @@ pub(super) fn rivulet_text(assessments: &[CableAssessment]) -> String {
     if films.is_empty() {
         return md;
     }
-    md.push_str(
+    let load = films
+        .iter()
+        .find_map(|a| a.film.as_ref().map(|f| f.load_provenance.clone()))
+        .unwrap_or_default();
+    let _ = writeln!(
+        md,
         "Rivulet formed by rain (the film rule): at each normal wind speed, phi0 and m_r are \
-         those of the upper rivulet of the steady water film (docs/film.md), under the mean load \
-         of the vortex method's plain cylinder, from the rain's drainage film at the station; no \
-         upper rivulet, no rivulet instability. The film's water is an upper bound (no drips, no \
-         splashing, vertical rain).\n\n\
+         those of the upper rivulet of the steady water film (docs/film.md), under the air's mean \
+         load named here, from the rain's drainage film at the station; no upper rivulet, no \
+         rivulet instability. The film's water is an upper bound (no drips, no splashing, \
+         vertical rain).\n\nMean load (`--mean-load`): {}.\n",
+        load.trim_end_matches('.')
+    );
+    md.push_str(
+        "\
          | cable | rain (mm/h) | station (m) | film (mm) | water (kg/m) | film Re | upper rivulet \
          at U_N (m/s) | at every U_N from (m/s) | that is, free-stream U (m/s) | its m_r there \
          (kg/m) | phi0 there (deg) |\n\

@@ -139,6 +139,15 @@ impl AssessParams {
         }
     }
 
+    /// These parameters with the film rule's air load `load` (C_p and wall shear round the
+    /// section; `experiments::film_load` names the sources) in place of the embedded vortex
+    /// method's plain cylinder.
+    #[must_use]
+    pub fn with_mean_load(mut self, load: film::MeanLoad) -> Self {
+        self.film.load = Some(load);
+        self
+    }
+
     fn validate(&self) -> Result<()> {
         require(
             "wind_speeds",

@@ -17,6 +17,7 @@ pub mod convergence;
 pub mod coupled;
 pub mod default_set;
 pub mod film;
+pub mod film_load;
 pub mod linear;
 pub mod mode_swap;
 pub mod overlap;

@@ -1,0 +1,153 @@
+//! Where the film's air load comes from: the vortex method's plain cylinder (embedded, the
+//! default), a measured mean C_p distribution with or without a wall shear, or a user's table.
+//!
+//! The film is loaded by p_a = q C_p(phi) and tau_a = q (c_f sqrt(Re_D))(phi) / sqrt(U D / nu_a)
+//! (`film::mean_load`). A measured distribution gives C_p only, from the front stagnation point
+//! over one side (`aero_data::measured::cp_distributions`, every set tagged with its source and
+//! how it was read); the mean flow past a plain cylinder is symmetric, so the other side is its
+//! mirror, C_p(2 pi - theta) = C_p(theta). Its wall shear is taken from another table where one is
+//! given (the vortex method's Thwaites shear: without a shear no upper rivulet forms under
+//! either measured distribution, docs/film.md), or is zero.
+//!
+//! A load is named in one word for the command line and Python ([`named_mean_load`]):
+//! `vortex`, or `measured:SET` (the set's C_p with the vortex method's shear); anything else is
+//! a file in the format of `film::MeanLoad::from_csv`, which the caller reads.
+
+use std::f64::consts::TAU;
+
+use film::MeanLoad;
+
+use crate::error::{Result, StayCableError};
+
+/// The name of the embedded load of the vortex method's plain cylinder.
+pub const VORTEX_LOAD: &str = "vortex";
+/// The prefix of a measured set's name: `measured:norberg1994_mesnardo`.
+pub const MEASURED_PREFIX: &str = "measured:";
+
+/// The load `name` names: `vortex`, `measured:SET`, or else a mean-load CSV file of that path
+/// (`film::MeanLoad::from_csv`: phi_deg, C_p and, optionally, cf_sqrt_Re_D; `#` lines its
+/// provenance).
+///
+/// # Errors
+/// [`StayCableError::MeanLoadFile`] for a file that cannot be read,
+/// [`StayCableError::MeanLoadTable`] for one that does not parse, and as [`named_mean_load`].
+pub fn mean_load(name: &str) -> Result<MeanLoad> {
+    if let Some(load) = named_mean_load(name)? {
+        return Ok(load);
+    }
+    let text = std::fs::read_to_string(name).map_err(|source| StayCableError::MeanLoadFile {
+        path: name.into(),
+        source,
+    })?;
+    MeanLoad::from_csv(&text).map_err(|source| StayCableError::MeanLoadTable {
+        path: name.into(),
+        source,
+    })
+}
+
+/// The load named `name`: `vortex` or `measured:SET`; `None` for any other name (a file path,
+/// which [`mean_load`] reads).
+///
+/// # Errors
+/// [`StayCableError::UnknownMeasuredSet`] for a set the measured data do not hold; the embedded
+/// tables failing to parse (a build defect).
+pub fn named_mean_load(name: &str) -> Result<Option<MeanLoad>> {
+    if name == VORTEX_LOAD {
+        return Ok(Some(film::reference::vortex_mean_load_table()?));
+    }
+    match name.strip_prefix(MEASURED_PREFIX) {
+        Some(set) => {
+            let shear = film::reference::vortex_mean_load_table()?;
+            measured_pressure_load(set, Some(&shear)).map(Some)
+        }
+        None => Ok(None),
+    }
+}
+
+/// The measured set `set`'s mean C_p, mirrored onto the other side, with the wall shear of
+/// `shear` interpolated at its angles (linearly, round the circle) or none.
+///
+/// # Errors
+/// [`StayCableError::UnknownMeasuredSet`]; the measured data failing to parse (a build defect).
+pub fn measured_pressure_load(set: &str, shear: Option<&MeanLoad>) -> Result<MeanLoad> {
+    let points: Vec<_> = aero_data::measured::cp_distributions()?
+        .into_iter()
+        .filter(|p| p.set == set)
+        .collect();
+    let Some(first) = points.first() else {
+        let mut known: Vec<String> = aero_data::measured::cp_distributions()?
+            .into_iter()
+            .map(|p| p.set)
+            .collect();
+        known.dedup();
+        return Err(StayCableError::UnknownMeasuredSet {
+            set: set.to_owned(),
+            known: known.join(", "),
+        });
+    };
+    // one side as measured, the other its mirror (an angle on the axis once)
+    let mut one_side: Vec<(f64, f64)> = points
+        .iter()
+        .map(|p| (p.angle, p.pressure_coefficient))
+        .collect();
+    one_side.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let on_axis = |phi: f64| phi.abs() < 1e-9 || (phi - TAU / 2.0).abs() < 1e-9;
+    let mirrored = one_side
+        .iter()
+        .rev()
+        .filter(|(phi, _)| !on_axis(*phi))
+        .map(|&(phi, cp)| (TAU - phi, cp));
+    let table: Vec<(f64, f64)> = one_side.iter().copied().chain(mirrored).collect();
+    let angles: Vec<f64> = table.iter().map(|p| p.0).collect();
+    let pressure: Vec<f64> = table.iter().map(|p| p.1).collect();
+    let (wall_shear, shear_words) = match shear {
+        Some(s) => (
+            angles
+                .iter()
+                .map(|&phi| periodic_interpolation(s, phi))
+                .collect(),
+            format!("wall shear interpolated from: {}", s.provenance()),
+        ),
+        None => (vec![0.0; angles.len()], "no wall shear".to_owned()),
+    };
+    let provenance = format!(
+        "measured mean C_p, set {set}: {} at Re = {}, read at {} ({}), mirrored onto the other \
+         side; {shear_words}",
+        first.source,
+        first.reynolds_number,
+        first.read_where,
+        first.how_read.words(),
+    );
+    Ok(MeanLoad::new(angles, pressure, wall_shear, provenance)?)
+}
+
+/// The scaled wall shear of `load` at `phi` (rad), linear between its angles round the circle.
+fn periodic_interpolation(load: &MeanLoad, phi: f64) -> f64 {
+    let (angles, values) = (load.angles(), load.scaled_wall_shear());
+    let mut order: Vec<usize> = (0..angles.len()).collect();
+    order.sort_by(|&a, &b| {
+        angles[a]
+            .rem_euclid(TAU)
+            .total_cmp(&angles[b].rem_euclid(TAU))
+    });
+    let at = |k: usize| (angles[order[k]].rem_euclid(TAU), values[order[k]]);
+    let phi = phi.rem_euclid(TAU);
+    let n = order.len();
+    for k in 0..n {
+        let (a, va) = at(k);
+        let (b, vb) = if k + 1 < n {
+            at(k + 1)
+        } else {
+            let (b, vb) = at(0);
+            (b + TAU, vb)
+        };
+        // phi in [a, b], or past the last angle towards the first one round the circle
+        for p in [phi, phi + TAU] {
+            if p >= a && p <= b {
+                let w = if b > a { (p - a) / (b - a) } else { 0.0 };
+                return va + w * (vb - va);
+            }
+        }
+    }
+    values.first().copied().unwrap_or(0.0)
+}
