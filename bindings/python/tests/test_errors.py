@@ -85,10 +85,10 @@ def test_bad_options_are_refused(light):
 def test_refusals_name_the_value_in_the_units_given(light):
     # mm/h and degrees, as the arguments are named, not the library's m/s and radians
     with pytest.raises(sc.InvalidParameterError) as raised:
-        light.film_rule([10.0], rain_mm_per_h=-1.0)
+        light.film_rule(np.array([10.0]), rain_mm_per_h=-1.0)
     assert "rain intensity (mm/h) = -1 " in str(raised.value)
     with pytest.raises(sc.InvalidParameterError) as raised:
-        light.film_rule([10.0], 10.0, inclination_deg=90.0)
+        light.film_rule(np.array([10.0]), 10.0, inclination_deg=90.0)
     assert "inclination (deg) = 90 " in str(raised.value)
     for text in (str(raised.value),):
         assert "rad" not in text and "1.5707963" not in text

@@ -47,7 +47,7 @@ def test_the_film_rule_gives_the_upper_rivulet_and_its_stability(light):
 
 
 def test_the_film_rule_takes_its_mean_load_from_any_source(light, tmp_path):
-    speeds = [12.0]
+    speeds = np.array([12.0])
     vortex = light.film_rule(speeds, 10.0)
     measured = light.film_rule(speeds, 10.0, mean_load="measured:norberg1994_mesnardo")
     assert "vortex method" in vortex["mean_load"]
@@ -57,9 +57,11 @@ def test_the_film_rule_takes_its_mean_load_from_any_source(light, tmp_path):
     assert measured["upper_phi_deg"][0] < 70.0
     # a file of the same format; a C_p without shear gathers no upper rivulet there
     table = tmp_path / "load.csv"
-    table.write_text("# no shear\nphi_deg,C_p\n" + "".join(
-        f"{a},{c}\n" for a, c in [(0, 1.0), (60, -1.0), (120, -0.9), (180, -0.9), (240, -0.9), (300, -1.0)]
-    ))
+    # potential flow's C_p to 70 degrees, a flat base behind (each side), every 5 degrees
+    angles = np.arange(0.0, 360.0, 5.0)
+    side = np.minimum(angles, 360.0 - angles)
+    cp = np.where(side < 70.0, 1.0 - 4.0 * np.sin(np.radians(side)) ** 2, -1.0)
+    table.write_text("# no shear\nphi_deg,C_p\n" + "".join(f"{a},{c}\n" for a, c in zip(angles, cp)))
     from_file = light.film_rule(speeds, 10.0, mean_load=str(table))
     assert "no wall shear" in from_file["mean_load"]
     with pytest.raises(sc.errors.InvalidParameterError, match="nobody"):
