@@ -1,8 +1,11 @@
 //! `cargo xtask aero-from-vortex`: the project's default coefficient set, computed by the vortex
 //! method for a fixed cylinder with a fixed rivulet (Section 4, h_r = 0.2, the paper's d/D = 0.1),
 //! time-averaged at each rivulet angle, written as an `aero-data` CSV with interval columns and
-//! its provenance (command, parameters, run lengths, interval rule, code revision), and a JSON
-//! sidecar with every estimate behind it.
+//! its provenance (command, parameters, run lengths, interval rule, code revision), a JSON
+//! sidecar with every estimate behind it, and the load atlas beside them (`...-load-atlas.csv`):
+//! the mean surface pressure C_p and wall shear c_f sqrt(Re_D) of each angle's run with the rivulet
+//! on the body, every 5 degrees round it, with their 95 % intervals (the same runs, which sample
+//! their surface while they average; docs/film.md).
 //!
 //! alpha = phi: for a fixed rivulet in a wind along +x the angle of attack is the rivulet angle.
 //!
@@ -14,7 +17,9 @@ use std::path::{Path, PathBuf};
 
 use stay_cable::Scenario;
 use stay_cable::aero_data::{AngleUnit, Provenance};
-use stay_cable::experiments::default_set::{default_set_records, default_set_table, method_text};
+use stay_cable::experiments::default_set::{
+    ATLAS_POINTS, AtlasAngle, default_set_runs, default_set_table, method_text,
+};
 use stay_cable::experiments::vortex::Averaging;
 use stay_cable::grid::stepped;
 
@@ -140,6 +145,56 @@ fn provenance(scenario: &Scenario, averaging: Averaging) -> Provenance {
     provenance
 }
 
+/// The load atlas beside the set `out`: `NAME-load-atlas.csv` for `NAME.csv`.
+pub fn atlas_path(out: &Path) -> PathBuf {
+    let stem = out
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    out.with_file_name(format!("{stem}-load-atlas.csv"))
+}
+
+/// The atlas as CSV: `#` lines with the set's provenance and what the columns are, then one row
+/// per rivulet angle and sample angle.
+fn atlas_csv(atlas: &[AtlasAngle], provenance: &Provenance) -> String {
+    let mut text = String::from(
+        "# The load atlas of the default coefficient set: the mean surface pressure C_p and the \
+         Thwaites wall shear c_f sqrt(Re_D) (towards increasing phi; zero beyond separation) of \
+         each rivulet angle's fine run, with the rivulet on the body, with their 95 % half-widths \
+         (batch means); phi_deg the sample angle on the circle plane, surface_angle_deg the \
+         polar angle of that point on the body (both from the wind, clockwise). Computed, not \
+         measured.\n",
+    );
+    for (key, value) in [
+        ("source", provenance.source.as_str()),
+        ("method", provenance.method.as_str()),
+    ] {
+        text.push_str(&format!("# {key}: {value}\n"));
+    }
+    for (key, value) in &provenance.extra {
+        text.push_str(&format!("# {key}: {value}\n"));
+    }
+    text.push_str(
+        "rivulet_phi_deg,phi_deg,surface_angle_deg,C_p,C_p_ci95,cf_sqrt_Re_D,cf_sqrt_Re_D_ci95\n",
+    );
+    for angle in atlas {
+        let s = &angle.surface;
+        for k in 0..s.angles.len() {
+            text.push_str(&format!(
+                "{},{:.1},{:.3},{:.5},{:.5},{:.4},{:.4}\n",
+                angle.phi_deg,
+                s.angles[k].to_degrees(),
+                angle.surface_angles[k].to_degrees(),
+                s.pressure[k].mean,
+                s.pressure[k].ci95,
+                s.wall_shear[k].mean,
+                s.wall_shear[k].ci95,
+            ));
+        }
+    }
+    text
+}
+
 /// Run the command.
 pub fn run(args: &Args) -> Result<(), ReportError> {
     // the workspace root: this crate is crates/stay-cable-report
@@ -161,16 +216,26 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
         transient: args.transient,
         average: args.average,
     };
-    let records = default_set_records(&scenario, &angles(args), SPEED, averaging)?;
-    let table = default_set_table(&records, provenance(&scenario, averaging))?;
+    let runs = default_set_runs(
+        &scenario,
+        &angles(args),
+        SPEED,
+        averaging,
+        Some(ATLAS_POINTS),
+    )?;
+    let provenance = provenance(&scenario, averaging);
+    let table = default_set_table(&runs.records, provenance.clone())?;
     write_atomic(&out, table.to_csv_string(AngleUnit::Deg).as_bytes())?;
     let sidecar = out.with_extension("json");
-    let text = serde_json::to_string_pretty(&records)?;
+    let text = serde_json::to_string_pretty(&runs.records)?;
     write_atomic(&sidecar, text.as_bytes())?;
+    let atlas = atlas_path(&out);
+    write_atomic(&atlas, atlas_csv(&runs.atlas, &provenance).as_bytes())?;
     eprintln!(
-        "wrote {} and {} in {:.1} s",
+        "wrote {}, {} and {} in {:.1} s",
         out.display(),
         sidecar.display(),
+        atlas.display(),
         started.elapsed().as_secs_f64()
     );
     Ok(())

@@ -18,7 +18,13 @@ use serde::Serialize;
 use vortex2d::driver::RunDiagnostics;
 use vortex2d::{MeanEstimate, StrouhalEstimate};
 
-use super::vortex::{Averaging, FixedBody, fixed_body_runs};
+use std::f64::consts::{PI, TAU};
+
+use num_complex::Complex64;
+use rayon::prelude::*;
+use vortex2d::pressure::SurfacePressure;
+
+use super::vortex::{Averaging, FixedBody, fixed_body_run, fixed_body_run_with_pressure};
 use crate::error::Result;
 use crate::scenario::Scenario;
 
@@ -70,6 +76,34 @@ pub struct AngleRecord {
     pub diagnostics: RunDiagnostics,
 }
 
+/// The mean surface load of one angle's fine run, with the rivulet on the body: C_p and the
+/// wall shear c_f sqrt(Re_D) at the sampler's angles (`vortex2d::pressure`, circle-plane angles
+/// in the rivulet convention) with their 95 % intervals, and where each sample point lies on
+/// the physical body.
+#[derive(Debug, Clone)]
+pub struct AtlasAngle {
+    /// Rivulet angle, degrees.
+    pub phi_deg: f64,
+    /// The averaged surface load.
+    pub surface: SurfacePressure,
+    /// The polar angle of each sample point f(z) on the body, rad, in the same convention (from
+    /// the wind, clockwise): the circle plane's angle moved by the map near the rivulet.
+    pub surface_angles: Vec<f64>,
+}
+
+/// The runs behind the set: one record per angle, and the load atlas of the fine runs when one
+/// was asked for.
+#[derive(Debug, Clone)]
+pub struct DefaultSetRuns {
+    /// The coefficients with their interval parts.
+    pub records: Vec<AngleRecord>,
+    /// The mean surface load at every angle (empty without an atlas).
+    pub atlas: Vec<AtlasAngle>,
+}
+
+/// The sample angles of the load atlas: every 5 degrees round the body.
+pub const ATLAS_POINTS: usize = 72;
+
 /// Run the fine and coarse flows at every angle of `angles_deg` (all in one parallel batch).
 ///
 /// # Errors
@@ -80,36 +114,74 @@ pub fn default_set_records(
     wind_speed: f64,
     averaging: Averaging,
 ) -> Result<Vec<AngleRecord>> {
+    Ok(default_set_runs(scenario, angles_deg, wind_speed, averaging, None)?.records)
+}
+
+/// [`default_set_records`], the fine runs also averaging their surface load at `atlas_points`
+/// angles where asked ([`ATLAS_POINTS`] for the committed atlas): the same flows step for step,
+/// so the same records.
+///
+/// # Errors
+/// The first failed run (naming its angle); too few atlas points.
+pub fn default_set_runs(
+    scenario: &Scenario,
+    angles_deg: &[f64],
+    wind_speed: f64,
+    averaging: Averaging,
+    atlas_points: Option<usize>,
+) -> Result<DefaultSetRuns> {
     let fine = scenario.vortex().params;
     let coarse = fine.with_time_step(2.0 * fine.time_step_factor);
-    let jobs: Vec<FixedBody> = angles_deg
+    let jobs: Vec<(f64, bool)> = angles_deg
         .iter()
-        .flat_map(|&phi_deg| {
-            [
-                FixedBody::Rivulet {
-                    phi_deg,
-                    params: fine,
-                },
-                FixedBody::Rivulet {
-                    phi_deg,
-                    params: coarse,
-                },
-            ]
-        })
+        .flat_map(|&phi_deg| [(phi_deg, true), (phi_deg, false)])
         .collect();
-    let runs = fixed_body_runs(scenario, &jobs, wind_speed, averaging)?;
-    Ok(runs
-        .chunks_exact(2)
-        .zip(angles_deg)
-        .map(|(pair, &phi_deg)| AngleRecord {
-            phi_deg,
-            c_l: TabulatedValue::new(pair[0].lift, &pair[1].lift),
-            c_d: TabulatedValue::new(pair[0].drag, &pair[1].drag),
-            c_m: TabulatedValue::new(pair[0].moment, &pair[1].moment),
-            strouhal: pair[0].strouhal,
-            diagnostics: pair[0].diagnostics,
+    let runs = jobs
+        .par_iter()
+        .map(|&(phi_deg, is_fine)| {
+            let params = if is_fine { fine } else { coarse };
+            let body = FixedBody::Rivulet { phi_deg, params };
+            match (is_fine, atlas_points) {
+                (true, Some(points)) => {
+                    let (run, surface) = fixed_body_run_with_pressure(
+                        scenario, body, wind_speed, averaging, points,
+                    )?;
+                    Ok((run, Some(surface)))
+                }
+                _ => Ok((fixed_body_run(scenario, body, wind_speed, averaging)?, None)),
+            }
         })
-        .collect())
+        .collect::<Result<Vec<_>>>()?;
+    let mut records = Vec::with_capacity(angles_deg.len());
+    let mut atlas = Vec::new();
+    for (pair, &phi_deg) in runs.chunks_exact(2).zip(angles_deg) {
+        let ((fine_run, surface), (coarse_run, _)) = (&pair[0], &pair[1]);
+        records.push(AngleRecord {
+            phi_deg,
+            c_l: TabulatedValue::new(fine_run.lift, &coarse_run.lift),
+            c_d: TabulatedValue::new(fine_run.drag, &coarse_run.drag),
+            c_m: TabulatedValue::new(fine_run.moment, &coarse_run.moment),
+            strouhal: fine_run.strouhal,
+            diagnostics: fine_run.diagnostics,
+        });
+        if let Some(surface) = surface {
+            let map = scenario.vortex_body(phi_deg.to_radians())?;
+            let surface_angles = surface
+                .angles
+                .iter()
+                .map(|&a| {
+                    let z = Complex64::from_polar(map.radius(), PI - a);
+                    (PI - map.f(z).arg()).rem_euclid(TAU)
+                })
+                .collect();
+            atlas.push(AtlasAngle {
+                phi_deg,
+                surface: surface.clone(),
+                surface_angles,
+            });
+        }
+    }
+    Ok(DefaultSetRuns { records, atlas })
 }
 
 /// The method line of the set's provenance: what was averaged, how long, and the interval rule.

@@ -10,6 +10,7 @@ use num_complex::Complex64;
 use rayon::prelude::*;
 pub use vortex2d::Averaging;
 use vortex2d::driver::{FixedBodyRun, fixed_body};
+use vortex2d::pressure::{SurfacePressure, fixed_body_with_pressure};
 use vortex2d::{Flow, RivuletMap, UpperSeparation, VortexParams};
 
 use crate::error::{Result, StayCableError};
@@ -45,16 +46,52 @@ pub fn fixed_body_run(
     wind_speed: f64,
     averaging: Averaging,
 ) -> Result<FixedBodyRun> {
-    let flow = Flow::new(scenario.cable().air_density, wind_speed);
+    run_body(scenario, body, |map, params| {
+        fixed_body(map, params, flow_at(scenario, wind_speed), averaging)
+    })
+}
+
+/// One fixed-body run that also averages the surface pressure and the wall shear at `points`
+/// angles (`vortex2d::pressure`): the same flow as [`fixed_body_run`] step for step (the sampler
+/// only reads it), so its loads are the same.
+///
+/// # Errors
+/// As [`fixed_body_run`], and the sampler's for fewer than 8 points.
+pub fn fixed_body_run_with_pressure(
+    scenario: &Scenario,
+    body: FixedBody,
+    wind_speed: f64,
+    averaging: Averaging,
+    points: usize,
+) -> Result<(FixedBodyRun, SurfacePressure)> {
+    run_body(scenario, body, |map, params| {
+        fixed_body_with_pressure(
+            map,
+            params,
+            flow_at(scenario, wind_speed),
+            averaging,
+            points,
+        )
+    })
+}
+
+/// The scenario's air at `wind_speed` m/s.
+fn flow_at(scenario: &Scenario, wind_speed: f64) -> Flow {
+    Flow::new(scenario.cable().air_density, wind_speed)
+}
+
+/// `run` on the body's map with its parameters, a failure naming the rivulet angle.
+fn run_body<T>(
+    scenario: &Scenario,
+    body: FixedBody,
+    run: impl FnOnce(RivuletMap, VortexParams) -> vortex2d::Result<T>,
+) -> Result<T> {
     match body {
         FixedBody::Rivulet { phi_deg, params } => {
             let map = scenario.vortex_body(phi_deg.to_radians())?;
-            fixed_body(map, params, flow, averaging)
-                .map_err(|source| StayCableError::VortexRun { phi_deg, source })
+            run(map, params).map_err(|source| StayCableError::VortexRun { phi_deg, source })
         }
-        FixedBody::Plain { params } => {
-            Ok(fixed_body(scenario.plain_body()?, params, flow, averaging)?)
-        }
+        FixedBody::Plain { params } => Ok(run(scenario.plain_body()?, params)?),
     }
 }
 
