@@ -135,6 +135,9 @@ pub struct PressureSampler {
     shear: Vec<Vec<f64>>,
     shear_failures: usize,
     scratch: Vec<f64>,
+    /// Every how many steps of the record a sample was taken (1: every step): [`Self::finish`]
+    /// pairs the samples with the record's steps at this stride.
+    stride: usize,
 }
 
 impl PressureSampler {
@@ -190,6 +193,7 @@ impl PressureSampler {
             shear: Vec::new(),
             shear_failures: 0,
             scratch: Vec::new(),
+            stride: 1,
         })
     }
 
@@ -384,6 +388,7 @@ impl PressureSampler {
             .records
             .iter()
             .filter(|r| r.time >= run.average_from)
+            .step_by(self.stride)
             .map(|r| r.c_d)
             .collect();
         let difference: Vec<f64> = self.drag.iter().zip(&impulse).map(|(p, i)| p - i).collect();
@@ -391,6 +396,7 @@ impl PressureSampler {
             .records
             .iter()
             .filter(|r| r.time >= run.average_from)
+            .step_by(self.stride)
             .map(|r| r.c_m);
         let torque_difference: Vec<f64> = self
             .torque
@@ -431,9 +437,40 @@ pub fn fixed_body_with_pressure(
     averaging: Averaging,
     points: usize,
 ) -> Result<(FixedBodyRun, SurfacePressure)> {
+    fixed_body_with_pressure_every(map, params, flow, averaging, points, 1)
+}
+
+/// [`fixed_body_with_pressure`] sampling every `stride`-th step of the averaging interval (1:
+/// every step). Each sample costs a velocity sum over the vortices, about a step's own work; the
+/// means of a subsample of a stationary record are unbiased and the batch-means intervals account
+/// for the correlation that remains, so a stride of a few steps (160 steps per shedding period
+/// at 0.05 R/U) keeps the averages and cuts the cost. The flow is the same step for step.
+///
+/// # Errors
+/// As [`fixed_body_with_pressure`], and [`VortexError::InvalidParameter`] for a zero stride.
+pub fn fixed_body_with_pressure_every(
+    map: RivuletMap,
+    params: VortexParams,
+    flow: Flow,
+    averaging: Averaging,
+    points: usize,
+    stride: usize,
+) -> Result<(FixedBodyRun, SurfacePressure)> {
+    if stride == 0 {
+        return Err(VortexError::InvalidParameter {
+            name: "pressure sampling stride",
+            value: 0.0,
+            requirement: ">= 1 step",
+        });
+    }
     let mut sampler = PressureSampler::new(&map, points, flow.speed)?;
+    sampler.stride = stride;
+    let mut step = 0_usize;
     let run = fixed_body_sampled(map, params, flow, averaging, |_, simulation| {
-        sampler.sample(simulation);
+        if step.is_multiple_of(stride) {
+            sampler.sample(simulation);
+        }
+        step += 1;
     })?;
     let pressure = sampler.finish(&run);
     Ok((run, pressure))

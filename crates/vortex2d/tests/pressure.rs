@@ -5,7 +5,9 @@
 mod common;
 
 use common::Z_999;
-use vortex2d::pressure::{PressureSampler, fixed_body_with_pressure};
+use vortex2d::pressure::{
+    PressureSampler, fixed_body_with_pressure, fixed_body_with_pressure_every,
+};
 use vortex2d::{Averaging, Flow, RivuletMap, VortexParams, VortexSimulation};
 
 const DENSITY: f64 = 1.293;
@@ -116,4 +118,74 @@ fn the_mean_pressure_of_a_shedding_cylinder_is_symmetric_and_lifts_nothing() {
     // the unsteady term makes the base pressure: without it C_p(180 deg) reads about +0.93
     let base = &pressure.pressure[n / 2];
     assert!(base.mean < -0.5, "{base:?}");
+}
+
+/// Sampling every k-th step changes nothing of the flow, pairs each sample with its own step's
+/// library loads (the drag difference of a subsample is that of those steps), and keeps the mean
+/// pressure within the intervals of every-step sampling.
+#[test]
+fn a_sampling_stride_keeps_the_flow_and_the_averages() {
+    let circle = RivuletMap::new(RADIUS, 0.0, 0.0).unwrap();
+    let params = VortexParams::plain_cylinder().with_time_step(0.1);
+    let averaging = Averaging {
+        transient: 0.3,
+        average: 0.6,
+    };
+    let run = |stride| {
+        fixed_body_with_pressure_every(
+            circle,
+            params,
+            Flow::new(DENSITY, SPEED),
+            averaging,
+            36,
+            stride,
+        )
+        .unwrap()
+    };
+    let (every_run, every) = run(1);
+    let (strided_run, strided) = run(3);
+    assert_eq!(
+        every_run.drag.mean.to_bits(),
+        strided_run.drag.mean.to_bits()
+    );
+    assert_eq!(
+        every.pressure_drag.mean.to_bits(),
+        fixed_body_with_pressure(circle, params, Flow::new(DENSITY, SPEED), averaging, 36)
+            .unwrap()
+            .1
+            .pressure_drag
+            .mean
+            .to_bits()
+    );
+    assert!(
+        strided
+            .pressure
+            .iter()
+            .zip(&every.pressure)
+            .all(|(s, e)| { (s.mean - e.mean).abs() <= Z_999 * s.std_error.hypot(e.std_error) })
+    );
+    // each sample is paired with its own step's library drag: the per-step difference of the
+    // pressure and the impulse drag is small and smooth, while pairing with other steps would
+    // carry the drag's own fluctuation into it
+    eprintln!(
+        "difference every step {:?}\nevery 3rd {:?}\nimpulse drag {:?}",
+        every.drag_difference, strided.drag_difference, every_run.drag
+    );
+    // measured: 0.0015 and 0.0020 against the drag's own 0.016
+    assert!(strided.drag_difference.std_error < 0.25 * every_run.drag.std_error);
+    let gap = (strided.drag_difference.mean - every.drag_difference.mean).abs();
+    assert!(
+        gap <= Z_999
+            * strided
+                .drag_difference
+                .std_error
+                .hypot(every.drag_difference.std_error),
+        "{:?} {:?}",
+        strided.drag_difference,
+        every.drag_difference
+    );
+    assert!(
+        fixed_body_with_pressure_every(circle, params, Flow::new(DENSITY, SPEED), averaging, 36, 0)
+            .is_err()
+    );
 }

@@ -103,6 +103,9 @@ pub struct DefaultSetRuns {
 
 /// The sample angles of the load atlas: every 5 degrees round the body.
 pub const ATLAS_POINTS: usize = 72;
+/// The atlas samples every 4th step (40 samples per shedding period at 0.05 R/U): sampling
+/// every step doubled the set's 411 s to 939 s on 2 cores.
+pub const ATLAS_STRIDE: usize = 4;
 
 /// Run the fine and coarse flows at every angle of `angles_deg` (all in one parallel batch).
 ///
@@ -144,7 +147,11 @@ pub fn default_set_runs(
             match (is_fine, atlas_points) {
                 (true, Some(points)) => {
                     let (run, surface) = fixed_body_run_with_pressure(
-                        scenario, body, wind_speed, averaging, points,
+                        scenario,
+                        body,
+                        wind_speed,
+                        averaging,
+                        (points, ATLAS_STRIDE),
                     )?;
                     Ok((run, Some(surface)))
                 }

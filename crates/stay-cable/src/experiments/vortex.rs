@@ -10,7 +10,7 @@ use num_complex::Complex64;
 use rayon::prelude::*;
 pub use vortex2d::Averaging;
 use vortex2d::driver::{FixedBodyRun, fixed_body};
-use vortex2d::pressure::{SurfacePressure, fixed_body_with_pressure};
+use vortex2d::pressure::{SurfacePressure, fixed_body_with_pressure_every};
 use vortex2d::{Flow, RivuletMap, UpperSeparation, VortexParams};
 
 use crate::error::{Result, StayCableError};
@@ -52,8 +52,9 @@ pub fn fixed_body_run(
 }
 
 /// One fixed-body run that also averages the surface pressure and the wall shear at `points`
-/// angles (`vortex2d::pressure`): the same flow as [`fixed_body_run`] step for step (the sampler
-/// only reads it), so its loads are the same.
+/// angles every `stride`-th step (`vortex2d::pressure::fixed_body_with_pressure_every`): the same
+/// flow as [`fixed_body_run`] step for step (the sampler only reads it), so its loads are the
+/// same.
 ///
 /// # Errors
 /// As [`fixed_body_run`], and the sampler's for fewer than 8 points.
@@ -62,16 +63,11 @@ pub fn fixed_body_run_with_pressure(
     body: FixedBody,
     wind_speed: f64,
     averaging: Averaging,
-    points: usize,
+    (points, stride): (usize, usize),
 ) -> Result<(FixedBodyRun, SurfacePressure)> {
     run_body(scenario, body, |map, params| {
-        fixed_body_with_pressure(
-            map,
-            params,
-            flow_at(scenario, wind_speed),
-            averaging,
-            points,
-        )
+        let flow = flow_at(scenario, wind_speed);
+        fixed_body_with_pressure_every(map, params, flow, averaging, points, stride)
     })
 }
 
