@@ -294,7 +294,8 @@ impl PyScenario {
     /// (NaN without a rivulet); the water supplied in `film_thickness_m` and
     /// `water_kg_per_m`. `mean_load` names the air's load on the film: `"vortex"` (the default,
     /// the vortex method's plain cylinder), `"measured:SET"` (a measured C_p set with the vortex
-    /// method's wall shear, e.g. `"measured:norberg1994_mesnardo"`) or the path of a CSV with
+    /// method's wall shear, e.g. `"measured:norberg1994_mesnardo"`), `"atlas:PHI"` (the vortex
+    /// method's load with the rivulet on the body at PHI degrees) or the path of a CSV with
     /// phi_deg, C_p and (optional) cf_sqrt_Re_D; the dict's `mean_load` says which was used.
     #[pyo3(signature = (U_mps, rain_mm_per_h, *, inclination_deg = 30.0, station_m = 100.0, mean_load = "vortex", threads = None))]
     #[allow(clippy::too_many_arguments)] // the Python keywords are its parameters

@@ -21,6 +21,11 @@ pub const VORTEX_DEFAULT_CSV: &str = include_str!("../data/vortex-hr0.2-phistar3
 /// Its name in error messages and reports.
 pub const VORTEX_DEFAULT_NAME: &str = "aero-data/data/vortex-hr0.2-phistar35.csv";
 
+/// The load atlas of the default set: the mean surface C_p and wall shear of every angle's run,
+/// with the rivulet on the body (written by the same runs; columns in its header).
+pub const VORTEX_DEFAULT_LOAD_ATLAS_CSV: &str =
+    include_str!("../data/vortex-hr0.2-phistar35-load-atlas.csv");
+
 /// phi* of the heuristic (46)-(47) the default set was computed with, radians: the coefficients
 /// have a kink there (the separation angle follows |phi* - phi|).
 pub const VORTEX_DEFAULT_PHI_STAR: f64 = 35.0 * std::f64::consts::PI / 180.0;

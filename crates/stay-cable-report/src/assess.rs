@@ -61,7 +61,8 @@ pub struct Args {
     rain_intensity: Option<f64>,
     /// The air's mean load on the rain's film: `vortex` (the vortex method's plain cylinder,
     /// the default), `measured:SET` (a measured C_p set of crates/aero-data/data/measured with
-    /// the vortex method's wall shear, e.g. `measured:norberg1994_mesnardo`), or a CSV file with
+    /// the vortex method's wall shear, e.g. `measured:norberg1994_mesnardo`), `atlas:PHI` (the
+    /// vortex method's load with the rivulet on the body at PHI degrees), or a CSV file with
     /// the columns phi_deg, C_p and (optional) cf_sqrt_Re_D, `#` lines its provenance.
     #[arg(long)]
     mean_load: Option<String>,

@@ -158,6 +158,7 @@ impl ReportError {
                         | stay_cable::StayCableError::InvalidCable { .. }
                         | stay_cable::StayCableError::InvalidParameter { .. }
                         | stay_cable::StayCableError::UnknownMeasuredSet { .. }
+                        | stay_cable::StayCableError::UnknownAtlasAngle { .. }
                         | stay_cable::StayCableError::MeanLoadFile { .. }
                         | stay_cable::StayCableError::MeanLoadTable { .. }
                         | stay_cable::StayCableError::Sweep { .. }

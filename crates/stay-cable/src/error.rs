@@ -108,6 +108,14 @@ pub enum StayCableError {
         /// The sets there are.
         known: String,
     },
+    /// A rivulet angle that the load atlas does not hold.
+    #[error("the load atlas has no rivulet angle `{given}` (it has {known})")]
+    UnknownAtlasAngle {
+        /// The angle as given.
+        given: String,
+        /// The angles there are.
+        known: String,
+    },
     /// A mean-load file that cannot be read.
     #[error("cannot read the mean load {path}: {source}")]
     MeanLoadFile {
@@ -324,7 +332,8 @@ impl StayCableError {
             | Self::Sweep { .. }
             | Self::Shard { .. }
             | Self::LengthMismatch { .. }
-            | Self::UnknownMeasuredSet { .. } => ErrorKind::InvalidParameter,
+            | Self::UnknownMeasuredSet { .. }
+            | Self::UnknownAtlasAngle { .. } => ErrorKind::InvalidParameter,
             Self::MeanLoadFile { .. } => ErrorKind::File,
             Self::MeanLoadTable { .. } => ErrorKind::Data,
         }

@@ -128,3 +128,31 @@ fn a_file_is_read_and_bad_names_and_files_are_refused_by_name() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_atlas_gives_the_load_with_the_rivulet_on_the_body_at_each_of_its_angles() {
+    let load = named_mean_load("atlas:60").unwrap().unwrap();
+    assert_eq!(load.angles().len(), 72);
+    assert!(
+        load.provenance().contains("60 degrees"),
+        "{}",
+        load.provenance()
+    );
+    assert!(load.angles().iter().all(|a| (0.0..TAU).contains(a)));
+    // the rivulet's crest, at 60 degrees on the body, carries the atlas's deepest suction
+    let deepest = load
+        .pressure_coefficient()
+        .iter()
+        .zip(load.angles())
+        .min_by(|a, b| a.0.total_cmp(b.0))
+        .unwrap();
+    assert!((deepest.1.to_degrees() - 60.0).abs() < 1e-6, "{deepest:?}");
+    for bad in ["atlas:61", "atlas:sixty"] {
+        match named_mean_load(bad) {
+            Err(e @ StayCableError::UnknownAtlasAngle { .. }) => {
+                assert!(e.to_string().contains("0 to 180"), "{e}");
+            }
+            other => panic!("{bad}: {other:?}"),
+        }
+    }
+}

@@ -9,9 +9,14 @@
 //! given (the vortex method's Thwaites shear: without a shear no upper rivulet forms under
 //! either measured distribution, docs/film.md), or is zero.
 //!
+//! The load atlas of the default set (`aero_data::defaults::VORTEX_DEFAULT_LOAD_ATLAS_CSV`) gives
+//! the vortex method's mean C_p and wall shear with the rivulet on the body at each of its angles
+//! ([`atlas_load`]), at the polar angles of the body's surface points.
+//!
 //! A load is named in one word for the command line and Python ([`named_mean_load`]):
-//! `vortex`, or `measured:SET` (the set's C_p with the vortex method's shear); anything else is
-//! a file in the format of `film::MeanLoad::from_csv`, which the caller reads.
+//! `vortex`, `measured:SET` (the set's C_p with the vortex method's shear), or `atlas:PHI` (the
+//! atlas at the rivulet angle PHI, degrees); anything else is a file in the format of
+//! `film::MeanLoad::from_csv`, which [`mean_load`] reads.
 
 use std::f64::consts::TAU;
 
@@ -23,6 +28,8 @@ use crate::error::{Result, StayCableError};
 pub const VORTEX_LOAD: &str = "vortex";
 /// The prefix of a measured set's name: `measured:norberg1994_mesnardo`.
 pub const MEASURED_PREFIX: &str = "measured:";
+/// The prefix of an atlas angle's name: `atlas:60`.
+pub const ATLAS_PREFIX: &str = "atlas:";
 
 /// The load `name` names: `vortex`, `measured:SET`, or else a mean-load CSV file of that path
 /// (`film::MeanLoad::from_csv`: phi_deg, C_p and, optionally, cf_sqrt_Re_D; `#` lines its
@@ -55,13 +62,85 @@ pub fn named_mean_load(name: &str) -> Result<Option<MeanLoad>> {
     if name == VORTEX_LOAD {
         return Ok(Some(film::reference::vortex_mean_load_table()?));
     }
-    match name.strip_prefix(MEASURED_PREFIX) {
-        Some(set) => {
-            let shear = film::reference::vortex_mean_load_table()?;
-            measured_pressure_load(set, Some(&shear)).map(Some)
+    if let Some(set) = name.strip_prefix(MEASURED_PREFIX) {
+        let shear = film::reference::vortex_mean_load_table()?;
+        return measured_pressure_load(set, Some(&shear)).map(Some);
+    }
+    match name.strip_prefix(ATLAS_PREFIX) {
+        Some(angle) => {
+            let phi_deg =
+                angle
+                    .trim()
+                    .parse::<f64>()
+                    .map_err(|_| StayCableError::UnknownAtlasAngle {
+                        given: angle.to_owned(),
+                        known: atlas_angles_text(),
+                    })?;
+            atlas_load(phi_deg).map(Some)
         }
         None => Ok(None),
     }
+}
+
+/// One row of the atlas: rivulet angle, surface angle (deg), C_p, c_f sqrt(Re_D).
+fn atlas_rows() -> Vec<[f64; 4]> {
+    let text = aero_data::defaults::VORTEX_DEFAULT_LOAD_ATLAS_CSV;
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name);
+    let index = [
+        column("rivulet_phi_deg"),
+        column("surface_angle_deg"),
+        column("C_p"),
+        column("cf_sqrt_Re_D"),
+    ];
+    lines
+        .filter_map(|line| {
+            let cells: Vec<&str> = line.split(',').collect();
+            let mut row = [0.0; 4];
+            for (slot, i) in row.iter_mut().zip(index) {
+                *slot = cells.get(i?)?.parse().ok()?;
+            }
+            Some(row)
+        })
+        .collect()
+}
+
+/// The atlas's rivulet angles in words.
+fn atlas_angles_text() -> String {
+    let mut angles: Vec<f64> = atlas_rows().iter().map(|r| r[0]).collect();
+    angles.dedup();
+    match (angles.first(), angles.last()) {
+        (Some(a), Some(b)) => format!("{a} to {b} degrees in steps of the default set"),
+        _ => "none".to_owned(),
+    }
+}
+
+/// The atlas's mean load at the rivulet angle `phi_deg` (one of its angles), at the polar
+/// angles of the body's surface points.
+///
+/// # Errors
+/// [`StayCableError::UnknownAtlasAngle`] for an angle the atlas does not hold.
+pub fn atlas_load(phi_deg: f64) -> Result<MeanLoad> {
+    let rows: Vec<[f64; 4]> = atlas_rows()
+        .into_iter()
+        .filter(|r| (r[0] - phi_deg).abs() < 1e-9)
+        .collect();
+    if rows.is_empty() {
+        return Err(StayCableError::UnknownAtlasAngle {
+            given: phi_deg.to_string(),
+            known: atlas_angles_text(),
+        });
+    }
+    Ok(MeanLoad::new(
+        rows.iter().map(|r| r[1].to_radians()).collect(),
+        rows.iter().map(|r| r[2]).collect(),
+        rows.iter().map(|r| r[3]).collect(),
+        format!(
+            "the default set's load atlas (vortex method, rivulet on the body at {phi_deg} \
+             degrees; crates/aero-data/data/vortex-hr0.2-phistar35-load-atlas.csv)"
+        ),
+    )?)
 }
 
 /// The measured set `set`'s mean C_p, mirrored onto the other side, with the wall shear of
