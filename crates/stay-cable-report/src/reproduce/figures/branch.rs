@@ -261,7 +261,7 @@ pub fn limit_branch_figure(inputs: &Inputs, out: &Path) -> Result<FigureOutcome,
                     &[
                         GuideKind::StabilityBoundary.name(),
                         "",
-                        "linear stability boundary, R_c = 0 mm",
+                        "linear stability boundary at R_c = 0 mm",
                     ],
                     &[u, u],
                 );

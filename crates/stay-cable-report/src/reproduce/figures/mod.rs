@@ -48,14 +48,20 @@ impl Table {
         self.text.push('\n');
     }
 
-    /// Append a row whose first cells are text (labels without commas), then numbers; together
-    /// as long as the header.
+    /// Append a row whose first cells are text, then numbers; together as long as the header.
+    /// A label with a comma or a quote is quoted as CSV quotes it (RFC 4180), so no label can
+    /// shift the columns.
     pub fn labelled_row(&mut self, labels: &[&str], values: &[f64]) {
         debug_assert_eq!(labels.len() + values.len(), self.schema.columns.len());
-        debug_assert!(labels.iter().all(|l| !l.contains(',')));
         let cells: Vec<String> = labels
             .iter()
-            .map(|l| (*l).to_owned())
+            .map(|l| {
+                if l.contains([',', '"', '\n']) {
+                    format!("\"{}\"", l.replace('"', "\"\""))
+                } else {
+                    (*l).to_owned()
+                }
+            })
             .chain(values.iter().map(|v| format!("{v:.10e}")))
             .collect();
         self.text.push_str(&cells.join(","));
@@ -103,4 +109,22 @@ pub fn sidecar(
     let text = serde_json::to_string_pretty(&value)?;
     write_atomic(&out.join(&name), text.as_bytes())?;
     Ok(name)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_label_with_a_comma_or_a_quote_keeps_its_columns() {
+        let mut t = super::Table::of(&super::schema::LIMIT_GUIDES_LIGHT);
+        t.labelled_row(
+            &["stability boundary", "", "boundary, R_c = 0 \"mm\""],
+            &[8.5, 8.5],
+        );
+        let mut reader = csv::Reader::from_reader(t.text.as_bytes());
+        let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+        assert_eq!(rows.len(), 1);
+        assert_eq!(rows[0].len(), 5);
+        assert_eq!(&rows[0][2], "boundary, R_c = 0 \"mm\"");
+        assert_eq!(&rows[0][3], "8.5000000000e0");
+    }
 }
