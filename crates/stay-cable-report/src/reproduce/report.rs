@@ -21,6 +21,12 @@ fn figure_name(id: &str) -> String {
     }
 }
 
+/// Text for a cell of a Markdown table: a `|` in it (|phi - phi0|, |Lambda|) escaped, so that it
+/// does not end the cell.
+fn table_cell(text: &str) -> String {
+    text.replace('|', "\\|")
+}
+
 /// The caption of the plot file `png` (`fig5.png`), or nothing.
 fn caption_of(png: &str) -> &'static str {
     caption(png.trim_end_matches(".png")).unwrap_or("")
@@ -284,7 +290,7 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome], out: &Path) -> String
             "| {} | {} | {status} | {} | {} |\n",
             figure_name(o.id),
             o.title,
-            detail,
+            table_cell(&detail),
             files.join(", ")
         ));
     }
@@ -305,9 +311,9 @@ pub fn render(inputs: &Inputs, outcomes: &[FigureOutcome], out: &Path) -> String
         md.push_str(&format!(
             "| {} | {} | {} | {} | {} |\n",
             claim.figure(),
-            claim.text(),
-            row.ours,
-            row.verdict,
+            table_cell(claim.text()),
+            table_cell(&row.ours),
+            table_cell(&row.verdict),
             row.probability
         ));
     }
@@ -459,7 +465,15 @@ pub fn render_html(inputs: &Inputs, outcomes: &[FigureOutcome], out: &Path) -> S
 
 #[cfg(test)]
 mod tests {
-    use super::{VerdictTally, tally_text};
+    use super::{VerdictTally, table_cell, tally_text};
+
+    #[test]
+    fn a_bar_in_a_cell_does_not_end_it() {
+        assert_eq!(
+            table_cell("|phi - phi0| passes 1 rad"),
+            "\\|phi - phi0\\| passes 1 rad"
+        );
+    }
 
     #[test]
     fn the_tally_counts_every_claim_and_summarises_the_ensemble() {
