@@ -192,14 +192,13 @@ fn a_mean_load_table_is_read_by_its_column_names() {
     assert_eq!(load.scaled_wall_shear(), &[0.0, 2.5]);
     assert_eq!(load.provenance(), "a test table second line");
 
-    let missing = MeanLoad::from_csv("phi_deg,C_p\n0,1\n").unwrap_err();
-    assert_eq!(
-        missing,
-        FilmError::MeanLoadColumn {
-            column: "cf_sqrt_Re_D"
-        }
-    );
-    assert!(missing.to_string().contains("cf_sqrt_Re_D"), "{missing}");
+    // a table without the shear column has no shear, and says so; one without C_p is refused
+    let no_shear = MeanLoad::from_csv("phi_deg,C_p\n0,1\n").unwrap();
+    assert_eq!(no_shear.scaled_wall_shear(), &[0.0]);
+    assert!(no_shear.provenance().contains("no wall shear"));
+    let missing = MeanLoad::from_csv("phi_deg,cf_sqrt_Re_D\n0,1\n").unwrap_err();
+    assert_eq!(missing, FilmError::MeanLoadColumn { column: "C_p" });
+    assert!(missing.to_string().contains("C_p"), "{missing}");
     let bad = MeanLoad::from_csv("phi_deg,C_p,cf_sqrt_Re_D\n0,1,0\n5,abc,0\n").unwrap_err();
     assert_eq!(
         bad,

@@ -167,7 +167,7 @@ fn axis_label(column: &str) -> String {
         "cf_sqrt_Re_D" => return "c_f sqrt(Re_D)".into(),
         "thickness_mm" => return "film thickness (mm)".into(),
         "upper_phi_deg" => return "upper rivulet angle (deg)".into(),
-        "upper_mass_kg_per_m" => return "upper rivulet water (kg/m)".into(),
+        "upper_mass_kg_per_m" => return "rivulet water (kg/m)".into(),
         "frictionless_phi0_deg" => return "frictionless phi0 (deg)".into(),
         "rain_mm_per_h" => return "rain intensity (mm/h)".into(),
         "phi0_p05_deg" => return "phi0, 5 % quantile (deg)".into(),

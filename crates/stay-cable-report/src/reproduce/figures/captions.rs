@@ -44,8 +44,9 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "fig8",
         "The linear history at 9.254 m/s: the first 30 s on the left, the whole record's \
-         magnitudes on a log axis on the right, where the envelope is a straight line with the \
-         fitted growth rate. The paper finds growth.",
+         magnitudes on a log axis on the right, with the line A e^(Lambda omega t) at the \
+         leading eigenvalue's rate (a record led by another mode, or still settling, departs \
+         from it). The paper finds growth.",
     ),
     (
         "fig9",
@@ -188,12 +189,13 @@ const CAPTIONS: &[(&str, &str)] = &[
         "limit_branch_light_phi",
         "Light damping: the half-range of phi of the quasi-steady runs against U, one colour per \
          category in every diagram (stable cycle, bracketed unstable cycle, equilibrium linearly \
-         stable, linearly unstable), solid for R_c = 0 and dashed for 12 mm; the grey dash-dot \
-         lines are the linear model's stability boundaries at R_c = 0.",
+         stable, linearly unstable), solid for R_c = 0 and dashed for 12 mm; the grey dotted \
+         vertical lines are the linear model's stability boundaries at R_c = 0.",
     ),
     (
         "limit_branch_light_Y",
-        "Light damping: the half-range of Y against U, drawn as the phi diagram.",
+        "Light damping: the half-range of Y against U, drawn as the phi diagram, without its \
+         bracketed unstable cycles (their brackets are starts of phi, with no Y of their own).",
     ),
     (
         "limit_branch_heavy_phi",
@@ -201,7 +203,7 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "limit_branch_heavy_Y",
-        "Heavy damping: the half-range of Y against U.",
+        "Heavy damping: the half-range of Y against U, drawn as the light-damping Y diagram.",
     ),
     (
         "map_rc0mm",

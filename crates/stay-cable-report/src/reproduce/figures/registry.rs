@@ -423,7 +423,7 @@ pub const FIGURES: &[Figure] = &[
     },
     Figure {
         id: "conv",
-        title: "Vortex method: convergence in time step, surface points, sheet formation time, birth offset and core radius, with intervals and shedding diagnostics",
+        title: "Vortex method: convergence in the time step and the shedding rules plotted; surface points, sheet formation time, birth offset and core radius with intervals and shedding diagnostics in convergence.csv",
         compute: convergence::convergence,
         csv: &[s::CONVERGENCE, s::CONVERGENCE_ENSEMBLE],
         plots: &[
