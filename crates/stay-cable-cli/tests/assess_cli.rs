@@ -73,8 +73,9 @@ fn first_cables(dir: &Path, cables: usize) -> PathBuf {
 fn a_rain_intensity_forms_every_rivulet_from_the_film() {
     let dir = scratch("rain");
     let cables = first_cables(&dir, 1);
-    let run = |rain: &str| {
-        stay_cable_command(&[
+    // one cable, a coarse speed grid, no ensemble, this rain; `more` adds flags
+    let run_with = |rain: &str, more: &[&str]| {
+        let mut args = vec![
             "assess",
             "--cables",
             cables.to_str().unwrap(),
@@ -88,8 +89,11 @@ fn a_rain_intensity_forms_every_rivulet_from_the_film() {
             "0",
             "--rain-intensity",
             rain,
-        ])
+        ];
+        args.extend_from_slice(more);
+        stay_cable_command(&args)
     };
+    let run = |rain: &str| run_with(rain, &[]);
     let out = run("10");
     assert!(
         out.status.success(),
@@ -141,23 +145,7 @@ fn a_rain_intensity_forms_every_rivulet_from_the_film() {
 
     // a measured C_p (with the vortex method's shear) moves the rivulet forward, to where
     // rivulets are seen: the report names the load
-    let measured = stay_cable_command(&[
-        "assess",
-        "--cables",
-        cables.to_str().unwrap(),
-        "--out",
-        dir.to_str().unwrap(),
-        "--speed-step",
-        "1",
-        "--max-speed",
-        "16",
-        "--members",
-        "0",
-        "--rain-intensity",
-        "10",
-        "--mean-load",
-        "measured:norberg1994_mesnardo",
-    ]);
+    let measured = run_with("10", &["--mean-load", "measured:norberg1994_mesnardo"]);
     assert!(
         measured.status.success(),
         "{}",
@@ -174,15 +162,7 @@ fn a_rain_intensity_forms_every_rivulet_from_the_film() {
         "{under_vortex} {under_norberg}"
     );
     for bad in ["measured:nobody", "/no/such/load.csv"] {
-        let refused = stay_cable_command(&[
-            "assess",
-            "--cables",
-            cables.to_str().unwrap(),
-            "--mean-load",
-            bad,
-            "--out",
-            dir.to_str().unwrap(),
-        ]);
+        let refused = run_with("10", &["--mean-load", bad]);
         let message = String::from_utf8_lossy(&refused.stderr);
         assert_eq!(refused.status.code(), Some(2), "{message}");
         assert!(
