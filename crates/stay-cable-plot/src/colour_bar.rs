@@ -1,10 +1,12 @@
 //! The colour scales of the maps and their colour bar.
 //!
-//! Lambda is drawn on one symmetric logarithmic scale, blue (stable) - white (0) - red
-//! (unstable): the position of a value v is sign(v) ln(1 + |v|/c) / ln(1 + M/c), with M the
-//! larger of the two signs' 95th percentiles of magnitude (so a few large values do not wash out
-//! the structure near the boundary) and c = M/100, so both signs share one scale and a small
-//! negative Lambda is still visible beside a large positive one. delta and probabilities use a
+//! Lambda is drawn on a logarithmic scale of each sign, blue (stable) - white (0) - red
+//! (unstable): the position of a value v is sign(v) ln(1 + |v|/c) / ln(1 + M/c), with M its
+//! sign's 95th percentile of magnitude (so a few large values do not wash out the structure near
+//! the boundary) and c = M/100. Each sign has its own M because the two differ by orders of
+//! magnitude on a stability map (the stable side's -0.009 against the unstable side's 4.8 on
+//! `map_rc0mm`): on one scale for both, the stable region was drawn white. The bar's ticks say
+//! where each sign saturates. delta and probabilities use a
 //! sequential viridis-like scale over [0, 1]. Both are readable by the common colour-vision
 //! deficiencies. The bar's ticks are plain decimals (decades on the logarithmic scale).
 
@@ -18,12 +20,13 @@ use super::{axis_label, drawing};
 /// How a column is coloured.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) enum Scale {
-    /// Symmetric logarithmic over -`max`..`max`, linear within about `linear` of zero.
+    /// Logarithmic in each sign over -`negative`..`positive`, linear within a hundredth of a
+    /// sign's end near zero.
     SymLog {
-        /// Where the colours saturate.
-        max: f64,
-        /// The scale's linear width near zero.
-        linear: f64,
+        /// The magnitude where the negative side's colour saturates.
+        negative: f64,
+        /// Where the positive side's colour saturates.
+        positive: f64,
     },
     /// `lo`..`hi` onto the sequential colours.
     Sequential {
@@ -34,14 +37,13 @@ pub(super) enum Scale {
     },
 }
 
-/// The 95th percentile of `magnitudes` (1 without a positive one).
-fn p95(mut magnitudes: Vec<f64>) -> f64 {
+/// The 95th percentile of `magnitudes` (`None` without a positive one).
+fn p95(mut magnitudes: Vec<f64>) -> Option<f64> {
     magnitudes.sort_by(f64::total_cmp);
     magnitudes
         .get((magnitudes.len() * 95 / 100).min(magnitudes.len().saturating_sub(1)))
         .copied()
         .filter(|v| *v > 0.0)
-        .unwrap_or(1.0)
 }
 
 /// The scale of column `z` with these values.
@@ -51,11 +53,14 @@ pub(super) fn scale_for(z: &str, values: &[f64]) -> Scale {
         "Lambda" => {
             let negative = p95(finite.clone().filter(|v| *v < 0.0).map(f64::abs).collect());
             let positive = p95(finite.filter(|v| *v > 0.0).collect());
-            let max = negative.max(positive);
-            Scale::SymLog {
-                max,
-                linear: max / 100.0,
-            }
+            // a sign without values takes the other's end (1 without either)
+            let (negative, positive) = match (negative, positive) {
+                (Some(n), Some(p)) => (n, p),
+                (Some(n), None) => (n, n),
+                (None, Some(p)) => (p, p),
+                (None, None) => (1.0, 1.0),
+            };
+            Scale::SymLog { negative, positive }
         }
         "delta" | "P_unstable" | "P_unstable_where_equilibrium" | "P_equilibrium" => {
             Scale::Sequential { lo: 0.0, hi: 1.0 }
@@ -77,8 +82,9 @@ impl Scale {
     /// The position of `v` on the bar: -1..1 (symmetric) or 0..1, saturating at the ends.
     pub(super) fn position(&self, v: f64) -> f64 {
         match *self {
-            Self::SymLog { max, linear } => {
-                let s = (1.0 + v.abs() / linear).ln() / (1.0 + max / linear).ln();
+            Self::SymLog { .. } => {
+                let max = self.side(v);
+                let s = (1.0 + v.abs() / (max / 100.0)).ln() / 101f64.ln();
                 (v.signum() * s).clamp(-1.0, 1.0)
             }
             Self::Sequential { lo, hi } => ((v - lo) / (hi - lo)).clamp(0.0, 1.0),
@@ -88,11 +94,22 @@ impl Scale {
     /// The value at position `s` (the inverse of [`Self::position`] within the bar).
     fn value(&self, s: f64) -> f64 {
         match *self {
-            Self::SymLog { max, linear } => {
-                let magnitude = linear * ((1.0 + max / linear).powf(s.abs()) - 1.0);
+            Self::SymLog { .. } => {
+                let max = self.side(s);
+                let magnitude = max / 100.0 * (101f64.powf(s.abs()) - 1.0);
                 s.signum() * magnitude
             }
             Self::Sequential { lo, hi } => lo + s * (hi - lo),
+        }
+    }
+
+    /// The saturating magnitude of the side of the logarithmic scale that `v` (or a position)
+    /// lies on (1 on a sequential scale, which has no sides).
+    fn side(&self, v: f64) -> f64 {
+        match *self {
+            Self::SymLog { negative, .. } if v < 0.0 => negative,
+            Self::SymLog { positive, .. } => positive,
+            Self::Sequential { .. } => 1.0,
         }
     }
 
@@ -108,12 +125,14 @@ impl Scale {
     /// a round step.
     pub(super) fn ticks(&self) -> Vec<f64> {
         match *self {
-            Self::SymLog { max, linear } => {
-                let (first, last) = (linear.log10().ceil() as i32, max.log10().floor() as i32);
-                let decades: Vec<f64> = (first..=last).map(|k| 10f64.powi(k)).collect();
-                let mut ticks: Vec<f64> = decades.iter().rev().map(|d| -d).collect();
+            Self::SymLog { negative, positive } => {
+                let decades = |max: f64| {
+                    let first = (max / 100.0).log10().ceil() as i32;
+                    (first..=max.log10().floor() as i32).map(|k| 10f64.powi(k))
+                };
+                let mut ticks: Vec<f64> = decades(negative).rev().map(|d| -d).collect();
                 ticks.push(0.0);
-                ticks.extend(decades);
+                ticks.extend(decades(positive));
                 ticks
             }
             Self::Sequential { lo, hi } => {
@@ -225,28 +244,42 @@ mod tests {
     use plotters::style::RGBColor;
 
     #[test]
-    fn lambda_has_one_symmetric_scale_for_both_signs() {
-        let values = [-0.0058, -0.002, 0.0, 0.01, 0.042, f64::NAN];
+    fn lambda_has_a_logarithmic_scale_of_each_sign() {
+        let values = [-0.0058, -0.002, 0.0, 0.01, 0.042, 4.2, f64::NAN];
         let scale = scale_for("Lambda", &values);
-        let Scale::SymLog { max, linear } = scale else {
-            panic!("{scale:?}")
-        };
-        assert!((max - 0.042).abs() < 1e-15 && (linear - 4.2e-4).abs() < 1e-15);
+        assert_eq!(
+            scale,
+            Scale::SymLog {
+                negative: 0.0058,
+                positive: 4.2
+            }
+        );
         assert_eq!(scale.colour(0.0), RGBColor(255, 255, 255));
-        // symmetric: a value and its negative sit at opposite positions
-        for v in [1e-4, 3e-3, 0.02] {
-            assert!((scale.position(v) + scale.position(-v)).abs() < 1e-15);
-            assert!((scale.value(scale.position(v)) - v).abs() < 1e-12 * v.max(1.0));
+        // each side inverts, and a side's value of a hundredth of its end sits at ln 2 / ln 101
+        for v in [1e-4, 3e-3, -1e-4, -3e-3, 0.02, 2.0] {
+            assert!((scale.value(scale.position(v)) - v).abs() < 1e-12 * v.abs().max(1.0));
         }
-        // the small negative side is still well coloured: -0.0058 lies beyond half the bar
-        assert!(scale.position(-0.0058) < -0.5);
+        let at_hundredth = 2f64.ln() / 101f64.ln();
+        assert!((scale.position(-0.000058) + at_hundredth).abs() < 1e-12);
+        assert!((scale.position(0.042) - at_hundredth).abs() < 1e-12);
+        // the small stable side is well coloured beside a large unstable one: -0.002 lies beyond
+        // three quarters of its half of the bar
+        assert!(scale.position(-0.002) < -0.75);
         // saturation at both ends, and the ends are the two hues
-        assert_eq!(scale.colour(0.042), scale.colour(1.0));
-        let (blue, red) = (scale.colour(-0.042), scale.colour(0.042));
+        assert_eq!(scale.colour(4.2), scale.colour(100.0));
+        let (blue, red) = (scale.colour(-0.0058), scale.colour(4.2));
         assert!(blue.2 > blue.0 && red.0 > red.2);
         assert_eq!(scale.colour(f64::NAN), NO_VALUE);
-        // decade ticks on both sides of zero, in plain decimals
-        assert_eq!(scale.ticks(), vec![-0.01, -0.001, 0.0, 0.001, 0.01]);
+        // decade ticks on both sides of zero, in plain decimals, each side its own decades
+        assert_eq!(scale.ticks(), vec![-0.001, -0.0001, 0.0, 0.1, 1.0]);
+        // one sign only: the other side mirrors it
+        assert_eq!(
+            scale_for("Lambda", &[0.5, 0.2]),
+            Scale::SymLog {
+                negative: 0.5,
+                positive: 0.5
+            }
+        );
     }
 
     #[test]

@@ -7,6 +7,7 @@
 
 use std::path::Path;
 
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 use super::drawing;
@@ -111,11 +112,13 @@ pub(super) fn read(path: &Path) -> Result<Vec<Guide>, PlotError> {
         .collect()
 }
 
-/// The grey of the start-up window and the colours of the marked frequencies, by position.
+/// The grey of the start-up window and the colours of the marked frequencies, by position:
+/// black, orange, pink and olive, apart from one another and from the series' blue, red,
+/// green and purple (two marks of one kind, such as two cable modes, must not share a hue).
 const SHADE: RGBColor = RGBColor(225, 225, 225);
 const MARK_COLOURS: [RGBColor; 4] = [
-    RGBColor(90, 90, 90),
-    RGBColor(140, 86, 75),
+    RGBColor(0, 0, 0),
+    RGBColor(230, 159, 0),
     RGBColor(227, 119, 194),
     RGBColor(188, 189, 34),
 ];
@@ -178,7 +181,7 @@ where
         chart
             .draw_series(std::iter::once(Rectangle::new(
                 [(x0, g.from), (x_end, g.to)],
-                c.mix(0.3).filled(),
+                c.mix(0.45).filled(),
             )))
             .map_err(drawing)?;
         let line = BLACK.stroke_width(1);
@@ -191,8 +194,11 @@ where
             ))
             .map_err(drawing)?
             .label(g.label.clone())
+            // the key's swatch is what the plot draws: the band with the dashed mean through it
             .legend(move |(x, y)| {
-                Rectangle::new([(x, y - 4), (x + 20, y + 4)], c.mix(0.5).filled())
+                EmptyElement::at((x, y))
+                    + Rectangle::new([(0, -5), (24, 5)], c.mix(0.45).filled())
+                    + DashedPathElement::new(vec![(0, 0), (24, 0)], 6, 3, BLACK.stroke_width(1))
             });
         labels.push(g.label.clone());
     }

@@ -166,6 +166,10 @@ fn axis_label(column: &str) -> String {
         "P_equilibrium" => return "P(equilibrium exists)".into(),
         "cf_sqrt_Re_D" => return "c_f sqrt(Re_D)".into(),
         "thickness_mm" => return "film thickness (mm)".into(),
+        "Lambda_change_from_R_c_0" => return "Lambda(R_c) - Lambda(0)".into(),
+        // the coupled run's force coefficients in the wind's axes, named as what they are
+        "C_x" => return "C_x (drag, along the wind)".into(),
+        "C_y" => return "C_y (lift, across the wind)".into(),
         "upper_phi_deg" => return "upper rivulet angle (deg)".into(),
         "upper_mass_kg_per_m" => return "rivulet water (kg/m)".into(),
         "frictionless_phi0_deg" => return "frictionless phi0 (deg)".into(),
@@ -231,6 +235,8 @@ struct Series {
     data: Vec<Vec<f64>>,
     /// The group column's cells, when the spec has one.
     groups: Option<Vec<String>>,
+    /// The cells of the column that notes what each group is, when the spec has one.
+    group_notes: Option<Vec<String>>,
     /// The 95 % half-widths of each y column, where the file has them.
     intervals: Vec<Option<Vec<f64>>>,
     /// The overlay's columns, when its file exists.
@@ -249,21 +255,31 @@ fn load(out: &Path, spec: &Spec) -> Result<Series, PlotError> {
         return Err(incomplete_plot(out, spec));
     };
     let path = out.join(csv.file);
-    let (filter, group, until, guides_file) = match spec {
+    let (filter, (group, group_values, group_note), until, guides_file) = match spec {
         Spec::Lines {
             rows_where,
             group,
+            group_values,
+            group_note,
             until,
             guides,
             ..
-        } => (*rows_where, *group, *until, *guides),
-        _ => (&[][..], None, None, None),
+        } => (
+            *rows_where,
+            (*group, *group_values, *group_note),
+            *until,
+            *guides,
+        ),
+        _ => (&[][..], (None, &[][..], None), None, None),
     };
     let guides = match guides_file.map(|g| out.join(g.file)) {
         Some(path) if path.exists() => guides::read(&path)?,
         _ => Vec::new(),
     };
     let mut rows = Rows::read(&path, filter)?;
+    if let (Some(group), false) = (group, group_values.is_empty()) {
+        rows.keep_values(group, group_values)?;
+    }
     if let (Some(until), Some(x)) = (until, names.first()) {
         rows.keep_within(x, (f64::NEG_INFINITY, until))?;
     }
@@ -280,9 +296,13 @@ fn load(out: &Path, spec: &Spec) -> Result<Series, PlotError> {
         rows.keep_last_part(column, fraction)?;
     }
     // the group column is text (a body's name) or a number (phi*), named as written
-    let numeric: Vec<&str> = names.into_iter().filter(|n| Some(*n) != group).collect();
+    let numeric: Vec<&str> = names
+        .into_iter()
+        .filter(|n| Some(*n) != group && Some(*n) != group_note)
+        .collect();
     let data = rows.numbers(&numeric)?;
     let groups = group.map(|g| rows.text(g)).transpose()?;
+    let group_notes = group_note.map(|g| rows.text(g)).transpose()?;
     // the error bars of the plotted y columns, where the file has them: a 95 % half-width
     // (`_ci95`) or the half-width of a bracket (`_bracket_half`)
     let intervals: Vec<Option<Vec<f64>>> = match spec {
@@ -331,6 +351,7 @@ fn load(out: &Path, spec: &Spec) -> Result<Series, PlotError> {
     Ok(Series {
         data,
         groups,
+        group_notes,
         intervals,
         overlay,
         overlay_intervals,
@@ -370,6 +391,7 @@ where
                 x,
                 ys,
                 group: group.zip(series.groups.as_deref()),
+                group_notes: series.group_notes.as_deref(),
                 data,
                 intervals: &series.intervals,
                 overlay: series.overlay.as_deref(),

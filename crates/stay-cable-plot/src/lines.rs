@@ -9,6 +9,7 @@
 //! to a tenth of the record's quiet end; smaller values end the line like missing ones.
 
 use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 use super::axes::{
@@ -35,11 +36,39 @@ fn group_members(column: Option<&[String]>, rows: usize) -> Vec<(Option<&str>, V
     groups
 }
 
+/// Whether `v` (positive) is 1, 2 or 5 times a power of ten, to rounding.
+fn is_one_two_or_five(v: f64) -> bool {
+    let mantissa = v / 10f64.powf(v.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .any(|m| (mantissa - m).abs() < 1e-6 * m)
+}
+
+/// The dashes (dash, gap in pixels) of group `gi` of a few: the first solid, then dotted,
+/// dashed and long-dashed, patterns that differ in kind and not only in length.
+fn group_dashes(gi: usize) -> Option<(u32, u32)> {
+    match gi {
+        0 => None,
+        1 => Some((2, 3)),
+        2 => Some((9, 4)),
+        3 => Some((16, 5)),
+        _ => Some((4 * gi as u32 + 2, 4)),
+    }
+}
+
 /// The legend label of column `name`'s series: with the group column's value where the rows are
 /// grouped, as a magnitude where the plot draws magnitudes.
-fn series_label(name: &str, group: Option<&str>, value: Option<&str>, magnitudes: bool) -> String {
+fn series_label(
+    name: &str,
+    group: Option<&str>,
+    (value, note): (Option<&str>, Option<&str>),
+    magnitudes: bool,
+) -> String {
     match (group, value) {
-        (Some(g), Some(v)) => format!("{}, {}", series_name(name), group_label(g, v)),
+        (Some(g), Some(v)) => match note {
+            Some(note) => format!("{}, {} ({note})", series_name(name), group_label(g, v)),
+            None => format!("{}, {}", series_name(name), group_label(g, v)),
+        },
         _ if magnitudes => magnitude_title(&series_name(name)),
         _ => series_name(name),
     }
@@ -92,6 +121,9 @@ pub(super) struct LinePlot<'a> {
     /// The group column's name and cells: each value is a series of its own, drawn in order of
     /// x with a marker at each point.
     pub group: Option<(&'a str, &'a [String])>,
+    /// The cells of a text column that says what each group is (Fig. 23's source: a run or the
+    /// committed set), its first member's cell written after the group's value in the legend.
+    pub group_notes: Option<&'a [String]>,
     /// The x column, then the y columns.
     pub data: &'a [Vec<f64>],
     /// The 95 % half-widths of each y column, where the file has them.
@@ -228,8 +260,13 @@ where
         // plain decimals where the axis spans few decades of moderate values, powers of ten
         // otherwise
         let plain = hi / lo < 1e5 && lo >= 1e-4 && hi < 1e5;
+        // over more than a decade only 1, 2 and 5 times a power of ten are labelled: the axis
+        // places a tick at every multiple, and 0.06 to 0.09 run into one another
+        let sparse = decades.1 - decades.0 > 1.0;
         let y_tick = |v: &f64| {
-            if plain {
+            if sparse && !is_one_two_or_five(*v) {
+                String::new()
+            } else if plain {
                 super::axes::tick_label(*v, *v)
             } else {
                 format!("{v:.0e}")
@@ -259,6 +296,7 @@ fn legend_contents(plot: &LinePlot<'_>, magnitudes: bool) -> (Vec<(f64, f64)>, V
     let LinePlot {
         ys,
         group,
+        group_notes,
         data,
         intervals,
         guides,
@@ -284,9 +322,10 @@ fn legend_contents(plot: &LinePlot<'_>, magnitudes: bool) -> (Vec<(f64, f64)>, V
     let mut labels: Vec<String> = ys
         .iter()
         .flat_map(|y| {
-            groups
-                .iter()
-                .map(move |(value, _)| series_label(y, group.map(|g| g.0), *value, magnitudes))
+            groups.iter().map(move |(value, members)| {
+                let note = group_notes.map(|n| n[members[0]].as_str());
+                series_label(y, group.map(|g| g.0), (*value, note), magnitudes)
+            })
         })
         .collect();
     labels.extend(guides.iter().map(|g| g.label.clone()));
@@ -312,6 +351,7 @@ where
     let LinePlot {
         ys,
         group,
+        group_notes,
         data,
         intervals,
         overlay,
@@ -355,7 +395,8 @@ where
                 .map(|&i| data[k + 1][i])
                 .map(|y| if drawable(y) { y } else { f64::NAN })
                 .collect();
-            let label = series_label(name, group.map(|g| g.0), value, magnitudes);
+            let note = group_notes.map(|n| n[members[0]].as_str());
+            let label = series_label(name, group.map(|g| g.0), (value, note), magnitudes);
             if group.is_some() {
                 let marks = xs
                     .iter()
@@ -367,7 +408,7 @@ where
             // a group's series, or a coupled model, by its dashes
             let dashes = match group {
                 Some(_) if sequential => None,
-                Some(_) => (gi > 0).then(|| (4 * gi as u32 + 2, 4)),
+                Some(_) => group_dashes(gi),
                 None => model_dashes(name),
             };
             for (i, run) in runs(&xs, &yv, true).into_iter().enumerate() {
@@ -386,12 +427,11 @@ where
                     labels.push(label.clone());
                     series
                         .label(label.clone())
-                        .legend(move |(x, y)| match dashes {
-                            None => PathElement::new(vec![(x, y), (x + 20, y)], style),
-                            Some((dash, _)) => {
-                                let dash = dash.min(20) as i32;
-                                PathElement::new(vec![(x, y), (x + dash, y)], style)
-                            }
+                        // the key's swatch repeats the dash pattern over its 24 pixels, so that
+                        // two patterns tell apart there as they do on the plot
+                        .legend(move |(x, y)| {
+                            let (dash, gap) = dashes.map_or((24, 0), |(d, g)| (d as i32, g as i32));
+                            DashedPathElement::new(vec![(x, y), (x + 24, y)], dash, gap, style)
                         });
                 }
             }
@@ -489,6 +529,16 @@ mod tests {
             super::group_label("body", "plain cylinder"),
             "body = plain cylinder"
         );
+    }
+
+    #[test]
+    fn a_long_log_axis_labels_one_two_and_five_only() {
+        for v in [1e-3, 0.002, 0.05, 0.1, 1.0, 2.0, 50.0, 0.01 * 5.0] {
+            assert!(super::is_one_two_or_five(v), "{v}");
+        }
+        for v in [0.03, 0.06, 0.07, 0.08, 0.09, 3.0, 400.0] {
+            assert!(!super::is_one_two_or_five(v), "{v}");
+        }
     }
 
     #[test]

@@ -67,7 +67,7 @@ fn line_style(column: &str, level: f64) -> Swatch {
         "Lambda" => (RGBColor(178, 24, 43), 1, false),
         // the rivulet-mode threshold bold, other delta levels thin and lighter
         "delta" if level >= 0.9 => (RGBColor(0, 128, 64), 2, true),
-        "delta" => (RGBColor(102, 189, 99), 1, true),
+        "delta" => (RGBColor(102, 189, 99), 2, true),
         // a probability's middle line bold, its outer lines (a band's edges) thin and dashed
         "P_unstable" | "P_unstable_where_equilibrium" if (level - 0.5).abs() < 1e-12 => {
             (BLACK, 3, false)
@@ -278,8 +278,10 @@ where
         draw_segments(&mut chart, *swatch, segments)?;
     }
     // every long line labelled with its level on a translucent white box (0.75, not the 0.85 of
-    // a legend, which must cover no data), staggered along it so that neighbouring parallel
-    // lines do not put their labels side by side; short pieces (a level's islands) are not
+    // a legend, which must cover no data), at the first place along it (staggered from line to
+    // line, so that neighbouring parallel lines do not put their labels side by side) where the
+    // box overlaps no label already placed and lies inside the frame; a line with no such place
+    // goes unlabelled (the key names every level); short pieces (a level's islands) are not
     let polylines: Vec<(Vec<(f64, f64)>, &String)> = lines
         .iter()
         .flat_map(|(_, segments, label)| {
@@ -290,10 +292,19 @@ where
     let labelled = polylines
         .iter()
         .filter(|(p, _)| 4 * p.len() >= longest && p.len() > 1);
+    let frame = (
+        chart.backend_coord(&(xs[0] - dx / 2.0, ys[ys.len() - 1] + dy / 2.0)),
+        chart.backend_coord(&(xs[xs.len() - 1] + dx / 2.0, ys[0] - dy / 2.0)),
+    );
+    let mut placed: Vec<LabelBox> = Vec::new();
     for (k, (line, label)) in labelled.enumerate() {
-        let fraction = [0.2, 0.5, 0.8, 0.35, 0.65][k % 5];
-        let at = line[((line.len() - 1) as f64 * fraction).round() as usize];
         let width = 7 * label.chars().count() as i32 + 4;
+        let Some((at, spot)) =
+            label_place(line, k, width, frame, &placed, |p| chart.backend_coord(p))
+        else {
+            continue;
+        };
+        placed.push(spot);
         let element = EmptyElement::at(at)
             + Rectangle::new([(-width / 2, -8), (width / 2, 8)], WHITE.mix(0.75).filled())
             + Text::new(
@@ -345,6 +356,47 @@ const CURVE: Swatch = Swatch::Line {
     dashed: false,
 };
 
+/// A placed label's box in pixels: left, top, right, bottom.
+type LabelBox = (i32, i32, i32, i32);
+
+/// Where on `line` (data coordinates; `to_pixel` maps them) the `k`-th labelled line puts its
+/// label `width` pixels wide: the first of its staggered candidate places whose box lies inside
+/// `frame` (top-left and bottom-right pixels) and overlaps none of `placed` (with a 3-pixel
+/// margin). `None` when no place is free.
+fn label_place(
+    line: &[(f64, f64)],
+    k: usize,
+    width: i32,
+    frame: ((i32, i32), (i32, i32)),
+    placed: &[LabelBox],
+    to_pixel: impl Fn(&(f64, f64)) -> (i32, i32),
+) -> Option<((f64, f64), LabelBox)> {
+    const FRACTIONS: [f64; 9] = [0.2, 0.5, 0.8, 0.35, 0.65, 0.1, 0.9, 0.05, 0.95];
+    let (half_width, half_height, margin) = (width / 2, 8, 3);
+    (0..FRACTIONS.len()).find_map(|i| {
+        let fraction = FRACTIONS[(k + i) % FRACTIONS.len()];
+        let at = line[((line.len() - 1) as f64 * fraction).round() as usize];
+        let (px, py) = to_pixel(&at);
+        let spot = (
+            px - half_width,
+            py - half_height,
+            px + half_width,
+            py + half_height,
+        );
+        let inside = spot.0 >= frame.0.0
+            && spot.2 <= frame.1.0
+            && spot.1 >= frame.0.1
+            && spot.3 <= frame.1.1;
+        let free = placed.iter().all(|b| {
+            spot.2 + margin < b.0
+                || b.2 + margin < spot.0
+                || spot.3 + margin < b.1
+                || b.3 + margin < spot.1
+        });
+        (inside && free).then_some((at, spot))
+    })
+}
+
 /// Draw `segments` in the style `swatch`.
 fn draw_segments<DB, CT>(
     chart: &mut ChartContext<'_, DB, CT>,
@@ -379,4 +431,29 @@ where
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::label_place;
+
+    /// Pixels are the data coordinates themselves.
+    fn identity(p: &(f64, f64)) -> (i32, i32) {
+        (p.0 as i32, p.1 as i32)
+    }
+
+    #[test]
+    fn a_label_moves_along_its_line_off_a_label_already_placed_and_is_dropped_without_room() {
+        let frame = ((0, 0), (1000, 1000));
+        let line: Vec<(f64, f64)> = (0..=100).map(|i| (500.0, f64::from(i) * 10.0)).collect();
+        let (at, first) = label_place(&line, 0, 40, frame, &[], identity).expect("room");
+        assert_eq!(at, (500.0, 200.0));
+        // the same line again, as its neighbour would be: its first choice is taken, so the
+        // label goes to the next free place
+        let (next, second) = label_place(&line, 0, 40, frame, &[first], identity).expect("room");
+        assert_ne!(next, at);
+        assert!(second.1 > first.3 || second.3 < first.1);
+        // a frame that holds no box
+        assert!(label_place(&line, 0, 40, ((0, 0), (10, 10)), &[], identity).is_none());
+    }
 }

@@ -29,6 +29,9 @@ where
     let titles = (common_title(&xs), common_title(&ys));
     let mut chart = linear_chart(root, title, (xr, yr), titles)?;
     let (mut drawn, mut labels): (Vec<(f64, f64)>, Vec<String>) = (Vec::new(), Vec::new());
+    // each curve's start, drawn after every curve (a dense record hides a dot drawn with it) as
+    // its colour ringed in white and black
+    let mut starts: Vec<((f64, f64), RGBColor)> = Vec::new();
     for (k, (_, y)) in pairs.iter().enumerate() {
         let colour = colour_of(&ys, k);
         let style = colour.stroke_width(1);
@@ -48,11 +51,18 @@ where
                 series
                     .label(model.to_owned())
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
-                chart
-                    .draw_series(std::iter::once(Circle::new(start, 5, colour.filled())))
-                    .map_err(drawing)?;
+                starts.push((start, colour));
             }
         }
+    }
+    for (start, colour) in starts {
+        chart
+            .draw_series([
+                Circle::new(start, 8, BLACK.filled()),
+                Circle::new(start, 7, WHITE.filled()),
+                Circle::new(start, 5, colour.filled()),
+            ])
+            .map_err(drawing)?;
     }
     let position = emptiest_position(&chart, &drawn, &labels);
     legend_at(&mut chart, position)

@@ -96,6 +96,24 @@ impl<'a> Rows<'a> {
         Ok(())
     }
 
+    /// Keep only the rows whose column `name` holds one of `values` (to a relative 1e-9: the
+    /// file's numbers are written to 11 significant digits).
+    pub(super) fn keep_values(&mut self, name: &str, values: &[f64]) -> Result<(), PlotError> {
+        let cells = self.numbers(&[name])?.pop().unwrap_or_default();
+        let records = std::mem::take(&mut self.records);
+        self.records = records
+            .into_iter()
+            .zip(cells)
+            .filter(|(_, v)| {
+                values
+                    .iter()
+                    .any(|w| (v - w).abs() <= 1e-9 * w.abs().max(f64::MIN_POSITIVE))
+            })
+            .map(|(record, _)| record)
+            .collect();
+        Ok(())
+    }
+
     /// Keep only the rows whose column `name` lies in the last `fraction` of its range of finite
     /// values.
     pub(super) fn keep_last_part(&mut self, name: &str, fraction: f64) -> Result<(), PlotError> {

@@ -29,6 +29,12 @@ pub enum Spec {
         /// A column whose values (numbers such as Fig. 23's phi*, or text such as a body's name)
         /// name separate series: each value gets its own line style and legend entry.
         group: Option<&'static str>,
+        /// Only these values of a numeric group column (every value when empty): a few of many
+        /// speeds, so that each line keeps a colour of its own.
+        group_values: &'static [f64],
+        /// A text column that says what each group is, written after its value in the legend
+        /// (Fig. 23's source: a run or the committed set).
+        group_note: Option<&'static str>,
         /// The plot's own title, in place of the figure's (a figure with several plots).
         plot_title: Option<&'static str>,
         /// The y axis.
@@ -165,6 +171,8 @@ pub const fn lines(
         stem,
         overlay: None,
         group: None,
+        group_values: &[],
+        group_note: None,
         plot_title: None,
         y_scale: YScale::Linear,
         rows_where: &[],
@@ -236,12 +244,14 @@ impl Spec {
                 ys,
                 overlay,
                 group,
+                group_note,
                 ..
             } => (
                 *csv,
                 std::iter::once(*x)
                     .chain(ys.iter().copied())
                     .chain(*group)
+                    .chain(*group_note)
                     .collect(),
                 *overlay,
             ),
@@ -329,6 +339,24 @@ impl Spec {
     pub const fn grouped_by(mut self, group: &'static str) -> Self {
         if let Spec::Lines { group: g, .. } = &mut self {
             *g = Some(group);
+        }
+        self
+    }
+
+    /// This grouped line plot with each group's legend entry followed by its cell of the text
+    /// column `note` (other plots are returned as they are).
+    pub const fn noting_groups_by(mut self, note: &'static str) -> Self {
+        if let Spec::Lines { group_note, .. } = &mut self {
+            *group_note = Some(note);
+        }
+        self
+    }
+
+    /// This grouped line plot with only the groups whose value is one of `values` (other plots
+    /// are returned as they are).
+    pub const fn at_group_values(mut self, values: &'static [f64]) -> Self {
+        if let Spec::Lines { group_values, .. } = &mut self {
+            *group_values = values;
         }
         self
     }

@@ -15,15 +15,16 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "fig5",
-        "Lambda over (U, R_c), light damping: red is unstable, blue stable, on one symmetric \
-         logarithmic scale. The black line is the stability boundary Lambda = 0, the dashed green \
+        "Lambda over (U, R_c), light damping: red is unstable, blue stable, each sign on a \
+         logarithmic scale of its own (the colour bar's ticks say where each saturates). The black line is the stability boundary Lambda = 0, the dashed green \
          line delta = 0.9, the dashed purple lines the paper's boundaries; grey has no rivulet \
          equilibrium.",
     ),
     (
         "fig5_cuts",
-        "Lambda against U at three characteristic radii, light damping: how far R_c moves Lambda \
-         where the map shows no difference (the findings give the largest change).",
+        "Lambda against U at three characteristic radii, light damping (top), and its change from \
+         R_c = 0 (bottom), where the three lines that lie on one another above come apart: how far \
+         R_c moves Lambda where the map shows no difference (the findings give the largest change).",
     ),
     (
         "fig6",
@@ -80,8 +81,8 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "fig14_cuts",
-        "Lambda against U at three characteristic radii, heavy damping, drawn as the light-damping \
-         cuts.",
+        "Lambda against U at three characteristic radii, heavy damping (top), and its change from \
+         R_c = 0 (bottom), drawn as the light-damping cuts.",
     ),
     (
         "fig15",
@@ -147,9 +148,11 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "fig25",
-        "The force and torque coefficients of the coupled vortex-driven run, each on its own \
-         scale: the whole 60 s on the left (the start-up spike and the slow wandering of the \
-         means), the last 2 s on the right (the shedding cycles).",
+        "The force and torque coefficients of the coupled vortex-driven run, C_x the drag (along \
+         the wind) and C_y the lift (across it), each on its own scale: the whole 60 s on the left \
+         (the start-up, and isolated peaks a few steps long on the moving body that are not \
+         yet traced to their event), the last 2 s on the right (the shedding cycles); the findings give the second \
+         half's means.",
     ),
     (
         "validation_cp",
@@ -207,8 +210,8 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "map_rc0mm",
-        "Lambda over (U, phi0) at R_c = 0, on a symmetric-log colour scale of its own (its \
-         colour bar; the scale of Fig. 5 is set by Fig. 5's values), with the phi0(U) in use \
+        "Lambda over (U, phi0) at R_c = 0, on a logarithmic colour scale of each sign (its \
+         own colour bar; the scale of Fig. 5 is set by Fig. 5's values), with the phi0(U) in use \
          (orange): the verdict at a speed is the colour under the curve.",
     ),
     (
@@ -233,7 +236,9 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "film_profiles",
-        "The film's thickness round the cable at each wind speed.",
+        "The film's thickness round the cable at four of the wind speeds (film_profiles.csv has all \
+         eleven): the upper rivulet is the ridge near the upper separation point, the lower one \
+         the ridge near 270 degrees.",
     ),
     (
         "film_upper_mass",

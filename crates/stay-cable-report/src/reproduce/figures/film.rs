@@ -29,7 +29,8 @@ pub(super) const PLOTS: &[Spec] = &[
         "film_load",
     )
     .titled("the air's load on the film: mean C_p and wall shear round the plain cylinder"),
-    // one series per wind speed
+    // one series per wind speed, four of the eleven (the file has them all; the quick run's three are among them), so that each keeps
+    // a colour of its own
     lines(
         s::FILM_PROFILES,
         "phi_deg",
@@ -37,7 +38,8 @@ pub(super) const PLOTS: &[Spec] = &[
         "film_profiles",
     )
     .grouped_by("U_mps")
-    .titled("the steady film's thickness round the cable, one line per wind speed"),
+    .at_group_values(&[6.0, 8.0, 12.0, 16.0])
+    .titled("the steady film's thickness round the cable at 6, 8, 12 and 16 m/s"),
     lines(
         s::FILM_UPPER,
         "U_mps",

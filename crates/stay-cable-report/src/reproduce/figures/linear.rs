@@ -113,10 +113,10 @@ pub fn fig4(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
     let mut curve = Table::of(&schema::FIG4_PHI0);
     let speeds = linspace(SPEEDS.0, SPEEDS.1, inputs.pick(241, 25));
     let points = experiment::phi0_curve(&inputs.scenario, &speeds);
+    // every speed of the scan, NaN where there is no unique equilibrium: the plot's axis then
+    // spans the scan and shows where the curve is missing
     for (u, phi0) in &points {
-        if let Some(phi0) = phi0 {
-            curve.row(&[*u, phi0.to_degrees()]);
-        }
+        curve.row(&[*u, phi0.map_or(f64::NAN, f64::to_degrees)]);
     }
     let failures = points.iter().filter(|(_, p)| p.is_none()).count();
     let mut files = vec![curve.write(out)?];
@@ -137,7 +137,7 @@ pub fn fig4(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
     let mut findings = vec![format!("phi0(U): {}", inputs.phi0_text())];
     if failures > 0 {
         findings.push(format!(
-            "{failures} speeds without a unique equilibrium are left out"
+            "{failures} speeds without a unique equilibrium are written as NaN (no curve there)"
         ));
     }
     Ok(FigureOutcome::computed(files, findings))
@@ -247,11 +247,16 @@ fn radius_cuts(
     for j in [0, last / 2, last] {
         for i in 0..map.speeds.len() {
             let r = map.at(i, j).result;
+            let at_zero = map.at(i, 0).result;
             t.row(&[
                 map.speeds[i],
                 map.second[j] * 1e3,
                 r.map_or(f64::NAN, |r| r.stability_index),
                 r.map_or(f64::NAN, |r| r.mode_character),
+                match (r, at_zero) {
+                    (Some(r), Some(z)) => r.stability_index - z.stability_index,
+                    _ => f64::NAN,
+                },
             ]);
         }
     }

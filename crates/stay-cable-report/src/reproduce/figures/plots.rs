@@ -139,6 +139,19 @@ pub(super) const PROBABILITY_BAND_WHERE_EQUILIBRIUM: &[Contour] = &[Contour {
 
 /// Fig. 7's `ys` against U over one narrow range, one line per R_c.
 /// Its threshold (Lambda = 0 or delta = 0.9) is drawn from `guides`, so the axis reaches it.
+/// One panel of Figs 5 and 14's cuts: `column` (Lambda, or its change from R_c = 0, where lines
+/// that lie on one another in Lambda come apart) against U, one line per radius.
+pub(super) const fn radius_cut(
+    csv: CsvSchema,
+    column: &'static [&'static str],
+    stem: &'static str,
+    title: &'static str,
+) -> Spec {
+    lines(csv, "U_mps", column, stem)
+        .grouped_by("R_c_mm")
+        .titled(title)
+}
+
 pub(super) const fn narrow_range(
     (csv, guides): (CsvSchema, CsvSchema),
     ys: &'static [&'static str],

@@ -118,10 +118,21 @@ pub const FIGURES: &[Figure] = &[
             speed_radius_map(s::FIG5_MAP, "Lambda", "fig5")
                 .with_contours(BOUNDARY)
                 .with_marks(PAPER_BOUNDARIES),
-            // R_c changes Lambda little: Lambda(U) at three radii shows by how much
-            lines(s::FIG5_CUTS, "U_mps", &["Lambda"], "fig5_cuts")
-                .grouped_by("R_c_mm")
-                .titled("Lambda(U) at R_c = 0, 6 and 12 mm, light damping"),
+            // R_c changes Lambda little: Lambda(U) at three radii, and the change itself
+            panels(
+                "fig5_cuts",
+                &[
+                    radius_cut(s::FIG5_CUTS, &["Lambda"], "fig5_cuts", "Lambda"),
+                    radius_cut(
+                        s::FIG5_CUTS,
+                        &["Lambda_change_from_R_c_0"],
+                        "fig5_cuts",
+                        "the change of Lambda from R_c = 0",
+                    ),
+                ],
+                1,
+            )
+            .titled("Lambda(U) at R_c = 0, 6 and 12 mm, light damping"),
         ],
     },
     Figure {
@@ -219,9 +230,20 @@ pub const FIGURES: &[Figure] = &[
         csv: &[s::FIG14_MAP, s::FIG14_CUTS],
         plots: &[
             speed_radius_map(s::FIG14_MAP, "Lambda", "fig14").with_contours(BOUNDARY),
-            lines(s::FIG14_CUTS, "U_mps", &["Lambda"], "fig14_cuts")
-                .grouped_by("R_c_mm")
-                .titled("Lambda(U) at R_c = 0, 15 and 30 mm, heavy damping"),
+            panels(
+                "fig14_cuts",
+                &[
+                    radius_cut(s::FIG14_CUTS, &["Lambda"], "fig14_cuts", "Lambda"),
+                    radius_cut(
+                        s::FIG14_CUTS,
+                        &["Lambda_change_from_R_c_0"],
+                        "fig14_cuts",
+                        "the change of Lambda from R_c = 0",
+                    ),
+                ],
+                1,
+            )
+            .titled("Lambda(U) at R_c = 0, 15 and 30 mm, heavy damping"),
         ],
     },
     Figure {
@@ -308,7 +330,8 @@ pub const FIGURES: &[Figure] = &[
             &["C_l", "C_d", "C_m"],
             "fig23",
         )
-        .grouped_by("phi_star_deg")],
+        .grouped_by("phi_star_deg")
+        .noting_groups_by("source")],
     },
     Figure {
         id: "24",
@@ -384,14 +407,14 @@ pub const FIGURES: &[Figure] = &[
         plots: &[panels(
             "fig25",
             &[
-                lines(s::FIG25_LOADS, "time_s", &["C_x"], "").titled("C_x, the whole run"),
+                lines(s::FIG25_LOADS, "time_s", &["C_x"], "").titled("C_x, drag: the whole run"),
                 lines(s::FIG25_LOADS, "time_s", &["C_x"], "")
                     .last_part(LOADS_LAST_PART)
-                    .titled("C_x, the last 2 s"),
-                lines(s::FIG25_LOADS, "time_s", &["C_y"], "").titled("C_y, the whole run"),
+                    .titled("C_x, drag: the last 2 s"),
+                lines(s::FIG25_LOADS, "time_s", &["C_y"], "").titled("C_y, lift: the whole run"),
                 lines(s::FIG25_LOADS, "time_s", &["C_y"], "")
                     .last_part(LOADS_LAST_PART)
-                    .titled("C_y, the last 2 s"),
+                    .titled("C_y, lift: the last 2 s"),
                 lines(s::FIG25_LOADS, "time_s", MOMENT, "").titled("C_m, the whole run"),
                 lines(s::FIG25_LOADS, "time_s", MOMENT, "")
                     .last_part(LOADS_LAST_PART)

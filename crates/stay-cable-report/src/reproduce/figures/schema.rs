@@ -84,8 +84,14 @@ pub const FIG5_CUTS: CsvSchema = CsvSchema {
     file: "fig5_cuts.csv",
     columns: CUT_COLUMNS,
 };
-/// The columns of Lambda, delta against U at a few R_c.
-const CUT_COLUMNS: &[&str] = &["U_mps", "R_c_mm", "Lambda", "delta"];
+/// The columns of Lambda, delta against U at a few R_c, and Lambda's change from R_c = 0.
+const CUT_COLUMNS: &[&str] = &[
+    "U_mps",
+    "R_c_mm",
+    "Lambda",
+    "delta",
+    "Lambda_change_from_R_c_0",
+];
 /// The same sweep as Fig. 5.
 pub const FIG6_MAP: CsvSchema = CsvSchema {
     file: "fig6_map.csv",
