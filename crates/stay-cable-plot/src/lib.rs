@@ -167,6 +167,13 @@ fn axis_label(column: &str) -> String {
         "cf_sqrt_Re_D" => return "c_f sqrt(Re_D)".into(),
         "thickness_mm" => return "film thickness (mm)".into(),
         "Lambda_change_from_R_c_0" => return "Lambda(R_c) - Lambda(0)".into(),
+        "body_phi_deg" => return "the body's rivulet angle phi (deg)".into(),
+        "film_minus_body_deg" => {
+            return "phi' - phi: the film's rivulet from the body's (deg)".into();
+        }
+        "held_from_deg" => return "held range: first angle (deg)".into(),
+        "held_to_deg" => return "held range: last angle (deg)".into(),
+        "one_way_film_phi_deg" => return "one-way film's rivulet (deg)".into(),
         // the coupled run's force coefficients in the wind's axes, named as what they are
         "C_x" => return "C_x (drag, along the wind)".into(),
         "C_y" => return "C_y (lift, across the wind)".into(),
@@ -177,7 +184,9 @@ fn axis_label(column: &str) -> String {
         "phi0_p05_deg" => return "phi0, 5 % quantile (deg)".into(),
         "phi0_median_deg" => return "phi0, median (deg)".into(),
         "phi0_p95_deg" => return "phi0, 95 % quantile (deg)".into(),
-        "stability_index_with_film_rivulet" => return "Lambda with the film's rivulet".into(),
+        "stability_index_with_film_rivulet" | "stability_index_where_held" => {
+            return "Lambda with the film's rivulet".into();
+        }
         "Y_growth_envelope_mm" => return "envelope at Lambda omega: Y - Y0 (mm)".into(),
         "phi_growth_envelope_rad" => return "envelope at Lambda omega: phi - phi0 (rad)".into(),
         "stable_cycle_phi_rad" => return "stable cycle: half-range (rad)".into(),
@@ -255,22 +264,23 @@ fn load(out: &Path, spec: &Spec) -> Result<Series, PlotError> {
         return Err(incomplete_plot(out, spec));
     };
     let path = out.join(csv.file);
-    let (filter, (group, group_values, group_note), until, guides_file) = match spec {
+    let (filter, (group, group_values, group_note), (from, until), guides_file) = match spec {
         Spec::Lines {
             rows_where,
             group,
             group_values,
             group_note,
+            from,
             until,
             guides,
             ..
         } => (
             *rows_where,
             (*group, *group_values, *group_note),
-            *until,
+            (*from, *until),
             *guides,
         ),
-        _ => (&[][..], (None, &[][..], None), None, None),
+        _ => (&[][..], (None, &[][..], None), (None, None), None),
     };
     let guides = match guides_file.map(|g| out.join(g.file)) {
         Some(path) if path.exists() => guides::read(&path)?,
@@ -280,8 +290,12 @@ fn load(out: &Path, spec: &Spec) -> Result<Series, PlotError> {
     if let (Some(group), false) = (group, group_values.is_empty()) {
         rows.keep_values(group, group_values)?;
     }
-    if let (Some(until), Some(x)) = (until, names.first()) {
-        rows.keep_within(x, (f64::NEG_INFINITY, until))?;
+    if let (true, Some(x)) = (from.is_some() || until.is_some(), names.first()) {
+        let window = (
+            from.unwrap_or(f64::NEG_INFINITY),
+            until.unwrap_or(f64::INFINITY),
+        );
+        rows.keep_within(x, window)?;
     }
     let last_part = match spec {
         Spec::Phase { last_part, .. } => *last_part,

@@ -44,6 +44,8 @@ pub enum Spec {
         rows_where: &'static [(&'static str, &'static str)],
         /// Only the rows with x up to this value (every row when `None`): the start of a history.
         until: Option<f64>,
+        /// Only the rows with x from this value on (every row when `None`): a window of a range.
+        from: Option<f64>,
         /// Only the rows whose x lies in this last fraction of its range: the end of a history,
         /// its cycles resolved.
         last_part: Option<f64>,
@@ -177,6 +179,7 @@ pub const fn lines(
         y_scale: YScale::Linear,
         rows_where: &[],
         until: None,
+        from: None,
         last_part: None,
         guides: None,
     }
@@ -357,6 +360,15 @@ impl Spec {
     pub const fn at_group_values(mut self, values: &'static [f64]) -> Self {
         if let Spec::Lines { group_values, .. } = &mut self {
             *group_values = values;
+        }
+        self
+    }
+
+    /// This line plot with only the rows whose x is at least `x` (other plots are returned as
+    /// they are).
+    pub const fn from(mut self, x: f64) -> Self {
+        if let Spec::Lines { from, .. } = &mut self {
+            *from = Some(x);
         }
         self
     }

@@ -106,10 +106,17 @@ fn atlas_rows() -> Vec<[f64; 4]> {
         .collect()
 }
 
+/// The atlas's rivulet angles, degrees, in increasing order.
+pub fn atlas_angles_deg() -> Vec<f64> {
+    let mut angles: Vec<f64> = atlas_rows().iter().map(|r| r[0]).collect();
+    angles.sort_by(f64::total_cmp);
+    angles.dedup();
+    angles
+}
+
 /// The atlas's rivulet angles in words.
 fn atlas_angles_text() -> String {
-    let mut angles: Vec<f64> = atlas_rows().iter().map(|r| r[0]).collect();
-    angles.dedup();
+    let angles = atlas_angles_deg();
     match (angles.first(), angles.last()) {
         (Some(a), Some(b)) => format!("{a} to {b} degrees in steps of the default set"),
         _ => "none".to_owned(),

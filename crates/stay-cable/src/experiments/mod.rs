@@ -10,6 +10,8 @@
 //! * [`mode_swap`]: jumps of delta over a map, told apart as swaps of two nearly equal modes;
 //! * [`probability`]: the linear verdicts over an ensemble of plausible coefficient sets;
 //! * [`mod@film`]: the rain's water film and its rivulets under the vortex method's mean load;
+//! * [`rivulet_fixed_point`]: the self-consistent rivulet, the film under the load of the body
+//!   whose rivulet it forms (the load atlas);
 //! * [`validation`]: the vortex method's plain cylinder against the measured sub-critical flow.
 
 pub mod bifurcation;
@@ -22,5 +24,6 @@ pub mod linear;
 pub mod mode_swap;
 pub mod overlap;
 pub mod probability;
+pub mod rivulet_fixed_point;
 pub mod validation;
 pub mod vortex;

@@ -262,6 +262,26 @@ const CAPTIONS: &[(&str, &str)] = &[
         "film_rain_map_angle",
         "The upper rivulet's angle over wind speed and rain intensity (grey: no upper rivulet).",
     ),
+    (
+        "rivulet_move",
+        "With the rivulet on the body at phi (the load atlas of the default set), where the steady \
+         film puts its upper rivulet, as phi' - phi, one line per wind speed; the dotted lines are \
+         one film cell either side. Within them the body's rivulet is held where it is (every \
+         angle of a held range is self-consistent); outside, the film moves it by the amount \
+         drawn.",
+    ),
+    (
+        "rivulet_lambda",
+        "Lambda of the linear model with the film's rivulet (its angle and water) at the held \
+         angles, one line per wind speed: whether a self-consistent rivulet makes the light cable \
+         unstable.",
+    ),
+    (
+        "rivulet_held",
+        "The held range of body angles against U (its first and last atlas angle; a speed with \
+         several ranges has a row each in rivulet_held.csv), beside the one-way film's upper \
+         rivulet under the plain section's load and the frictionless phi0 of the scenario's rule.",
+    ),
 ];
 
 /// The caption of the plot written as `stem`, if it has one.

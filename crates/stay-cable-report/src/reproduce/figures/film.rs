@@ -77,7 +77,7 @@ pub(super) const PLOTS: &[Spec] = &[
 
 /// The rain of the figure: intensity (mm/h), cable inclination (degrees), station from the upper
 /// anchorage (m).
-const RAIN: (f64, f64, f64) = (10.0, 30.0, 100.0);
+pub(super) const RAIN: (f64, f64, f64) = (10.0, 30.0, 100.0);
 
 /// Compute and write the figure.
 pub fn film(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {

@@ -11,6 +11,7 @@ mod linear_history;
 mod plots;
 mod probability;
 mod registry;
+mod rivulet;
 pub mod schema;
 mod validation;
 mod vortex;

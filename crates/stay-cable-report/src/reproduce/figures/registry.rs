@@ -9,7 +9,8 @@ use std::path::Path;
 use super::plots::*;
 use super::schema::{self as s, CsvSchema};
 use super::{
-    branch, convergence, coupled, film, linear, linear_history, probability, validation, vortex,
+    branch, convergence, coupled, film, linear, linear_history, probability, rivulet, validation,
+    vortex,
 };
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
@@ -540,6 +541,18 @@ pub const FIGURES: &[Figure] = &[
             s::FILM_RAIN_MAP,
         ],
         plots: film::PLOTS,
+    },
+    Figure {
+        id: "rivulet",
+        title: "The self-consistent rivulet: the film under the load of the body whose rivulet it forms",
+        compute: rivulet::rivulet,
+        csv: &[
+            s::RIVULET_MAP,
+            s::RIVULET_HELD,
+            s::RIVULET_FIXED_POINTS,
+            s::RIVULET_GUIDES,
+        ],
+        plots: rivulet::PLOTS,
     },
 ];
 

@@ -2,6 +2,9 @@
 //! write with them ([`super::Table::of`]), the registry lists them per figure, and a test checks
 //! that every plot reads columns its file has.
 
+mod film;
+
+pub use film::*;
 pub use stay_cable_plot::CsvSchema;
 use stay_cable_plot::GUIDE_COLUMNS;
 
@@ -498,17 +501,6 @@ pub const PROB_BOUNDARY: CsvSchema = CsvSchema {
     file: "prob_boundary.csv",
     columns: &["R_c_mm", "band_from_mps", "band_to_mps"],
 };
-/// The film figure: the mean load of the vortex run round the plain section.
-pub const FILM_LOAD: CsvSchema = CsvSchema {
-    file: "film_load.csv",
-    columns: &[
-        "phi_deg",
-        "C_p",
-        "C_p_ci95",
-        "cf_sqrt_Re_D",
-        "cf_sqrt_Re_D_ci95",
-    ],
-};
 /// The validation figure: the model's mean C_p on the upper side and the measured distributions,
 /// one `source` each (the measured ones without an interval).
 pub const VALIDATION_CP: CsvSchema = CsvSchema {
@@ -526,52 +518,5 @@ pub const VALIDATION_TABLE: CsvSchema = CsvSchema {
         "model_ci95",
         "band_low",
         "band_high",
-    ],
-};
-/// The film figure: the steady film thickness round the section at each wind speed.
-pub const FILM_PROFILES: CsvSchema = CsvSchema {
-    file: "film_profiles.csv",
-    columns: &["U_mps", "phi_deg", "thickness_mm"],
-};
-/// The film figure: every rivulet at each wind speed, by side (`upper`: 0 < phi < 180 degrees,
-/// `lower` otherwise).
-pub const FILM_RIVULETS: CsvSchema = CsvSchema {
-    file: "film_rivulets.csv",
-    columns: &[
-        "side",
-        "U_mps",
-        "froude_number",
-        "phi_deg",
-        "peak_thickness_mm",
-        "width_deg",
-        "mass_kg_per_m",
-    ],
-};
-/// The film figure: the upper rivulet over (U, rain intensity) on the same section and station
-/// (`film::rain_map`); empty where there is none.
-pub const FILM_RAIN_MAP: CsvSchema = CsvSchema {
-    file: "film_rain_map.csv",
-    columns: &[
-        "U_mps",
-        "rain_mm_per_h",
-        "upper_mass_kg_per_m",
-        "upper_phi_deg",
-    ],
-};
-/// The film figure: the upper rivulet (the one holding the most water on the upper side)
-/// against the wind speed (zero mass and no angle where there is none), beside the
-/// frictionless phi0(U) of the scenario's rule (its assumed rivulet mass: the paper's Fig. 4),
-/// and the linear model's Lambda with the film's rivulet (the scenario's section with the
-/// film's m_r and in-plane gravity, at the film's phi0; R_c = 0).
-pub const FILM_UPPER: CsvSchema = CsvSchema {
-    file: "film_upper.csv",
-    columns: &[
-        "film_state",
-        "U_mps",
-        "froude_number",
-        "upper_phi_deg",
-        "frictionless_phi0_deg",
-        "upper_mass_kg_per_m",
-        "stability_index_with_film_rivulet",
     ],
 };

@@ -1,0 +1,117 @@
+//! The CSV files of the rain figures: the film under the plain section's mean load (`film`) and
+//! the self-consistent rivulet under the load of its own body (`rivulet`).
+
+use stay_cable_plot::{CsvSchema, GUIDE_COLUMNS};
+
+/// The film figure: the mean load of the vortex run round the plain section.
+pub const FILM_LOAD: CsvSchema = CsvSchema {
+    file: "film_load.csv",
+    columns: &[
+        "phi_deg",
+        "C_p",
+        "C_p_ci95",
+        "cf_sqrt_Re_D",
+        "cf_sqrt_Re_D_ci95",
+    ],
+};
+/// The film figure: the steady film thickness round the section at each wind speed.
+pub const FILM_PROFILES: CsvSchema = CsvSchema {
+    file: "film_profiles.csv",
+    columns: &["U_mps", "phi_deg", "thickness_mm"],
+};
+/// The film figure: every rivulet at each wind speed, by side (`upper`: 0 < phi < 180 degrees,
+/// `lower` otherwise).
+pub const FILM_RIVULETS: CsvSchema = CsvSchema {
+    file: "film_rivulets.csv",
+    columns: &[
+        "side",
+        "U_mps",
+        "froude_number",
+        "phi_deg",
+        "peak_thickness_mm",
+        "width_deg",
+        "mass_kg_per_m",
+    ],
+};
+/// The film figure: the upper rivulet over (U, rain intensity) on the same section and station
+/// (`film::rain_map`); empty where there is none.
+pub const FILM_RAIN_MAP: CsvSchema = CsvSchema {
+    file: "film_rain_map.csv",
+    columns: &[
+        "U_mps",
+        "rain_mm_per_h",
+        "upper_mass_kg_per_m",
+        "upper_phi_deg",
+    ],
+};
+/// The film figure: the upper rivulet (the one holding the most water on the upper side)
+/// against the wind speed (zero mass and no angle where there is none), beside the
+/// frictionless phi0(U) of the scenario's rule (its assumed rivulet mass: the paper's Fig. 4),
+/// and the linear model's Lambda with the film's rivulet (the scenario's section with the
+/// film's m_r and in-plane gravity, at the film's phi0; R_c = 0).
+pub const FILM_UPPER: CsvSchema = CsvSchema {
+    file: "film_upper.csv",
+    columns: &[
+        "film_state",
+        "U_mps",
+        "froude_number",
+        "upper_phi_deg",
+        "frictionless_phi0_deg",
+        "upper_mass_kg_per_m",
+        "stability_index_with_film_rivulet",
+    ],
+};
+/// The rivulet figure: the film under the load atlas at each searched body angle and speed:
+/// the film's upper rivulet (empty where it forms none), its move from the body's angle, its
+/// water and peak height over the radius, whether it holds (`held`: within one film cell of the
+/// body's; `moved`; `none`), and Lambda with it (R_c = 0), again where it holds (empty
+/// elsewhere, so that a line of it breaks where the rivulet moves).
+pub const RIVULET_MAP: CsvSchema = CsvSchema {
+    file: "rivulet_map.csv",
+    columns: &[
+        "film_rivulet",
+        "U_mps",
+        "body_phi_deg",
+        "film_phi_deg",
+        "film_minus_body_deg",
+        "film_mass_kg_per_m",
+        "film_height_over_radius",
+        "stability_index_with_film_rivulet",
+        "stability_index_where_held",
+    ],
+};
+/// The rivulet figure: per speed, each held range of body angles (`widest`, or `other` where a
+/// speed has several) with the range of Lambda over it, beside the one-way film's upper rivulet
+/// (under the plain section's load) and the frictionless phi0 of the scenario's rule.
+pub const RIVULET_HELD: CsvSchema = CsvSchema {
+    file: "rivulet_held.csv",
+    columns: &[
+        "range",
+        "U_mps",
+        "held_from_deg",
+        "held_to_deg",
+        "stability_index_min",
+        "stability_index_max",
+        "one_way_film_phi_deg",
+        "frictionless_phi0_deg",
+    ],
+};
+/// The rivulet figure: the map's resolved fixed points (outside the held ranges), with their
+/// slope and whether the iteration returns to them (`stable`: |slope| < 1).
+pub const RIVULET_FIXED_POINTS: CsvSchema = CsvSchema {
+    file: "rivulet_fixed_points.csv",
+    columns: &[
+        "iteration",
+        "U_mps",
+        "phi_star_deg",
+        "mass_kg_per_m",
+        "height_over_radius",
+        "slope",
+        "stability_index",
+    ],
+};
+/// The rivulet figure's guides: one film cell either side of phi' = phi.
+pub const RIVULET_GUIDES: CsvSchema = CsvSchema {
+    file: "rivulet_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
