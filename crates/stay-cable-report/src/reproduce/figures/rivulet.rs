@@ -151,7 +151,8 @@ pub fn rivulet(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError
         findings.push(speed_text(map, one_way));
     }
     let mut guides = Table::of(&s::RIVULET_GUIDES);
-    let resolution = std::f64::consts::TAU / cells as f64;
+    // the film's cell, as the library reads the map with it
+    let resolution = maps.first().map_or(f64::NAN, |m| m.resolution);
     for (sign, label) in [(1.0, "one film cell above"), (-1.0, "one film cell below")] {
         let level = sign * resolution.to_degrees();
         guides.labelled_row(&[GuideKind::Threshold.name(), "", label], &[level, level]);
