@@ -3,10 +3,10 @@
 //! Lambda is drawn on a logarithmic scale of each sign, blue (stable) - white (0) - red
 //! (unstable): the position of a value v is sign(v) ln(1 + |v|/c) / ln(1 + M/c), with M its
 //! sign's 95th percentile of magnitude (so a few large values do not wash out the structure near
-//! the boundary) and c = M/100. Each sign has its own M because the two differ by orders of
+//! the boundary) and c = M/1000 (three decades of each sign are coloured). Each sign has its own M because the two differ by orders of
 //! magnitude on a stability map (the stable side's -0.009 against the unstable side's 4.8 on
-//! `map_rc0mm`): on one scale for both, the stable region was drawn white. The bar's ticks say
-//! where each sign saturates. delta and probabilities use a
+//! `map_rc0mm`): on one scale for both, the stable region was drawn white. The bar's ends are
+//! labelled with each sign's M, where its colour saturates, and its other ticks are the decades. delta and probabilities use a
 //! sequential viridis-like scale over [0, 1]. Both are readable by the common colour-vision
 //! deficiencies. The bar's ticks are plain decimals (decades on the logarithmic scale).
 
@@ -20,7 +20,7 @@ use super::{axis_label, drawing};
 /// How a column is coloured.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) enum Scale {
-    /// Logarithmic in each sign over -`negative`..`positive`, linear within a hundredth of a
+    /// Logarithmic in each sign over -`negative`..`positive`, linear within a thousandth of a
     /// sign's end near zero.
     SymLog {
         /// The magnitude where the negative side's colour saturates.
@@ -84,7 +84,7 @@ impl Scale {
         match *self {
             Self::SymLog { .. } => {
                 let max = self.side(v);
-                let s = (1.0 + v.abs() / (max / 100.0)).ln() / 101f64.ln();
+                let s = (1.0 + v.abs() / (max / DECADES)).ln() / (1.0 + DECADES).ln();
                 (v.signum() * s).clamp(-1.0, 1.0)
             }
             Self::Sequential { lo, hi } => ((v - lo) / (hi - lo)).clamp(0.0, 1.0),
@@ -96,10 +96,18 @@ impl Scale {
         match *self {
             Self::SymLog { .. } => {
                 let max = self.side(s);
-                let magnitude = max / 100.0 * (101f64.powf(s.abs()) - 1.0);
+                let magnitude = max / DECADES * ((1.0 + DECADES).powf(s.abs()) - 1.0);
                 s.signum() * magnitude
             }
             Self::Sequential { lo, hi } => lo + s * (hi - lo),
+        }
+    }
+
+    /// The bar's ends where they saturate a sign (the logarithmic scale's -M and +M).
+    pub(super) fn ends(&self) -> Option<(f64, f64)> {
+        match *self {
+            Self::SymLog { negative, positive } => Some((-negative, positive)),
+            Self::Sequential { .. } => None,
         }
     }
 
@@ -126,9 +134,12 @@ impl Scale {
     pub(super) fn ticks(&self) -> Vec<f64> {
         match *self {
             Self::SymLog { negative, positive } => {
+                // the decades inside the bar, less those too near an end to label beside it
                 let decades = |max: f64| {
-                    let first = (max / 100.0).log10().ceil() as i32;
-                    (first..=max.log10().floor() as i32).map(|k| 10f64.powi(k))
+                    let first = (max / DECADES).log10().ceil() as i32;
+                    (first..=max.log10().floor() as i32)
+                        .map(|k| 10f64.powi(k))
+                        .filter(move |d| (max / d).log10() > 0.15)
                 };
                 let mut ticks: Vec<f64> = decades(negative).rev().map(|d| -d).collect();
                 ticks.push(0.0);
@@ -183,6 +194,15 @@ const VIRIDIS: [(f64, f64, f64); 5] = [
     (253.0, 231.0, 37.0),
 ];
 
+/// The ratio of a logarithmic side's end to its linear width near zero.
+const DECADES: f64 = 1000.0;
+
+/// `v` to two significant digits in plain decimals (a bar's end: -0.0088, 4.8).
+fn two_digits(v: f64) -> String {
+    let decimals = (1 - v.abs().log10().floor() as i32).max(0) as usize;
+    format!("{v:.decimals$}")
+}
+
 /// The colour of cells without a value (no rivulet equilibrium there).
 pub(super) const NO_VALUE: RGBColor = RGBColor(190, 190, 190);
 
@@ -235,6 +255,22 @@ where
             Text::new(tick_label(v, span), (1.35, s), font.clone())
         }))
         .map_err(drawing)?;
+    // each saturating end labelled with its value, where the last colour begins
+    if let Some((lo, hi)) = scale.ends() {
+        let ends = [(lo, -1.0), (hi, 1.0)];
+        chart
+            .draw_series(ends.iter().map(|&(_, s)| {
+                // an axis tick's black pixel line, as the checks of the plots know ticks
+                PathElement::new(vec![(1.0, s), (1.25, s)], BLACK.stroke_width(1))
+            }))
+            .map_err(drawing)?;
+        chart
+            .draw_series(
+                ends.iter()
+                    .map(|&(v, s)| Text::new(two_digits(v), (1.35, s), font.clone())),
+            )
+            .map_err(drawing)?;
+    }
     Ok(())
 }
 
@@ -259,19 +295,28 @@ mod tests {
         for v in [1e-4, 3e-3, -1e-4, -3e-3, 0.02, 2.0] {
             assert!((scale.value(scale.position(v)) - v).abs() < 1e-12 * v.abs().max(1.0));
         }
-        let at_hundredth = 2f64.ln() / 101f64.ln();
-        assert!((scale.position(-0.000058) + at_hundredth).abs() < 1e-12);
-        assert!((scale.position(0.042) - at_hundredth).abs() < 1e-12);
+        let at_thousandth = 2f64.ln() / 1001f64.ln();
+        assert!((scale.position(-0.0000058) + at_thousandth).abs() < 1e-12);
+        assert!((scale.position(0.0042) - at_thousandth).abs() < 1e-12);
         // the small stable side is well coloured beside a large unstable one: -0.002 lies beyond
-        // three quarters of its half of the bar
-        assert!(scale.position(-0.002) < -0.75);
+        // four fifths of its half of the bar, and a small unstable 0.07 beyond a third of its own
+        assert!(scale.position(-0.002) < -0.8);
+        assert!(scale.position(0.07) > 0.33);
+        assert_eq!(scale.ends(), Some((-0.0058, 4.2)));
         // saturation at both ends, and the ends are the two hues
         assert_eq!(scale.colour(4.2), scale.colour(100.0));
         let (blue, red) = (scale.colour(-0.0058), scale.colour(4.2));
         assert!(blue.2 > blue.0 && red.0 > red.2);
         assert_eq!(scale.colour(f64::NAN), NO_VALUE);
-        // decade ticks on both sides of zero, in plain decimals, each side its own decades
-        assert_eq!(scale.ticks(), vec![-0.001, -0.0001, 0.0, 0.1, 1.0]);
+        // decade ticks on both sides of zero, in plain decimals, each side its own decades (none
+        // too near an end to label: -0.0058 is 0.24 decades from -0.001)
+        assert_eq!(
+            scale.ticks(),
+            vec![-0.001, -0.0001, -0.00001, 0.0, 0.01, 0.1, 1.0]
+        );
+        assert_eq!(super::two_digits(-0.0087642), "-0.0088");
+        assert_eq!(super::two_digits(4.75007), "4.8");
+        assert_eq!(super::two_digits(42.0), "42");
         // one sign only: the other side mirrors it
         assert_eq!(
             scale_for("Lambda", &[0.5, 0.2]),

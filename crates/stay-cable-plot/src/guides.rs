@@ -204,18 +204,19 @@ where
     }
     let frequencies = guides.iter().filter(|g| g.kind == GuideKind::Frequency);
     for (i, g) in frequencies.enumerate() {
+        // one pixel wide, so that the peak a mark names still shows under it
         let c = MARK_COLOURS[i % MARK_COLOURS.len()];
-        let style = c.stroke_width(2);
+        let style = c.stroke_width(1);
         chart
             .draw_series(DashedLineSeries::new(
                 [(g.from, lo), (g.from, hi)],
-                8,
-                4,
+                6,
+                3,
                 style,
             ))
             .map_err(drawing)?
             .label(g.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+            .legend(move |(x, y)| dashed_swatch((x, y), (6, 3), c.stroke_width(2)));
         labels.push(g.label.clone());
     }
     for g in guides.iter().filter(|g| g.kind == GuideKind::ValidityLimit) {
@@ -241,10 +242,10 @@ where
             ))
             .map_err(drawing)?
             .label(g.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+            .legend(move |(x, y)| dashed_swatch((x, y), (10, 4), style));
         labels.push(g.label.clone());
     }
-    // the boundaries: grey dash-dot lines, one key entry per label
+    // the boundaries: grey dotted lines, one key entry per label
     let mut boundary_labels: Vec<&str> = Vec::new();
     for g in guides
         .iter()
@@ -263,11 +264,21 @@ where
             boundary_labels.push(&g.label);
             drawn
                 .label(g.label.clone())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+                .legend(move |(x, y)| dashed_swatch((x, y), (3, 5), style));
             labels.push(g.label.clone());
         }
     }
     Ok(labels)
+}
+
+/// A key's swatch of a dashed line: the pattern (dash, gap in pixels) over 24 pixels from
+/// `at`, as the plot draws it.
+fn dashed_swatch(
+    at: (i32, i32),
+    (dash, gap): (i32, i32),
+    style: ShapeStyle,
+) -> DashedPathElement<std::vec::IntoIter<(i32, i32)>, i32> {
+    DashedPathElement::new(vec![at, (at.0 + 24, at.1)], dash, gap, style)
 }
 
 #[cfg(test)]

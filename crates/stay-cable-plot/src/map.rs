@@ -68,9 +68,13 @@ fn line_style(column: &str, level: f64) -> Swatch {
         // the rivulet-mode threshold bold, other delta levels thin and lighter
         "delta" if level >= 0.9 => (RGBColor(0, 128, 64), 2, true),
         "delta" => (RGBColor(102, 189, 99), 2, true),
-        // a probability's middle line bold, its outer lines (a band's edges) thin and dashed
+        // a probability's middle line bold, its outer lines (a band's edges) dashed
         "P_unstable" | "P_unstable_where_equilibrium" if (level - 0.5).abs() < 1e-12 => {
             (BLACK, 3, false)
+        }
+        // the lower edge grey, the upper black, so that a band's two edges tell apart
+        "P_unstable" | "P_unstable_where_equilibrium" if level < 0.5 => {
+            (RGBColor(140, 140, 140), 2, true)
         }
         "P_unstable" | "P_unstable_where_equilibrium" => (BLACK, 1, true),
         _ => (BLACK, 2, false),
@@ -289,19 +293,45 @@ where
         })
         .collect();
     let longest = polylines.iter().map(|(p, _)| p.len()).max().unwrap_or(0);
+    // every line's points in pixels, and the overlaid curve's: a label's box may cover none but
+    // its own line's (a box over a neighbour could be read as that neighbour's label)
+    let pixels: Vec<Vec<(i32, i32)>> = polylines
+        .iter()
+        .map(|(p, _)| p.iter().map(|q| chart.backend_coord(q)).collect())
+        .collect();
+    let curve_pixels: Vec<(i32, i32)> = plot
+        .overlay
+        .map(|c| {
+            c[0].iter()
+                .zip(&c[1])
+                .filter(|(a, b)| a.is_finite() && b.is_finite())
+                .map(|(a, b)| chart.backend_coord(&(*a, *b)))
+                .collect()
+        })
+        .unwrap_or_default();
     let labelled = polylines
         .iter()
-        .filter(|(p, _)| 4 * p.len() >= longest && p.len() > 1);
+        .enumerate()
+        .filter(|(_, (p, _))| 4 * p.len() >= longest && p.len() > 1);
     let frame = (
         chart.backend_coord(&(xs[0] - dx / 2.0, ys[ys.len() - 1] + dy / 2.0)),
         chart.backend_coord(&(xs[xs.len() - 1] + dx / 2.0, ys[0] - dy / 2.0)),
     );
     let mut placed: Vec<LabelBox> = Vec::new();
-    for (k, (line, label)) in labelled.enumerate() {
+    for (k, (own, (line, label))) in labelled.enumerate() {
         let width = 7 * label.chars().count() as i32 + 4;
-        let Some((at, spot)) =
-            label_place(line, k, width, frame, &placed, |p| chart.backend_coord(p))
-        else {
+        let covers_another = |b: &LabelBox| {
+            let inside = |&(x, y): &(i32, i32)| x >= b.0 && x <= b.2 && y >= b.1 && y <= b.3;
+            pixels
+                .iter()
+                .enumerate()
+                .any(|(j, p)| j != own && p.iter().any(inside))
+                || curve_pixels.iter().any(inside)
+        };
+        let spot_free = |b: &LabelBox| !covers_another(b);
+        let Some((at, spot)) = label_place(line, k, (width, frame), (&placed, &spot_free), |p| {
+            chart.backend_coord(p)
+        }) else {
             continue;
         };
         placed.push(spot);
@@ -358,17 +388,20 @@ const CURVE: Swatch = Swatch::Line {
 
 /// A placed label's box in pixels: left, top, right, bottom.
 type LabelBox = (i32, i32, i32, i32);
+/// A label's width in pixels and the frame it must lie in (top-left, bottom-right pixels).
+type LabelRoom = (i32, ((i32, i32), (i32, i32)));
+/// The labels already placed and the test a new box must pass.
+type LabelRules<'a> = (&'a [LabelBox], &'a dyn Fn(&LabelBox) -> bool);
 
 /// Where on `line` (data coordinates; `to_pixel` maps them) the `k`-th labelled line puts its
 /// label `width` pixels wide: the first of its staggered candidate places whose box lies inside
-/// `frame` (top-left and bottom-right pixels) and overlaps none of `placed` (with a 3-pixel
-/// margin). `None` when no place is free.
+/// `frame` (top-left and bottom-right pixels), overlaps none of `placed` (with a 3-pixel margin)
+/// and passes `free` (it covers no other line). `None` when no place is free.
 fn label_place(
     line: &[(f64, f64)],
     k: usize,
-    width: i32,
-    frame: ((i32, i32), (i32, i32)),
-    placed: &[LabelBox],
+    (width, frame): LabelRoom,
+    (placed, free): LabelRules<'_>,
     to_pixel: impl Fn(&(f64, f64)) -> (i32, i32),
 ) -> Option<((f64, f64), LabelBox)> {
     const FRACTIONS: [f64; 9] = [0.2, 0.5, 0.8, 0.35, 0.65, 0.1, 0.9, 0.05, 0.95];
@@ -387,13 +420,13 @@ fn label_place(
             && spot.2 <= frame.1.0
             && spot.1 >= frame.0.1
             && spot.3 <= frame.1.1;
-        let free = placed.iter().all(|b| {
+        let clear = placed.iter().all(|b| {
             spot.2 + margin < b.0
                 || b.2 + margin < spot.0
                 || spot.3 + margin < b.1
                 || b.3 + margin < spot.1
         });
-        (inside && free).then_some((at, spot))
+        (inside && clear && free(&spot)).then_some((at, spot))
     })
 }
 
@@ -446,14 +479,21 @@ mod tests {
     fn a_label_moves_along_its_line_off_a_label_already_placed_and_is_dropped_without_room() {
         let frame = ((0, 0), (1000, 1000));
         let line: Vec<(f64, f64)> = (0..=100).map(|i| (500.0, f64::from(i) * 10.0)).collect();
-        let (at, first) = label_place(&line, 0, 40, frame, &[], identity).expect("room");
+        let anywhere = |_: &(i32, i32, i32, i32)| true;
+        let (at, first) =
+            label_place(&line, 0, (40, frame), (&[], &anywhere), identity).expect("room");
         assert_eq!(at, (500.0, 200.0));
         // the same line again, as its neighbour would be: its first choice is taken, so the
         // label goes to the next free place
-        let (next, second) = label_place(&line, 0, 40, frame, &[first], identity).expect("room");
+        let (next, second) =
+            label_place(&line, 0, (40, frame), (&[first], &anywhere), identity).expect("room");
         assert_ne!(next, at);
         assert!(second.1 > first.3 || second.3 < first.1);
         // a frame that holds no box
-        assert!(label_place(&line, 0, 40, ((0, 0), (10, 10)), &[], identity).is_none());
+        let tiny = ((0, 0), (10, 10));
+        assert!(label_place(&line, 0, (40, tiny), (&[], &anywhere), identity).is_none());
+        // a box that would cover another line is refused everywhere: no label
+        let nowhere = |_: &(i32, i32, i32, i32)| false;
+        assert!(label_place(&line, 0, (40, frame), (&[], &nowhere), identity).is_none());
     }
 }

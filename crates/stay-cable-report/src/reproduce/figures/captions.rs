@@ -29,18 +29,24 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "fig6",
         "Contour lines of Lambda (blue below zero, red above, black at zero) and of delta (dashed \
-         green) over (U, R_c), light damping: a vertical line is a level that does not depend on R_c.",
+         green: 0.9 dark, 0.5 light) over (U, R_c), light damping: a vertical line is a level that \
+         does not depend on R_c. Where the levels crowd into a few pixels (Lambda falls from its \
+         peak to below zero within a few grid speeds, near 11.8 m/s: Fig. 5's cuts) they lie on \
+         one another and no line is labelled, since a label there would cover its neighbours; \
+         the key names every level drawn.",
     ),
     (
         "fig6_delta",
         "delta, the rivulet's share of the leading mode, light damping, with the boundary Lambda \
-         = 0: an unstable point with delta below 0.9 would be a cable mode.",
+         = 0 (black) and the threshold delta = 0.9 (dashed green): an unstable point below the \
+         threshold would be a cable mode.",
     ),
     (
         "fig7",
-        "Lambda and delta against U in the paper's two narrow ranges, one line per R_c: the paper \
-         finds Lambda > 0 with delta < 0.9 (an unstable cable mode) in both; read the sign of \
-         Lambda and the level of delta.",
+        "Lambda and delta against U in the paper's two narrow ranges, one line per R_c (where the \
+         lines of the radii coincide, the last drawn shows), with the thresholds Lambda = 0 and \
+         delta = 0.9 dashed: the paper finds Lambda > 0 with delta < 0.9 (an unstable cable mode) \
+         in both; read the sign of Lambda and the level of delta.",
     ),
     (
         "fig8",
@@ -77,7 +83,7 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "fig14",
         "Lambda over (U, R_c), heavy damping, drawn as Fig. 5 (the paper states no boundary \
-         speeds for it).",
+         speeds for it; the dashed green delta = 0.9 is drawn where delta reaches it).",
     ),
     (
         "fig14_cuts",
@@ -86,11 +92,15 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "fig15",
-        "Contour lines of Lambda and delta over (U, R_c), heavy damping, drawn as Fig. 6.",
+        "Contour lines of Lambda and delta over (U, R_c), heavy damping, drawn as Fig. 6 (each \
+         delta level drawn where delta reaches it; the key lists the levels drawn). Where the \
+         levels crowd into a few pixels no line is labelled: a label there would cover its \
+         neighbours.",
     ),
     (
         "fig15_delta",
-        "delta over (U, R_c), heavy damping, with the boundary Lambda = 0.",
+        "delta over (U, R_c), heavy damping, with the boundary Lambda = 0 (black) and the \
+         threshold delta = 0.9 (dashed green, where delta reaches it).",
     ),
     (
         "fig17",
@@ -123,7 +133,9 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "fig23",
         "The time-averaged coefficients against the rivulet angle, one series per phi* and the \
-         committed default set, with 95 % intervals: the curves the quasi-steady model uses.",
+         committed default set, with 95 % intervals: the curves the quasi-steady model uses; lift \
+         and drag above, the moment (about a tenth of them, and what sets phi0) on its own scale \
+         below.",
     ),
     (
         "fig24",
@@ -136,8 +148,9 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "fig24_phase",
-        "Y - Y0 against phi - phi0 over the last sixth of the nonlinear runs (dot: its start): \
-         a closed loop is a limit cycle, a drift a rivulet still moving.",
+        "Y - Y0 against phi - phi0 over the last sixth of the nonlinear runs, one panel per model \
+         on its own scale (dot: its start): a closed loop is a limit cycle, a drift a rivulet \
+         still moving.",
     ),
     (
         "fig24_spectra",
@@ -242,7 +255,8 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "film_upper_mass",
-        "The water the film gathers in the upper rivulet against U.",
+        "The water the film gathers in the upper rivulet against U (no point where it forms \
+         none).",
     ),
     (
         "film_upper_angle",
@@ -251,7 +265,8 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "film_stability_index",
-        "Lambda of the linear model with the film's rivulet in place of the assumed one.",
+        "Lambda of the linear model with the film's rivulet in place of the assumed one, with the \
+         stability boundary Lambda = 0 dashed (below it, stable).",
     ),
     (
         "film_rain_map_mass",

@@ -18,7 +18,7 @@ use super::{Table, sidecar};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-use stay_cable_plot::{Spec, map};
+use stay_cable_plot::{GuideKind, Spec, map};
 
 /// The figure's plots (the registry lists them under `film`).
 pub(super) const PLOTS: &[Spec] = &[
@@ -60,6 +60,7 @@ pub(super) const PLOTS: &[Spec] = &[
         &["stability_index_with_film_rivulet"],
         "film_stability_index",
     )
+    .with_guides(s::FILM_GUIDES)
     .titled("Lambda of the linear model with the film's rivulet in place of the assumed one"),
     map(
         s::FILM_RAIN_MAP,
@@ -147,7 +148,9 @@ pub fn film(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
                 ],
             );
         }
-        let (angle, mass) = f.upper_rivulet().map_or((f64::NAN, 0.0), |r| {
+        // no rivulet, no point (NaN): a zero joined to the first rivulet would draw an onset
+        // between the speeds that the grid does not resolve
+        let (angle, mass) = f.upper_rivulet().map_or((f64::NAN, f64::NAN), |r| {
             (r.angle.to_degrees(), r.mass_per_length)
         });
         let frictionless = inputs
@@ -230,12 +233,23 @@ pub fn film(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
         _ => "over the (U, rain) map no intensity has an upper rivulet at the highest speed"
             .to_owned(),
     };
+    // the stability-index plot's boundary, always on its axis
+    let mut guides = Table::of(&s::FILM_GUIDES);
+    guides.labelled_row(
+        &[
+            GuideKind::Threshold.name(),
+            "",
+            "Lambda = 0: stability boundary",
+        ],
+        &[0.0, 0.0],
+    );
     let mut files = vec![
         load.write(out)?,
         profiles.write(out)?,
         rivulets.write(out)?,
         upper.write(out)?,
         map_table.write(out)?,
+        guides.write(out)?,
     ];
     files.push(sidecar(
         inputs,

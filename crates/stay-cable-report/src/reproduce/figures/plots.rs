@@ -101,12 +101,6 @@ pub(super) const BOUNDARY: &[Contour] = &[
     },
 ];
 
-/// The boundary alone (over the delta map).
-pub(super) const LAMBDA_ZERO: &[Contour] = &[Contour {
-    column: "Lambda",
-    levels: Levels::At(&[0.0]),
-}];
-
 /// The contour figures (Figs 6, 15): Lambda at round levels of each sign and zero, delta at 0.5
 /// and 0.9.
 pub(super) const CONTOURS: &[Contour] = &[

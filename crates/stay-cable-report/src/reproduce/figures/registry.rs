@@ -147,7 +147,7 @@ pub const FIGURES: &[Figure] = &[
                 .with_contours(CONTOURS)
                 .with_marks(PAPER_BOUNDARIES),
             speed_radius_map(s::FIG6_MAP, "delta", "fig6_delta")
-                .with_contours(LAMBDA_ZERO)
+                .with_contours(BOUNDARY)
                 .titled("delta, the rivulet's share of the leading mode, light damping"),
         ],
     },
@@ -257,7 +257,7 @@ pub const FIGURES: &[Figure] = &[
                 .lines_only()
                 .with_contours(CONTOURS),
             speed_radius_map(s::FIG15_MAP, "delta", "fig15_delta")
-                .with_contours(LAMBDA_ZERO)
+                .with_contours(BOUNDARY)
                 .titled("delta, the rivulet's share of the leading mode, heavy damping"),
         ],
     },
@@ -324,15 +324,22 @@ pub const FIGURES: &[Figure] = &[
         title: "Time-averaged C_l, C_d, C_m versus rivulet angle",
         compute: vortex::fig23,
         csv: &[s::FIG23_AVERAGES],
-        // one series per phi* (the runs and the committed default set)
-        plots: &[lines(
-            s::FIG23_AVERAGES,
-            "phi_deg",
-            &["C_l", "C_d", "C_m"],
+        // one series per phi* (the runs and the committed default set); C_m, about a tenth of
+        // the forces and what sets phi0, on its own panel and scale
+        plots: &[panels(
             "fig23",
-        )
-        .grouped_by("phi_star_deg")
-        .noting_groups_by("source")],
+            &[
+                lines(s::FIG23_AVERAGES, "phi_deg", &["C_l", "C_d"], "fig23")
+                    .grouped_by("phi_star_deg")
+                    .noting_groups_by("source")
+                    .titled("lift and drag"),
+                lines(s::FIG23_AVERAGES, "phi_deg", &["C_m"], "fig23")
+                    .grouped_by("phi_star_deg")
+                    .noting_groups_by("source")
+                    .titled("moment about the axis"),
+            ],
+            1,
+        )],
     },
     Figure {
         id: "24",
@@ -367,18 +374,31 @@ pub const FIGURES: &[Figure] = &[
             .titled(
                 "the three models at 10.5 m/s, heavy damping (o: N < 0 first, or a run's stop)",
             ),
-            Spec::Phase {
-                csv: s::FIG24_HISTORIES,
-                pairs: &[
-                    ("vortex_phi_minus_phi0_rad", "vortex_Y_minus_Y0_mm"),
-                    ("quasi_phi_minus_phi0_rad", "quasi_Y_minus_Y0_mm"),
+            // one panel per model, each on its own scale: the vortex-driven path is a few
+            // hundredths of the quasi-steady cycle's size
+            panels(
+                "fig24_phase",
+                &[
+                    Spec::Phase {
+                        csv: s::FIG24_HISTORIES,
+                        pairs: &[("vortex_phi_minus_phi0_rad", "vortex_Y_minus_Y0_mm")],
+                        last_part: Some(("time_s", PHASE_LAST_PART)),
+                        stem: "fig24_phase",
+                        plot_title: Some("vortex-driven"),
+                    },
+                    Spec::Phase {
+                        csv: s::FIG24_HISTORIES,
+                        pairs: &[("quasi_phi_minus_phi0_rad", "quasi_Y_minus_Y0_mm")],
+                        last_part: Some(("time_s", PHASE_LAST_PART)),
+                        stem: "fig24_phase",
+                        plot_title: Some("quasi-steady"),
+                    },
                 ],
-                last_part: Some(("time_s", PHASE_LAST_PART)),
-                stem: "fig24_phase",
-                plot_title: Some(
-                    "phase portrait of the last sixth of the run (10 s of 60): Y - Y0 against phi - phi0 (dot: its start)",
-                ),
-            },
+                2,
+            )
+            .titled(
+                "phase portraits of the last sixth of the run (10 s of 60): Y - Y0 against phi - phi0 (dot: its start)",
+            ),
             // the spectra with the linear model's modal frequencies and the run's shedding marked
             panels(
                 "fig24_spectra",
@@ -539,6 +559,7 @@ pub const FIGURES: &[Figure] = &[
             s::FILM_RIVULETS,
             s::FILM_UPPER,
             s::FILM_RAIN_MAP,
+            s::FILM_GUIDES,
         ],
         plots: film::PLOTS,
     },

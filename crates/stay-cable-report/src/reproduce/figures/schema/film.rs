@@ -45,7 +45,7 @@ pub const FILM_RAIN_MAP: CsvSchema = CsvSchema {
     ],
 };
 /// The film figure: the upper rivulet (the one holding the most water on the upper side)
-/// against the wind speed (zero mass and no angle where there is none), beside the
+/// against the wind speed (no mass and no angle, NaN, where there is none), beside the
 /// frictionless phi0(U) of the scenario's rule (its assumed rivulet mass: the paper's Fig. 4),
 /// and the linear model's Lambda with the film's rivulet (the scenario's section with the
 /// film's m_r and in-plane gravity, at the film's phi0; R_c = 0).
@@ -113,5 +113,10 @@ pub const RIVULET_FIXED_POINTS: CsvSchema = CsvSchema {
 /// The rivulet figure's guides: one film cell either side of phi' = phi.
 pub const RIVULET_GUIDES: CsvSchema = CsvSchema {
     file: "rivulet_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
+/// The film figure's guides: the stability boundary Lambda = 0 of the stability-index plot.
+pub const FILM_GUIDES: CsvSchema = CsvSchema {
+    file: "film_guides.csv",
     columns: GUIDE_COLUMNS,
 };
