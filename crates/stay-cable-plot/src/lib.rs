@@ -42,6 +42,7 @@ mod guides;
 mod key;
 mod lines;
 mod map;
+mod markers;
 mod phase;
 mod rows;
 mod shape;

@@ -17,6 +17,7 @@ use super::axes::{
     magnitude_floor, magnitude_title, padded, range, series_name, with_legend_room,
 };
 use super::guides::{self, Guide, GuideKind};
+use super::markers::{Marker, draw_markers, group_dashes};
 use super::style::{COLOURS, DENSE, colour_of, model_dashes, sequential_colour, solid_line};
 use super::{YScale, axis_label, drawing};
 
@@ -42,18 +43,6 @@ fn is_one_two_or_five(v: f64) -> bool {
     [1.0, 2.0, 5.0, 10.0]
         .iter()
         .any(|m| (mantissa - m).abs() < 1e-6 * m)
-}
-
-/// The dashes (dash, gap in pixels) of group `gi` of a few: the first solid, then dotted,
-/// dashed and long-dashed, patterns that differ in kind and not only in length.
-fn group_dashes(gi: usize) -> Option<(u32, u32)> {
-    match gi {
-        0 => None,
-        1 => Some((2, 3)),
-        2 => Some((9, 4)),
-        3 => Some((16, 5)),
-        _ => Some((4 * gi as u32 + 2, 4)),
-    }
 }
 
 /// The legend label of column `name`'s series: with the group column's value where the rows are
@@ -397,13 +386,22 @@ where
                 .collect();
             let note = group_notes.map(|n| n[members[0]].as_str());
             let label = series_label(name, group.map(|g| g.0), (value, note), magnitudes);
-            if group.is_some() {
-                let marks = xs
+            // a group's points by a marker of its own (a lone point has no line to tell it by)
+            let marker = group.map(|_| {
+                if sequential {
+                    Marker::Circle
+                } else {
+                    Marker::of(gi)
+                }
+            });
+            if let Some(marker) = marker {
+                let points: Vec<(f64, f64)> = xs
                     .iter()
                     .zip(&yv)
                     .filter(|(a, b)| a.is_finite() && b.is_finite())
-                    .map(|(a, b)| Circle::new((*a, *b), 3, colour.filled()));
-                chart.draw_series(marks).map_err(drawing)?;
+                    .map(|(a, b)| (*a, *b))
+                    .collect();
+                draw_markers(chart, &points, marker, colour)?;
             }
             // a group's series, or a coupled model, by its dashes
             let dashes = match group {
@@ -431,7 +429,10 @@ where
                         // two patterns tell apart there as they do on the plot
                         .legend(move |(x, y)| {
                             let (dash, gap) = dashes.map_or((24, 0), |(d, g)| (d as i32, g as i32));
-                            DashedPathElement::new(vec![(x, y), (x + 24, y)], dash, gap, style)
+                            let outline = marker.map_or_else(|| vec![(12, 0)], Marker::outline);
+                            EmptyElement::at((x, y))
+                                + DashedPathElement::new(vec![(0, 0), (24, 0)], dash, gap, style)
+                                + Polygon::new(outline, colour.filled())
                         });
                 }
             }

@@ -1,0 +1,126 @@
+//! How the series of a grouped line plot tell apart: each group its marker (circle, triangle,
+//! square, cross) and its dash pattern (solid, dotted, dashed, long-dashed), in the plot and in
+//! its key's swatch.
+
+use plotters::prelude::*;
+
+use super::drawing;
+
+/// The marker of a group's points.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Marker {
+    Circle,
+    Triangle,
+    Square,
+    Cross,
+}
+
+impl Marker {
+    /// The marker of group `gi` of a few: circle, triangle, square, cross, in turn.
+    pub(super) fn of(gi: usize) -> Self {
+        [Self::Circle, Self::Triangle, Self::Square, Self::Cross][gi % 4]
+    }
+
+    /// The marker's outline in the middle of a 24-pixel key swatch (pixels from its start; one
+    /// polygon type for every marker, so that a key's swatches share one type).
+    pub(super) fn outline(self) -> Vec<(i32, i32)> {
+        match self {
+            Self::Circle => (0..8)
+                .map(|k| {
+                    let a = f64::from(k) * std::f64::consts::FRAC_PI_4;
+                    (
+                        12 + (4.0 * a.cos()).round() as i32,
+                        (4.0 * a.sin()).round() as i32,
+                    )
+                })
+                .collect(),
+            Self::Triangle => vec![(12, -5), (17, 4), (7, 4)],
+            Self::Square => vec![(9, -3), (15, -3), (15, 3), (9, 3)],
+            Self::Cross => vec![
+                (11, -4),
+                (13, -4),
+                (13, -1),
+                (16, -1),
+                (16, 1),
+                (13, 1),
+                (13, 4),
+                (11, 4),
+                (11, 1),
+                (8, 1),
+                (8, -1),
+                (11, -1),
+            ],
+        }
+    }
+}
+
+/// `marker` at each of `points` (data coordinates), in `colour`.
+pub(super) fn draw_markers<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    points: &[(f64, f64)],
+    marker: Marker,
+    colour: RGBColor,
+) -> Result<(), String>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    CT: CoordTranslate<From = (f64, f64)>,
+{
+    let fill = colour.filled();
+    match marker {
+        Marker::Circle => chart.draw_series(points.iter().map(|p| Circle::new(*p, 3, fill))),
+        Marker::Triangle => {
+            chart.draw_series(points.iter().map(|p| TriangleMarker::new(*p, 5, fill)))
+        }
+        Marker::Square => chart.draw_series(
+            points
+                .iter()
+                .map(|p| EmptyElement::at(*p) + Rectangle::new([(-3, -3), (3, 3)], fill)),
+        ),
+        Marker::Cross => chart.draw_series(
+            points
+                .iter()
+                .map(|p| Cross::new(*p, 4, colour.stroke_width(2))),
+        ),
+    }
+    .map(|_| ())
+    .map_err(drawing)
+}
+
+/// The dashes (dash, gap in pixels) of group `gi` of a few: the first solid, then dotted,
+/// dashed and long-dashed, patterns that differ in kind and not only in length.
+pub(super) fn group_dashes(gi: usize) -> Option<(u32, u32)> {
+    match gi {
+        0 => None,
+        1 => Some((2, 3)),
+        2 => Some((9, 4)),
+        3 => Some((16, 5)),
+        _ => Some((4 * gi as u32 + 2, 4)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Marker, group_dashes};
+
+    #[test]
+    fn the_first_four_groups_differ_in_marker_and_dashes_and_their_swatches_fit() {
+        let markers: Vec<Marker> = (0..4).map(Marker::of).collect();
+        let dashes: Vec<Option<(u32, u32)>> = (0..4).map(group_dashes).collect();
+        for a in 0..4 {
+            for b in a + 1..4 {
+                assert_ne!(markers[a], markers[b]);
+                assert_ne!(dashes[a], dashes[b]);
+            }
+            // inside the 24-pixel swatch, within 6 pixels of its line
+            let outline = markers[a].outline();
+            assert!(outline.len() >= 3);
+            assert!(
+                outline
+                    .iter()
+                    .all(|&(x, y)| (0..=24).contains(&x) && y.abs() <= 6)
+            );
+        }
+        assert_eq!(Marker::of(4), Marker::of(0));
+    }
+}
