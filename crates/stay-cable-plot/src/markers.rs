@@ -75,7 +75,11 @@ where
         Marker::Square => chart.draw_series(
             points
                 .iter()
-                .map(|p| EmptyElement::at(*p) + Rectangle::new([(-3, -3), (3, 3)], fill)),
+                // a polygon, not a rectangle: a map's cells are the rectangles of a plot
+                .map(|p| {
+                    EmptyElement::at(*p)
+                        + Polygon::new(vec![(-3, -3), (3, -3), (3, 3), (-3, 3)], fill)
+                }),
         ),
         Marker::Cross => chart.draw_series(
             points
