@@ -15,7 +15,7 @@ use aero_data::AeroCoefficients;
 use cable_linear::CableParams;
 use cable_linear::quasi_steady::quasi_steady_loads;
 use num_complex::Complex64;
-use vortex2d::VortexSimulation;
+use vortex2d::{StepOutput, VortexSimulation};
 
 use crate::error::Result;
 use crate::model::{AeroLoads, CableState};
@@ -111,6 +111,8 @@ pub struct VortexForces {
     /// U, m/s, along +x.
     pub wind_speed: f64,
     last: AeroLoads,
+    /// Every flow step's output, when asked for ([`Self::logging`]).
+    log: Option<Vec<StepOutput>>,
 }
 
 impl VortexForces {
@@ -120,7 +122,21 @@ impl VortexForces {
             simulation,
             wind_speed,
             last: AeroLoads::default(),
+            log: None,
         }
+    }
+
+    /// These forces keeping every flow step's output (its events: removals, cuts, the
+    /// separation points), for tracing a load's spike to its cause.
+    #[must_use]
+    pub fn logging(mut self) -> Self {
+        self.log = Some(Vec::new());
+        self
+    }
+
+    /// The flow steps' outputs kept so far (none without [`Self::logging`]), emptied.
+    pub fn take_log(&mut self) -> Vec<StepOutput> {
+        self.log.as_mut().map(std::mem::take).unwrap_or_default()
     }
 
     /// The flow's time step, s: the coupled run uses it for the structure too.
@@ -148,6 +164,9 @@ impl ForceModel for VortexForces {
             force_y: out.loads.force.im,
             moment: out.loads.torque,
         };
+        if let Some(log) = &mut self.log {
+            log.push(out);
+        }
         Ok(())
     }
 }

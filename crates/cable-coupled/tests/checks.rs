@@ -267,6 +267,36 @@ fn vortex_forces_on_a_fixed_cable_are_the_fixed_cylinder_loads() {
 }
 
 #[test]
+fn logging_vortex_forces_keep_each_flow_step_and_change_no_load() {
+    let sim = fixed_rivulet_flow();
+    let mut plain = VortexForces::new(sim.clone(), 10.5);
+    let mut logging = VortexForces::new(sim, 10.5).logging();
+    let held = CableState {
+        phi: 0.7,
+        ..CableState::default()
+    };
+    let model = SectionModel::new(CableParams::light(), 10.5, 0.7, 0.0).unwrap();
+    let dt = plain.time_step();
+    for k in 0..5 {
+        let time = k as f64 * dt;
+        step(&model, &mut plain, &held, time, dt).unwrap();
+        step(&model, &mut logging, &held, time, dt).unwrap();
+        let (a, b) = (
+            plain.loads(time, &held).unwrap(),
+            logging.loads(time, &held).unwrap(),
+        );
+        assert_eq!(a.force_x.to_bits(), b.force_x.to_bits());
+    }
+    let log = logging.take_log();
+    assert_eq!(log.len(), 5);
+    assert!(log.windows(2).all(|w| w[1].time > w[0].time));
+    // the last kept step's loads are the ones applied
+    let last = logging.loads(4.0 * dt, &held).unwrap();
+    assert_eq!(log[4].loads.torque.to_bits(), last.moment.to_bits());
+    assert!(logging.take_log().is_empty() && plain.take_log().is_empty());
+}
+
+#[test]
 fn a_vortex_driven_run_refuses_a_step_other_than_the_flows() {
     let sim = fixed_rivulet_flow();
     let mut forces = VortexForces::new(sim, 10.5);

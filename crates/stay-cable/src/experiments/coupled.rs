@@ -145,6 +145,35 @@ pub fn vortex_coupled_run(
     duration: f64,
     progress: impl FnMut(f64),
 ) -> Result<Trajectory> {
+    let (trajectory, _) = vortex_run(scenario, setup, params, (start, duration), false, progress)?;
+    Ok(trajectory)
+}
+
+/// [`vortex_coupled_run`] keeping every flow step's output (`vortex2d::StepOutput`: its
+/// removals, cuts, separation points and loads), to trace a load's spike to the event behind it
+/// (the example `coupled_spike_events`).
+///
+/// # Errors
+/// As [`vortex_coupled_run`].
+pub fn vortex_coupled_run_with_steps(
+    scenario: &Scenario,
+    setup: &CoupledSetup,
+    params: VortexParams,
+    start: CableState,
+    duration: f64,
+) -> Result<(Trajectory, Vec<vortex2d::StepOutput>)> {
+    vortex_run(scenario, setup, params, (start, duration), true, |_| {})
+}
+
+/// The vortex-driven run, its flow steps kept when `keep_steps`.
+fn vortex_run(
+    scenario: &Scenario,
+    setup: &CoupledSetup,
+    params: VortexParams,
+    (start, duration): (CableState, f64),
+    keep_steps: bool,
+    progress: impl FnMut(f64),
+) -> Result<(Trajectory, Vec<vortex2d::StepOutput>)> {
     let map = scenario.vortex_body(start.phi)?;
     let simulation = VortexSimulation::new(
         params,
@@ -152,8 +181,12 @@ pub fn vortex_coupled_run(
         Flow::new(scenario.cable().air_density, setup.wind_speed),
     )?;
     let mut forces = VortexForces::new(simulation, setup.wind_speed);
+    if keep_steps {
+        forces = forces.logging();
+    }
     let settings = RunParams::following(&forces, duration, forces.time_step());
-    Ok(run(&setup.model, &mut forces, start, settings, progress)?)
+    let trajectory = run(&setup.model, &mut forces, start, settings, progress)?;
+    Ok((trajectory, forces.take_log()))
 }
 
 /// The quasi-steady run (R_c = 0) from `start` for `duration` s in steps of `step` s. A step that

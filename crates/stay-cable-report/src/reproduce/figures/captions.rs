@@ -163,8 +163,8 @@ const CAPTIONS: &[(&str, &str)] = &[
         "fig25",
         "The force and torque coefficients of the coupled vortex-driven run, C_x the drag (along \
          the wind) and C_y the lift (across it), each on its own scale: the whole 60 s on the left \
-         (the start-up, and isolated peaks a few steps long on the moving body that are not \
-         yet traced to their event), the last 2 s on the right (the shedding cycles); the findings give the second \
+         (the start-up, and isolated peaks a few steps long: a vortex absorbed by the moving \
+         wall, or a sheet cut that moves a separation point, docs/figures.md), the last 2 s on the right (the shedding cycles); the findings give the second \
          half's means.",
     ),
     (
