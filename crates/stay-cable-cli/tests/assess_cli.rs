@@ -139,8 +139,24 @@ fn a_rain_intensity_forms_every_rivulet_from_the_film() {
             .unwrap()
     };
     let under_vortex = onset_angle(&report);
+    assert!(report.contains(
+        "Mean load (`--mean-load`, `--film-coupling`): The mean surface load of the vortex method"
+    ));
+
+    // coupled both ways, the film under the load of its own body holds the one-way rivulet
+    // where it stands (within a film cell, 1.41 degrees): the report says how the load was used
+    let both = run_with("10", &["--film-coupling", "both-ways"]);
     assert!(
-        report.contains("Mean load (`--mean-load`): The mean surface load of the vortex method")
+        both.status.success(),
+        "{}",
+        String::from_utf8_lossy(&both.stderr)
+    );
+    let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(report.contains("then coupled both ways"), "{report}");
+    let both_ways = onset_angle(&report);
+    assert!(
+        (both_ways - under_vortex).abs() < 1.5,
+        "{both_ways} {under_vortex}"
     );
 
     // a measured C_p (with the vortex method's shear) moves the rivulet forward, to where

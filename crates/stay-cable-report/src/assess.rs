@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 use rayon::prelude::*;
 use stay_cable::assess::inventory::{InventoryEntry, read_csv, read_toml};
 use stay_cable::assess::{
-    AssessParams, CableAssessment, ModeAssessment, RequiredDamping, RivuletInput,
+    AssessParams, CableAssessment, FilmCoupling, ModeAssessment, RequiredDamping, RivuletInput,
     SCRUTON_CRITERION, SpeedOutcome, assess_cable_with_ensemble, scruton, speed_grid,
 };
 use stay_cable::experiments::film_load::mean_load;
@@ -66,6 +66,20 @@ pub struct Args {
     /// the columns phi_deg, C_p and (optional) cf_sqrt_Re_D, `#` lines its provenance.
     #[arg(long)]
     mean_load: Option<String>,
+    /// How the rain's film and the mean flow are coupled: `one-way` (the film under the load
+    /// named by --mean-load) or `both-ways` (then each rivulet carried to where the film under
+    /// the load of its own body, the default set's load atlas, holds it; docs/film.md).
+    #[arg(long, value_enum, default_value_t = Coupling::OneWay)]
+    film_coupling: Coupling,
+}
+
+/// `--film-coupling`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Coupling {
+    /// The film under the mean load alone.
+    OneWay,
+    /// The rivulet carried to where the film under its own body holds it.
+    BothWays,
 }
 
 /// Run the command.
@@ -101,6 +115,9 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
         .with_air_density(args.air_density);
     if let Some(load) = load {
         params = params.with_mean_load(load);
+    }
+    if args.film_coupling == Coupling::BothWays {
+        params = params.with_film_coupling(FilmCoupling::BothWays);
     }
     let scenario = Scenario::paper_light()?;
     let started = std::time::Instant::now();

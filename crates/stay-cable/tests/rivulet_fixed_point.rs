@@ -8,8 +8,11 @@
     clippy::float_cmp
 )]
 
-use stay_cable::experiments::rivulet_fixed_point::{FixedPointStudy, self_consistent_rivulets};
+use stay_cable::experiments::rivulet_fixed_point::{
+    FixedPointStudy, SectionFilm, self_consistent_rivulets, settle_rivulet,
+};
 use stay_cable::film::RainSupply;
+use stay_cable::film::{Air, FilmParams};
 use stay_cable::{Scenario, StayCableError};
 
 /// 10 mm/h on a cable at 30 degrees, 100 m from its upper anchorage, at 12 m/s, over a few
@@ -69,4 +72,36 @@ fn a_bad_study_is_refused_with_its_value() {
         self_consistent_rivulets(&scenario, &study(&[50.0, 52.5])),
         Err(StayCableError::UnknownAtlasAngle { given, .. }) if given == "52.5"
     ));
+}
+
+#[test]
+fn a_rivulet_settles_where_its_own_body_holds_it() {
+    let scenario = Scenario::paper_light().unwrap();
+    let study = study(&[50.0, 55.0]);
+    let cable = scenario.cable();
+    let water = FilmParams::on_cable(cable.radius(), study.rain.inclination);
+    let supply = study.rain.film(&water).unwrap();
+    let film = SectionFilm {
+        water: &water,
+        air: Air::with_density(cable.air_density),
+        thickness: supply.mean_thickness,
+        steady: &study.steady,
+    };
+    let cell = std::f64::consts::TAU / 128.0;
+    // mid-range: held where it starts
+    let held = settle_rivulet(film, 12.0, 62f64.to_radians())
+        .unwrap()
+        .expect("a rivulet forms");
+    assert!(held.held && held.moves == 0, "{held:?}");
+    assert!((held.rivulet.angle - 62f64.to_radians()).abs() <= cell);
+    // far forward: carried aft into the held range, then held
+    let carried = settle_rivulet(film, 12.0, 20f64.to_radians())
+        .unwrap()
+        .expect("a rivulet forms");
+    assert!(carried.held && carried.moves >= 1, "{carried:?}");
+    let degrees = carried.rivulet.angle.to_degrees();
+    assert!((35.0..100.0).contains(&degrees), "{degrees}");
+    assert!(carried.rivulet.mass_per_length > 0.0);
+    // outside the atlas's angles: nothing to settle on
+    assert!(settle_rivulet(film, 12.0, -0.5).unwrap().is_none());
 }

@@ -77,7 +77,7 @@ pub(super) fn rivulet_text(assessments: &[CableAssessment]) -> String {
          those of the upper rivulet of the steady water film (docs/film.md), under the air's mean \
          load named here, from the rain's drainage film at the station; no upper rivulet, no \
          rivulet instability. The film's water is an upper bound (no drips, no splashing, \
-         vertical rain).\n\nMean load (`--mean-load`): {}.\n",
+         vertical rain).\n\nMean load (`--mean-load`, `--film-coupling`): {}.\n",
         load.trim_end_matches('.')
     );
     md.push_str(

@@ -11,6 +11,7 @@ use super::cable::{Cable, ModeSection, NormalWind};
 use super::{AssessParams, equilibrium};
 use crate::Scenario;
 use crate::error::Result;
+use crate::experiments::rivulet_fixed_point::{LOAD_HARMONICS, SectionFilm, settle_rivulet};
 
 /// How a rivulet formed by rain is computed: the steady film at normal wind speeds `speed_step`
 /// apart (from the lowest to the highest normal speed assessed), its upper rivulet in between
@@ -24,15 +25,30 @@ pub struct FilmRule {
     /// The air's mean load, C_p and c_f sqrt(Re_D); `None`: the vortex method's plain cylinder
     /// embedded in crate `film` (`film::reference::vortex_mean_load_table`).
     pub load: Option<film::MeanLoad>,
+    /// Whether the film's rivulet changes the load it forms under.
+    pub coupling: FilmCoupling,
+}
+
+/// How the film and the mean flow are coupled.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum FilmCoupling {
+    /// The film under the load alone (the plain section's, or the one given).
+    #[default]
+    OneWay,
+    /// Then the rivulet carried to where the film under the load of its own body holds it (the
+    /// default set's load atlas; `experiments::rivulet_fixed_point::settle_rivulet`).
+    BothWays,
 }
 
 impl Default for FilmRule {
-    /// Films every 0.5 m/s of normal speed, the default steady films, the embedded load.
+    /// Films every 0.5 m/s of normal speed, the default steady films, the embedded load, one
+    /// way.
     fn default() -> Self {
         Self {
             speed_step: 0.5,
             steady: film::SteadyParams::default(),
             load: None,
+            coupling: FilmCoupling::OneWay,
         }
     }
 }
@@ -103,11 +119,38 @@ pub(super) fn cable_film(
         &speeds,
         &params.film.steady,
     )?;
+    let mut points: Vec<film::UpperRivuletPoint> =
+        films.iter().map(film::UpperRivuletPoint::of).collect();
+    let mut load_provenance = load.provenance().to_owned();
+    if params.film.coupling == FilmCoupling::BothWays {
+        let section = cable.film_section();
+        let steady = film::SteadyParams {
+            harmonics: LOAD_HARMONICS,
+            ..params.film.steady
+        };
+        let film = SectionFilm {
+            water: &section,
+            air: film::Air::with_density(params.air_density),
+            thickness: supply.mean_thickness,
+            steady: &steady,
+        };
+        for point in &mut points {
+            if let Some(one_way) = point.rivulet {
+                point.rivulet = settle_rivulet(film, point.speed, one_way.angle)?
+                    .filter(|s| s.held)
+                    .map(|s| s.rivulet);
+            }
+        }
+        load_provenance.push_str(
+            "; then coupled both ways: each rivulet carried to where the film under the load of \
+             its own body (the default set's load atlas) holds it, none where it does not settle",
+        );
+    }
     Ok(Some(CableFilm {
         rain,
         supply,
-        load_provenance: load.provenance().to_owned(),
-        rivulets: film::UpperRivulets::from_films(&films)?,
+        load_provenance,
+        rivulets: film::UpperRivulets::from_points(points)?,
     }))
 }
 

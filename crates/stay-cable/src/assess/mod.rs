@@ -61,7 +61,7 @@ pub use cable::{
 };
 pub use damper::{DampedString, DamperDesign, smallest_damper};
 pub use damping::{DampingSearch, RequiredDamping, required_damping};
-pub use film_rule::{CableFilm, FilmRule, film_speeds};
+pub use film_rule::{CableFilm, FilmCoupling, FilmRule, film_speeds};
 
 use film_rule::{RivuletRule, cable_film, rivulet_at};
 
@@ -145,6 +145,13 @@ impl AssessParams {
     #[must_use]
     pub fn with_mean_load(mut self, load: film::MeanLoad) -> Self {
         self.film.load = Some(load);
+        self
+    }
+
+    /// These parameters with the film and the mean flow coupled as `coupling`.
+    #[must_use]
+    pub fn with_film_coupling(mut self, coupling: FilmCoupling) -> Self {
+        self.film.coupling = coupling;
         self
     }
 

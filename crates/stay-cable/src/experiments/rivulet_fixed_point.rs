@@ -343,6 +343,99 @@ fn fixed_points(points: &[MapPoint], radius: f64, resolution: f64) -> Vec<(f64, 
     found
 }
 
+/// The film on one section at one speed: its water, air, starting thickness and steady films.
+#[derive(Debug, Clone, Copy)]
+pub struct SectionFilm<'a> {
+    /// The section's water (radius, in-plane gravity).
+    pub water: &'a FilmParams,
+    /// The air.
+    pub air: Air,
+    /// The uniform film it starts from, m (the rain's drainage film).
+    pub thickness: f64,
+    /// How each steady film is computed (the load's harmonics: [`LOAD_HARMONICS`]).
+    pub steady: &'a SteadyParams,
+}
+
+/// A rivulet carried to where the film under the load of its own body holds it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SettledRivulet {
+    /// The film's rivulet there (angle, water, peak and base, width: linear between the atlas
+    /// angles that bracket it).
+    pub rivulet: Rivulet,
+    /// How many times the map moved it before it held (0: held where it started).
+    pub moves: usize,
+    /// Whether it held within one film cell; `false`: the map left the atlas's angles, formed no
+    /// rivulet, or had not settled after [`MAX_MOVES`] moves (the last position is returned).
+    pub held: bool,
+}
+
+/// The most moves [`settle_rivulet`] makes.
+pub const MAX_MOVES: usize = 8;
+
+/// The rivulet that starts at `start` (rad; the one-way film's, say) carried by the map
+/// phi -> phi'(phi) at `speed` (m/s) on `film`'s section, phi' interpolated between the two
+/// atlas angles that bracket phi (each film computed once), until it holds within one film cell
+/// (module docs). `None` where the film under the bracketing bodies forms no upper rivulet.
+///
+/// # Errors
+/// The film's errors; an atlas that fails to parse (a build defect).
+pub fn settle_rivulet(
+    film: SectionFilm<'_>,
+    speed: f64,
+    start: f64,
+) -> Result<Option<SettledRivulet>> {
+    let angles: Vec<f64> = atlas_angles_deg().iter().map(|a| a.to_radians()).collect();
+    let resolution = std::f64::consts::TAU / film.steady.numerics.cells as f64;
+    let mut computed: Vec<Option<Option<Rivulet>>> = vec![None; angles.len()];
+    let mut at = |k: usize| -> Result<Option<Rivulet>> {
+        if let Some(done) = computed[k] {
+            return Ok(done);
+        }
+        let load = atlas_load(angles[k].to_degrees())?;
+        let steady = film::steady_film(
+            &load,
+            film.air,
+            film.water,
+            film.thickness,
+            speed,
+            film.steady,
+        )?;
+        let rivulet = steady.upper_rivulet().copied();
+        computed[k] = Some(rivulet);
+        Ok(rivulet)
+    };
+    let mut phi = start;
+    let mut last = None;
+    for moves in 0..=MAX_MOVES {
+        let Some(k) = angles.windows(2).position(|w| (w[0]..=w[1]).contains(&phi)) else {
+            break;
+        };
+        let (Some(a), Some(b)) = (at(k)?, at(k + 1)?) else {
+            break;
+        };
+        let w = (phi - angles[k]) / (angles[k + 1] - angles[k]);
+        let lerp = |p: f64, q: f64| p + w * (q - p);
+        let rivulet = Rivulet {
+            angle: lerp(a.angle, b.angle),
+            peak_thickness: lerp(a.peak_thickness, b.peak_thickness),
+            base_thickness: lerp(a.base_thickness, b.base_thickness),
+            width: lerp(a.width, b.width),
+            mass_per_length: lerp(a.mass_per_length, b.mass_per_length),
+        };
+        let held = (rivulet.angle - phi).abs() <= resolution;
+        last = Some(SettledRivulet {
+            rivulet,
+            moves,
+            held,
+        });
+        if held {
+            break;
+        }
+        phi = rivulet.angle;
+    }
+    Ok(last)
+}
+
 #[cfg(test)]
 mod tests {
     use super::{MapPoint, fixed_points, held_ranges};
