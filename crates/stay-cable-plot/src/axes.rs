@@ -86,7 +86,7 @@ pub(super) fn tick_label(v: f64, span: f64) -> String {
 /// The line charts' margin round the drawing area, and the x and y label areas, pixels.
 const MARGIN: u32 = 12;
 const X_LABEL_AREA: u32 = 40;
-const Y_LABEL_AREA: u32 = 70;
+const Y_LABEL_AREA: u32 = 84;
 /// About the height of a 20-pixel caption with its gap, pixels.
 const CAPTION: u32 = 30;
 

@@ -231,19 +231,25 @@ where
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
         labels.push(g.label.clone());
     }
+    // thresholds: one key entry per label (a band's two edges share one)
+    let mut threshold_labels: Vec<&str> = Vec::new();
     for g in guides.iter().filter(|g| g.kind == GuideKind::Threshold) {
         let style = BLACK.stroke_width(2);
-        chart
+        let drawn = chart
             .draw_series(DashedLineSeries::new(
                 [(x_start, g.from), (x_end, g.from)],
                 10,
                 4,
                 style,
             ))
-            .map_err(drawing)?
-            .label(g.label.clone())
-            .legend(move |(x, y)| dashed_swatch((x, y), (10, 4), style));
-        labels.push(g.label.clone());
+            .map_err(drawing)?;
+        if !threshold_labels.contains(&g.label.as_str()) {
+            threshold_labels.push(&g.label);
+            drawn
+                .label(g.label.clone())
+                .legend(move |(x, y)| dashed_swatch((x, y), (10, 4), style));
+            labels.push(g.label.clone());
+        }
     }
     // the boundaries: grey dotted lines, one key entry per label
     let mut boundary_labels: Vec<&str> = Vec::new();

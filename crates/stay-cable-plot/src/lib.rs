@@ -400,11 +400,13 @@ where
             ys,
             group,
             y_scale,
+            colour_by_quantity,
             ..
         } => {
             let plot = lines::LinePlot {
                 x,
                 ys,
+                colour_by_quantity: *colour_by_quantity,
                 group: group.zip(series.groups.as_deref()),
                 group_notes: series.group_notes.as_deref(),
                 data,

@@ -110,6 +110,9 @@ pub(super) struct LinePlot<'a> {
     /// The group column's name and cells: each value is a series of its own, drawn in order of
     /// x with a marker at each point.
     pub group: Option<(&'a str, &'a [String])>,
+    /// Whether every group keeps its column's colour (the groups told apart by dashes and
+    /// markers).
+    pub colour_by_quantity: bool,
     /// The cells of a text column that says what each group is (Fig. 23's source: a run or the
     /// committed set), its first member's cell written after the group's value in the legend.
     pub group_notes: Option<&'a [String]>,
@@ -370,7 +373,8 @@ where
         let group_count = groups.len();
         for (gi, (value, mut members)) in groups.into_iter().enumerate() {
             // one column in several series: a colour per series, the quantity is on the axis
-            let colour = match (ys.len() == 1 && group.is_some(), sequential) {
+            let by_group = ys.len() == 1 && group.is_some() && !plot.colour_by_quantity;
+            let colour = match (by_group, sequential) {
                 (true, true) => sequential_colour(gi, group_count),
                 (true, false) => COLOURS[gi % COLOURS.len()],
                 _ => colour,
@@ -409,13 +413,15 @@ where
                 Some(_) => group_dashes(gi),
                 None => model_dashes(name),
             };
+            // one width for the whole series (a dense one at one pixel): runs of one series
+            // drawn at two widths would read as two series
+            let width = if xs.len() > DENSE { 1 } else { 2 };
             for (i, run) in runs(&xs, &yv, true).into_iter().enumerate() {
                 drawn.extend(along(&run));
                 let style = colour.stroke_width(2);
                 let series = match dashes {
-                    None => chart.draw_series(solid_line(run, colour, 2)),
+                    None => chart.draw_series(solid_line(run, colour, width)),
                     Some((dash, gap)) => {
-                        let width = if run.len() > DENSE { 1 } else { 2 };
                         let line = colour.stroke_width(width);
                         chart.draw_series(DashedLineSeries::new(run, dash, gap, line))
                     }

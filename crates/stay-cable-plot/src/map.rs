@@ -329,19 +329,29 @@ where
                 || curve_pixels.iter().any(inside)
         };
         let spot_free = |b: &LabelBox| !covers_another(b);
-        let Some((at, spot)) = label_place(line, k, (width, frame), (&placed, &spot_free), |p| {
-            chart.backend_coord(p)
-        }) else {
+        let Some((at, spot, upright)) =
+            label_place(line, k, (width, frame), (&placed, &spot_free), |p| {
+                chart.backend_coord(p)
+            })
+        else {
             continue;
         };
         placed.push(spot);
-        let element = EmptyElement::at(at)
-            + Rectangle::new([(-width / 2, -8), (width / 2, 8)], WHITE.mix(0.75).filled())
-            + Text::new(
-                (*label).clone(),
-                (-width / 2 + 2, -7),
-                ("sans-serif", 12).into_font().color(&BLACK),
-            );
+        let font = ("sans-serif", 12).into_font().color(&BLACK);
+        let element = if upright {
+            // read from below, as a y axis's title
+            EmptyElement::at(at)
+                + Rectangle::new([(-8, -width / 2), (8, width / 2)], WHITE.mix(0.75).filled())
+                + Text::new(
+                    (*label).clone(),
+                    (-4, width / 2 - 2),
+                    font.transform(FontTransform::Rotate270),
+                )
+        } else {
+            EmptyElement::at(at)
+                + Rectangle::new([(-width / 2, -8), (width / 2, 8)], WHITE.mix(0.75).filled())
+                + Text::new((*label).clone(), (-width / 2 + 2, -7), font)
+        };
         chart
             .draw_series(std::iter::once(element))
             .map_err(drawing)?;
@@ -396,20 +406,34 @@ type LabelRules<'a> = (&'a [LabelBox], &'a dyn Fn(&LabelBox) -> bool);
 /// Where on `line` (data coordinates; `to_pixel` maps them) the `k`-th labelled line puts its
 /// label `width` pixels wide: the first of its staggered candidate places whose box lies inside
 /// `frame` (top-left and bottom-right pixels), overlaps none of `placed` (with a 3-pixel margin)
-/// and passes `free` (it covers no other line). `None` when no place is free.
+/// and passes `free` (it covers no other line), and whether the label stands upright there (the
+/// line steeper than 45 degrees). `None` when no place is free.
 fn label_place(
     line: &[(f64, f64)],
     k: usize,
     (width, frame): LabelRoom,
     (placed, free): LabelRules<'_>,
     to_pixel: impl Fn(&(f64, f64)) -> (i32, i32),
-) -> Option<((f64, f64), LabelBox)> {
+) -> Option<((f64, f64), LabelBox, bool)> {
     const FRACTIONS: [f64; 9] = [0.2, 0.5, 0.8, 0.35, 0.65, 0.1, 0.9, 0.05, 0.95];
-    let (half_width, half_height, margin) = (width / 2, 8, 3);
+    let margin = 3;
     (0..FRACTIONS.len()).find_map(|i| {
         let fraction = FRACTIONS[(k + i) % FRACTIONS.len()];
-        let at = line[((line.len() - 1) as f64 * fraction).round() as usize];
+        let index = ((line.len() - 1) as f64 * fraction).round() as usize;
+        let at = line[index];
         let (px, py) = to_pixel(&at);
+        // along a steep line the label stands upright, its box no wider than the line's
+        // neighbours leave room for
+        let (a, b) = (
+            to_pixel(&line[index.saturating_sub(2)]),
+            to_pixel(&line[(index + 2).min(line.len() - 1)]),
+        );
+        let upright = (b.1 - a.1).abs() > (b.0 - a.0).abs();
+        let (half_width, half_height) = if upright {
+            (8, width / 2)
+        } else {
+            (width / 2, 8)
+        };
         let spot = (
             px - half_width,
             py - half_height,
@@ -426,7 +450,7 @@ fn label_place(
                 || spot.3 + margin < b.1
                 || b.3 + margin < spot.1
         });
-        (inside && clear && free(&spot)).then_some((at, spot))
+        (inside && clear && free(&spot)).then_some((at, spot, upright))
     })
 }
 
@@ -480,12 +504,14 @@ mod tests {
         let frame = ((0, 0), (1000, 1000));
         let line: Vec<(f64, f64)> = (0..=100).map(|i| (500.0, f64::from(i) * 10.0)).collect();
         let anywhere = |_: &(i32, i32, i32, i32)| true;
-        let (at, first) =
+        let (at, first, upright) =
             label_place(&line, 0, (40, frame), (&[], &anywhere), identity).expect("room");
+        // the line is vertical: the label stands upright, its box 16 pixels wide
+        assert!(upright && first.2 - first.0 == 16 && first.3 - first.1 == 40);
         assert_eq!(at, (500.0, 200.0));
         // the same line again, as its neighbour would be: its first choice is taken, so the
         // label goes to the next free place
-        let (next, second) =
+        let (next, second, _) =
             label_place(&line, 0, (40, frame), (&[first], &anywhere), identity).expect("room");
         assert_ne!(next, at);
         assert!(second.1 > first.3 || second.3 < first.1);

@@ -21,34 +21,35 @@ impl Marker {
         [Self::Circle, Self::Triangle, Self::Square, Self::Cross][gi % 4]
     }
 
-    /// The marker's outline in the middle of a 24-pixel key swatch (pixels from its start; one
-    /// polygon type for every marker, so that a key's swatches share one type).
+    /// The marker's outline at the start of a 24-pixel key swatch (pixels from its start; one
+    /// polygon type for every marker, so that a key's swatches share one type), clear of the
+    /// dash pattern's first gap, which tells the patterns apart.
     pub(super) fn outline(self) -> Vec<(i32, i32)> {
         match self {
             Self::Circle => (0..8)
                 .map(|k| {
                     let a = f64::from(k) * std::f64::consts::FRAC_PI_4;
                     (
-                        12 + (4.0 * a.cos()).round() as i32,
+                        4 + (4.0 * a.cos()).round() as i32,
                         (4.0 * a.sin()).round() as i32,
                     )
                 })
                 .collect(),
-            Self::Triangle => vec![(12, -5), (17, 4), (7, 4)],
-            Self::Square => vec![(9, -3), (15, -3), (15, 3), (9, 3)],
+            Self::Triangle => vec![(4, -5), (9, 4), (-1, 4)],
+            Self::Square => vec![(1, -3), (7, -3), (7, 3), (1, 3)],
             Self::Cross => vec![
-                (11, -4),
-                (13, -4),
-                (13, -1),
-                (16, -1),
-                (16, 1),
-                (13, 1),
-                (13, 4),
-                (11, 4),
-                (11, 1),
-                (8, 1),
+                (3, -4),
+                (5, -4),
+                (5, -1),
                 (8, -1),
-                (11, -1),
+                (8, 1),
+                (5, 1),
+                (5, 4),
+                (3, 4),
+                (3, 1),
+                (0, 1),
+                (0, -1),
+                (3, -1),
             ],
         }
     }
@@ -116,13 +117,14 @@ mod tests {
                 assert_ne!(markers[a], markers[b]);
                 assert_ne!(dashes[a], dashes[b]);
             }
-            // inside the 24-pixel swatch, within 6 pixels of its line
+            // at the swatch's start, clear of the first gap of every dash pattern (from 9 px
+            // on), within 6 pixels of its line
             let outline = markers[a].outline();
             assert!(outline.len() >= 3);
             assert!(
                 outline
                     .iter()
-                    .all(|&(x, y)| (0..=24).contains(&x) && y.abs() <= 6)
+                    .all(|&(x, y)| (-1..=9).contains(&x) && y.abs() <= 6)
             );
         }
         assert_eq!(Marker::of(4), Marker::of(0));

@@ -35,6 +35,10 @@ pub enum Spec {
         /// A text column that says what each group is, written after its value in the legend
         /// (Fig. 23's source: a run or the committed set).
         group_note: Option<&'static str>,
+        /// Whether a grouped plot of one column keeps the column's own colour for every group
+        /// (telling the groups apart by dashes and markers only), as a panel beside others that
+        /// colour by quantity must (Fig. 23's C_m under C_l and C_d).
+        colour_by_quantity: bool,
         /// The plot's own title, in place of the figure's (a figure with several plots).
         plot_title: Option<&'static str>,
         /// The y axis.
@@ -175,6 +179,7 @@ pub const fn lines(
         group: None,
         group_values: &[],
         group_note: None,
+        colour_by_quantity: false,
         plot_title: None,
         y_scale: YScale::Linear,
         rows_where: &[],
@@ -342,6 +347,18 @@ impl Spec {
     pub const fn grouped_by(mut self, group: &'static str) -> Self {
         if let Spec::Lines { group: g, .. } = &mut self {
             *g = Some(group);
+        }
+        self
+    }
+
+    /// This grouped line plot in its columns' own colours, the groups told apart by dashes and
+    /// markers (other plots are returned as they are).
+    pub const fn coloured_by_quantity(mut self) -> Self {
+        if let Spec::Lines {
+            colour_by_quantity, ..
+        } = &mut self
+        {
+            *colour_by_quantity = true;
         }
         self
     }

@@ -205,8 +205,10 @@ const CAPTIONS: &[(&str, &str)] = &[
         "limit_branch_light_phi",
         "Light damping: the half-range of phi of the quasi-steady runs against U, one colour per \
          category in every diagram (stable cycle, bracketed unstable cycle, equilibrium linearly \
-         stable, linearly unstable), solid for R_c = 0 and dashed for 12 mm; the grey dotted \
-         vertical lines are the linear model's stability boundaries at R_c = 0.",
+         stable, linearly unstable), solid with circles for R_c = 0 and dashed with triangles for \
+         12 mm; the grey dotted vertical lines are the linear model's stability boundaries at R_c \
+         = 0. Each speed's runs start from phi - phi0 = 0.001, 0.05 and 0.3 rad (the sidecar's \
+         initial_phi_deviations_rad): a cycle reached only from larger starts is not drawn.",
     ),
     (
         "limit_branch_light_Y",
@@ -215,7 +217,10 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "limit_branch_heavy_phi",
-        "Heavy damping: the half-range of phi against U, drawn as the light-damping diagram.",
+        "Heavy damping: the half-range of phi against U, drawn as the light-damping diagram, from \
+         the same starts (up to 0.3 rad): a cycle reached only from larger ones is not drawn, and \
+         Fig. 24's quasi-steady run at 10.5 m/s, started from 0.5 rad, settles on one of about \
+         0.6 rad where this diagram has only the stable equilibrium.",
     ),
     (
         "limit_branch_heavy_Y",
@@ -261,7 +266,9 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "film_upper_angle",
         "The upper rivulet's angle from the film against U, beside the frictionless phi0 of the \
-         assumed rivulet mass.",
+         assumed rivulet mass. The load is this figure's own vortex run (0.5 s start-up, 2 s \
+         averaged; film_load), not the embedded plain-cylinder table that assess and the rivulet \
+         figure use: the two put the rivulet a few degrees apart.",
     ),
     (
         "film_stability_index",
@@ -280,8 +287,8 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "rivulet_move",
         "With the rivulet on the body at phi (the load atlas of the default set), where the steady \
-         film puts its upper rivulet, as phi' - phi, one line per wind speed; the dotted lines are \
-         one film cell either side. Within them the body's rivulet is held where it is (every \
+         film puts its upper rivulet, as phi' - phi, one line per wind speed; the dashed black lines \
+         are one film cell either side. Within them the body's rivulet is held where it is (every \
          angle of a held range is self-consistent); outside, the film moves it by the amount \
          drawn.",
     ),
@@ -295,7 +302,9 @@ const CAPTIONS: &[(&str, &str)] = &[
         "rivulet_held",
         "The held range of body angles against U (its first and last atlas angle; a speed with \
          several ranges has a row each in rivulet_held.csv), beside the one-way film's upper \
-         rivulet under the plain section's load and the frictionless phi0 of the scenario's rule.",
+         rivulet under the plain section's load (the embedded plain-cylinder table that assess \
+         uses, 12 harmonics; the film figure's own shorter vortex run puts it a few degrees \
+         apart) and the frictionless phi0 of the scenario's rule.",
     ),
 ];
 

@@ -336,6 +336,7 @@ pub const FIGURES: &[Figure] = &[
                 lines(s::FIG23_AVERAGES, "phi_deg", &["C_m"], "fig23")
                     .grouped_by("phi_star_deg")
                     .noting_groups_by("source")
+                    .coloured_by_quantity()
                     .titled("moment about the axis"),
             ],
             1,

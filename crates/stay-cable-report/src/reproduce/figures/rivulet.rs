@@ -153,9 +153,12 @@ pub fn rivulet(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError
     let mut guides = Table::of(&s::RIVULET_GUIDES);
     // the film's cell, as the library reads the map with it
     let resolution = maps.first().map_or(f64::NAN, |m| m.resolution);
-    for (sign, label) in [(1.0, "one film cell above"), (-1.0, "one film cell below")] {
+    for sign in [1.0, -1.0] {
         let level = sign * resolution.to_degrees();
-        guides.labelled_row(&[GuideKind::Threshold.name(), "", label], &[level, level]);
+        guides.labelled_row(
+            &[GuideKind::Threshold.name(), "", "one film cell either side"],
+            &[level, level],
+        );
     }
     let mut files = vec![
         map_table.write(out)?,
