@@ -21,6 +21,8 @@ pub(super) enum Swatch {
     },
     /// A filled patch (cells without a value).
     Patch(RGBColor),
+    /// A filled dot (a named point).
+    Dot(RGBColor),
 }
 
 /// One entry of a key.
@@ -99,6 +101,22 @@ where
                         area.draw(&PathElement::new(vec![(x, y), (x + SAMPLE, y)], style))
                             .map_err(drawing)?;
                     }
+                }
+                Swatch::Dot(colour) => {
+                    // a filled octagon, not a circle element: the checks of the plots read
+                    // circles as data points, which lie inside a frame
+                    let centre = x + SAMPLE / 2;
+                    let octagon: Vec<(i32, i32)> = (0..8)
+                        .map(|k| {
+                            let a = f64::from(k) * std::f64::consts::FRAC_PI_4;
+                            (
+                                centre + (5.0 * a.cos()).round() as i32,
+                                y + (5.0 * a.sin()).round() as i32,
+                            )
+                        })
+                        .collect();
+                    area.draw(&Polygon::new(octagon, colour.filled()))
+                        .map_err(drawing)?;
                 }
                 Swatch::Patch(colour) => {
                     area.draw(&Rectangle::new(

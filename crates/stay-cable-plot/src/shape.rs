@@ -6,7 +6,7 @@ use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use super::axes::{linear_chart, tick_label};
+use super::axes::linear_chart;
 use super::key::{self, Entry, Swatch};
 use super::style::COLOURS;
 use super::{axis_label, drawing};
@@ -86,7 +86,14 @@ where
                 width: 1,
                 dashed: true,
             },
-            label: format!("the plain cable, |z| = {}", tick_label(radius, radius)),
+            label: {
+                // in the axes' unit, to four decimals (the radius is read off the contour)
+                let unit = axis_label(x)
+                    .rsplit_once(" (")
+                    .map(|(_, u)| format!(" {}", u.trim_end_matches(')')))
+                    .unwrap_or_default();
+                format!("the plain cable, |z| = {radius:.4}{unit}")
+            },
         },
     ];
     let mut named: Vec<(RGBColor, (f64, f64))> = Vec::new();
@@ -96,7 +103,7 @@ where
             named.push((colour, (xy[0][k], xy[1][k])));
             if !entries.iter().any(|e| e.label == label) {
                 entries.push(Entry {
-                    swatch: Swatch::Patch(colour),
+                    swatch: Swatch::Dot(colour),
                     label,
                 });
             }

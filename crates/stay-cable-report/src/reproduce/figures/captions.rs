@@ -33,7 +33,9 @@ const CAPTIONS: &[(&str, &str)] = &[
          does not depend on R_c. Where the levels crowd into a few pixels (Lambda falls from its \
          peak to below zero within a few grid speeds, near 11.8 m/s: Fig. 5's cuts) they lie on \
          one another and no line is labelled, since a label there would cover its neighbours; \
-         the key names every level drawn.",
+         the key names every level drawn. There delta = 0.5 and 0.9 coincide with the boundary \
+         too (the leading mode changes character across it), so the two delta lines cannot be \
+         told apart at that speed.",
     ),
     (
         "fig6_delta",
@@ -83,7 +85,8 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "fig14",
         "Lambda over (U, R_c), heavy damping, drawn as Fig. 5 (the paper states no boundary \
-         speeds for it; the dashed green delta = 0.9 is drawn where delta reaches it).",
+         speeds for it). The dashed green delta = 0.9 is drawn where delta reaches it; in the \
+         published run it stays below (0.89 at most on the cuts, fig14_cuts.csv), so there is none.",
     ),
     (
         "fig14_cuts",
@@ -99,14 +102,16 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "fig15_delta",
-        "delta over (U, R_c), heavy damping, with the boundary Lambda = 0 (black) and the \
-         threshold delta = 0.9 (dashed green, where delta reaches it).",
+        "delta over (U, R_c), heavy damping, with the boundary Lambda = 0 (black); the threshold \
+         delta = 0.9 would be dashed green, but in the published run delta stays below it (at \
+         most 0.89 on the cuts, fig14_cuts.csv).",
     ),
     (
         "fig17",
-        "The cable's section with its rivulet as the conformal map draws it, at equal aspect, the \
-         plain circle dashed: the pole and the zeros of the map's derivative must lie inside the \
-         body.",
+        "The cable's section with a rivulet of h_r = 0.1 at 45 degrees (the paper's Fig. 17; the \
+         vortex figures use h_r = 0.2 at 40-60 degrees) as the conformal map draws it, at equal \
+         aspect, the plain circle dashed: the pole and the zeros of the map's derivative must lie \
+         inside the body.",
     ),
     (
         "fig18",
@@ -206,25 +211,29 @@ const CAPTIONS: &[(&str, &str)] = &[
         "Light damping: the half-range of phi of the quasi-steady runs against U, one colour per \
          category in every diagram (stable cycle, bracketed unstable cycle, equilibrium linearly \
          stable, linearly unstable), solid with circles for R_c = 0 and dashed with triangles for \
-         12 mm; the grey dotted vertical lines are the linear model's stability boundaries at R_c \
-         = 0. Each speed's runs start from phi - phi0 = 0.001, 0.05 and 0.3 rad (the sidecar's \
+         12 mm (where the two radii give the same point, most of them here, the triangle drawn \
+         last hides the circle); the grey dotted vertical lines are the linear model's stability \
+         boundaries at R_c = 0. Each speed's runs start from phi - phi0 = 0.001, 0.05 and 0.3 rad (the sidecar's \
          initial_phi_deviations_rad): a cycle reached only from larger starts is not drawn.",
     ),
     (
         "limit_branch_light_Y",
-        "Light damping: the half-range of Y against U, drawn as the phi diagram, without its \
-         bracketed unstable cycles (their brackets are starts of phi, with no Y of their own).",
+        "Light damping: the half-range of Y against U, drawn as the phi diagram (the 12 mm \
+         triangles hiding the R_c = 0 circles where the two coincide), without its bracketed \
+         unstable cycles (their brackets are starts of phi, with no Y of their own).",
     ),
     (
         "limit_branch_heavy_phi",
-        "Heavy damping: the half-range of phi against U, drawn as the light-damping diagram, from \
-         the same starts (up to 0.3 rad): a cycle reached only from larger ones is not drawn, and \
+        "Heavy damping: the half-range of phi against U, drawn as the light-damping diagram (the \
+         two radii's points coincide to the eye: the 12 mm triangles hide the R_c = 0 circles), \
+         from the same starts (up to 0.3 rad): a cycle reached only from larger ones is not drawn, and \
          Fig. 24's quasi-steady run at 10.5 m/s, started from 0.5 rad, settles on one of about \
          0.6 rad where this diagram has only the stable equilibrium.",
     ),
     (
         "limit_branch_heavy_Y",
-        "Heavy damping: the half-range of Y against U, drawn as the light-damping Y diagram.",
+        "Heavy damping: the half-range of Y against U, drawn as the light-damping Y diagram (the \
+         two radii's points coincide to the eye: the 12 mm triangles hide the R_c = 0 circles).",
     ),
     (
         "map_rc0mm",
@@ -300,8 +309,9 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "rivulet_held",
-        "The held range of body angles against U (its first and last atlas angle; a speed with \
-         several ranges has a row each in rivulet_held.csv), beside the one-way film's upper \
+        "The widest held range of body angles against U (its first and last atlas angle; a speed \
+         with several ranges has a row each in rivulet_held.csv, and a lone held angle between \
+         moved ones, such as 120 degrees at 8-10 m/s, is no range: it is in rivulet_map.csv), beside the one-way film's upper \
          rivulet under the plain section's load (the embedded plain-cylinder table that assess \
          uses, 12 harmonics; the film figure's own shorter vortex run puts it a few degrees \
          apart) and the frictionless phi0 of the scenario's rule.",
