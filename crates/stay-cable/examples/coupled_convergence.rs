@@ -19,11 +19,11 @@
 
 use rayon::prelude::*;
 use stay_cable::experiments::coupled::{
-    CoupledSetup, NormalForceSummary, coupled_setup, vortex_coupled_run,
+    CoupledSetup, FIG24_RELEASE, NormalForceSummary, coupled_setup, vortex_coupled_run,
 };
 use stay_cable::vortex2d::driver::startup_ensemble;
 use stay_cable::vortex2d::statistics::{mean_estimate, rms_estimate, spectral_peak};
-use stay_cable::{CableParams, Deviation, Scenario, Trajectory, VortexConfig};
+use stay_cable::{CableParams, Scenario, Trajectory, VortexConfig};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut words: Vec<String> = std::env::args().skip(1).collect();
@@ -50,12 +50,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Ok(setup) => setup,
         Err(no_equilibrium) => return Err(no_equilibrium.to_string().into()),
     };
-    let initial = Deviation {
-        x: 0.02,
-        y: 0.03,
-        phi: 0.5,
-        ..Deviation::default()
-    };
+    let initial = FIG24_RELEASE;
     println!(
         "phi0 = {:.2} deg; {duration} s from (0.02 m, 0.03 m, 0.5 rad)",
         setup.phi0.to_degrees()

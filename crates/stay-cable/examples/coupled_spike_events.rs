@@ -14,10 +14,11 @@
 
 use stay_cable::cable_coupled::AeroLoads;
 use stay_cable::experiments::coupled::{
-    coupled_setup, load_coefficients, vortex_coupled_run_with_steps,
+    FIG24_RELEASE, coupled_setup, fig24_vortex_params, load_coefficients,
+    vortex_coupled_run_with_steps,
 };
 use stay_cable::vortex2d::StepOutput;
-use stay_cable::{CableParams, Deviation, Scenario, VortexConfig, VortexParams};
+use stay_cable::{CableParams, Scenario};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
@@ -28,16 +29,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Ok(setup) => setup,
         Err(no_equilibrium) => return Err(no_equilibrium.to_string().into()),
     };
-    let initial = Deviation {
-        x: 0.02,
-        y: 0.03,
-        phi: 0.5,
-        x_rate: 0.0,
-        y_rate: 0.0,
-        phi_rate: 0.0,
-    };
-    let params = VortexConfig::params_for_phi_star(35.0)
-        .with_time_step(VortexParams::paper_step().time_step_factor);
+    let (initial, params) = (FIG24_RELEASE, fig24_vortex_params());
     let started = std::time::Instant::now();
     let (trajectory, steps) = vortex_coupled_run_with_steps(
         &scenario,

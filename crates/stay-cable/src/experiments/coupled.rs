@@ -19,7 +19,28 @@ use cable_linear::{
 use vortex2d::{Flow, VortexParams, VortexSimulation};
 
 use crate::error::Result;
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, VortexConfig};
+
+/// The release of the paper's Fig. 24 runs: X - X0 = 20 mm, Y - Y0 = 30 mm, phi - phi0 =
+/// 0.5 rad, at rest.
+pub const FIG24_RELEASE: Deviation = Deviation {
+    x: 0.02,
+    y: 0.03,
+    phi: 0.5,
+    x_rate: 0.0,
+    y_rate: 0.0,
+    phi_rate: 0.0,
+};
+
+/// The vortex model of Fig. 24's coupled run: the converged shedding rules (docs/vortex2d.md)
+/// at the paper's Delta T = 0.2 R/U, with phi* = 35 deg. At that step the fixed-rivulet C_m is
+/// within 1 % of the converged value, C_d within 2-8 % and C_l within 11 % (the `conv`
+/// figure); 60 s of coupled flow at the converged 0.05 R/U would take about ten times as long
+/// (docs/coupled.md).
+pub fn fig24_vortex_params() -> VortexParams {
+    VortexConfig::params_for_phi_star(35.0)
+        .with_time_step(VortexParams::paper_step().time_step_factor)
+}
 
 /// The set-up of coupled runs at one wind speed: phi0, the model and its static equilibrium.
 #[derive(Debug, Clone)]

@@ -14,11 +14,11 @@ use std::sync::{Arc, OnceLock};
 use serde_json::json;
 use stay_cable::cable_coupled::Stop;
 use stay_cable::experiments::coupled::{
-    ModelComparison, NormalForceSummary, coupled_setup, load_coefficients, mean_load_coefficients,
+    FIG24_RELEASE, ModelComparison, NormalForceSummary, coupled_setup, fig24_vortex_params,
+    load_coefficients, mean_load_coefficients,
 };
 use stay_cable::experiments::linear::RIVULET_MODE_CHARACTER;
-use stay_cable::vortex2d::VortexParams;
-use stay_cable::{Deviation, Evidence, Trajectory, VortexConfig};
+use stay_cable::{Evidence, Trajectory};
 
 use super::schema;
 use super::vortex::SPEED;
@@ -27,25 +27,6 @@ use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
 use stay_cable_plot::GuideKind;
-
-const INITIAL: Deviation = Deviation {
-    x: 0.02,
-    y: 0.03,
-    phi: 0.5,
-    x_rate: 0.0,
-    y_rate: 0.0,
-    phi_rate: 0.0,
-};
-
-/// The vortex model of the coupled run: the converged shedding rules (docs/vortex2d.md) at the
-/// paper's Delta T = 0.2 R/U, with phi* = 35 deg. At that step the fixed-rivulet C_m is within
-/// 1 % of the converged value and C_d within 2-8 %, C_l within 11 % (the `conv` figure); 60 s of
-/// coupled flow at the converged 0.05 R/U would take about ten times as long. docs/coupled.md says so, and the report's sidecar records these
-/// parameters.
-fn coupled_vortex_params() -> VortexParams {
-    VortexConfig::params_for_phi_star(35.0)
-        .with_time_step(VortexParams::paper_step().time_step_factor)
-}
 
 /// Simulated time of the Fig. 24 run: 60 s, two decay times 1/(xi_x omega) = 28 s of the heavily
 /// damped cable and about 300 periods of the rivulet mode, enough to see whether it settles.
@@ -80,8 +61,8 @@ fn comparison(inputs: &Inputs) -> Result<Result<Arc<ModelComparison>, String>, R
             let run = ModelComparison::run(
                 &scenario,
                 setup,
-                coupled_vortex_params(),
-                INITIAL,
+                fig24_vortex_params(),
+                FIG24_RELEASE,
                 duration(inputs),
                 |f| bar.set_position((f * 1000.0) as u64),
             )?;
@@ -252,7 +233,7 @@ pub fn fig24(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
         lp[2]
     ));
     let length = vortex.samples.last().map_or(0.0, |x| x.time);
-    files.push(sidecar(inputs, out, "24", &files, &json!({ "cable": s.model.params, "U_mps": SPEED, "initial": INITIAL, "phi0_rad": s.phi0, "step_s": c.time_step, "duration_s": length, "vortex": coupled_vortex_params() }))?);
+    files.push(sidecar(inputs, out, "24", &files, &json!({ "cable": s.model.params, "U_mps": SPEED, "initial": FIG24_RELEASE, "phi0_rad": s.phi0, "step_s": c.time_step, "duration_s": length, "vortex": fig24_vortex_params() }))?);
     Ok(FigureOutcome::computed(files, findings).with_evidence([Evidence::of_coupled(&c)]))
 }
 
