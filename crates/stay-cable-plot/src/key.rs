@@ -6,6 +6,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::drawing;
+use super::markers::octagon;
 
 /// How an entry's sample is drawn.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -103,18 +104,7 @@ where
                     }
                 }
                 Swatch::Dot(colour) => {
-                    // a filled octagon, not a circle element: the checks of the plots read
-                    // circles as data points, which lie inside a frame
-                    let centre = x + SAMPLE / 2;
-                    let octagon: Vec<(i32, i32)> = (0..8)
-                        .map(|k| {
-                            let a = f64::from(k) * std::f64::consts::FRAC_PI_4;
-                            (
-                                centre + (5.0 * a.cos()).round() as i32,
-                                y + (5.0 * a.sin()).round() as i32,
-                            )
-                        })
-                        .collect();
+                    let octagon = octagon((x + SAMPLE / 2, y), 5.0);
                     area.draw(&Polygon::new(octagon, colour.filled()))
                         .map_err(drawing)?;
                 }

@@ -26,15 +26,7 @@ impl Marker {
     /// dash pattern's first gap, which tells the patterns apart.
     pub(super) fn outline(self) -> Vec<(i32, i32)> {
         match self {
-            Self::Circle => (0..8)
-                .map(|k| {
-                    let a = f64::from(k) * std::f64::consts::FRAC_PI_4;
-                    (
-                        4 + (4.0 * a.cos()).round() as i32,
-                        (4.0 * a.sin()).round() as i32,
-                    )
-                })
-                .collect(),
+            Self::Circle => octagon((4, 0), 4.0),
             Self::Triangle => vec![(4, -5), (9, 4), (-1, 4)],
             Self::Square => vec![(1, -3), (7, -3), (7, 3), (1, 3)],
             Self::Cross => vec![
@@ -53,6 +45,20 @@ impl Marker {
             ],
         }
     }
+}
+
+/// A regular octagon of `radius` pixels about `centre`: a dot drawn as a polygon (the checks of
+/// the plots read circle elements as data points).
+pub(super) fn octagon(centre: (i32, i32), radius: f64) -> Vec<(i32, i32)> {
+    (0..8)
+        .map(|k| {
+            let a = f64::from(k) * std::f64::consts::FRAC_PI_4;
+            (
+                centre.0 + (radius * a.cos()).round() as i32,
+                centre.1 + (radius * a.sin()).round() as i32,
+            )
+        })
+        .collect()
 }
 
 /// `marker` at each of `points` (data coordinates), in `colour`.

@@ -174,11 +174,8 @@ impl RivuletMap {
         let (a, b) = (&pair[0], &pair[1]);
         let (fa, fb) = (a.film?, b.film?);
         let w = (phi - a.body_angle) / (b.body_angle - a.body_angle);
-        let lerp = |p: f64, q: f64| p + w * (q - p);
-        Some((
-            lerp(fa.mass_per_length, fb.mass_per_length),
-            lerp(a.stability_index?, b.stability_index?),
-        ))
+        let (la, lb) = (a.stability_index?, b.stability_index?);
+        Some((between(&fa, &fb, w).mass_per_length, la + w * (lb - la)))
     }
 }
 
@@ -245,20 +242,14 @@ pub fn self_consistent_rivulets(
                     })
                 })
                 .collect::<Result<_>>()?;
-            let fixed_points = fixed_points(&points, cable.radius(), resolution)
+            let fixed_points = fixed_points(&points, resolution)
                 .into_iter()
-                .map(|(angle, mass, height, slope)| {
-                    let rivulet = Rivulet {
-                        angle,
-                        peak_thickness: 0.0,
-                        base_thickness: 0.0,
-                        width: 0.0,
-                        mass_per_length: mass,
-                    };
+                .map(|(rivulet, slope)| {
                     Ok(FixedPoint {
-                        angle,
-                        mass_per_length: mass,
-                        height_over_radius: height,
+                        angle: rivulet.angle,
+                        mass_per_length: rivulet.mass_per_length,
+                        height_over_radius: (rivulet.peak_thickness - rivulet.base_thickness)
+                            / cable.radius(),
                         slope,
                         stability_index: lambda(speed, &rivulet)?,
                     })
@@ -306,10 +297,23 @@ fn held_ranges(points: &[MapPoint], resolution: f64) -> Vec<HeldRange> {
     ranges
 }
 
-/// The resolved fixed points of the map `points` (increasing body angle): (phi*, m*, peak
-/// height over `radius`, slope) where g = phi' - phi changes sign, or is zero, between two
-/// neighbours that both have a film rivulet and do not both hold it within `resolution`.
-fn fixed_points(points: &[MapPoint], radius: f64, resolution: f64) -> Vec<(f64, f64, f64, f64)> {
+/// The rivulet a fraction `w` of the way from `a` to `b`, every field linear.
+fn between(a: &Rivulet, b: &Rivulet, w: f64) -> Rivulet {
+    let lerp = |p: f64, q: f64| p + w * (q - p);
+    Rivulet {
+        angle: lerp(a.angle, b.angle),
+        peak_thickness: lerp(a.peak_thickness, b.peak_thickness),
+        base_thickness: lerp(a.base_thickness, b.base_thickness),
+        width: lerp(a.width, b.width),
+        mass_per_length: lerp(a.mass_per_length, b.mass_per_length),
+    }
+}
+
+/// The resolved fixed points of the map `points` (increasing body angle): the film's rivulet
+/// there (its angle phi*, where the line of g = phi' - phi through the two neighbours is zero)
+/// and the map's slope, where g changes sign, or is zero, between two neighbours that both have
+/// a film rivulet and do not both hold it within `resolution`.
+fn fixed_points(points: &[MapPoint], resolution: f64) -> Vec<(Rivulet, f64)> {
     let mut found = Vec::new();
     for pair in points.windows(2) {
         let (a, b) = (&pair[0], &pair[1]);
@@ -331,12 +335,9 @@ fn fixed_points(points: &[MapPoint], radius: f64, resolution: f64) -> Vec<(f64, 
         } else {
             0.0
         };
-        let lerp = |p: f64, q: f64| p + w * (q - p);
-        let height = |r: &Rivulet| (r.peak_thickness - r.base_thickness) / radius;
+        // at the zero of g the film's angle is the body's
         found.push((
-            lerp(a.body_angle, b.body_angle),
-            lerp(fa.mass_per_length, fb.mass_per_length),
-            lerp(height(&fa), height(&fb)),
+            between(&fa, &fb, w),
             (fb.angle - fa.angle) / (b.body_angle - a.body_angle),
         ));
     }
@@ -413,15 +414,7 @@ pub fn settle_rivulet(
         let (Some(a), Some(b)) = (at(k)?, at(k + 1)?) else {
             break;
         };
-        let w = (phi - angles[k]) / (angles[k + 1] - angles[k]);
-        let lerp = |p: f64, q: f64| p + w * (q - p);
-        let rivulet = Rivulet {
-            angle: lerp(a.angle, b.angle),
-            peak_thickness: lerp(a.peak_thickness, b.peak_thickness),
-            base_thickness: lerp(a.base_thickness, b.base_thickness),
-            width: lerp(a.width, b.width),
-            mass_per_length: lerp(a.mass_per_length, b.mass_per_length),
-        };
+        let rivulet = between(&a, &b, (phi - angles[k]) / (angles[k + 1] - angles[k]));
         let held = (rivulet.angle - phi).abs() <= resolution;
         last = Some(SettledRivulet {
             rivulet,
@@ -467,9 +460,11 @@ mod tests {
                 point(phi, Some(40.0 + phi / 2.0))
             })
             .collect();
-        let found = fixed_points(&points, 0.1, FINE);
+        let found = fixed_points(&points, FINE);
         assert_eq!(found.len(), 1);
-        let (angle, mass, height, slope) = found[0];
+        let (rivulet, slope) = found[0];
+        let (angle, mass) = (rivulet.angle, rivulet.mass_per_length);
+        let height = (rivulet.peak_thickness - rivulet.base_thickness) / 0.1;
         assert!((angle.to_degrees() - 80.0).abs() < 1e-9);
         assert!((mass - 0.08).abs() < 1e-12);
         assert!((height - 0.01).abs() < 1e-12);
@@ -487,17 +482,17 @@ mod tests {
             .into_iter()
             .map(|phi| point(phi, film(phi)))
             .collect();
-        let found = fixed_points(&points, 0.1, FINE);
+        let found = fixed_points(&points, FINE);
         assert_eq!(found.len(), 1, "{found:?}");
-        assert!((found[0].0.to_degrees() - 70.0).abs() < 1e-9);
-        assert!((found[0].3 - 2.0).abs() < 1e-12);
+        assert!((found[0].0.angle.to_degrees() - 70.0).abs() < 1e-9);
+        assert!((found[0].1 - 2.0).abs() < 1e-12);
         // a sign change across a missing rivulet is no fixed point
         let points = [
             point(50.0, Some(60.0)),
             point(60.0, None),
             point(70.0, Some(65.0)),
         ];
-        assert!(fixed_points(&points, 0.1, FINE).is_empty());
+        assert!(fixed_points(&points, FINE).is_empty());
     }
 
     #[test]
@@ -523,15 +518,15 @@ mod tests {
         );
         // the crossings inside are below the resolution; the map crosses nowhere else resolved
         // (30 -> 45 and 80 -> 80.3 do not change sign against 90 -> 70 ... except at the edge)
-        let found = fixed_points(&points, 0.1, resolution);
+        let found = fixed_points(&points, resolution);
         for f in &found {
-            let deg = f.0.to_degrees();
+            let deg = f.0.angle.to_degrees();
             assert!(
                 !(40.0..80.0).contains(&deg),
                 "a sub-resolution crossing at {deg}"
             );
         }
         // with no resolution every sign change counts
-        assert!(fixed_points(&points, 0.1, FINE).len() >= 4);
+        assert!(fixed_points(&points, FINE).len() >= 4);
     }
 }
