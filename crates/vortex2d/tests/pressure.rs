@@ -167,10 +167,6 @@ fn a_sampling_stride_keeps_the_flow_and_the_averages() {
     // each sample is paired with its own step's library drag: the per-step difference of the
     // pressure and the impulse drag is small and smooth, while pairing with other steps would
     // carry the drag's own fluctuation into it
-    eprintln!(
-        "difference every step {:?}\nevery 3rd {:?}\nimpulse drag {:?}",
-        every.drag_difference, strided.drag_difference, every_run.drag
-    );
     // measured: 0.0015 and 0.0020 against the drag's own 0.016
     assert!(strided.drag_difference.std_error < 0.25 * every_run.drag.std_error);
     let gap = (strided.drag_difference.mean - every.drag_difference.mean).abs();

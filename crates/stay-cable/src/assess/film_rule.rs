@@ -25,7 +25,9 @@ pub struct FilmRule {
     /// The air's mean load, C_p and c_f sqrt(Re_D); `None`: the vortex method's plain cylinder
     /// embedded in crate `film` (`film::reference::vortex_mean_load_table`).
     pub load: Option<film::MeanLoad>,
-    /// Whether the film's rivulet changes the load it forms under.
+    /// Whether the film's rivulet changes the load it forms under (one way when absent, as in
+    /// parameters written before it existed).
+    #[serde(default)]
     pub coupling: FilmCoupling,
 }
 
