@@ -14,7 +14,9 @@
 //! * [`sweep`]: Lambda and delta over (U, R_c) and (U, phi0) grids, in parallel;
 //! * [`boundary`]: the crossings Lambda(U) = 0 by root finding;
 //! * [`history`]: exact linear time histories in physical units;
-//! * [`quasi_steady`]: the nonlinear right-hand side of (25) that the model linearises.
+//! * [`quasi_steady`]: the nonlinear right-hand side of (25) that the model linearises;
+//! * [`per_length`]: the section per unit length in SI units, its springs apart from its loads;
+//! * [`strip`]: a whole cable from strips along the span projected on its modes.
 //!
 //! Eigenvalues and Lambda are in the paper's dimensionless time t = omega T.
 //!
@@ -41,7 +43,9 @@ pub mod hurwitz;
 pub mod matrices;
 pub mod modal;
 pub mod params;
+pub mod per_length;
 pub mod quasi_steady;
+pub mod strip;
 pub mod sweep;
 
 pub use analysis::{Analysis, StabilityProblem};
@@ -53,7 +57,9 @@ pub use history::{Deviation, TimeHistory, linear_history};
 pub use matrices::LinearSystem;
 pub use modal::{ModalAnalysis, RunnerUp};
 pub use params::{CableParams, OperatingPoint};
+pub use per_length::{PerLengthMatrices, SectionMatrices};
 pub use quasi_steady::QuasiSteadyModel;
+pub use strip::{ModalPlane, ModeContent, Strip, StripAnalysis, StripModel, StructuralMode};
 pub use sweep::{
     NoEquilibrium, PointResult, StabilityMap, SweepPoint, sweep_speed_angle, sweep_speed_radius,
 };
