@@ -105,6 +105,12 @@ pub struct ModeContent {
 }
 
 impl ModeContent {
+    /// The index (in the order of the modes) of the structural mode that leads this pair, `None`
+    /// for the rivulet on a cable held still ([`STILL_CABLE_RIVULET_SHARE`]).
+    pub fn structural_mode(&self) -> Option<usize> {
+        (self.rivulet_share <= STILL_CABLE_RIVULET_SHARE).then(|| self.dominant_mode().0)
+    }
+
     /// The index (in the order of the modes) and plane (0 out of plane, 1 in plane) of the
     /// structural mode with the largest share.
     pub fn dominant_mode(&self) -> (usize, usize) {
@@ -126,7 +132,8 @@ pub struct StripAnalysis {
     /// Every eigenvalue, 1/s, by decreasing real part (then decreasing imaginary part).
     pub eigenvalues: Vec<Complex64>,
     /// The content of the leading pairs (one per complex pair, the one with Im >= 0), in the
-    /// order of their eigenvalues; the first is the leading mode.
+    /// order of their eigenvalues, the first the leading mode: at least a few, and as many as it
+    /// takes for every structural mode to lead one.
     pub leading: Vec<ModeContent>,
 }
 
@@ -135,10 +142,28 @@ impl StripAnalysis {
     pub fn growth_rate(&self) -> f64 {
         self.eigenvalues.first().map_or(f64::NAN, |l| l.re)
     }
+
+    /// For each structural mode (in order), the pair with the largest real part that it leads
+    /// (`None` if it leads none: only when the model has fewer pairs than modes).
+    pub fn mode_leaders(&self, mode_count: usize) -> Vec<Option<&ModeContent>> {
+        let mut leaders = vec![None; mode_count];
+        for content in &self.leading {
+            if let Some(index) = content.structural_mode()
+                && let Some(slot @ None) = leaders.get_mut(index)
+            {
+                *slot = Some(content);
+            }
+        }
+        leaders
+    }
 }
 
-/// How many complex pairs beyond the structural coordinates' count get their eigenvector.
+/// How many pairs at least get their eigenvector.
 const EXTRA_PAIRS: usize = 4;
+
+/// Above this rivulet share an eigenvector is the rivulet on a cable held still: its structural
+/// part is rounding, and no mode leads it.
+pub const STILL_CABLE_RIVULET_SHARE: f64 = 1.0 - 1e-9;
 
 /// QR sweeps allowed per eigenvalue in the Schur decomposition.
 const SCHUR_SWEEPS_PER_EIGENVALUE: usize = 30;
@@ -334,21 +359,24 @@ impl StripModel {
             .ok_or(LinearError::EigenNoConvergence)?;
         let mut eigenvalues: Vec<Complex64> = schur.complex_eigenvalues().iter().copied().collect();
         eigenvalues.sort_by(|a, b| b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im)));
-        let wanted = 2 * self.modes.len() + EXTRA_PAIRS;
-        let leading = eigenvalues
-            .iter()
-            .filter(|l| l.im >= 0.0)
-            .take(wanted)
-            .map(|&lambda| {
-                let vector = null_vector(&mass, &damping, &stiffness, lambda)
-                    .ok_or(LinearError::EigenNoConvergence)?;
-                let residual = quadratic_residual(&mass, &damping, &stiffness, lambda, &vector);
-                Ok(ModeContent {
-                    relative_residual: residual,
-                    ..self.content(lambda, &vector)
-                })
-            })
-            .collect::<Result<Vec<_>>>()?;
+        // eigenvectors pair by pair, from the largest real part, until every mode leads one
+        let mut leading = Vec::new();
+        let mut led = vec![false; self.modes.len()];
+        for &lambda in eigenvalues.iter().filter(|l| l.im >= 0.0) {
+            if leading.len() > EXTRA_PAIRS && led.iter().all(|&l| l) {
+                break;
+            }
+            let vector = null_vector(&mass, &damping, &stiffness, lambda)
+                .ok_or(LinearError::EigenNoConvergence)?;
+            let content = ModeContent {
+                relative_residual: quadratic_residual(&mass, &damping, &stiffness, lambda, &vector),
+                ..self.content(lambda, &vector)
+            };
+            if let Some(index) = content.structural_mode() {
+                led[index] = true;
+            }
+            leading.push(content);
+        }
         Ok(StripAnalysis {
             eigenvalues,
             leading,

@@ -64,6 +64,15 @@ pub enum StayCableError {
         /// Why.
         source: cable_linear::LinearError,
     },
+    /// The strip model was asked for a rivulet formed by rain, which it does not yet build.
+    #[error(
+        "cable {cable}: the strip model takes an assumed rivulet mass; a rivulet formed by rain \
+         (rain_intensity_mm_per_h) is assessed with the section model only"
+    )]
+    StripRain {
+        /// The cable's name.
+        cable: String,
+    },
     /// A cable inventory could not be read.
     #[error("cable inventory, row {row}: {column}: {problem}")]
     Inventory {
@@ -329,6 +338,7 @@ impl StayCableError {
             Self::InvalidParameter { .. }
             | Self::InvalidCable { .. }
             | Self::CableSection { .. }
+            | Self::StripRain { .. }
             | Self::Sweep { .. }
             | Self::Shard { .. }
             | Self::LengthMismatch { .. }

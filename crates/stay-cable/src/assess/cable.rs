@@ -359,7 +359,7 @@ impl Cable {
 
     /// The frequencies (out-of-plane, in-plane) of mode `n`, Hz, and where the measured ones
     /// stand in the list (`index`).
-    fn mode_frequencies(&self, index: usize, n: u32, gravity: f64) -> (f64, f64) {
+    pub(crate) fn mode_frequencies(&self, index: usize, n: u32, gravity: f64) -> (f64, f64) {
         let nf = f64::from(n);
         match &self.frequencies {
             Frequencies::Measured {
@@ -501,7 +501,7 @@ impl Cable {
 /// The root w of Irvine's equation tan(w/2) = w/2 - (4 / lambda^2) (w/2)^3 for the symmetric
 /// in-plane mode `n` (odd): on the branch of tan between x = n pi / 2 and n pi / 2 + pi
 /// (x = w / 2), where h(x) = sin x - cos x (x - 4 x^3 / lambda^2) changes sign once.
-fn irvine_symmetric_root(lambda2: f64, n: u32) -> f64 {
+pub(crate) fn irvine_symmetric_root(lambda2: f64, n: u32) -> f64 {
     let c = 4.0 / lambda2;
     let h = |x: f64| x.sin() - x.cos() * (x - c * x * x * x);
     let (mut lo, mut hi) = (0.5 * PI * f64::from(n), 0.5 * PI * f64::from(n) + PI);

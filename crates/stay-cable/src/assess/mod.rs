@@ -11,6 +11,8 @@
 //! * [`film_rule`]: a rivulet formed by rain: the steady film's upper rivulet at each speed
 //!   ([`FilmRule`], [`CableFilm`]);
 //! * [`inventory`]: a table of cables (CSV or TOML) read with errors naming row, column and value;
+//! * [`shapes`] and [`strip`]: the whole cable from strips along the span, each its station's
+//!   section (inclination with sag, wind with height, rivulet or none) projected on the modes;
 //! * [`assess_cable`]: all of it for one cable over a range of free-stream wind speeds;
 //!   [`assess_cable_with_ensemble`] adds the probability of instability over an ensemble of
 //!   coefficient sets consistent with their intervals.
@@ -50,6 +52,8 @@ pub mod damper;
 pub mod damping;
 pub mod film_rule;
 pub mod inventory;
+pub mod shapes;
+pub mod strip;
 
 use cable_linear::{OperatingPoint, StabilityProblem};
 use rayon::prelude::*;
@@ -62,6 +66,8 @@ pub use cable::{
 pub use damper::{DampedString, DamperDesign, smallest_damper};
 pub use damping::{DampingSearch, RequiredDamping, required_damping};
 pub use film_rule::{CableFilm, FilmCoupling, FilmRule, film_speeds};
+pub use shapes::ModeShape;
+pub use strip::{StripAssessment, StripParams, StripSpeed, WindProfile, assess_cable_strips};
 
 use film_rule::{RivuletRule, cable_film, rivulet_at};
 
@@ -434,7 +440,16 @@ pub fn assess_cable_with_ensemble(
 
 /// `scenario` with the section of a mode as its cable (a refusal names the cable).
 fn with_section(scenario: &Scenario, cable: &Cable, section: &ModeSection) -> Result<Scenario> {
-    scenario.with_cable(section.section).map_err(|e| match e {
+    with_section_params(scenario, cable, section.section)
+}
+
+/// `scenario` with `section` as its cable (a refusal names the cable).
+fn with_section_params(
+    scenario: &Scenario,
+    cable: &Cable,
+    section: cable_linear::CableParams,
+) -> Result<Scenario> {
+    scenario.with_cable(section).map_err(|e| match e {
         StayCableError::Linear(source) => StayCableError::CableSection {
             cable: cable.name.clone(),
             source,
