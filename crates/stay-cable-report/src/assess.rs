@@ -1,6 +1,7 @@
 //! `stay-cable assess --cables FILE [--out DIR]`: the rain-wind risk of every cable of an
 //! inventory (CSV or TOML, `stay_cable::assess::inventory`), with the damping each mode needs and
-//! the damper that gives it.
+//! the damper that gives it; with `--model strip` also the whole cable from strips along its span
+//! beside the section model ([`strip`]).
 //!
 //! Writes `assessment.csv` (one row per cable and mode), `speeds.csv` (one row per cable, mode
 //! and wind speed), one plot per cable (required damping against wind speed, with the cable's
@@ -22,8 +23,10 @@ use stay_cable::{Scenario, StayCableError};
 use stay_cable_plot::{Chart, ChartLevel, ChartSeries, LevelStyle, render_chart};
 
 mod rain;
+mod strip;
 
 use rain::{rain, rivulet_source, rivulet_text, with_rain};
+use strip::{StripArgs, strip_outputs};
 
 use crate::ReportError;
 use crate::case::CaseError;
@@ -71,6 +74,9 @@ pub struct Args {
     /// the load of its own body, the default set's load atlas, holds it; docs/film.md).
     #[arg(long, value_enum, default_value_t = Coupling::OneWay)]
     film_coupling: Coupling,
+    /// The strip model of the whole cable (`--model strip`).
+    #[command(flatten)]
+    strip: StripArgs,
 }
 
 /// `--film-coupling`.
@@ -106,6 +112,7 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
         read_csv(&text)?
     };
     let entries = with_rain(entries, args.rain_intensity);
+    args.strip.check(&entries)?;
     let load = args.mean_load.as_deref().map(mean_load).transpose()?;
     // a folder that cannot take the outputs is refused before the assessment runs
     prepare_output_folder(&args.out)?;
@@ -146,7 +153,7 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
     for a in &assessments {
         plots.push(plot_required_damping(out, a, &params)?);
     }
-    let report = report(
+    let mut report = report(
         args,
         members.len(),
         &entries,
@@ -155,6 +162,15 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
         &plots,
         seconds,
     );
+    if args.strip.wanted() {
+        report.push_str(&strip_outputs(
+            &args.strip,
+            &scenario,
+            &assessments,
+            &params,
+            out,
+        )?);
+    }
     write_atomic(&out.join("report.md"), report.as_bytes())?;
     #[allow(clippy::print_stdout)] // the command's output
     {

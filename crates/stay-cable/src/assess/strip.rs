@@ -21,6 +21,12 @@
 //! eigenvalues are in 1/s; each mode's index Lambda_n = Re(lambda) / omega_x,n is the section
 //! model's Lambda in that mode's time, so the two can be set side by side.
 //!
+//! **One rivulet, one friction.** The section model gives each mode its own rivulet friction,
+//! c_phi = 2 zeta_phi m_r R omega_x of that mode ([`super::Damping`]); the strips carry one
+//! rivulet, so one c_phi, the lowest assessed mode's. With a single mode the strip model of a
+//! uniform cable is the section model exactly (tests/strip.rs); with several, a higher mode's
+//! rivulet is less damped here than in its section.
+//!
 //! A rivulet formed by rain ([`super::RivuletInput::Rain`]) is not yet built into the strips:
 //! [`assess_cable_strips`] refuses it by name.
 
@@ -414,11 +420,11 @@ pub fn assess_cable_strips(
                     })
                 })
                 .collect::<Result<Vec<_>>>()?;
+            // a fold: an empty f64 sum is -0
             let wet = strips
                 .iter()
                 .filter(|s| s.has_rivulet)
-                .map(|s| s.length)
-                .sum::<f64>();
+                .fold(0.0, |total, s| total + s.length);
             let model = StripModel::new(strips, modes.clone())?;
             let analysis = model.analyse()?;
             Ok(speed_verdict(
