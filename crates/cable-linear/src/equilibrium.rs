@@ -74,6 +74,22 @@ impl<C: AeroCoefficients> FrictionlessEquilibrium<C> {
         })
     }
 
+    /// The same solver for another cable: the C_m samples of the scan are the coefficient set's,
+    /// so they are kept, and the result is the one [`Self::new`] would give, to the bit.
+    ///
+    /// # Errors
+    /// [`LinearError::InvalidParameter`] for invalid cable parameters.
+    pub fn for_cable(&self, cable: CableParams) -> Result<Self>
+    where
+        C: Clone,
+    {
+        cable.validate()?;
+        Ok(Self {
+            cable,
+            ..self.clone()
+        })
+    }
+
     /// The same solver counting only the roots chosen by `choice`.
     pub fn with_choice(self, choice: RootChoice) -> Self {
         Self { choice, ..self }

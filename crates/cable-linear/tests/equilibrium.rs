@@ -101,3 +101,25 @@ fn test_set_has_an_equilibrium_near_fifty_degrees_at_ten_and_a_half_metres_per_s
     let phi0 = solver.phi0(10.5).unwrap().to_degrees();
     assert!((40.0..60.0).contains(&phi0), "{phi0}");
 }
+
+#[test]
+fn a_solver_for_another_cable_is_a_new_solver_to_the_bit() {
+    let light = CableParams::light();
+    let other = light.with_gravity(7.5).with_rivulet_mass(0.31);
+    let first = FrictionlessEquilibrium::new(sine_moment(-0.2), light, (0.0, 3.0)).unwrap();
+    let reused = first.for_cable(other).unwrap();
+    let fresh = FrictionlessEquilibrium::new(sine_moment(-0.2), other, (0.0, 3.0)).unwrap();
+    assert_eq!(reused, fresh);
+    let mut found = 0;
+    for u in [2.0, 6.0, 9.0, 12.5, 20.0] {
+        match (reused.phi0(u), fresh.phi0(u)) {
+            (Ok(a), Ok(b)) => {
+                assert_eq!(a.to_bits(), b.to_bits());
+                found += 1;
+            }
+            (a, b) => assert_eq!(format!("{a:?}"), format!("{b:?}")),
+        }
+    }
+    assert!(found >= 2);
+    assert!(first.for_cable(light.with_rivulet_mass(-1.0)).is_err());
+}

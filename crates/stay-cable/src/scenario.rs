@@ -206,8 +206,17 @@ pub struct Scenario {
     coefficients: Arc<CoefficientSet>,
     phi0_source: Phi0Source,
     phi0_rule: Arc<dyn EquilibriumAngle>,
+    /// The same rule as its solver when it is the frictionless equilibrium (another cable reuses
+    /// its scan of C_m).
+    frictionless: FrictionlessSolver,
     vortex: VortexConfig,
 }
+
+/// The frictionless equilibrium on a scenario's fitted set.
+type Frictionless = FrictionlessEquilibrium<FittedCoefficients>;
+
+/// A scenario's phi0 rule as its frictionless solver, if it is one.
+type FrictionlessSolver = Option<Arc<Frictionless>>;
 
 impl std::fmt::Debug for Scenario {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -249,27 +258,37 @@ impl Scenario {
         vortex: VortexConfig,
     ) -> Result<Self> {
         cable.validate()?;
-        let phi0_rule = phi0_rule(&cable, &coefficients, &phi0_source)?;
+        let (phi0_rule, frictionless) = phi0_rule(&cable, &coefficients, &phi0_source)?;
         Ok(Self {
             cable,
             coefficients,
             phi0_source,
             phi0_rule,
+            frictionless,
             vortex,
         })
     }
 
-    /// The same scenario with another cable (phi0 rebuilt for it when frictionless).
+    /// The same scenario with another cable (phi0 rebuilt for it when frictionless, from the
+    /// same scan of C_m; a phi0(U) table does not depend on the cable and is kept).
     ///
     /// # Errors
     /// Invalid cable parameters.
     pub fn with_cable(&self, cable: CableParams) -> Result<Self> {
-        Self::with_parts(
+        cable.validate()?;
+        let (phi0_rule, frictionless): (Arc<dyn EquilibriumAngle>, _) = match &self.frictionless {
+            Some(solver) => {
+                let solver = Arc::new(solver.for_cable(cable)?);
+                (solver.clone(), Some(solver))
+            }
+            None => (Arc::clone(&self.phi0_rule), None),
+        };
+        Ok(Self {
             cable,
-            Arc::clone(&self.coefficients),
-            self.phi0_source.clone(),
-            self.vortex,
-        )
+            phi0_rule,
+            frictionless,
+            ..self.clone()
+        })
     }
 
     /// The same scenario with phi0(U) from `source`.
@@ -367,20 +386,22 @@ impl Scenario {
     }
 }
 
+/// The rule of `source`, and its solver when it is the frictionless equilibrium.
 fn phi0_rule(
     cable: &CableParams,
     coefficients: &CoefficientSet,
     source: &Phi0Source,
-) -> Result<Arc<dyn EquilibriumAngle>> {
+) -> Result<(Arc<dyn EquilibriumAngle>, FrictionlessSolver)> {
     Ok(match source {
-        Phi0Source::Table(table) => Arc::new(table.fit(FitMethod::default())?),
+        Phi0Source::Table(table) => (Arc::new(table.fit(FitMethod::default())?), None),
         Phi0Source::Frictionless => {
             let (lo, hi) = coefficients.fitted.alpha_range();
             let bracket = (lo.max(0.0), hi.min(std::f64::consts::PI));
-            Arc::new(
+            let solver = Arc::new(
                 FrictionlessEquilibrium::new(coefficients.fitted.clone(), *cable, bracket)?
                     .with_choice(RootChoice::StaticallyStable),
-            )
+            );
+            (solver.clone(), Some(solver))
         }
     })
 }

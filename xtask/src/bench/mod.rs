@@ -1,7 +1,7 @@
 //! `cargo xtask bench`: run the criterion benchmarks and print analyses per second, the time and
-//! size of a 1e6-point sweep table as Parquet and as CSV, vortex interactions per second by
-//! instruction set and path, the speed-ups over the scalar loop and the crossover of the direct
-//! sum and the FMM, all from this one run; with `--fmm2d`, also our FMM against Flatiron's fmm2d
+//! size of a 1e6-point sweep table as Parquet and as CSV, the strip model's times, vortex
+//! interactions per second by instruction set and path, the speed-ups over the scalar loop and
+//! the crossover of the direct sum and the FMM, all from this one run; with `--fmm2d`, also our FMM against Flatiron's fmm2d
 //! ([`fmm2d`]).
 //!
 //! Criterion writes its estimates to `target/criterion/<group>/<name>/new/estimates.json`; this
@@ -106,6 +106,7 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
         if !args.kernel_only {
             run_criterion(&root, "cable-linear", "analysis")?;
             run_criterion(&root, "stay-cable", "assess")?;
+            run_criterion(&root, "stay-cable", "strip")?;
             run_criterion(&root, "stay-cable-report", "sweep_write")?;
             run_criterion(&root, "film", "steady")?;
         }
@@ -117,6 +118,14 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
         print_line(&format!(
             "cable assessment, 200 cables x 3 modes x 60 speeds with the damping search: {inventory:.3} s on {} threads",
             std::thread::available_parallelism().map_or(1, |n| n.get())
+        ));
+        let strip_speed = mean_seconds(&target, "strip", "one_speed_50x5")?;
+        let strip_tenth = mean_seconds(&target, "strip", "inventory_20x3x60")?;
+        print_line(&format!(
+            "strip model: one speed of 50 strips x 5 modes {:.2} ms (target < 10 ms); 20 cables x 3 modes x 60 speeds with 40 strips {strip_tenth:.2} s on {} threads, so the 200-cable inventory in about {:.0} s (target < 60 s on 2 cores)",
+            1e3 * strip_speed,
+            std::thread::available_parallelism().map_or(1, |n| n.get()),
+            10.0 * strip_tenth
         ));
         print_sweep_write(&target)?;
         let film = mean_seconds(&target, "film", "steady_256")?;

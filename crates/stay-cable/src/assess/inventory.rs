@@ -310,3 +310,30 @@ fn entry(row: usize, data: &dyn Row) -> Result<InventoryEntry> {
         source: data.text("source").unwrap_or_default(),
     })
 }
+
+/// `count` illustrative cables (not real ones) spanning D 0.1-0.25 m, m 30-100 kg/m, L 50-250 m,
+/// f_1 0.5-2 Hz, inclination 20-45 degrees, yaw 30-80 degrees, damping 0.1-0.4 %, modes 1-3: the
+/// inventory of the benchmarks (benches/assess.rs, benches/strip.rs).
+pub fn illustrative(count: u32) -> Vec<Cable> {
+    let last = f64::from(count.max(2) - 1);
+    (0..count)
+        .map(|k| {
+            let s = f64::from(k) / last;
+            let diameter = 0.1 + 0.15 * s;
+            Cable {
+                name: format!("cable {k}"),
+                diameter,
+                mass: 30.0 + 70.0 * ((7.0 * s) % 1.0),
+                length: 50.0 + 200.0 * ((3.0 * s) % 1.0),
+                inclination: (20.0 + 25.0 * ((5.0 * s) % 1.0)).to_radians(),
+                wind_yaw: (30.0 + 50.0 * ((11.0 * s) % 1.0)).to_radians(),
+                frequencies: Frequencies::Fundamental {
+                    frequency: 0.5 + 1.5 * ((13.0 * s) % 1.0),
+                },
+                damping: Damping::both(0.001 + 0.003 * s),
+                rivulet: RivuletInput::Mass(0.254 * (diameter / 0.18).powi(2)),
+                modes: vec![1, 2, 3],
+            }
+        })
+        .collect()
+}
