@@ -316,6 +316,20 @@ const CAPTIONS: &[(&str, &str)] = &[
          uses, 12 harmonics; the film figure's own shorter vortex run puts it a few degrees \
          apart) and the frictionless phi0 of the scenario's rule.",
     ),
+    (
+        "strip",
+        "Three cables of the example inventory (its assumed rivulet masses, damping and, for Fred \
+         Hartman, geometry) in a uniform wind: on the left the whole cable from 40 strips with the \
+         sag's slope in each strip's inclination and each strip's rivulet at its own equilibrium \
+         (Lambda_n = Re(lambda) / omega_x,n of the largest eigenvalue mode n leads), on the right \
+         each mode's section at the cable's inclination (the assess command's model); a colour per \
+         mode, the same on both sides; a gap where the section's rivulet has no equilibrium. The \
+         onset spikes are where the rivulet first finds an equilibrium (at the strips' onset only \
+         part of the span is wet: strip_lambda.csv's strip_wet_fraction). The strips carry one \
+         rivulet friction for all modes, the lowest mode's, where each section has its own: the \
+         higher modes' second bands (Stavanger's mode 2 near 8 m/s, Fred Hartman's mode 2 near \
+         14 m/s) come from that, not from the span.",
+    ),
 ];
 
 /// The caption of the plot written as `stem`, if it has one.

@@ -13,6 +13,7 @@ mod probability;
 mod registry;
 mod rivulet;
 pub mod schema;
+mod strip;
 mod validation;
 mod vortex;
 

@@ -9,8 +9,8 @@ use std::path::Path;
 use super::plots::*;
 use super::schema::{self as s, CsvSchema};
 use super::{
-    branch, convergence, coupled, film, linear, linear_history, probability, rivulet, validation,
-    vortex,
+    branch, convergence, coupled, film, linear, linear_history, probability, rivulet, strip,
+    validation, vortex,
 };
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
@@ -575,6 +575,13 @@ pub const FIGURES: &[Figure] = &[
             s::RIVULET_GUIDES,
         ],
         plots: rivulet::PLOTS,
+    },
+    Figure {
+        id: "strip",
+        title: "The whole cable from strips beside the section model: Lambda per mode against U for three field cables",
+        compute: strip::strip,
+        csv: &[s::STRIP_LAMBDA],
+        plots: strip::PLOTS,
     },
 ];
 

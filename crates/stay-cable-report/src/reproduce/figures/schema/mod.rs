@@ -2,8 +2,10 @@
 //! write with them ([`super::Table::of`]), the registry lists them per figure, and a test checks
 //! that every plot reads columns its file has.
 
+mod cable;
 mod film;
 
+pub use cable::*;
 pub use film::*;
 pub use stay_cable_plot::CsvSchema;
 use stay_cable_plot::GUIDE_COLUMNS;
