@@ -89,7 +89,7 @@ fn the_strip_model_writes_its_tables_beside_the_section_model() {
     }
     let speeds = std::fs::read_to_string(out_dir.join("strip_speeds.csv")).unwrap();
     assert!(speeds.starts_with(
-        "cable,wind_speed_m_per_s,growth_rate_per_s,leading_mode,leading_plane,leading_frequency_Hz,leading_rivulet_share,wet_fraction\n"
+        "cable,wind_speed_m_per_s,growth_rate_per_s,leading_mode,leading_plane,leading_frequency_Hz,leading_rivulet_share,wet_fraction,required_damping_status,required_damping_ratio\n"
     ));
     assert!(
         speeds
@@ -101,6 +101,7 @@ fn the_strip_model_writes_its_tables_beside_the_section_model() {
     assert!(report.contains("## The strip model: the whole cable"));
     assert!(report.contains("16 strips along each span, a power-law wind U (z / 10 m)^0.16 over a lower anchorage at 15 m"));
     assert!(report.contains("| Stavanger C1 | 3 |"));
+    assert!(report.contains("| cable | required zeta, strips | at U (m/s) | own zeta |"));
 }
 
 #[test]

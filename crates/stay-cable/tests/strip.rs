@@ -38,11 +38,13 @@ fn a_uniform_cable_is_the_section_model_at_every_speed() {
     let strip = StripParams::default().with_strips(12).with_sag(false);
     let strips = assess_cable_strips(&scenario, &cable, &params, &strip).unwrap();
     let section = assess_cable(&scenario, &cable, &params).unwrap();
-    let mut compared = 0;
+    let (mut compared, mut unstable) = (0, 0);
     for (s, v) in strips.speeds.iter().zip(&section.modes[0].speeds) {
         match v.outcome {
             stay_cable::assess::SpeedOutcome::Analysed {
-                stability_index, ..
+                stability_index,
+                required,
+                ..
             } => {
                 assert!((s.wet_fraction - 1.0).abs() < 1e-12);
                 let lambda = s.mode_indices[0];
@@ -52,6 +54,16 @@ fn a_uniform_cable_is_the_section_model_at_every_speed() {
                     s.wind_speed
                 );
                 compared += 1;
+                // the modal system's required damping is the section's (both bisected to 1e-6)
+                if stability_index > 0.0 {
+                    let (strip, section) = (s.required_damping.ratio(), required.ratio());
+                    assert!(
+                        (strip - section).abs() < 3e-6,
+                        "U = {}: required {strip} against {section}",
+                        s.wind_speed
+                    );
+                    unstable += 1;
+                }
             }
             stay_cable::assess::SpeedOutcome::NoEquilibrium => {
                 assert!(s.wet_fraction.abs() < 1e-12, "U = {}", s.wind_speed);
@@ -59,6 +71,10 @@ fn a_uniform_cable_is_the_section_model_at_every_speed() {
         }
     }
     assert!(compared > 20, "only {compared} speeds with a rivulet");
+    assert!(
+        unstable > 0,
+        "no unstable speed to compare the required damping at"
+    );
 }
 
 /// A sagging cable in a sheared wind: Lambda_1 at one speed for N strips.

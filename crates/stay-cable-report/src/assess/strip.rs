@@ -179,6 +179,8 @@ fn speeds_csv(strips: &[StripAssessment]) -> Result<Vec<u8>, ReportError> {
             "leading_frequency_Hz",
             "leading_rivulet_share",
             "wet_fraction",
+            "required_damping_status",
+            "required_damping_ratio",
         ]
         .map(str::to_owned)
         .to_vec(),
@@ -199,6 +201,8 @@ fn speeds_csv(strips: &[StripAssessment]) -> Result<Vec<u8>, ReportError> {
                 number(speed.leading_frequency),
                 number(speed.leading_rivulet_share),
                 number(speed.wet_fraction),
+                speed.required_damping.status().to_owned(),
+                number(speed.required_damping.ratio()),
             ]);
         }
     }
@@ -267,6 +271,36 @@ fn report_section(
                 )),
             );
         }
+    }
+    md.push_str(
+        "\nThe modal system's required damping: the smallest ratio, the same for every mode in \
+         both planes, at which no mode leads a growing eigenvalue, over the speeds (bisected to \
+         the section search's tolerance).\n\n| cable | required zeta, strips | at U (m/s) | own \
+         zeta |\n|---|---|---|---|\n",
+    );
+    for (a, s) in sections.iter().zip(strips) {
+        let worst = s.speeds.iter().max_by(|x, y| {
+            x.required_damping
+                .ratio()
+                .total_cmp(&y.required_damping.ratio())
+        });
+        let (required, at) = match worst {
+            Some(v) if v.required_damping.ratio() > 0.0 => (
+                match v.required_damping.ratio() {
+                    r if r.is_finite() => format!("{:.3} %", 100.0 * r),
+                    _ => "not by cable damping".to_owned(),
+                },
+                format!("{:.1}", v.wind_speed),
+            ),
+            _ => ("none".to_owned(), "-".to_owned()),
+        };
+        let own = a.cable.damping.out_of_plane.min(a.cable.damping.in_plane);
+        let _ = writeln!(
+            md,
+            "| {} | {required} | {at} | {:.3} % |",
+            a.cable.name,
+            100.0 * own
+        );
     }
     md
 }

@@ -134,11 +134,23 @@ pub fn required_damping(
     point: OperatingPoint,
     search: DampingSearch,
 ) -> Result<RequiredDamping> {
-    search.validate()?;
     let stable = |ratio: f64| -> Result<bool> {
         let problem = StabilityProblem::new(with_damping_ratio(section, ratio), coefficients);
         Ok(problem.is_stable(point)?)
     };
+    search_ratio(search, stable)
+}
+
+/// The search of [`required_damping`] for any system: `stable(zeta)` says whether it is stable
+/// with the damping ratio zeta.
+///
+/// # Errors
+/// A bad search, or the first error of `stable`.
+pub(crate) fn search_ratio(
+    search: DampingSearch,
+    stable: impl Fn(f64) -> Result<bool>,
+) -> Result<RequiredDamping> {
+    search.validate()?;
     // ratios 0, max / 2^h, ..., max / 2, max
     let grid: Vec<f64> = std::iter::once(0.0)
         .chain(

@@ -37,6 +37,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::cable::Cable;
+use super::damping::{RequiredDamping, search_ratio};
 use super::{AssessParams, RivuletInput, equilibrium, with_section_params};
 use crate::error::{Result, require};
 use crate::experiments::linear::RIVULET_MODE_CHARACTER;
@@ -226,6 +227,10 @@ pub struct StripSpeed {
     pub wet_fraction: f64,
     /// The leading eigenvalue's |phi| along the span (largest 1), one value per strip.
     pub rivulet_amplitude: Vec<f64>,
+    /// The smallest damping ratio, the same for every mode in both planes, at which no mode leads
+    /// a growing eigenvalue (the modal system's requirement; `None` where it is stable with the
+    /// cable's own damping or with none).
+    pub required_damping: RequiredDamping,
 }
 
 impl StripSpeed {
@@ -425,14 +430,17 @@ pub fn assess_cable_strips(
                 .iter()
                 .filter(|s| s.has_rivulet)
                 .fold(0.0, |total, s| total + s.length);
-            let model = StripModel::new(strips, modes.clone())?;
+            let model = StripModel::new(strips.clone(), modes.clone())?;
             let analysis = model.analyse()?;
-            Ok(speed_verdict(
-                wind_speed,
-                &modes,
-                &analysis,
-                wet / cable.length,
-            ))
+            let mut verdict = speed_verdict(wind_speed, &modes, &analysis, wet / cable.length);
+            if verdict.mode_indices.iter().any(|&l| l > 0.0) {
+                verdict.required_damping = search_ratio(params.damping_search, |ratio| {
+                    let damped = modes.iter().map(|m| with_damping(*m, ratio)).collect();
+                    let analysis = StripModel::new(strips.clone(), damped)?.analyse()?;
+                    Ok(led_stable(&analysis, modes.len()))
+                })?;
+            }
+            Ok(verdict)
         })
         .collect::<Result<Vec<_>>>()?;
     Ok(StripAssessment {
@@ -442,6 +450,29 @@ pub fn assess_cable_strips(
         stations: geometry.iter().map(|g| g.station).collect(),
         speeds,
     })
+}
+
+/// `mode` with the damping ratio `ratio` in both planes.
+fn with_damping(mode: StructuralMode, ratio: f64) -> StructuralMode {
+    let set = |plane: ModalPlane| ModalPlane {
+        damping_ratio: ratio,
+        ..plane
+    };
+    StructuralMode {
+        out_of_plane: set(mode.out_of_plane),
+        in_plane: set(mode.in_plane),
+        ..mode
+    }
+}
+
+/// No mode leads a growing eigenvalue (the still-cable rivulet, which no structural damping
+/// reaches, is left out). The pairs are computed from the largest real part down until every mode
+/// leads one, so a growing pair that was not computed is below a computed leader that grows.
+fn led_stable(analysis: &cable_linear::StripAnalysis, modes: usize) -> bool {
+    analysis
+        .mode_leaders(modes)
+        .iter()
+        .all(|leader| leader.is_none_or(|c| c.eigenvalue.re < 0.0))
 }
 
 /// The verdict of one speed's analysis.
@@ -474,5 +505,6 @@ fn speed_verdict(
         rivulet_amplitude: leading
             .map(|c| c.rivulet_amplitude.clone())
             .unwrap_or_default(),
+        required_damping: RequiredDamping::None,
     }
 }
