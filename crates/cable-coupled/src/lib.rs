@@ -7,7 +7,9 @@
 //!
 //! * [`SectionModel`]: the equations (23) in SI units, the normal force (22), the energy;
 //! * [`ForceModel`] with [`NoWind`], [`QuasiSteady`], [`VortexForces`];
-//! * [`step`] (one step) and [`run`] (the driver: records, stops on detachment, reports progress).
+//! * [`step`] (one step) and [`run`] (the driver: records, stops on detachment, reports progress);
+//! * [`strips`]: a whole cable from strips in time ([`StripDynamics`], [`run_strips`]), with its
+//!   energy balance.
 //!
 //! Without wind, a rivulet held at phi0 = 1 rad by its static friction alone is unstable
 //! (gravity destabilises a rivulet on the upper half): nudged by the cable it rolls over the top
@@ -30,8 +32,10 @@ pub mod error;
 pub mod forces;
 pub mod integrate;
 pub mod model;
+pub mod strips;
 
 pub use error::{CoupledError, Result};
 pub use forces::{Coupling, ForceModel, NoWind, QuasiSteady, VortexForces};
 pub use integrate::{RunParams, Sample, Stop, StopCause, Trajectory, run, step};
 pub use model::{AeroLoads, CableState, SectionModel};
+pub use strips::{DynamicStrip, StripDynamics, StripRun, StripState, run_strips};

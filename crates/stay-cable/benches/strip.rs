@@ -1,7 +1,8 @@
 //! The strip model (issue targets, docs/assess.md): one wind speed of a cable of 50 strips and 5
-//! modes in a power-law wind (target < 10 ms), and a tenth of the benchmark inventory, 20 cables x
-//! 3 modes x 60 speeds with 40 strips (the 200-cable inventory takes ten times as long; target
-//! < 1 min on 2 cores). `cargo xtask bench` runs them and prints the times.
+//! modes in a power-law wind (target < 10 ms), a 60-s quasi-steady run of the same in time (target
+//! < 10 s), and a tenth of the benchmark inventory, 20 cables x 3 modes x 60 speeds with 40 strips
+//! (the 200-cable inventory takes ten times as long; target < 1 min on 2 cores). `cargo xtask
+//! bench` runs them and prints the times.
 #![allow(clippy::unwrap_used, missing_docs)]
 
 use std::hint::black_box;
@@ -10,7 +11,8 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use rayon::prelude::*;
 use stay_cable::Scenario;
 use stay_cable::assess::{
-    AssessParams, StripParams, WindProfile, assess_cable_strips, inventory, speed_grid,
+    AssessParams, StripParams, StripRunParams, WindProfile, assess_cable_strips, inventory,
+    speed_grid, strip_run,
 };
 
 fn strip(c: &mut Criterion) {
@@ -27,6 +29,10 @@ fn strip(c: &mut Criterion) {
     );
     group.bench_function("one_speed_50x5", |b| {
         b.iter(|| assess_cable_strips(black_box(&scenario), &cable, &one_speed, &fifty).unwrap());
+    });
+    let run = StripRunParams::default();
+    group.bench_function("run_60s_50x5", |b| {
+        b.iter(|| strip_run(black_box(&scenario), &cable, &one_speed, &fifty, 10.0, &run).unwrap());
     });
     let tenth: Vec<_> = inventory::illustrative(200)
         .into_iter()

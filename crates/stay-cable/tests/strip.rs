@@ -260,3 +260,65 @@ fn bad_strip_inputs_are_refused_by_name() {
         "{message}"
     );
 }
+
+/// Fred Hartman 13S of the example inventory (its assumed values).
+fn hartman_13s() -> Cable {
+    Cable {
+        name: "Fred Hartman 13S".into(),
+        diameter: 0.19,
+        mass: 32.5,
+        length: 59.523,
+        inclination: 30f64.to_radians(),
+        wind_yaw: 45f64.to_radians(),
+        frequencies: Frequencies::Tension {
+            tension: 1.65e6,
+            axial_stiffness: None,
+        },
+        damping: Damping::both(0.0015),
+        rivulet: RivuletInput::Mass(0.283),
+        modes: vec![1, 2, 3],
+    }
+}
+
+#[test]
+fn a_run_in_time_decays_at_the_linear_strip_models_rate_and_keeps_its_energy_balance() {
+    use stay_cable::assess::{StripRunParams, strip_run};
+    let scenario = Scenario::paper_light().unwrap();
+    let params = AssessParams::default();
+    let strip = StripParams::default().with_strips(10);
+    let run = strip_run(
+        &scenario,
+        &hartman_13s(),
+        &params,
+        &strip,
+        12.0,
+        &StripRunParams::default().with_duration(120.0),
+    )
+    .unwrap();
+    assert!((run.wet_fraction - 1.0).abs() < 1e-12);
+    assert!(run.linear_growth_rate < 0.0);
+    // once the faster modes have died away the envelope decays at the leading eigenvalue's rate
+    let late = run.envelope_growth(72.0, 120.0);
+    assert!(
+        (late - run.linear_growth_rate).abs() < 0.02 * run.linear_growth_rate.abs(),
+        "envelope {late:e} 1/s against the linear {:e} 1/s",
+        run.linear_growth_rate
+    );
+    assert!(
+        run.energy_residual < 1e-5,
+        "energy residual {:e}",
+        run.energy_residual
+    );
+    // a bad run is refused by name
+    let message = strip_run(
+        &scenario,
+        &hartman_13s(),
+        &params,
+        &strip,
+        12.0,
+        &StripRunParams::default().with_duration(-1.0),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(message.contains("run duration (s)"), "{message}");
+}

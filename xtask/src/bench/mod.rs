@@ -121,8 +121,9 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
         ));
         let strip_speed = mean_seconds(&target, "strip", "one_speed_50x5")?;
         let strip_tenth = mean_seconds(&target, "strip", "inventory_20x3x60")?;
+        let strip_run = mean_seconds(&target, "strip", "run_60s_50x5")?;
         print_line(&format!(
-            "strip model: one speed of 50 strips x 5 modes {:.2} ms (target < 10 ms); 20 cables x 3 modes x 60 speeds with 40 strips {strip_tenth:.2} s on {} threads, so the 200-cable inventory in about {:.0} s (target < 60 s on 2 cores)",
+            "strip model: one speed of 50 strips x 5 modes {:.2} ms (target < 10 ms); a 60-s quasi-steady run of it {strip_run:.2} s (target < 10 s); 20 cables x 3 modes x 60 speeds with 40 strips {strip_tenth:.2} s on {} threads, so the 200-cable inventory in about {:.0} s (target < 60 s on 2 cores)",
             1e3 * strip_speed,
             std::thread::available_parallelism().map_or(1, |n| n.get()),
             10.0 * strip_tenth

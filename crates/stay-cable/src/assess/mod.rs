@@ -67,7 +67,10 @@ pub use damper::{DampedString, DamperDesign, smallest_damper};
 pub use damping::{DampingSearch, RequiredDamping, required_damping};
 pub use film_rule::{CableFilm, FilmCoupling, FilmRule, film_speeds};
 pub use shapes::ModeShape;
-pub use strip::{StripAssessment, StripParams, StripSpeed, WindProfile, assess_cable_strips};
+pub use strip::{
+    StripAssessment, StripParams, StripRunParams, StripSpeed, StripTimeRun, WindProfile,
+    assess_cable_strips, strip_run,
+};
 
 use film_rule::{RivuletRule, cable_film, rivulet_at};
 

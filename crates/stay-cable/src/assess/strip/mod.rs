@@ -30,18 +30,22 @@
 //! A rivulet formed by rain ([`super::RivuletInput::Rain`]) is not yet built into the strips:
 //! [`assess_cable_strips`] refuses it by name.
 
-use cable_linear::{
-    LinearSystem, ModalPlane, OperatingPoint, SectionMatrices, Strip, StripModel, StructuralMode,
-};
+mod build;
+mod run;
+
+use cable_linear::{ModalPlane, StripModel, StructuralMode};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use super::AssessParams;
 use super::cable::Cable;
 use super::damping::{RequiredDamping, search_ratio};
-use super::{AssessParams, RivuletInput, equilibrium, with_section_params};
+use crate::Scenario;
 use crate::error::{Result, require};
 use crate::experiments::linear::RIVULET_MODE_CHARACTER;
-use crate::{Scenario, StayCableError};
+use build::CableStrips;
+
+pub use run::{StripRunParams, StripTimeRun, strip_run};
 
 /// The mean wind's variation with height.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -281,18 +285,6 @@ impl StripAssessment {
     }
 }
 
-/// One strip's fixed geometry: station, length, its section's scenario and its normal-wind ratio.
-struct StripGeometry {
-    station: f64,
-    length: f64,
-    /// U_N / U at the strip (profile and independence principle).
-    speed_ratio: f64,
-    /// The strip's section (its inclination's gravity) and scenario, with the rivulet.
-    scenario: Scenario,
-    section: cable_linear::CableParams,
-    wet_possible: bool,
-}
-
 /// Assess `cable` with the strip model over `params.wind_speeds` (free-stream speeds at the
 /// reference height), with the coefficient set and equilibrium rule of `scenario`.
 ///
@@ -306,125 +298,13 @@ pub fn assess_cable_strips(
     params: &AssessParams,
     strip: &StripParams,
 ) -> Result<StripAssessment> {
-    cable.validate()?;
-    strip.validate(cable)?;
-    let RivuletInput::Mass(rivulet_mass) = cable.rivulet else {
-        return Err(StayCableError::StripRain {
-            cable: cable.name.clone(),
-        });
-    };
-    let sections = cable.mode_sections(params.air_density, params.gravity)?;
-    let first = &sections[0];
-    let width = cable.length / strip.strips as f64;
-    let sag_slope = cable.mass * params.gravity * cable.inclination.cos() / cable.tension();
-    let geometry = (0..strip.strips)
-        .map(|j| {
-            let station = (j as f64 + 0.5) * width;
-            let inclination = if strip.sag {
-                cable.inclination + (sag_slope * (0.5 * cable.length - station)).atan()
-            } else {
-                cable.inclination
-            }
-            .clamp(0.0, 0.5 * std::f64::consts::PI);
-            let local = Cable {
-                inclination,
-                ..cable.clone()
-            };
-            let height = strip.deck_height + (cable.length - station) * cable.inclination.sin();
-            let section = local.section(
-                first.frequency_out_of_plane,
-                first.frequency_in_plane,
-                cable.damping,
-                params.air_density,
-                params.gravity,
-                rivulet_mass,
-            )?;
-            Ok(StripGeometry {
-                station,
-                length: width,
-                speed_ratio: strip.profile.ratio(height, strip.reference_height)
-                    * local.normal_wind().speed_ratio,
-                scenario: with_section_params(scenario, cable, section)?,
-                section,
-                wet_possible: strip
-                    .wet_span
-                    .is_none_or(|(from, to)| (from..=to).contains(&station)),
-            })
-        })
-        .collect::<Result<Vec<_>>>()?;
-    let dry_drag = match strip.dry_drag_coefficient {
-        Some(cd) => cd,
-        None => {
-            scenario
-                .coefficients()
-                .sample(std::f64::consts::PI)
-                .map_err(StayCableError::Aero)?
-                .drag
-                .value
-        }
-    };
-    let shapes: Vec<_> = cable
-        .modes
-        .iter()
-        .map(|&n| cable.mode_shapes(n, params.gravity))
-        .collect();
-    let modes: Vec<StructuralMode> = sections
-        .iter()
-        .map(|s| StructuralMode {
-            number: s.mode,
-            out_of_plane: ModalPlane {
-                circular_frequency: std::f64::consts::TAU * s.frequency_out_of_plane,
-                damping_ratio: cable.damping.out_of_plane,
-            },
-            in_plane: ModalPlane {
-                circular_frequency: std::f64::consts::TAU * s.frequency_in_plane,
-                damping_ratio: cable.damping.in_plane,
-            },
-        })
-        .collect();
+    let built = CableStrips::new(scenario, cable, params, strip)?;
+    let modes = built.modes().to_vec();
     let speeds = params
         .wind_speeds
         .par_iter()
         .map(|&wind_speed| {
-            let strips = geometry
-                .iter()
-                .map(|g| {
-                    let normal = wind_speed * g.speed_ratio;
-                    let phi0 = if g.wet_possible {
-                        equilibrium(&g.scenario, normal)?
-                    } else {
-                        None
-                    };
-                    let loads = match phi0 {
-                        Some(phi0) => {
-                            let point = OperatingPoint {
-                                wind_speed: normal,
-                                characteristic_radius: params.characteristic_radius,
-                                phi0,
-                            };
-                            let sample = g.scenario.coefficients().sample(phi0)?;
-                            LinearSystem::new(&g.section, point, sample)?
-                                .per_unit_length(&g.section)
-                                .loads
-                        }
-                        None => SectionMatrices::dry(
-                            cable.mass,
-                            cable.diameter,
-                            normal,
-                            params.air_density,
-                            dry_drag,
-                        ),
-                    };
-                    Ok(Strip {
-                        length: g.length,
-                        diameter: cable.diameter,
-                        loads,
-                        has_rivulet: phi0.is_some(),
-                        out_of_plane_shape: shapes.iter().map(|s| s.0.at(g.station)).collect(),
-                        in_plane_shape: shapes.iter().map(|s| s.1.at(g.station)).collect(),
-                    })
-                })
-                .collect::<Result<Vec<_>>>()?;
+            let strips = built.linear(wind_speed)?;
             // a fold: an empty f64 sum is -0
             let wet = strips
                 .iter()
@@ -447,7 +327,7 @@ pub fn assess_cable_strips(
         cable: cable.name.clone(),
         params: *strip,
         modes: cable.modes.clone(),
-        stations: geometry.iter().map(|g| g.station).collect(),
+        stations: built.stations(),
         speeds,
     })
 }
