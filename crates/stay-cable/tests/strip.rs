@@ -322,3 +322,77 @@ fn a_run_in_time_decays_at_the_linear_strip_models_rate_and_keeps_its_energy_bal
     .to_string();
     assert!(message.contains("run duration (s)"), "{message}");
 }
+
+#[test]
+fn the_critical_wet_length_is_the_first_stretch_that_goes_unstable() {
+    use stay_cable::assess::{WetPlacement, critical_wet_length};
+    let scenario = Scenario::paper_light().unwrap();
+    let cable = hartman_13s();
+    let params = AssessParams::default().with_wind_speeds(vec![10.2]);
+    let strip = StripParams::default().with_strips(10).with_sag(false);
+    let whole = assess_cable_strips(&scenario, &cable, &params, &strip).unwrap();
+    assert!(whole.speeds[0].mode_indices[0] > 0.0 && whole.speeds[0].wet_fraction >= 1.0);
+    let width = cable.length / 10.0;
+    for placement in [
+        WetPlacement::FromLowerAnchorage,
+        WetPlacement::Centred,
+        WetPlacement::FromUpperAnchorage,
+    ] {
+        let critical = critical_wet_length(&scenario, &cable, &params, &strip, 10.2, 0, placement)
+            .unwrap()
+            .unwrap();
+        assert!(critical.stability_index > 0.0 && critical.fraction <= 1.0);
+        // one strip shorter is not unstable (or there is nothing shorter)
+        let strips = (critical.length / width).round() as usize;
+        if strips > 1 {
+            let (from, to) = placement.span((strips - 1) as f64 * width, cable.length);
+            let shorter = strip.with_wet_span(
+                (from + 0.25 * width).max(0.0),
+                (to - 0.25 * width).min(cable.length),
+            );
+            let a = assess_cable_strips(&scenario, &cable, &params, &shorter).unwrap();
+            assert!(a.speeds[0].mode_indices[0] <= 0.0, "{placement:?}");
+        }
+    }
+    // without sag or a profile the cable is symmetric: the stretch from either end is as long
+    let lower = critical_wet_length(
+        &scenario,
+        &cable,
+        &params,
+        &strip,
+        10.2,
+        0,
+        WetPlacement::FromLowerAnchorage,
+    )
+    .unwrap()
+    .unwrap();
+    let upper = critical_wet_length(
+        &scenario,
+        &cable,
+        &params,
+        &strip,
+        10.2,
+        0,
+        WetPlacement::FromUpperAnchorage,
+    )
+    .unwrap()
+    .unwrap();
+    assert!(
+        (lower.length - upper.length).abs() < 1e-9,
+        "{} against {}",
+        lower.length,
+        upper.length
+    );
+    assert!(
+        critical_wet_length(
+            &scenario,
+            &cable,
+            &params,
+            &strip,
+            10.2,
+            3,
+            WetPlacement::Centred
+        )
+        .is_err()
+    );
+}

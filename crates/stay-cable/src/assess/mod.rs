@@ -68,8 +68,8 @@ pub use damping::{DampingSearch, RequiredDamping, required_damping};
 pub use film_rule::{CableFilm, FilmCoupling, FilmRule, film_speeds};
 pub use shapes::ModeShape;
 pub use strip::{
-    StripAssessment, StripParams, StripRunParams, StripSpeed, StripTimeRun, WindProfile,
-    assess_cable_strips, strip_run,
+    CriticalWetLength, StripAssessment, StripParams, StripRunParams, StripSpeed, StripTimeRun,
+    WetPlacement, WindProfile, assess_cable_strips, critical_wet_length, strip_run,
 };
 
 use film_rule::{RivuletRule, cable_film, rivulet_at};

@@ -328,7 +328,9 @@ const CAPTIONS: &[(&str, &str)] = &[
          part of the span is wet: strip_lambda.csv's strip_wet_fraction). The strips carry one \
          rivulet friction for all modes, the lowest mode's, where each section has its own: the \
          higher modes' second bands (Stavanger's mode 2 near 8 m/s, Fred Hartman's mode 2 near \
-         14 m/s) come from that, not from the span.",
+         14 m/s) come from that, not from the span. strip_wet_length.csv: for each mode unstable \
+         with the whole span wet, the shortest wet stretch that keeps it unstable at its worst \
+         such speed, from either anchorage or centred (the rest dry).",
     ),
 ];
 

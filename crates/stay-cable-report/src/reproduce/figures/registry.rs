@@ -580,7 +580,7 @@ pub const FIGURES: &[Figure] = &[
         id: "strip",
         title: "The whole cable from strips beside the section model: Lambda per mode against U for three field cables",
         compute: strip::strip,
-        csv: &[s::STRIP_LAMBDA],
+        csv: &[s::STRIP_LAMBDA, s::STRIP_WET_LENGTH],
         plots: strip::PLOTS,
     },
 ];

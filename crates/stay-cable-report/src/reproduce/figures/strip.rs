@@ -7,7 +7,8 @@ use std::path::Path;
 use serde_json::json;
 use stay_cable::assess::inventory::read_csv;
 use stay_cable::assess::{
-    AssessParams, SpeedOutcome, StripParams, assess_cable, assess_cable_strips, speed_grid,
+    AssessParams, SpeedOutcome, StripParams, WetPlacement, assess_cable, assess_cable_strips,
+    critical_wet_length, speed_grid,
 };
 use stay_cable_plot::{Spec, panels};
 
@@ -86,6 +87,7 @@ pub fn strip(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
     let params = AssessParams::default().with_wind_speeds(speed_grid(step, 18.0));
     let strip = StripParams::default().with_strips(strips);
     let mut table = Table::of(&s::STRIP_LAMBDA);
+    let mut lengths = Table::of(&s::STRIP_WET_LENGTH);
     let mut findings = Vec::new();
     for name in CABLES {
         let Some(entry) = entries.iter().find(|e| e.cable.name == name) else {
@@ -119,6 +121,52 @@ pub fn strip(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
                 speed_ranges_text(&whole.unstable_ranges(index), "stable"),
                 speed_ranges_text(&mode.unstable_ranges(), "stable"),
             ));
+            // the shortest wet stretch, at the mode's worst speed with the whole span wet
+            let worst = whole
+                .speeds
+                .iter()
+                .filter(|v| v.wet_fraction >= 1.0 && v.mode_indices[index] > 0.0)
+                .max_by(|a, b| a.mode_indices[index].total_cmp(&b.mode_indices[index]));
+            if let Some(worst) = worst {
+                let mut stretches = Vec::new();
+                for placement in [
+                    WetPlacement::FromLowerAnchorage,
+                    WetPlacement::Centred,
+                    WetPlacement::FromUpperAnchorage,
+                ] {
+                    let critical = critical_wet_length(
+                        &inputs.scenario,
+                        &entry.cable,
+                        &params,
+                        &strip,
+                        worst.wind_speed,
+                        index,
+                        placement,
+                    )?;
+                    let (length, fraction, lambda) = critical
+                        .map_or((f64::NAN, f64::NAN, f64::NAN), |c| {
+                            (c.length, c.fraction, c.stability_index)
+                        });
+                    lengths.labelled_row(
+                        &[name, &label, placement.name()],
+                        &[worst.wind_speed, length, fraction, lambda],
+                    );
+                    stretches.push(format!(
+                        "{} {}",
+                        critical.map_or("none".to_owned(), |c| format!(
+                            "{:.0} %",
+                            100.0 * c.fraction
+                        )),
+                        placement.name()
+                    ));
+                }
+                per_mode.push(format!(
+                    "mode {} at {:.2} m/s needs a wet stretch of {}",
+                    mode.section.mode,
+                    worst.wind_speed,
+                    stretches.join(", ")
+                ));
+            }
         }
         findings.push(format!("{name}: {}", per_mode.join("; ")));
     }
@@ -129,7 +177,7 @@ pub fn strip(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> 
          damping and (Fred Hartman) geometry are assumptions of the inventory"
             .to_owned(),
     );
-    let files = vec![table.write(out)?];
+    let files = vec![table.write(out)?, lengths.write(out)?];
     let sidecar_name = sidecar(
         inputs,
         out,

@@ -31,6 +31,7 @@
 //! [`assess_cable_strips`] refuses it by name.
 
 mod build;
+mod partial;
 mod run;
 
 use cable_linear::{ModalPlane, StripModel, StructuralMode};
@@ -45,6 +46,7 @@ use crate::error::{Result, require};
 use crate::experiments::linear::RIVULET_MODE_CHARACTER;
 use build::CableStrips;
 
+pub use partial::{CriticalWetLength, WetPlacement, critical_wet_length};
 pub use run::{StripRunParams, StripTimeRun, strip_run};
 
 /// The mean wind's variation with height.

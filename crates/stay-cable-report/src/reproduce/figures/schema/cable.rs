@@ -17,3 +17,19 @@ pub const STRIP_LAMBDA: CsvSchema = CsvSchema {
         "strip_wet_fraction",
     ],
 };
+/// The strip figure: per field cable and mode unstable with the whole span wet, at the speed of
+/// its largest Lambda_n there, the shortest wet stretch (`placement`: from the lower anchorage,
+/// centred, from the upper anchorage) that makes the mode unstable, to one strip (empty where
+/// no stretch short of the whole span does), and Lambda_n with it.
+pub const STRIP_WET_LENGTH: CsvSchema = CsvSchema {
+    file: "strip_wet_length.csv",
+    columns: &[
+        "cable",
+        "mode",
+        "placement",
+        "U_mps",
+        "critical_wet_length_m",
+        "critical_wet_fraction",
+        "stability_index",
+    ],
+};
