@@ -18,7 +18,7 @@
 //! the tests (rounding level over random cases). A 6x6 problem needs no dense-LAPACK library: this
 //! replaced faer, whose matrix-multiplication kernels were a quarter of the workspace's build.
 
-use nalgebra::{Matrix6, Vector6};
+use nalgebra::Matrix6;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
@@ -151,11 +151,27 @@ fn inverse_iteration(g: &Matrix6<f64>, lambda: Complex64) -> Option<[Complex64; 
     } else {
         (g_complex - identity * (lambda + Complex64::new(nudge, nudge))).lu()
     };
-    // a start vector with a component along every axis and no symmetry
-    let mut x = Vector6::<Complex64>::from_fn(|i, _| {
-        let k = i as f64;
-        Complex64::new(1.0 + 0.1 * k, 0.3 - 0.05 * k * k)
-    });
+    let x = normalised_inverse_iterates(&lu, nalgebra::Const::<6>)?;
+    Some([x[0], x[1], x[2], x[3], x[4], x[5]])
+}
+
+/// [`INVERSE_ITERATIONS`] solves with the LU of a shifted matrix of dimension `dim`, normalised
+/// each time, from a start vector with a component along every axis and no symmetry; `None` if an
+/// iterate is not finite. The 6x6 section and the strip model (`crate::strip`) share it.
+pub(crate) fn normalised_inverse_iterates<D>(
+    lu: &nalgebra::linalg::LU<Complex64, D, D>,
+    dim: D,
+) -> Option<nalgebra::OVector<Complex64, D>>
+where
+    D: nalgebra::DimMin<D, Output = D>,
+    nalgebra::DefaultAllocator:
+        nalgebra::allocator::Allocator<D, D> + nalgebra::allocator::Allocator<D>,
+{
+    let mut x =
+        nalgebra::OVector::<Complex64, D>::from_fn_generic(dim, nalgebra::Const::<1>, |i, _| {
+            let k = i as f64;
+            Complex64::new(1.0 + 0.1 * k, 0.3 - 0.05 * (k % 7.0) * k)
+        });
     for _ in 0..INVERSE_ITERATIONS {
         let y = lu.solve(&x)?;
         let norm = y.norm();
@@ -164,5 +180,5 @@ fn inverse_iteration(g: &Matrix6<f64>, lambda: Complex64) -> Option<[Complex64; 
         }
         x = y.unscale(norm);
     }
-    Some([x[0], x[1], x[2], x[3], x[4], x[5]])
+    Some(x)
 }

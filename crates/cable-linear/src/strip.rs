@@ -451,11 +451,8 @@ fn quadratic_residual(
     (quadratic(mass, damping, stiffness, lambda) * vector).norm() / scale
 }
 
-/// Inverse-iteration solves per eigenvector.
-const INVERSE_ITERATIONS: usize = 3;
-
-/// A unit null vector of Q(lambda) = lambda^2 M + lambda C + K by inverse iteration (see
-/// [`crate::modal`]); `None` if the iterate is not finite.
+/// A unit null vector of Q(lambda) = lambda^2 M + lambda C + K by inverse iteration (the
+/// section's, [`crate::modal`]); `None` if an iterate is not finite.
 fn null_vector(
     mass: &DMatrix<f64>,
     damping: &DMatrix<f64>,
@@ -470,17 +467,5 @@ fn null_vector(
         let nudge = Complex64::new(scale * 2f64.powi(-40), 0.0);
         lu = (q + DMatrix::identity(n, n) * nudge).lu();
     }
-    let mut x = DVector::from_fn(n, |i, _| {
-        let k = i as f64;
-        Complex64::new(1.0 + 0.1 * k, 0.3 - 0.05 * (k % 7.0) * k)
-    });
-    for _ in 0..INVERSE_ITERATIONS {
-        let y = lu.solve(&x)?;
-        let norm = y.norm();
-        if !(norm.is_finite() && norm > 0.0) {
-            return None;
-        }
-        x = y.unscale(norm);
-    }
-    Some(x)
+    crate::modal::normalised_inverse_iterates(&lu, nalgebra::Dyn(n))
 }

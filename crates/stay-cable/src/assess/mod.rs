@@ -328,20 +328,25 @@ impl ModeAssessment {
 
     /// The ranges [U_a, U_b] of consecutive unstable free-stream speeds, m/s.
     pub fn unstable_ranges(&self) -> Vec<(f64, f64)> {
-        let mut ranges: Vec<(f64, f64)> = Vec::new();
-        let mut open = false;
-        for v in &self.speeds {
-            match (v.is_unstable(), open, ranges.last_mut()) {
-                (true, true, Some(last)) => last.1 = v.wind_speed,
-                (true, _, _) => {
-                    ranges.push((v.wind_speed, v.wind_speed));
-                    open = true;
-                }
-                (false, _, _) => open = false,
-            }
-        }
-        ranges
+        ranges_where(self.speeds.iter().map(|v| (v.wind_speed, v.is_unstable())))
     }
+}
+
+/// The ranges [U_a, U_b] of consecutive speeds (in the order given) at which the flag is set.
+pub(crate) fn ranges_where(points: impl IntoIterator<Item = (f64, bool)>) -> Vec<(f64, f64)> {
+    let mut ranges: Vec<(f64, f64)> = Vec::new();
+    let mut open = false;
+    for (speed, flagged) in points {
+        match (flagged, open, ranges.last_mut()) {
+            (true, true, Some(last)) => last.1 = speed,
+            (true, _, _) => {
+                ranges.push((speed, speed));
+                open = true;
+            }
+            (false, _, _) => open = false,
+        }
+    }
+    ranges
 }
 
 /// One cable: its modes, its Scruton number, and the damper that would suppress the risk.

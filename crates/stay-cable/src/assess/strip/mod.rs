@@ -270,20 +270,10 @@ impl StripAssessment {
     /// The ranges [U_a, U_b] of consecutive unstable speeds in which mode `index` (in the order of
     /// the modes) has Lambda_n > 0, m/s.
     pub fn unstable_ranges(&self, index: usize) -> Vec<(f64, f64)> {
-        let mut ranges: Vec<(f64, f64)> = Vec::new();
-        let mut open = false;
-        for speed in &self.speeds {
+        super::ranges_where(self.speeds.iter().map(|speed| {
             let unstable = speed.mode_indices.get(index).is_some_and(|&l| l > 0.0);
-            match (unstable, open, ranges.last_mut()) {
-                (true, true, Some(last)) => last.1 = speed.wind_speed,
-                (true, _, _) => {
-                    ranges.push((speed.wind_speed, speed.wind_speed));
-                    open = true;
-                }
-                (false, _, _) => open = false,
-            }
-        }
-        ranges
+            (speed.wind_speed, unstable)
+        }))
     }
 }
 
