@@ -9,6 +9,7 @@
 use pyo3::prelude::*;
 
 mod arrays;
+mod assess;
 mod cable;
 mod errors;
 mod runs;
@@ -26,5 +27,6 @@ fn _stay_cable(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<scenario::PyScenario>()?;
     m.add_class::<sweep::PySweepGrid>()?;
     m.add_function(wrap_pyfunction!(runs::tabulate, m)?)?;
+    m.add_function(wrap_pyfunction!(assess::assess_strips, m)?)?;
     Ok(())
 }

@@ -68,3 +68,31 @@ def test_the_film_rule_takes_its_mean_load_from_any_source(light, tmp_path):
         light.film_rule(speeds, 10.0, mean_load="measured:nobody")
     with pytest.raises(sc.errors.DataFileError, match="missing.csv"):
         light.film_rule(speeds, 10.0, mean_load=str(tmp_path / "missing.csv"))
+
+
+def test_assess_strips_gives_each_cable_as_a_whole_from_strips(light, tmp_path):
+    # Fred Hartman 13S of the example inventory (its assumed values)
+    inventory = tmp_path / "cables.csv"
+    inventory.write_text(
+        "name,diameter_m,mass_kg_per_m,length_m,inclination_deg,wind_yaw_deg,tension_N,"
+        "damping_ratio_out_of_plane,rivulet_mass_kg_per_m,modes\n"
+        "13S,0.19,32.5,59.523,30,45,1.65e6,0.0015,0.283,1 2 3\n"
+    )
+    speeds = np.array([9.0, 10.2, 12.0])
+    (cable,) = sc.assess_strips(light, str(inventory), speeds, strips=10)
+    assert cable["cable"] == "13S" and cable["modes"] == [1, 2, 3]
+    assert np.array_equal(cable["U_mps"], speeds)
+    assert cable["strip_Lambda"].shape == (3, 3)
+    # unstable in mode 1 at 10.2 m/s (as the section model of docs/assess.md), stable at 12 m/s
+    assert cable["strip_Lambda"][1, 0] > 0.0 > cable["strip_Lambda"][2, 0]
+    assert cable["required_damping_ratio"][1] > 0.0015
+    assert cable["required_damping_ratio"][2] == 0.0
+    assert np.all((cable["wet_fraction"] >= 0.0) & (cable["wet_fraction"] <= 1.0))
+    sheared = sc.assess_strips(light, str(inventory), speeds, strips=10, wind_profile="power:0.16")
+    assert not np.array_equal(sheared[0]["strip_Lambda"], cable["strip_Lambda"])
+    with pytest.raises(sc.errors.InvalidParameterError, match="wind profile `cubic`"):
+        sc.assess_strips(light, str(inventory), speeds, wind_profile="cubic")
+    with pytest.raises(sc.errors.InvalidParameterError, match="exponent"):
+        sc.assess_strips(light, str(inventory), speeds, wind_profile="power:-1")
+    with pytest.raises(sc.errors.DataFileError, match="missing.csv"):
+        sc.assess_strips(light, str(tmp_path / "missing.csv"), speeds)

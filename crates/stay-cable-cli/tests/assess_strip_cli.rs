@@ -109,11 +109,11 @@ fn the_strip_model_refuses_what_it_cannot_take_before_writing() {
     let dir = scratch("refusals");
     let cables = first_cables(&dir, 1);
     let cases: [(&[&str], &str); 3] = [
-        (&["--wind-profile", "power:x"], "`x` is not a number"),
         (
-            &["--wind-profile", "cubic"],
-            "expected `uniform`, `power:A` or `log:Z0`",
+            &["--wind-profile", "power:x"],
+            "wind profile `power:x`: expected `uniform`, `power:A` or `log:Z0`",
         ),
+        (&["--wind-profile", "cubic"], "wind profile `cubic`: expected"),
         (
             &["--rain-intensity", "10"],
             "the strip model takes an assumed rivulet mass",

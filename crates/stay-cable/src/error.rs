@@ -73,6 +73,12 @@ pub enum StayCableError {
         /// The cable's name.
         cable: String,
     },
+    /// A wind profile that is not `uniform`, `power:A` or `log:Z0` with a number.
+    #[error("wind profile `{given}`: expected `uniform`, `power:A` or `log:Z0` (A and Z0 numbers)")]
+    UnknownWindProfile {
+        /// The text given.
+        given: String,
+    },
     /// A cable inventory could not be read.
     #[error("cable inventory, row {row}: {column}: {problem}")]
     Inventory {
@@ -339,6 +345,7 @@ impl StayCableError {
             | Self::InvalidCable { .. }
             | Self::CableSection { .. }
             | Self::StripRain { .. }
+            | Self::UnknownWindProfile { .. }
             | Self::Sweep { .. }
             | Self::Shard { .. }
             | Self::LengthMismatch { .. }

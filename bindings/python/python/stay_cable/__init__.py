@@ -8,6 +8,7 @@ water on its surface, in a steady wind) as implemented by the ``stay-cable`` Rus
 * :func:`equilibrium`: the equilibrium rivulet angle phi0(U);
 * :func:`stability_map` and :class:`SweepGrid`: sweeps as an ``xarray.Dataset``;
 * :meth:`Scenario.fixed_rivulet_run`, :meth:`Scenario.coupled_run`: vortex and coupled runs;
+* :func:`assess_strips`: the cables of an inventory as whole cables from strips along the span;
 * :mod:`stay_cable.distributed`: the same on a Dask cluster.
 
 Units are SI; angles in degrees where a name ends in ``_deg``. Every computation releases the
@@ -30,6 +31,7 @@ from ._stay_cable import (
     Scenario,
     SweepGrid,
     __version__,
+    assess_strips,
     tabulate,
 )
 from ._sweep import grid_spec, rows_frame, stability_map, to_dataset
@@ -44,6 +46,7 @@ from .errors import (
 )
 
 __all__ = [
+    "assess_strips",
     "CableParams",
     "CoefficientTable",
     "Phi0Table",

@@ -193,3 +193,14 @@ class SweepGrid:
     def provenance(self) -> Dict[str, str]: ...
 
 def tabulate(fine: Dict[str, float], coarse: Dict[str, float]) -> Dict[str, float]: ...
+def assess_strips(
+    scenario: Scenario,
+    path: str,
+    U_mps: npt.NDArray[np.float64],
+    *,
+    strips: int = 40,
+    wind_profile: str = "uniform",
+    reference_height_m: float = 10.0,
+    deck_height_m: float = 10.0,
+    threads: Optional[int] = None,
+) -> List[Dict[str, Any]]: ...

@@ -53,21 +53,7 @@ pub struct StripArgs {
 }
 
 fn parse_profile(text: &str) -> Result<WindProfile, String> {
-    let number = |value: &str| {
-        value
-            .parse::<f64>()
-            .map_err(|_| format!("`{value}` is not a number"))
-    };
-    match text.split_once(':') {
-        None if text == "uniform" => Ok(WindProfile::Uniform),
-        Some(("power", a)) => Ok(WindProfile::PowerLaw {
-            exponent: number(a)?,
-        }),
-        Some(("log", z0)) => Ok(WindProfile::Logarithmic {
-            roughness_length: number(z0)?,
-        }),
-        _ => Err("expected `uniform`, `power:A` or `log:Z0`".to_owned()),
-    }
+    text.parse().map_err(|e: StayCableError| e.to_string())
 }
 
 impl StripArgs {

@@ -79,6 +79,29 @@ impl WindProfile {
     }
 }
 
+impl std::str::FromStr for WindProfile {
+    type Err = crate::StayCableError;
+
+    /// `uniform`, `power:A` (the exponent) or `log:Z0` (the roughness length, m); the numbers are
+    /// checked when the strips are built ([`StripParams`]).
+    fn from_str(text: &str) -> Result<Self> {
+        let unknown = || crate::StayCableError::UnknownWindProfile {
+            given: text.to_owned(),
+        };
+        let number = |value: &str| value.trim().parse::<f64>().map_err(|_| unknown());
+        match text.trim().split_once(':') {
+            None if text.trim() == "uniform" => Ok(Self::Uniform),
+            Some(("power", a)) => Ok(Self::PowerLaw {
+                exponent: number(a)?,
+            }),
+            Some(("log", z0)) => Ok(Self::Logarithmic {
+                roughness_length: number(z0)?,
+            }),
+            _ => Err(unknown()),
+        }
+    }
+}
+
 /// How the strip model is built.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[non_exhaustive]
