@@ -155,4 +155,21 @@ fn the_unstable_cycle_bounds_the_basin_of_the_equilibrium() {
         ..branch
     };
     assert_eq!(supercritical.unstable_cycle_between(), None);
+    // an unstable equilibrium has no basin: a start still settling onto the cycle from above is
+    // not the edge of one
+    let unstable_equilibrium = SpeedBranch {
+        lambda: Some(1.2e-3),
+        ..branch.clone()
+    };
+    assert_eq!(unstable_equilibrium.unstable_cycle_between(), None);
+    // a run the windows cannot resolve is not a cycle, nor the edge of the basin
+    let unresolved = SpeedBranch {
+        runs: vec![
+            run(0.05, CycleOutcome::Decaying { amplitudes: a }, 0.0),
+            run(0.3, CycleOutcome::Unresolved { amplitudes: a }, 0.0),
+        ],
+        ..branch
+    };
+    assert_eq!(unresolved.unstable_cycle_between(), None);
+    assert_eq!(unresolved.stable_cycle(), None);
 }

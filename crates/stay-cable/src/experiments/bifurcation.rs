@@ -17,6 +17,12 @@
 //! r > 1 + tolerance                             growing: not saturated yet
 //! ```
 //!
+//! **What a window can resolve.** Near the stability boundary the linear response itself changes
+//! by less than the tolerance over a window, |exp(Lambda omega W) - 1| <= tolerance, so a slow
+//! decay or growth would pass for a cycle. There a run whose envelope settled within the
+//! tolerance is `unresolved`, not saturated: no cycle is claimed (Lambda of the linear model at
+//! the speed, omega the section's).
+//!
 //! A growing run is continued from where it ended, [`BranchParams::duration`] at a time, up to
 //! [`BranchParams::longest`]. A run that stopped early (a non-finite state, the edge of a table
 //! that does not cover the circle) is reported with its stop. Where the window's mean phi has left
@@ -100,6 +106,12 @@ pub enum CycleOutcome {
         /// Half-ranges over the last window.
         amplitudes: [f64; 3],
     },
+    /// The envelope changed by less than the tolerance, but so would the linear response at this
+    /// speed over a window (module docs): a slow decay or growth cannot be told from a cycle.
+    Unresolved {
+        /// Half-ranges over the last window.
+        amplitudes: [f64; 3],
+    },
     /// The rivulet runs round the cable (phi spans more than a turn in the last window).
     Circulating {
         /// Half-ranges over the last window.
@@ -121,6 +133,7 @@ impl CycleOutcome {
             Self::Saturated { .. } => "saturated",
             Self::Decaying { .. } => "decaying",
             Self::Growing { .. } => "growing",
+            Self::Unresolved { .. } => "unresolved",
             Self::Circulating { .. } => "circulating",
             Self::Stopped { .. } => "stopped",
         }
@@ -132,6 +145,7 @@ impl CycleOutcome {
             Self::Saturated { amplitudes }
             | Self::Decaying { amplitudes }
             | Self::Growing { amplitudes }
+            | Self::Unresolved { amplitudes }
             | Self::Circulating { amplitudes } => Some(*amplitudes),
             Self::Stopped { .. } => None,
         }
@@ -184,9 +198,14 @@ pub struct SpeedBranch {
 impl SpeedBranch {
     /// The starts (phi(0) - phi0, radians) between which an unstable cycle lies: the largest
     /// start that decayed back to phi0 and the smallest larger start whose run reached its end
-    /// and did not (it saturated on a cycle, migrated or circulated), when both exist. The
-    /// unstable cycle bounds the equilibrium's basin.
+    /// and did not (it saturated on a cycle, migrated or circulated), when both exist and the
+    /// equilibrium is linearly stable (Lambda < 0: an unstable equilibrium has no basin to bound;
+    /// a run that decays towards a cycle from above is still settling). The unstable cycle bounds
+    /// the equilibrium's basin.
     pub fn unstable_cycle_between(&self) -> Option<(f64, f64)> {
+        if !self.lambda.is_some_and(|l| l < 0.0) {
+            return None;
+        }
         let returned = |r: &BranchRun| {
             matches!(r.outcome, CycleOutcome::Decaying { .. }) && r.about_equilibrium()
         };
@@ -204,7 +223,9 @@ impl SpeedBranch {
                     && !returned(r)
                     && !matches!(
                         r.outcome,
-                        CycleOutcome::Stopped { .. } | CycleOutcome::Growing { .. }
+                        CycleOutcome::Stopped { .. }
+                            | CycleOutcome::Growing { .. }
+                            | CycleOutcome::Unresolved { .. }
                     )
             })
             .map(|r| r.start)
@@ -340,12 +361,14 @@ fn stop_reason(trajectory: &Trajectory) -> String {
 
 /// One quasi-steady run from `setup`'s equilibrium with the rivulet at phi0 + `start`, continued
 /// while it grows.
+/// `linear_change` is |exp(Lambda omega W) - 1|, the linear response's change over a window.
 fn branch_run(
     scenario: &Scenario,
     setup: &CoupledSetup,
     characteristic_radius: f64,
     start: f64,
     params: &BranchParams,
+    linear_change: f64,
 ) -> Result<BranchRun> {
     let mut forces = QuasiSteady {
         params: *scenario.cable(),
@@ -387,7 +410,12 @@ fn branch_run(
             };
         }
         length += params.duration;
-        let outcome = classify(&envelope, params.tolerance);
+        let outcome = match classify(&envelope, params.tolerance) {
+            CycleOutcome::Saturated { amplitudes } if linear_change <= params.tolerance => {
+                CycleOutcome::Unresolved { amplitudes }
+            }
+            outcome => outcome,
+        };
         let more = length + params.duration <= params.longest * (1.0 + 1e-12);
         match (&outcome, trajectory.samples.last()) {
             (CycleOutcome::Growing { .. }, Some(last)) if more => state = last.state,
@@ -439,11 +467,20 @@ pub fn limit_cycle_branch(
                     let lambda = problem
                         .analyse_with(scenario.phi0_rule(), u, case.characteristic_radius)?
                         .stability_index();
+                    let linear_change =
+                        (lambda * scenario.cable().omega() * params.window).exp_m1().abs();
                     let runs = params
                         .starts
                         .par_iter()
                         .map(|&s| {
-                            branch_run(&scenario, &setup, case.characteristic_radius, s, params)
+                            branch_run(
+                                &scenario,
+                                &setup,
+                                case.characteristic_radius,
+                                s,
+                                params,
+                                linear_change,
+                            )
                         })
                         .collect::<Result<Vec<_>>>()?;
                     Ok(SpeedBranch {
