@@ -53,18 +53,22 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "fig8",
         "The linear history at 9.254 m/s: the first 30 s on the left, the whole record's \
-         magnitudes on a log axis on the right, with the line A e^(Lambda omega t) at the \
-         leading eigenvalue's rate (a record led by another mode, or still settling, departs \
-         from it). The paper finds growth.",
+         magnitudes on a log axis on the right (|X - X0| beside |Y - Y0|: the leading mode may \
+         live in either), with the line A e^(Lambda omega t) at the leading eigenvalue's rate \
+         (a component led by another mode, or still settling, departs from it). The paper finds \
+         growth.",
     ),
     (
         "fig9",
-        "The linear history at 12.605 m/s, laid out as Fig. 8. The paper finds growth.",
+        "The linear history at 12.605 m/s, laid out as Fig. 8. The leading mode is the \
+         along-wind X mode (delta 0.08), so |X - X0| follows the envelope's slope while |Y - Y0| \
+         and the rivulet, led by faster-decaying modes, fall below it. The paper finds growth.",
     ),
     (
         "fig10",
-        "The linear history at 12.68 m/s, laid out as Fig. 8. The paper finds a growth of the \
-         rivulet angle without oscillation.",
+        "The linear history at 12.68 m/s, laid out as Fig. 8; as in Fig. 9 the leading mode is \
+         the X mode, which |X - X0| follows. The paper finds a growth of the rivulet angle \
+         without oscillation.",
     ),
     (
         "fig11",

@@ -7,7 +7,7 @@ use stay_cable_plot::{Contour, Levels, Marks, Spec, YScale, map};
 
 pub(super) const HISTORY_XY: &[&str] = &["X_minus_X0_mm", "Y_minus_Y0_mm"];
 pub(super) const HISTORY_PHI: &[&str] = &["phi_minus_phi0_rad"];
-pub(super) const ENVELOPE_Y: &[&str] = &["Y_minus_Y0_mm", "Y_growth_envelope_mm"];
+pub(super) const ENVELOPE_Y: &[&str] = &["X_minus_X0_mm", "Y_minus_Y0_mm", "Y_growth_envelope_mm"];
 pub(super) const ENVELOPE_PHI: &[&str] = &["phi_minus_phi0_rad", "phi_growth_envelope_rad"];
 /// The first seconds of a linear history the panels show (the envelopes show all of it).
 pub(super) const HISTORY_START_S: f64 = 30.0;

@@ -50,7 +50,7 @@ macro_rules! history {
                     lines($csv, "time_s", ENVELOPE_Y, "")
                         .with_y_scale(YScale::LogMagnitude)
                         .with_guides($guides)
-                        .titled("|Y - Y0| and the envelope at the rate Lambda omega"),
+                        .titled("|X - X0|, |Y - Y0| and the envelope at the rate Lambda omega"),
                     lines($csv, "time_s", HISTORY_PHI, "")
                         .until(HISTORY_START_S)
                         .titled("rivulet angle, first 30 s"),
