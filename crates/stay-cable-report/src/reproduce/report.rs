@@ -225,6 +225,11 @@ fn outcome_statement(outcomes: &[FigureOutcome]) -> String {
             })
         });
     match stable {
+        Some(Some((a, b))) if b >= 16.0 - 1e-9 => text.push_str(&format!(
+            " The light cable's widest stable interval at R_c = 0 on the paper's 9-16 m/s runs \
+             from {a:.2} m/s to the window's end and beyond; the paper's is bounded, 9.3-12.5 m/s \
+             (Fig. 5)."
+        )),
         Some(Some((a, b))) => text.push_str(&format!(
             " The light cable's widest stable interval at R_c = 0 on the paper's 9-16 m/s is \
              {a:.2}-{b:.2} m/s; the paper's is 9.3-12.5 m/s (Fig. 5)."

@@ -102,13 +102,17 @@ const CAPTIONS: &[(&str, &str)] = &[
         "Contour lines of Lambda and delta over (U, R_c), heavy damping, drawn as Fig. 6 (each \
          delta level drawn where delta reaches it; the key lists the levels drawn). Where the \
          levels crowd into a few pixels no line is labelled: a label there would cover its \
-         neighbours.",
+         neighbours. The closed dashed delta = 0.5 tongue near 8.8-9.1 m/s is not a region of \
+         cable-mode character: there the leading mode changes places with the runner-up and \
+         delta jumps between 0.87 and 0.42 from one grid point to the next (fig14_cuts.csv), so \
+         the 0.5 level only marks where the jump falls between grid points.",
     ),
     (
         "fig15_delta",
         "delta over (U, R_c), heavy damping, with the boundary Lambda = 0 (black); the threshold \
          delta = 0.9 would be dashed green, but in the published run delta stays below it (at \
-         most 0.89 on the cuts, fig14_cuts.csv).",
+         most 0.89 on the cuts, fig14_cuts.csv). The teal wedge near 8.8-9.1 m/s is a change of \
+         the leading mode (delta jumps between 0.87 and 0.42), as in Fig. 15.",
     ),
     (
         "fig17",
@@ -243,7 +247,10 @@ const CAPTIONS: &[(&str, &str)] = &[
         "map_rc0mm",
         "Lambda over (U, phi0) at R_c = 0, on a logarithmic colour scale of each sign (its \
          own colour bar; the scale of Fig. 5 is set by Fig. 5's values), with the phi0(U) in use \
-         (orange): the verdict at a speed is the colour under the curve.",
+         (orange): the verdict at a speed is the colour under the curve. The sharp horizontal \
+         change of colour at phi0 = 35 degrees is the coefficients' slope break there (the \
+         separation heuristic follows |phi* - phi| with phi* = 35 degrees, and the fit keeps the \
+         kink, docs/model.md), not a feature measured in a flow.",
     ),
     (
         "prob_map_rc",
@@ -285,8 +292,9 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "film_stability_index",
-        "Lambda of the linear model with the film's rivulet in place of the assumed one, with the \
-         stability boundary Lambda = 0 dashed (below it, stable).",
+        "Lambda of the linear model of the paper's light cable (light damping) with the film's \
+         rivulet in place of the assumed one, with the stability boundary Lambda = 0 dashed \
+         (below it, stable).",
     ),
     (
         "film_rain_map_mass",
@@ -309,7 +317,9 @@ const CAPTIONS: &[(&str, &str)] = &[
         "rivulet_lambda",
         "Lambda of the linear model with the film's rivulet (its angle and water) at the held \
          angles, one line per wind speed: whether a self-consistent rivulet makes the light cable \
-         unstable.",
+         unstable. The left panel's scale is set by the held angle at 35 degrees (Lambda 8-12), \
+         the default set's slope break, and a lone angle at 120 degrees; the right panel, 40-100 \
+         degrees, leaves both out.",
     ),
     (
         "rivulet_held",
