@@ -113,7 +113,10 @@ fn the_strip_model_refuses_what_it_cannot_take_before_writing() {
             &["--wind-profile", "power:x"],
             "wind profile `power:x`: expected `uniform`, `power:A` or `log:Z0`",
         ),
-        (&["--wind-profile", "cubic"], "wind profile `cubic`: expected"),
+        (
+            &["--wind-profile", "cubic"],
+            "wind profile `cubic`: expected",
+        ),
         (
             &["--rain-intensity", "10"],
             "the strip model takes an assumed rivulet mass",

@@ -462,9 +462,14 @@ where
         }
     }
     if let Some(points) = overlay {
-        // the tabulated values the curves were fitted to, same colours
+        // the tabulated values the curves were fitted to, in their curves' colours (the
+        // overlay's columns after x are the curves' in order)
         for k in 1..points.len() {
-            let colour = COLOURS[(k - 1) % COLOURS.len()];
+            let colour = if k - 1 < ys.len() {
+                colour_of(ys, k - 1)
+            } else {
+                COLOURS[(k - 1) % COLOURS.len()]
+            };
             let marks = points[0]
                 .iter()
                 .zip(&points[k])

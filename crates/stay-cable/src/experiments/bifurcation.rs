@@ -467,8 +467,9 @@ pub fn limit_cycle_branch(
                     let lambda = problem
                         .analyse_with(scenario.phi0_rule(), u, case.characteristic_radius)?
                         .stability_index();
-                    let linear_change =
-                        (lambda * scenario.cable().omega() * params.window).exp_m1().abs();
+                    let linear_change = (lambda * scenario.cable().omega() * params.window)
+                        .exp_m1()
+                        .abs();
                     let runs = params
                         .starts
                         .par_iter()

@@ -5,8 +5,10 @@
 const CAPTIONS: &[(&str, &str)] = &[
     (
         "fig3",
-        "The fitted curves C_l, C_d, C_m that the linear model uses, over the tabulated averages \
-         (points, with their 95 % intervals) they were fitted to.",
+        "The fitted curves C_l, C_d (left) and C_m (right, on its own scale: it sets phi0 and with \
+         it every linear verdict) that the linear model uses, over the tabulated averages (points, \
+         with their 95 % intervals, which for C_m, 0.002-0.004, lie mostly inside the points) \
+         they were fitted to.",
     ),
     (
         "fig4",

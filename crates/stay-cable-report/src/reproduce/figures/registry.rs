@@ -98,10 +98,19 @@ pub const FIGURES: &[Figure] = &[
         compute: linear::fig3,
         csv: &[s::FIG3_DATA, s::FIG3_FIT],
         // the tabulated values the curves were fitted to, as points
-        plots: &[
-            lines(s::FIG3_FIT, "alpha_deg", &["C_l", "C_d", "C_m"], "fig3")
-                .with_overlay((s::FIG3_DATA, &["alpha_deg", "C_l", "C_d", "C_m"])),
-        ],
+        // C_m on a panel of its own: a tenth of the others' size, its intervals would be a pixel
+        plots: &[panels(
+            "fig3",
+            &[
+                lines(s::FIG3_FIT, "alpha_deg", &["C_l", "C_d"], "fig3")
+                    .with_overlay((s::FIG3_DATA, &["alpha_deg", "C_l", "C_d"]))
+                    .titled("C_l and C_d"),
+                lines(s::FIG3_FIT, "alpha_deg", &["C_m"], "fig3")
+                    .with_overlay((s::FIG3_DATA, &["alpha_deg", "C_m"]))
+                    .titled("C_m"),
+            ],
+            2,
+        )],
     },
     Figure {
         id: "4",
