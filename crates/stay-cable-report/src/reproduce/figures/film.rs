@@ -233,6 +233,34 @@ pub fn film(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
         _ => "over the (U, rain) map no intensity has an upper rivulet at the highest speed"
             .to_owned(),
     };
+    // the map's points below their intensity's onset that hold an upper rivulet all the same
+    let mut below = Vec::new();
+    for (i, rain) in map.intensities_mm_per_hour.iter().enumerate() {
+        let onset = map
+            .at_intensity(i)
+            .map_err(StayCableError::from)?
+            .onset_speed()
+            .unwrap_or(f64::INFINITY);
+        for (j, speed) in map.speeds.iter().enumerate() {
+            if *speed < onset && map.at(i, j).and_then(|p| p.rivulet).is_some() {
+                below.push((*speed, *rain));
+            }
+        }
+    }
+    let range = |values: &mut dyn Iterator<Item = f64>| {
+        values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)))
+    };
+    let map_text = if below.is_empty() {
+        map_text + "; below the onsets no point holds one"
+    } else {
+        let (u_lo, u_hi) = range(&mut below.iter().map(|p| p.0));
+        let (r_lo, r_hi) = range(&mut below.iter().map(|p| p.1));
+        format!(
+            "{map_text}; below the onsets {} points hold one too, at {u_lo:.2}-{u_hi:.2} m/s and \
+             {r_lo:.0}-{r_hi:.0} mm/h (an island of the map, not explained)",
+            below.len()
+        )
+    };
     // the stability-index plot's boundary, always on its axis
     let mut guides = Table::of(&s::FILM_GUIDES);
     guides.labelled_row(
