@@ -52,10 +52,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ),
         None => println!("St: the record is shorter than one spectral segment"),
     }
+    let ratio = torque_ratio(&run, averaging.transient);
     println!(
-        "rms M_1 / rms M_2 = {:.2}; {} vortices at the end",
-        torque_ratio(&run, averaging.transient),
-        run.final_vortex_count
+        "rms M_1 / rms M_2 = {:.2} +- {:.2}; {} vortices at the end",
+        ratio.mean, ratio.ci95, run.final_vortex_count
     );
     Ok(())
 }

@@ -105,8 +105,15 @@ fn single_cases(claim: Claim) -> (Evidence, Evidence) {
             },
         ),
         Claim::TorqueM1Dominates => (
-            E::TorqueRatio { m1_over_m2: 4.0 },
-            E::TorqueRatio { m1_over_m2: 0.5 },
+            E::TorqueRatio {
+                m1_over_m2: 4.0,
+                ci95: 0.1,
+            },
+            // above 1 but not beyond its interval: not shown to dominate
+            E::TorqueRatio {
+                m1_over_m2: 1.05,
+                ci95: 0.1,
+            },
         ),
         Claim::PhiStarInsensitive => (
             E::PhiStarSensitivity {
@@ -175,7 +182,10 @@ fn a_claim_without_its_evidence_cannot_be_compared() {
         let other = if matches!(claim, Claim::TorqueM1Dominates) {
             bands(1, 0.01)
         } else {
-            Evidence::TorqueRatio { m1_over_m2: 2.0 }
+            Evidence::TorqueRatio {
+                m1_over_m2: 2.0,
+                ci95: 0.1,
+            }
         };
         let v = claim.verdict(&[other]);
         assert_eq!(v.outcome, Outcome::CannotBeCompared, "{claim:?}: {v:?}");

@@ -115,6 +115,8 @@ pub enum Evidence {
     TorqueRatio {
         /// The ratio.
         m1_over_m2: f64,
+        /// Its 95 % half-width.
+        ci95: f64,
     },
     /// The spread of mean C_l at 40 deg over phi* = 30-40 deg (Fig. 23).
     PhiStarSensitivity {
@@ -520,9 +522,13 @@ impl Claim {
                 _ => None,
             },
             Self::TorqueM1Dominates => match find(|e| matches!(e, E::TorqueRatio { .. }))? {
-                E::TorqueRatio { m1_over_m2 } => Some((
-                    m1_over_m2 > 1.0,
-                    format!("rms M_1 / rms M_2 = {m1_over_m2:.2}"),
+                // dominates: the ratio's whole 95 % interval above 1
+                E::TorqueRatio { m1_over_m2, ci95 } => Some((
+                    m1_over_m2 - ci95 > 1.0,
+                    format!(
+                        "rms M_1 / rms M_2 = {m1_over_m2:.2} +- {ci95:.2} at 95 %; M_1 \
+                         dominates when that interval lies above 1"
+                    ),
                 )),
                 _ => None,
             },

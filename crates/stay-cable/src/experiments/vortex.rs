@@ -122,17 +122,31 @@ pub fn plain_cylinder(scenario: &Scenario) -> FixedBody {
     }
 }
 
-/// rms M_1 / rms M_2 over the records from `from` s (Fig. 18: which torque term dominates).
-pub fn torque_ratio(run: &FixedBodyRun, from: f64) -> f64 {
-    let sum = |f: fn(&vortex2d::driver::LoadRecord) -> f64| -> f64 {
-        run.records
-            .iter()
-            .filter(|r| r.time >= from)
-            .map(|r| f(r) * f(r))
-            .sum::<f64>()
-    };
-    let (m1, m2) = (sum(|r| r.m1), sum(|r| r.m2));
-    (m1 / m2.max(f64::MIN_POSITIVE)).sqrt()
+/// rms M_1 / rms M_2 over the records from `from` s (Fig. 18: which torque term dominates), the
+/// rms about zero (the torque terms' own sizes), with its 95 % interval: R^2 = <M_1^2> / <M_2^2>
+/// is a ratio estimator, whose error is that of the mean of z = M_1^2 - R^2 M_2^2 (zero at the
+/// true R^2, the two records' covariance included) over <M_2^2>, from batch means of z
+/// (`vortex2d::statistics::mean_estimate`), carried to R to first order. The estimate's `mean`
+/// holds R.
+pub fn torque_ratio(run: &FixedBodyRun, from: f64) -> vortex2d::statistics::MeanEstimate {
+    let kept: Vec<_> = run.records.iter().filter(|r| r.time >= from).collect();
+    let count = kept.len().max(1) as f64;
+    let m1 = kept.iter().map(|r| r.m1 * r.m1).sum::<f64>() / count;
+    let m2 = (kept.iter().map(|r| r.m2 * r.m2).sum::<f64>() / count).max(f64::MIN_POSITIVE);
+    let squared = m1 / m2;
+    let z: Vec<f64> = kept
+        .iter()
+        .map(|r| r.m1 * r.m1 - squared * r.m2 * r.m2)
+        .collect();
+    let spread = vortex2d::statistics::mean_estimate(&z);
+    let ratio = squared.sqrt();
+    let scale = 1.0 / (m2 * 2.0 * ratio);
+    vortex2d::statistics::MeanEstimate {
+        mean: ratio,
+        std_error: spread.std_error * scale,
+        ci95: spread.ci95 * scale,
+        ..spread
+    }
 }
 
 /// Fig. 17: the body contour of a map, its pole and the zeros of f'.

@@ -248,7 +248,9 @@ pub fn film(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
         }
     }
     let range = |values: &mut dyn Iterator<Item = f64>| {
-        values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)))
+        values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        })
     };
     let map_text = if below.is_empty() {
         map_text + "; below the onsets no point holds one"

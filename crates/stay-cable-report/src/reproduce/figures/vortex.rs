@@ -238,15 +238,22 @@ fn fixed_rivulet(
             vortex.rivulet_height,
             summary(run)
         ),
-        format!("rms M_1 / rms M_2 = {ratio:.2}"),
+        format!(
+            "rms M_1 / rms M_2 = {:.2} +- {:.2} (95 %, batch means of the ratio estimator)",
+            ratio.mean, ratio.ci95
+        ),
     ];
     let parameters = json!({ "phi_deg": phi_deg, "h_r": vortex.rivulet_height, "U_mps": SPEED,
         "R_m": inputs.scenario.cable().radius(), "vortex": vortex.params,
         "transient_s": averaging.transient, "average_s": averaging.average,
         "drag": run.drag, "lift": run.lift, "moment": run.moment, "strouhal": run.strouhal });
     files.push(sidecar(inputs, out, id, &files, &parameters)?);
-    Ok(FigureOutcome::computed(files, findings)
-        .with_evidence([Evidence::TorqueRatio { m1_over_m2: ratio }]))
+    Ok(
+        FigureOutcome::computed(files, findings).with_evidence([Evidence::TorqueRatio {
+            m1_over_m2: ratio.mean,
+            ci95: ratio.ci95,
+        }]),
+    )
 }
 
 /// Fig. 18: torque components at 40 deg.
