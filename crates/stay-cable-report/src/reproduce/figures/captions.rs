@@ -188,7 +188,12 @@ const CAPTIONS: &[(&str, &str)] = &[
          against the measured distributions (Norberg at Re 3900, digitised twice; Stanton at Re 2.2e4, \
          his values doubled to 1/2 rho U^2: crates/aero-data/data/measured/). Measured flows have \
          their minimum of about -1.1 to -1.2 near 70-80 degrees and a flat base beyond 90; the \
-         table of the findings judges each quantity against its band.",
+         table of the findings judges each quantity against its band. The model's C_p drops by \
+         0.8 from 75 to 80 degrees, far outside its intervals, just behind its mean separation \
+         angle, where the nascent vortices are born 0.1 R off the wall (docs/vortex2d.md, 'The \
+         nascent shear layer'; that they make the notch is likely, not shown); that point sets the suction peak, the peak's angle and the base plateau's \
+         deviation of the table. The findings also give the pressure drag against the library's \
+         drag, whose difference is above the consistency target of 0.01.",
     ),
     (
         "plain",
@@ -272,7 +277,11 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "film_load",
-        "The mean surface pressure and wall shear of the vortex run that drive the film.",
+        "The mean surface pressure and wall shear of the vortex run that drive the film. The \
+         shear is Thwaites' attached layer's, so it is zero (with no interval) from each \
+         separation point round the base, where no attached layer is modelled; the one-point \
+         notch of C_p just behind the separation points (at about 75-80 degrees and its mirror) \
+         is the model's, as in validation_cp.",
     ),
     (
         "film_profiles",

@@ -77,7 +77,9 @@ pub fn validation(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportEr
         cp.labelled_row(&[&model], &[phi.to_degrees(), c.mean, c.ci95, reynolds]);
     }
     for p in &v.measured {
-        let label = format!("{} (Re {:.0})", p.set, p.reynolds_number);
+        // the source's name as its file gives it (up to the first comma), readable in the key
+        let name = p.source.split(", ").next().unwrap_or(&p.set);
+        let label = format!("{name} (Re {:.0})", p.reynolds_number);
         cp.labelled_row(
             &[&label],
             &[
