@@ -62,27 +62,34 @@ fn centrality_text(
     let middle = rc.uncertain_ranges(0, 0.25, 0.75);
     let within = |u: f64| {
         let step = speeds[1] - speeds[0];
+        // the band is listed at grid speeds; a boundary between two is within it when it lies
+        // within half a step of one
         middle
             .iter()
             .any(|&(a, b)| u >= a - 0.5 * step - 1e-9 && u <= b + 0.5 * step + 1e-9)
     };
+    let step = speeds[1] - speeds[0];
     let boundary_text = if boundaries.is_empty() {
         "no stability boundary on the speed grid".to_owned()
     } else {
-        boundaries
+        let listed = boundaries
             .iter()
             .map(|&u| {
                 format!(
                     "{u:.3} m/s ({})",
                     if within(u) {
-                        "within the ensemble's 25-75 % band"
+                        "within half a grid step of the ensemble's 25-75 % band"
                     } else {
-                        "outside the ensemble's 25-75 % band"
+                        "farther than half a grid step from the ensemble's 25-75 % band"
                     }
                 )
             })
             .collect::<Vec<_>>()
-            .join(", ")
+            .join(", ");
+        format!(
+            "{listed} (midpoints of this map's {step:.3} m/s grid; the boundaries of the fine \
+             speed scans are in the findings of Figs 5 and 7)"
+        )
     };
     let mut known: Vec<f64> = percentiles.iter().flatten().copied().collect();
     if known.is_empty() {
