@@ -88,7 +88,7 @@ fn centrality_text(
             .join(", ");
         format!(
             "{listed} (midpoints of this map's {step:.3} m/s grid; the boundaries of the fine \
-             speed scans are in the findings of Figs 5 and 7)"
+             speed scans are in the findings of Figs 5 and 6)"
         )
     };
     let mut known: Vec<f64> = percentiles.iter().flatten().copied().collect();
