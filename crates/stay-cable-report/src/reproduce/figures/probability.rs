@@ -21,13 +21,17 @@ use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::{Inputs, fit_in_words};
 
-/// The 90 % band of phi0 in words: its widest and narrowest width over the speeds, degrees.
+/// The 90 % band of phi0 in words: its widest and narrowest width over the speeds where at least
+/// 95 % of the sets have an equilibrium (elsewhere the quantiles rest on a fraction of the
+/// ensemble), degrees.
 fn phi0_band_text(band: &stay_cable::experiments::probability::EquilibriumBand) -> String {
     let widths: Vec<(f64, f64)> = band
         .speeds
         .iter()
         .zip(&band.quantiles)
-        .filter_map(|(u, q)| q.map(|q| (*u, (q[2] - q[0]).to_degrees())))
+        .zip(&band.exists)
+        .filter(|(_, exists)| **exists >= 0.95)
+        .filter_map(|((u, q), _)| q.map(|q| (*u, (q[2] - q[0]).to_degrees())))
         .collect();
     let widest = widths.iter().copied().max_by(|a, b| a.1.total_cmp(&b.1));
     let narrowest = widths.iter().copied().min_by(|a, b| a.1.total_cmp(&b.1));
@@ -36,7 +40,7 @@ fn phi0_band_text(band: &stay_cable::experiments::probability::EquilibriumBand) 
             "{:.2} deg wide at its widest ({:.2} m/s) and {:.2} deg at its narrowest ({:.2} m/s)",
             w.1, w.0, n.1, n.0
         ),
-        _ => "empty (no set has an equilibrium)".to_owned(),
+        _ => "empty (at no speed do 95 % of the sets have an equilibrium)".to_owned(),
     }
 }
 
@@ -220,7 +224,7 @@ pub fn probability(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportE
             speed_ranges_text(&rc.uncertain_ranges(last, 0.05, 0.95), "none")
         ),
         format!(
-            "an equilibrium exists in at least 95 % of the sets at {} of {} grid speeds{}; the 90 % band of phi0 (prob_phi0_band) is {}",
+            "an equilibrium exists in at least 95 % of the sets at {} of {} grid speeds{}; where it does, the 90 % band of phi0 (prob_phi0_band; at the other speeds its quantiles rest on the sets that have one, prob_equilibrium.csv's P_equilibrium) is {}",
             sure.len(),
             band.speeds.len(),
             sure.first()
