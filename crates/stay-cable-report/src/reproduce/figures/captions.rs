@@ -172,7 +172,11 @@ const CAPTIONS: &[(&str, &str)] = &[
         "Amplitude spectra of X - X0, Y - Y0 and phi - phi0 over the second half of the runs, \
          with the linear model's modal frequencies at phi0 (the run's start; the findings give \
          the rivulets' mean angles, far from phi0 where the runs left it) and the run's vortex \
-         shedding marked: which peaks are the cable's, the rivulet's and the wake's.",
+         shedding marked: which peaks are the cable's, the rivulet's and the wake's. The axis \
+         spans six decades below each panel's largest value, so the quasi-steady spectra \
+         (dashed), mostly lower, show as fragments where they rise above it. The largest peak of \
+         the vortex-driven phi spectrum (about 3.2 Hz) is none of the marks: the marks are the \
+         modes at phi0, and the vortex-driven rivulet sits near -78 degrees.",
     ),
     (
         "fig25",
@@ -268,12 +272,16 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "prob_map_phi0",
-        "The share of coefficient sets unstable over (U, phi0), with the phi0(U) in use.",
+        "The share of coefficient sets unstable over (U, phi0), with the phi0(U) in use. The \
+         dashed 95 % contour along the top edge (phi0 = 178-180 degrees) comes from the fits, \
+         which hold C_l and C_m at zero on the lee axis, not from anything computed there.",
     ),
     (
         "prob_phi0_band",
         "The 5 %, 50 % and 95 % quantiles of phi0 over the coefficient sets: the spread of the \
-         equilibrium that the coefficients' intervals allow.",
+         equilibrium that the coefficients' intervals allow. At the lowest speeds only some sets \
+         have an equilibrium (prob_equilibrium.csv's P_equilibrium: 28 % at 8.125 m/s), and the \
+         quantiles there are of those sets.",
     ),
     (
         "film_load",
