@@ -175,8 +175,8 @@ const CAPTIONS: &[(&str, &str)] = &[
          shedding marked: which peaks are the cable's, the rivulet's and the wake's. The axis \
          spans six decades below each panel's largest value, so the quasi-steady spectra \
          (dashed), mostly lower, show as fragments where they rise above it. The largest peak of \
-         the vortex-driven phi spectrum (about 3.2 Hz) is none of the marks: the marks are the \
-         modes at phi0, and the vortex-driven rivulet sits near -78 degrees.",
+         the vortex-driven phi spectrum need not be any of the marks: the marks are the modes at \
+         phi0, and the vortex-driven rivulet settles far from it (the findings give where).",
     ),
     (
         "fig25",
@@ -280,8 +280,8 @@ const CAPTIONS: &[(&str, &str)] = &[
         "prob_phi0_band",
         "The 5 %, 50 % and 95 % quantiles of phi0 over the coefficient sets: the spread of the \
          equilibrium that the coefficients' intervals allow. At the lowest speeds only some sets \
-         have an equilibrium (prob_equilibrium.csv's P_equilibrium: 28 % at 8.125 m/s), and the \
-         quantiles there are of those sets.",
+         have an equilibrium (prob_equilibrium.csv's P_equilibrium), and the quantiles there are \
+         of those sets.",
     ),
     (
         "film_load",
