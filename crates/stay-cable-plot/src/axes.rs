@@ -39,7 +39,26 @@ pub(super) fn common_title(columns: &[&str]) -> String {
             titles.push(bare);
         }
     }
-    titles.join(", ")
+    shared_quantity(&titles).unwrap_or_else(|| titles.join(", "))
+}
+
+/// Several statistics of one quantity in one unit (`phi0, 5 % quantile (deg)`, `phi0, median
+/// (deg)`) titled by the quantity once (`phi0 (deg)`); `None` unless there are several titles
+/// and all share the text before their first comma and the unit in parentheses at their end.
+fn shared_quantity(titles: &[String]) -> Option<String> {
+    if titles.len() < 2 {
+        return None;
+    }
+    let parts = |t: &str| -> Option<(String, String)> {
+        let (quantity, _) = t.split_once(", ")?;
+        let unit = t.rfind(" (").map(|i| t[i..].to_owned())?;
+        unit.ends_with(')').then(|| (quantity.to_owned(), unit))
+    };
+    let first = parts(&titles[0])?;
+    titles[1..]
+        .iter()
+        .all(|t| parts(t).as_ref() == Some(&first))
+        .then(|| format!("{}{}", first.0, first.1))
 }
 
 /// The legend's name of a column: the model in words where the column names one.

@@ -566,4 +566,18 @@ mod tests {
             "vortex: Y amplitude (m)"
         );
     }
+
+    #[test]
+    fn statistics_of_one_quantity_are_titled_by_it_once() {
+        use super::axes::common_title;
+        assert_eq!(
+            common_title(&["phi0_p05_deg", "phi0_median_deg", "phi0_p95_deg"]),
+            axis_label("phi0_deg")
+        );
+        // different quantities keep their names
+        assert_eq!(
+            common_title(&["X_minus_X0_mm", "Y_minus_Y0_mm"]),
+            "X - X0 (mm), Y - Y0 (mm)"
+        );
+    }
 }
