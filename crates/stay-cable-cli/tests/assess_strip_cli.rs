@@ -102,13 +102,41 @@ fn the_strip_model_writes_its_tables_beside_the_section_model() {
     assert!(report.contains("16 strips along each span, a power-law wind U (z / 10 m)^0.16 over a lower anchorage at 15 m"));
     assert!(report.contains("| Stavanger C1 | 3 |"));
     assert!(report.contains("| cable | required zeta, strips | at U (m/s) | own zeta |"));
+    // a rain forms the strips' rivulets from its film along the span
+    let rain_dir = dir.join("rain");
+    let out = stay_cable_command(&[
+        "assess",
+        "--cables",
+        cables.to_str().unwrap(),
+        "--out",
+        rain_dir.to_str().unwrap(),
+        "--speed-step",
+        "1",
+        "--max-speed",
+        "16",
+        "--members",
+        "0",
+        "--model",
+        "strip",
+        "--strips",
+        "8",
+        "--rain-intensity",
+        "10",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let speeds = std::fs::read_to_string(rain_dir.join("strip_speeds.csv")).unwrap();
+    assert_eq!(speeds.lines().count(), 1 + 2 * 16);
 }
 
 #[test]
 fn the_strip_model_refuses_what_it_cannot_take_before_writing() {
     let dir = scratch("refusals");
     let cables = first_cables(&dir, 1);
-    let cases: [(&[&str], &str); 3] = [
+    let cases: [(&[&str], &str); 2] = [
         (
             &["--wind-profile", "power:x"],
             "wind profile `power:x`: expected `uniform`, `power:A` or `log:Z0`",
@@ -116,10 +144,6 @@ fn the_strip_model_refuses_what_it_cannot_take_before_writing() {
         (
             &["--wind-profile", "cubic"],
             "wind profile `cubic`: expected",
-        ),
-        (
-            &["--rain-intensity", "10"],
-            "the strip model takes an assumed rivulet mass",
         ),
     ];
     for (index, (flags, message)) in cases.iter().enumerate() {

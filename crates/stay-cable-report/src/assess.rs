@@ -112,7 +112,6 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
         read_csv(&text)?
     };
     let entries = with_rain(entries, args.rain_intensity);
-    args.strip.check(&entries)?;
     let load = args.mean_load.as_deref().map(mean_load).transpose()?;
     // a folder that cannot take the outputs is refused before the assessment runs
     prepare_output_folder(&args.out)?;

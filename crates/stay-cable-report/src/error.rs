@@ -157,7 +157,6 @@ impl ReportError {
                         | stay_cable::StayCableError::Inventory { .. }
                         | stay_cable::StayCableError::InvalidCable { .. }
                         | stay_cable::StayCableError::InvalidParameter { .. }
-                        | stay_cable::StayCableError::StripRain { .. }
                         | stay_cable::StayCableError::UnknownWindProfile { .. }
                         | stay_cable::StayCableError::UnknownMeasuredSet { .. }
                         | stay_cable::StayCableError::UnknownAtlasAngle { .. }

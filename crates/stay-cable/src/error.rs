@@ -64,15 +64,6 @@ pub enum StayCableError {
         /// Why.
         source: cable_linear::LinearError,
     },
-    /// The strip model was asked for a rivulet formed by rain, which it does not yet build.
-    #[error(
-        "cable {cable}: the strip model takes an assumed rivulet mass; a rivulet formed by rain \
-         (rain_intensity_mm_per_h) is assessed with the section model only"
-    )]
-    StripRain {
-        /// The cable's name.
-        cable: String,
-    },
     /// A wind profile that is not `uniform`, `power:A` or `log:Z0` with a number.
     #[error("wind profile `{given}`: expected `uniform`, `power:A` or `log:Z0` (A and Z0 numbers)")]
     UnknownWindProfile {
@@ -344,7 +335,6 @@ impl StayCableError {
             Self::InvalidParameter { .. }
             | Self::InvalidCable { .. }
             | Self::CableSection { .. }
-            | Self::StripRain { .. }
             | Self::UnknownWindProfile { .. }
             | Self::Sweep { .. }
             | Self::Shard { .. }

@@ -248,17 +248,44 @@ fn bad_strip_inputs_are_refused_by_name() {
         roughness_length: 20.0,
     };
     assert!(refused(StripParams::default().with_profile(log, 10.0, 10.0)).contains("roughness"));
+}
+
+#[test]
+fn a_rain_forms_the_strips_rivulets_from_its_film_along_the_span() {
+    let scenario = Scenario::paper_light().unwrap();
+    let dry_cable = cable(vec![1], Frequencies::Fundamental { frequency: 0.8 });
     let rain = Cable {
-        rivulet: RivuletInput::rain_at_mid_length(10.0, c.length),
-        ..c.clone()
+        rivulet: RivuletInput::rain_at_mid_length(10.0, dry_cable.length),
+        ..dry_cable.clone()
     };
-    let message = assess_cable_strips(&scenario, &rain, &params, &StripParams::default())
-        .unwrap_err()
-        .to_string();
+    let params = AssessParams::default().with_wind_speeds((10..=16).map(f64::from).collect());
+    let strip = StripParams::default().with_strips(10);
+    let rained = assess_cable_strips(&scenario, &rain, &params, &strip).unwrap();
+    let assumed = assess_cable_strips(&scenario, &dry_cable, &params, &strip).unwrap();
+    // the film's upper rivulet forms on the span at some speeds, its angle and water are the
+    // film's, not the assumed mass's equilibrium
+    assert!(rained.speeds.iter().any(|s| s.wet_fraction > 0.0));
+    for s in &rained.speeds {
+        assert!((0.0..=1.0).contains(&s.wet_fraction) && s.growth_rate.is_finite());
+    }
     assert!(
-        message.contains("strip model") && message.contains("strip test"),
-        "{message}"
+        rained
+            .speeds
+            .iter()
+            .zip(&assumed.speeds)
+            .any(|(r, a)| r.mode_indices != a.mode_indices)
     );
+    // a run in time takes the rain too
+    let run = stay_cable::assess::strip_run(
+        &scenario,
+        &rain,
+        &params,
+        &strip,
+        14.0,
+        &stay_cable::assess::StripRunParams::default().with_duration(5.0),
+    )
+    .unwrap();
+    assert!(run.energy_residual < 1e-5, "{:e}", run.energy_residual);
 }
 
 /// Fred Hartman 13S of the example inventory (its assumed values).

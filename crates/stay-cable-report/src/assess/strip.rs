@@ -9,10 +9,9 @@
 use std::fmt::Write as _;
 
 use rayon::prelude::*;
-use stay_cable::assess::inventory::InventoryEntry;
 use stay_cable::assess::{
-    AssessParams, CableAssessment, RivuletInput, SpeedOutcome, StripAssessment, StripParams,
-    WindProfile, assess_cable_strips,
+    AssessParams, CableAssessment, SpeedOutcome, StripAssessment, StripParams, WindProfile,
+    assess_cable_strips,
 };
 use stay_cable::{Scenario, StayCableError};
 
@@ -34,7 +33,8 @@ pub enum Model {
 #[derive(clap::Args)]
 pub struct StripArgs {
     /// `section` (each mode a section at one station) or `strip` (also the whole cable from
-    /// strips along the span, beside the section model; an assumed rivulet mass only).
+    /// strips along the span, beside the section model; a rain's rivulet from its film at five
+    /// stations along the span).
     #[arg(long, value_enum, default_value_t = Model::Section)]
     model: Model,
     /// Strips along the span (`--model strip`).
@@ -66,26 +66,6 @@ impl StripArgs {
         StripParams::default()
             .with_strips(self.strips)
             .with_profile(self.wind_profile, self.reference_height, self.deck_height)
-    }
-
-    /// Refuse, before anything runs, a cable the strip model cannot take (a rivulet formed by
-    /// rain).
-    ///
-    /// # Errors
-    /// [`StayCableError::StripRain`] naming the first such cable.
-    pub fn check(&self, entries: &[InventoryEntry]) -> Result<(), StayCableError> {
-        if !self.wanted() {
-            return Ok(());
-        }
-        match entries
-            .iter()
-            .find(|e| matches!(e.cable.rivulet, RivuletInput::Rain { .. }))
-        {
-            Some(e) => Err(StayCableError::StripRain {
-                cable: e.cable.name.clone(),
-            }),
-            None => Ok(()),
-        }
     }
 }
 

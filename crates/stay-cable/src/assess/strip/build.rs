@@ -1,18 +1,37 @@
 //! The strips of a cable (the module docs of [`super`] give the rules): their fixed geometry, and
 //! at a wind speed their rivulets and sections, as the linear model's strips
 //! (`cable_linear::Strip`) or the time integrator's (`cable_coupled::DynamicStrip`).
+//!
+//! A rivulet formed by rain comes from the film rule (`super::super::film_rule`) at
+//! [`FILM_STATIONS`] stations along the span, each with its own drainage film (the water grows
+//! down the cable) and inclination; a strip takes the upper rivulet interpolated linearly in the
+//! station between the two film stations about it (the nearest beyond the first and the last) at
+//! its own normal speed, and none where either has none.
 
 use cable_coupled::DynamicStrip;
 use cable_linear::{
     CableParams, LinearSystem, ModalPlane, OperatingPoint, SectionMatrices, Strip, StructuralMode,
 };
 
-use super::super::cable::Cable;
+use super::super::cable::{Cable, Damping};
+use super::super::film_rule::cable_film;
 use super::super::shapes::ModeShape;
 use super::super::{AssessParams, RivuletInput, equilibrium, with_section_params};
 use super::StripParams;
 use crate::error::Result;
 use crate::{Scenario, StayCableError};
+
+/// The stations at which a rain's film is computed: the midpoints of this many equal parts of the
+/// span.
+pub const FILM_STATIONS: usize = 5;
+
+/// Where the strips' rivulets come from.
+enum Rivulets {
+    /// The cable's assumed mass at each strip's frictionless equilibrium.
+    Assumed,
+    /// The rain's film at each film station: (station, its upper rivulet per normal speed).
+    Rain(Vec<(f64, film::UpperRivulets)>),
+}
 
 /// One strip's fixed geometry: station, length, its section's scenario and its normal-wind ratio.
 struct StripGeometry {
@@ -24,11 +43,17 @@ struct StripGeometry {
     scenario: Scenario,
     section: CableParams,
     wet_possible: bool,
+    /// The cable with the strip's inclination (a rain's rivulet rebuilds its section).
+    local: Cable,
 }
 
 /// A cable cut into strips, with its modes.
 pub(super) struct CableStrips {
     geometry: Vec<StripGeometry>,
+    rivulets: Rivulets,
+    /// The section's frequencies (the first mode's, Hz), damping, air density and gravity, for
+    /// the sections a rain's rivulet rebuilds.
+    section_inputs: (f64, f64, Damping, f64, f64),
     shapes: Vec<(ModeShape, ModeShape)>,
     modes: Vec<StructuralMode>,
     dry_drag: f64,
@@ -39,11 +64,12 @@ pub(super) struct CableStrips {
     characteristic_radius: f64,
 }
 
-/// One strip at one wind speed: its normal speed and its rivulet's phi0 (`None`: dry).
+/// One strip at one wind speed: its normal speed and its rivulet's phi0 with the section that
+/// carries it (`None`: dry).
 struct StripAt<'a> {
     geometry: &'a StripGeometry,
     normal: f64,
-    phi0: Option<f64>,
+    rivulet: Option<(f64, CableParams)>,
 }
 
 impl CableStrips {
@@ -59,11 +85,7 @@ impl CableStrips {
     ) -> Result<Self> {
         cable.validate()?;
         strip.validate(cable)?;
-        let RivuletInput::Mass(rivulet_mass) = cable.rivulet else {
-            return Err(StayCableError::StripRain {
-                cable: cable.name.clone(),
-            });
-        };
+        let rivulet_mass = cable.nominal_rivulet_mass()?;
         let sections = cable.mode_sections(params.air_density, params.gravity)?;
         let first = &sections[0];
         let width = cable.length / strip.strips as f64;
@@ -100,9 +122,24 @@ impl CableStrips {
                     wet_possible: strip
                         .wet_span
                         .is_none_or(|(from, to)| (from..=to).contains(&station)),
+                    local,
                 })
             })
             .collect::<Result<Vec<_>>>()?;
+        let rivulets = match cable.rivulet {
+            RivuletInput::Mass(_) => Rivulets::Assumed,
+            RivuletInput::Rain {
+                intensity_mm_per_hour,
+                ..
+            } => Rivulets::Rain(rain_films(
+                cable,
+                params,
+                &geometry,
+                intensity_mm_per_hour,
+                sag_slope,
+                strip.sag,
+            )?),
+        };
         let dry_drag = match strip.dry_drag_coefficient {
             Some(cd) => cd,
             None => {
@@ -130,6 +167,14 @@ impl CableStrips {
             .collect();
         Ok(Self {
             geometry,
+            rivulets,
+            section_inputs: (
+                first.frequency_out_of_plane,
+                first.frequency_in_plane,
+                cable.damping,
+                params.air_density,
+                params.gravity,
+            ),
             shapes: cable
                 .modes
                 .iter()
@@ -160,15 +205,25 @@ impl CableStrips {
             .iter()
             .map(|g| {
                 let normal = wind_speed * g.speed_ratio;
-                let phi0 = if g.wet_possible {
-                    equilibrium(&g.scenario, normal)?
-                } else {
-                    None
+                let rivulet = match (&self.rivulets, g.wet_possible) {
+                    (_, false) => None,
+                    (Rivulets::Assumed, true) => {
+                        equilibrium(&g.scenario, normal)?.map(|phi0| (phi0, g.section))
+                    }
+                    (Rivulets::Rain(films), true) => {
+                        match film_rivulet(films, g.station, normal)? {
+                            Some((phi0, mass)) => {
+                                let (fx, fy, damping, air, gravity) = self.section_inputs;
+                                Some((phi0, g.local.section(fx, fy, damping, air, gravity, mass)?))
+                            }
+                            None => None,
+                        }
+                    }
                 };
                 Ok(StripAt {
                     geometry: g,
                     normal,
-                    phi0,
+                    rivulet,
                 })
             })
             .collect()
@@ -191,16 +246,16 @@ impl CableStrips {
             .into_iter()
             .map(|s| {
                 let g = s.geometry;
-                let loads = match s.phi0 {
-                    Some(phi0) => {
+                let loads = match s.rivulet {
+                    Some((phi0, section)) => {
                         let point = OperatingPoint {
                             wind_speed: s.normal,
                             characteristic_radius: self.characteristic_radius,
                             phi0,
                         };
                         let sample = g.scenario.coefficients().sample(phi0)?;
-                        LinearSystem::new(&g.section, point, sample)?
-                            .per_unit_length(&g.section)
+                        LinearSystem::new(&section, point, sample)?
+                            .per_unit_length(&section)
                             .loads
                     }
                     None => SectionMatrices::dry(
@@ -216,7 +271,7 @@ impl CableStrips {
                     length: g.length,
                     diameter: self.diameter,
                     loads,
-                    has_rivulet: s.phi0.is_some(),
+                    has_rivulet: s.rivulet.is_some(),
                     out_of_plane_shape,
                     in_plane_shape,
                 })
@@ -236,10 +291,10 @@ impl CableStrips {
                 let (out_of_plane_shape, in_plane_shape) = self.shapes_at(s.geometry.station);
                 DynamicStrip {
                     length: s.geometry.length,
-                    section: s.geometry.section,
+                    section: s.rivulet.map_or(s.geometry.section, |r| r.1),
                     wind_speed: s.normal,
                     characteristic_radius: self.characteristic_radius,
-                    rivulet_angle: s.phi0,
+                    rivulet_angle: s.rivulet.map(|r| r.0),
                     dry_drag_coefficient: self.dry_drag,
                     out_of_plane_shape,
                     in_plane_shape,
@@ -247,4 +302,89 @@ impl CableStrips {
             })
             .collect())
     }
+}
+
+/// The rain's film at each film station: its supply there, the station's inclination (with sag),
+/// over the normal speeds every strip can see at the assessed speeds.
+fn rain_films(
+    cable: &Cable,
+    params: &AssessParams,
+    geometry: &[StripGeometry],
+    intensity_mm_per_hour: f64,
+    sag_slope: f64,
+    sag: bool,
+) -> Result<Vec<(f64, film::UpperRivulets)>> {
+    let (ratio_lo, ratio_hi) = geometry.iter().fold((f64::INFINITY, 0.0f64), |(a, b), g| {
+        (a.min(g.speed_ratio), b.max(g.speed_ratio))
+    });
+    let (lowest, highest) = params
+        .wind_speeds
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &u| (a.min(u), b.max(u)));
+    // the normal speeds themselves: the film rule multiplies by a ratio of one
+    let normal = params
+        .clone()
+        .with_wind_speeds(vec![lowest * ratio_lo, highest * ratio_hi]);
+    let unit = super::super::NormalWind {
+        speed_ratio: 1.0,
+        ..cable.normal_wind()
+    };
+    (0..FILM_STATIONS)
+        .map(|k| {
+            let station = (k as f64 + 0.5) * cable.length / FILM_STATIONS as f64;
+            let inclination = if sag {
+                cable.inclination + (sag_slope * (0.5 * cable.length - station)).atan()
+            } else {
+                cable.inclination
+            }
+            .clamp(1e-6, 0.5 * std::f64::consts::PI - 1e-6);
+            let at_station = Cable {
+                inclination,
+                rivulet: RivuletInput::Rain {
+                    intensity_mm_per_hour,
+                    station,
+                },
+                ..cable.clone()
+            };
+            let film = cable_film(&at_station, unit, &normal)?.ok_or(
+                StayCableError::InvalidParameter {
+                    name: "rain intensity (mm/h)",
+                    value: intensity_mm_per_hour,
+                    requirement: "a rain that supplies a film",
+                },
+            )?;
+            Ok((station, film.rivulets))
+        })
+        .collect()
+}
+
+/// The upper rivulet (phi0, m_r) at `station` and normal speed `normal` from the film stations,
+/// interpolated linearly between the two about it; none where either has none.
+fn film_rivulet(
+    films: &[(f64, film::UpperRivulets)],
+    station: f64,
+    normal: f64,
+) -> Result<Option<(f64, f64)>> {
+    let at = |k: usize| -> Result<Option<film::RivuletAt>> { Ok(films[k].1.at(normal)?) };
+    let last = films.len() - 1;
+    if station <= films[0].0 {
+        return Ok(at(0)?.map(|r| (r.angle, r.mass_per_length)));
+    }
+    if station >= films[last].0 {
+        return Ok(at(last)?.map(|r| (r.angle, r.mass_per_length)));
+    }
+    let k = films
+        .iter()
+        .rposition(|(s, _)| *s <= station)
+        .unwrap_or(0)
+        .min(last - 1);
+    let (s0, s1) = (films[k].0, films[k + 1].0);
+    let w = (station - s0) / (s1 - s0);
+    Ok(match (at(k)?, at(k + 1)?) {
+        (Some(a), Some(b)) => Some((
+            a.angle + w * (b.angle - a.angle),
+            a.mass_per_length + w * (b.mass_per_length - a.mass_per_length),
+        )),
+        _ => None,
+    })
 }

@@ -11,8 +11,9 @@
 //!   U ln(z / z_0) / ln(z_ref / z_0) with U the speed at the reference height, and its normal
 //!   component by the independence principle at theta_j (`Cable::normal_wind`);
 //! * **its rivulet**: the cable's assumed mass m_r at the frictionless equilibrium phi0 of the
-//!   strip's normal speed (the scenario's rule for the strip's section); a strip whose normal wind
-//!   holds no rivulet (no equilibrium), or that lies outside [`StripParams::wet_span`], is dry:
+//!   strip's normal speed (the scenario's rule for the strip's section), or the rain's (below); a
+//!   strip whose normal wind holds no rivulet (no equilibrium, no upper rivulet of the film), or
+//!   that lies outside [`StripParams::wet_span`], is dry:
 //!   the plain cylinder's drag (the set's C_d with the rivulet on the lee axis, 180 degrees),
 //!   no lift, no rivulet coordinate.
 //!
@@ -27,8 +28,10 @@
 //! uniform cable is the section model exactly (tests/strip.rs); with several, a higher mode's
 //! rivulet is less damped here than in its section.
 //!
-//! A rivulet formed by rain ([`super::RivuletInput::Rain`]) is not yet built into the strips:
-//! [`assess_cable_strips`] refuses it by name.
+//! A rivulet formed by rain ([`super::RivuletInput::Rain`]) is the film rule's upper rivulet at
+//! each strip's normal speed, from the film at a few stations along the span (each with its own
+//! drainage film, which grows down the cable), interpolated between them (`build.rs`); the film
+//! rule's one-way or both-ways coupling applies at each station.
 
 mod build;
 mod partial;
@@ -304,9 +307,8 @@ impl StripAssessment {
 /// reference height), with the coefficient set and equilibrium rule of `scenario`.
 ///
 /// # Errors
-/// A cable field, assessment or strip parameter out of range (a rivulet formed by rain is
-/// refused: [`StayCableError::StripRain`]); a strip section the linear model refuses; a set
-/// without C_d at 180 degrees when no dry drag is given.
+/// A cable field, assessment or strip parameter out of range; a rain the film refuses; a strip
+/// section the linear model refuses; a set without C_d at 180 degrees when no dry drag is given.
 pub fn assess_cable_strips(
     scenario: &Scenario,
     cable: &Cable,

@@ -144,7 +144,9 @@ pub fn strip_run(
         "finite and > 0",
     )?;
     require("run start (m)", run.start, run.start.is_finite(), "finite")?;
-    let built = CableStrips::new(scenario, cable, params, strip)?;
+    // the strips at this one speed (a rain's film is computed over the speeds assessed)
+    let params = params.clone().with_wind_speeds(vec![wind_speed]);
+    let built = CableStrips::new(scenario, cable, &params, strip)?;
     let modes = built.modes().to_vec();
     let linear = StripModel::new(built.linear(wind_speed)?, modes.clone())?.analyse()?;
     let fastest = linear
