@@ -1,7 +1,7 @@
 //! `stay-cable assess --cables FILE [--out DIR]`: the rain-wind risk of every cable of an
 //! inventory (CSV or TOML, `stay_cable::assess::inventory`), with the damping each mode needs and
 //! the damper that gives it; with `--model strip` also the whole cable from strips along its span
-//! beside the section model ([`strip`]).
+//! beside the section model (the `strip` module).
 //!
 //! Writes `assessment.csv` (one row per cable and mode), `speeds.csv` (one row per cable, mode
 //! and wind speed), one plot per cable (required damping against wind speed, with the cable's

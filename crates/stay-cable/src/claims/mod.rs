@@ -140,8 +140,7 @@ pub enum Evidence {
 }
 
 impl Evidence {
-    /// The evidence of a (U, R_c) study: the stable range and stable lengths at the first and
-    /// last boundary radius, and the rivulet-mode share.
+    /// A (U, R_c) study's stable range and lengths at its first and last radius, rivulet modes.
     pub fn of_speed_radius(study: &SpeedRadiusStudy) -> Vec<Self> {
         let mut evidence = vec![Self::RivuletModes {
             fraction: study.rivulet_mode_fraction(),
@@ -185,8 +184,7 @@ impl Evidence {
         }
     }
 
-    /// The cable's motion over the first 50 s of `history` (claim 13); `None` when the history is
-    /// shorter than 50 s.
+    /// The cable's motion over the first 50 s of `history` (claim 13); `None` if it is shorter.
     pub fn of_cable_motion(history: &LinearHistory) -> Option<Self> {
         let h = &history.history;
         if h.time.last().is_none_or(|&t| t < CABLE_TREND_SPAN) {
@@ -521,13 +519,13 @@ impl Claim {
                 } => Some(shrink_verdict(at_zero_radius, at_largest_radius)),
                 _ => None,
             },
+            // dominates: the ratio's whole 95 % interval above 1
             Self::TorqueM1Dominates => match find(|e| matches!(e, E::TorqueRatio { .. }))? {
-                // dominates: the ratio's whole 95 % interval above 1
                 E::TorqueRatio { m1_over_m2, ci95 } => Some((
                     m1_over_m2 - ci95 > 1.0,
                     format!(
-                        "rms M_1 / rms M_2 = {m1_over_m2:.2} +- {ci95:.2} at 95 %; M_1 \
-                         dominates when that interval lies above 1"
+                        "rms M_1 / rms M_2 = {m1_over_m2:.2} +- {ci95:.2} at 95 %; M_1 dominates when \
+                     that interval lies above 1"
                     ),
                 )),
                 _ => None,
