@@ -401,11 +401,13 @@ where
             group,
             y_scale,
             colour_by_quantity,
+            y_title,
             ..
         } => {
             let plot = lines::LinePlot {
                 x,
                 ys,
+                y_title: *y_title,
                 colour_by_quantity: *colour_by_quantity,
                 group: group.zip(series.groups.as_deref()),
                 group_notes: series.group_notes.as_deref(),

@@ -107,6 +107,8 @@ pub(super) fn runs(x: &[f64], y: &[f64], increasing: bool) -> Vec<Vec<(f64, f64)
 pub(super) struct LinePlot<'a> {
     pub x: &'a str,
     pub ys: &'a [&'static str],
+    /// The y axis's title in place of the columns' names.
+    pub y_title: Option<&'static str>,
     /// The group column's name and cells: each value is a series of its own, drawn in order of
     /// x with a marker at each point.
     pub group: Option<(&'a str, &'a [String])>,
@@ -218,7 +220,7 @@ where
         .chain(marked)
         .chain(mark_bar_ends)
         .chain(thresholds);
-    let y_title = common_title(ys);
+    let y_title = plot.y_title.map_or_else(|| common_title(ys), str::to_owned);
     let y_title = if magnitudes {
         magnitude_title(&y_title)
     } else {

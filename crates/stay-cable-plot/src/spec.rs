@@ -41,6 +41,9 @@ pub enum Spec {
         colour_by_quantity: bool,
         /// The plot's own title, in place of the figure's (a figure with several plots).
         plot_title: Option<&'static str>,
+        /// The y axis's title, in place of its columns' names (several quantities of one kind:
+        /// `rivulet angle (deg)` over four angles' columns).
+        y_title: Option<&'static str>,
         /// The y axis.
         y_scale: YScale,
         /// Only the rows whose text columns hold these values (every row when empty): one study
@@ -181,6 +184,7 @@ pub const fn lines(
         group_note: None,
         colour_by_quantity: false,
         plot_title: None,
+        y_title: None,
         y_scale: YScale::Linear,
         rows_where: &[],
         until: None,
@@ -347,6 +351,14 @@ impl Spec {
     pub const fn grouped_by(mut self, group: &'static str) -> Self {
         if let Spec::Lines { group: g, .. } = &mut self {
             *g = Some(group);
+        }
+        self
+    }
+
+    /// A line plot with `title` on its y axis in place of its columns' names.
+    pub const fn with_y_title(mut self, title: &'static str) -> Self {
+        if let Spec::Lines { y_title, .. } = &mut self {
+            *y_title = Some(title);
         }
         self
     }

@@ -60,6 +60,7 @@ pub(super) const PLOTS: &[Spec] = &[
         "rivulet_held",
     )
     .where_rows(&[("range", "widest")])
+    .with_y_title("rivulet angle (deg)")
     .titled("the held range of rivulet angles against U, beside the one-way film and phi0"),
 ];
 
