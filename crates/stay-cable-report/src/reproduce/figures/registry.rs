@@ -288,13 +288,14 @@ pub const FIGURES: &[Figure] = &[
         id: "18",
         title: "Torque components M_1, M_2, fixed rivulet at 40 deg",
         compute: vortex::fig18,
-        csv: &[s::FIG18_HISTORY],
+        csv: &[s::FIG18_HISTORY, s::FIG18_GUIDES],
         plots: &[lines(
             s::FIG18_HISTORY,
             "time_s",
             &["M1_Nm_per_m", "M2_Nm_per_m"],
             "fig18",
-        )],
+        )
+        .with_guides(s::FIG18_GUIDES)],
     },
     Figure {
         id: "19",

@@ -258,7 +258,20 @@ fn fixed_rivulet(
 
 /// Fig. 18: torque components at 40 deg.
 pub fn fig18(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {
-    fixed_rivulet(i, o, "18", (&schema::FIG18_HISTORY, None), 0)
+    let mut outcome = fixed_rivulet(i, o, "18", (&schema::FIG18_HISTORY, None), 0)?;
+    // the start-up, in seconds (Fig. 18's axis), shaded as in Figs 20-22
+    let run = &fixed_runs(i)?[0];
+    let mut guides = Table::of(&schema::FIG18_GUIDES);
+    guides.labelled_row(
+        &[
+            GuideKind::StartUp.name(),
+            "",
+            "start-up (left out of the ratio)",
+        ],
+        &[0.0, run.average_from],
+    );
+    outcome.files.push(guides.write(o)?);
+    Ok(outcome)
 }
 /// Fig. 20: histories at 40 deg.
 pub fn fig20(i: &Inputs, o: &Path) -> Result<FigureOutcome, ReportError> {

@@ -212,6 +212,11 @@ pub const FIG18_HISTORY: CsvSchema = CsvSchema {
     file: "fig18_history.csv",
     columns: VORTEX_HISTORY_COLUMNS,
 };
+/// Fig. 18's guides: the start-up window, s.
+pub const FIG18_GUIDES: CsvSchema = CsvSchema {
+    file: "fig18_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
 /// The heuristic (46)-(47).
 pub const FIG19_HEURISTIC: CsvSchema = CsvSchema {
     file: "fig19_heuristic.csv",
