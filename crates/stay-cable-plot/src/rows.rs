@@ -4,8 +4,8 @@ use std::path::Path;
 
 use crate::PlotError;
 
-/// The rows of a CSV written by the figures whose text columns equal the given values (every row
-/// without a filter), read with the `csv` crate. A missing column or a cell that is not a number
+/// The rows of a CSV written by the figures whose text columns equal the given values (or, for a
+/// value written `!v`, do not hold v; every row without a filter), read with the `csv` crate. A missing column or a cell that is not a number
 /// where one is asked for (NaN, written for points without a value, is a number) is an error
 /// naming the file, the row and the column.
 pub(super) struct Rows<'a> {
@@ -34,10 +34,12 @@ impl<'a> Rows<'a> {
             .collect::<Result<_, _>>()?;
         for (row, record) in reader.records().enumerate() {
             let record = record.map_err(|e| incomplete(path, e.to_string()))?;
-            if filter
-                .iter()
-                .all(|(i, value)| record.get(*i) == Some(*value))
-            {
+            // a value written `!v` keeps the rows that do not hold v
+            let kept = |(i, value): &(usize, &str)| match value.strip_prefix('!') {
+                Some(excluded) => record.get(*i) != Some(excluded),
+                None => record.get(*i) == Some(*value),
+            };
+            if filter.iter().all(kept) {
                 rows.records.push((row + 2, record));
             }
         }
@@ -143,5 +145,23 @@ fn incomplete(path: &Path, problem: String) -> PlotError {
     PlotError::Data {
         path: path.to_owned(),
         problem,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Rows;
+
+    #[test]
+    fn a_filter_keeps_the_rows_holding_a_value_or_not_holding_one() {
+        let dir = std::env::temp_dir().join(format!("rows_filter_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap_or_default();
+        let path = dir.join("rows.csv");
+        std::fs::write(&path, "body,x\nplain,1\nrivulet,2\nrivulet,3\n").unwrap_or_default();
+        let kept = |filter: &[(&str, &str)]| Rows::read(&path, filter).map(|r| r.records.len());
+        assert_eq!(kept(&[("body", "rivulet")]).ok(), Some(2));
+        assert_eq!(kept(&[("body", "!rivulet")]).ok(), Some(1));
+        assert_eq!(kept(&[("body", "!nothing")]).ok(), Some(3));
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

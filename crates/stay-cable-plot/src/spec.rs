@@ -411,8 +411,8 @@ impl Spec {
         self
     }
 
-    /// This line plot with only the rows whose text columns hold these values (other plots are
-    /// returned as they are).
+    /// This line plot with only the rows whose text columns hold these values, or for a value
+    /// written `!v` do not hold v (other plots are returned as they are).
     pub const fn where_rows(mut self, filter: &'static [(&'static str, &'static str)]) -> Self {
         if let Spec::Lines { rows_where, .. } = &mut self {
             *rows_where = filter;

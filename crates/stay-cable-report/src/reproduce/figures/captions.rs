@@ -218,7 +218,8 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "conv_time_step_C_m",
-        "Mean C_m against the time step, drawn as the C_d study.",
+        "Mean C_m of the two rivulet bodies against the time step, drawn as the C_d study (the \
+         plain cylinder's is zero by symmetry and is left out, so the axis is the rivulets').",
     ),
     (
         "conv_rules_C_d",

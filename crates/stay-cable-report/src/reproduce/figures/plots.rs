@@ -66,6 +66,13 @@ pub(super) const fn time_step_study(ys: &'static [&'static str], stem: &'static 
     )
 }
 
+/// The time-step study's rows without the plain cylinder (its C_m is zero by symmetry).
+pub(super) const CONV_C_M_ROWS: &[(&str, &str)] = &[
+    ("parameter", "time_step_R_over_U"),
+    ("shedding_rules", "converged"),
+    ("body", "!plain cylinder"),
+];
+
 /// Means of the convergence file against the time step, one series per value of `group`, of the
 /// rows the filter keeps.
 pub(super) const fn convergence_study(

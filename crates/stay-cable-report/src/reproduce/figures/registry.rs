@@ -486,7 +486,7 @@ pub const FIGURES: &[Figure] = &[
                 .titled("mean C_d against the time step, converged shedding rules"),
             time_step_study(&["C_l"], "conv_time_step_C_l")
                 .titled("mean C_l against the time step, converged shedding rules"),
-            time_step_study(&["C_m"], "conv_time_step_C_m")
+            convergence_study(&["C_m"], "conv_time_step_C_m", "body", CONV_C_M_ROWS)
                 .titled("mean C_m against the time step, converged shedding rules"),
             convergence_study(
                 &["C_d"],
