@@ -402,12 +402,14 @@ where
             y_scale,
             colour_by_quantity,
             y_title,
+            group_offset,
             ..
         } => {
             let plot = lines::LinePlot {
                 x,
                 ys,
                 y_title: *y_title,
+                group_offset: *group_offset,
                 colour_by_quantity: *colour_by_quantity,
                 group: group.zip(series.groups.as_deref()),
                 group_notes: series.group_notes.as_deref(),

@@ -109,6 +109,8 @@ pub(super) struct LinePlot<'a> {
     pub ys: &'a [&'static str],
     /// The y axis's title in place of the columns' names.
     pub y_title: Option<&'static str>,
+    /// The groups' spread in x about their common x (0: none).
+    pub group_offset: f64,
     /// The group column's name and cells: each value is a series of its own, drawn in order of
     /// x with a marker at each point.
     pub group: Option<(&'a str, &'a [String])>,
@@ -384,7 +386,9 @@ where
             if group.is_some() {
                 members.sort_by(|&a, &b| data[0][a].total_cmp(&data[0][b]));
             }
-            let xs: Vec<f64> = members.iter().map(|&i| data[0][i]).collect();
+            // groups sharing every x are spread about it so that their bars stand apart
+            let shift = plot.group_offset * (gi as f64 - 0.5 * (group_count as f64 - 1.0));
+            let xs: Vec<f64> = members.iter().map(|&i| data[0][i] + shift).collect();
             let yv: Vec<f64> = members
                 .iter()
                 .map(|&i| data[k + 1][i])
@@ -448,7 +452,7 @@ where
                 // the error bars of this series' points, in its colour
                 let bars: Vec<Vec<(f64, f64)>> = members
                     .iter()
-                    .map(|&i| (data[0][i], data[k + 1][i], ci[i]))
+                    .map(|&i| (data[0][i] + shift, data[k + 1][i], ci[i]))
                     .filter(|(a, b, c)| {
                         a.is_finite() && b.is_finite() && c.is_finite() && drawable(b - c)
                     })

@@ -44,6 +44,9 @@ pub enum Spec {
         /// The y axis's title, in place of its columns' names (several quantities of one kind:
         /// `rivulet angle (deg)` over four angles' columns).
         y_title: Option<&'static str>,
+        /// The groups' points spread this far apart in x about their common x (0: not at all), so
+        /// that groups sharing every x show their error bars apart.
+        group_offset: f64,
         /// The y axis.
         y_scale: YScale,
         /// Only the rows whose text columns hold these values (every row when empty): one study
@@ -185,6 +188,7 @@ pub const fn lines(
         colour_by_quantity: false,
         plot_title: None,
         y_title: None,
+        group_offset: 0.0,
         y_scale: YScale::Linear,
         rows_where: &[],
         until: None,
@@ -351,6 +355,14 @@ impl Spec {
     pub const fn grouped_by(mut self, group: &'static str) -> Self {
         if let Spec::Lines { group: g, .. } = &mut self {
             *g = Some(group);
+        }
+        self
+    }
+
+    /// This grouped line plot with its groups' points `offset` apart in x about their common x.
+    pub const fn with_group_offset(mut self, offset: f64) -> Self {
+        if let Spec::Lines { group_offset, .. } = &mut self {
+            *group_offset = offset;
         }
         self
     }

@@ -150,7 +150,8 @@ const CAPTIONS: &[(&str, &str)] = &[
         "The time-averaged coefficients against the rivulet angle, one series per phi* and the \
          committed default set, with 95 % intervals: the curves the quasi-steady model uses; lift \
          and drag above, the moment (about a tenth of them, and what sets phi0) on its own scale \
-         below.",
+         below. The three series are drawn 1 degree apart in phi (phi* = 30 to the left, 40 to \
+         the right of the angle computed) so that their error bars stand apart.",
     ),
     (
         "fig24",

@@ -334,19 +334,20 @@ pub const FIGURES: &[Figure] = &[
         title: "Time-averaged C_l, C_d, C_m versus rivulet angle",
         compute: vortex::fig23,
         csv: &[s::FIG23_AVERAGES],
-        // one series per phi* (the runs and the committed default set); C_m, about a tenth of
-        // the forces and what sets phi0, on its own panel and scale
+        // one series per phi*, 1 degree apart; C_m (what sets phi0) on its own panel and scale
         plots: &[panels(
             "fig23",
             &[
                 lines(s::FIG23_AVERAGES, "phi_deg", &["C_l", "C_d"], "fig23")
                     .grouped_by("phi_star_deg")
                     .noting_groups_by("source")
+                    .with_group_offset(1.0)
                     .titled("lift and drag"),
                 lines(s::FIG23_AVERAGES, "phi_deg", &["C_m"], "fig23")
                     .grouped_by("phi_star_deg")
                     .noting_groups_by("source")
                     .coloured_by_quantity()
+                    .with_group_offset(1.0)
                     .titled("moment about the axis"),
             ],
             1,
@@ -363,10 +364,8 @@ pub const FIGURES: &[Figure] = &[
             s::FIG24_FREQUENCIES,
         ],
         plots: &[
-            // one figure: X, Y and phi of the three models on one time axis, a model in one
-            // colour and line style throughout (vortex-driven solid blue, quasi-steady dashed
-            // red, linearised dotted green), a circle where N first fell below zero or a run
-            // stopped
+            // X, Y and phi of the three models on one time axis, a model in one colour and line
+            // style throughout, a circle where N first fell below zero or a run stopped
             panels(
                 "fig24",
                 &[
