@@ -7,8 +7,8 @@ const CAPTIONS: &[(&str, &str)] = &[
         "fig3",
         "The fitted curves C_l, C_d (left) and C_m (right, on its own scale: it sets phi0 and with \
          it every linear verdict) that the linear model uses, over the tabulated averages (points, \
-         with their 95 % intervals, which for C_m, 0.002-0.004, lie mostly inside the points) \
-         they were fitted to.",
+         with their 95 % intervals, which for C_m lie mostly inside the points, beyond them only \
+         near +-80 and +-140 degrees) they were fitted to.",
     ),
     (
         "fig4",
@@ -54,27 +54,30 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "fig8",
-        "The linear history at 9.254 m/s: the first 30 s on the left, the whole record's \
-         magnitudes on a log axis on the right (|X - X0| beside |Y - Y0|: the leading mode may \
+        "The linear history at 9.254 m/s from phi - phi0 = 0.1 rad, the cable at its \
+         equilibrium: the first 30 s on the left, the whole record's magnitudes on a log axis on the right (|X - X0| beside |Y - Y0|: the leading mode may \
          live in either), with the line A e^(Lambda omega t) at the leading eigenvalue's rate \
          (a component led by another mode, or still settling, departs from it). The paper finds \
          growth.",
     ),
     (
         "fig9",
-        "The linear history at 12.605 m/s, laid out as Fig. 8. The leading mode is the \
+        "The linear history at 12.605 m/s from phi - phi0 = 0.1 rad, laid out as Fig. 8. The \
+         leading mode is the \
          along-wind X mode (delta 0.08), so |X - X0| follows the envelope's slope while |Y - Y0| \
          and the rivulet, led by faster-decaying modes, fall below it. The paper finds growth.",
     ),
     (
         "fig10",
-        "The linear history at 12.68 m/s, laid out as Fig. 8; as in Fig. 9 the leading mode is \
-         the X mode, which |X - X0| follows. The paper finds a growth of the rivulet angle \
+        "The linear history at 12.68 m/s, laid out as Fig. 8, from X - X0 = Y - Y0 = 9 mm and \
+         phi - phi0 = 0.1 rad (Fig. 9 starts from the rivulet alone, hence its tenfold smaller \
+         displacements); as in Fig. 9 the leading mode is the X mode, which |X - X0| follows. The paper finds a growth of the rivulet angle \
          without oscillation.",
     ),
     (
         "fig11",
-        "The linear history at 10.5 m/s, R_c = 0, laid out as Fig. 8. The paper finds it stable.",
+        "The linear history at 10.5 m/s, R_c = 0, from X - X0 = 7.2 mm, Y - Y0 = 9 mm and phi - \
+         phi0 = 0.1 rad (as Figs 12 and 13), laid out as Fig. 8. The paper finds it stable.",
     ),
     (
         "fig12",
@@ -104,17 +107,16 @@ const CAPTIONS: &[(&str, &str)] = &[
         "Contour lines of Lambda and delta over (U, R_c), heavy damping, drawn as Fig. 6 (each \
          delta level drawn where delta reaches it; the key lists the levels drawn). Where the \
          levels crowd into a few pixels no line is labelled: a label there would cover its \
-         neighbours. The closed dashed delta = 0.5 tongue near 8.8-9.1 m/s is not a region of \
-         cable-mode character: there the leading mode changes places with the runner-up and \
-         delta jumps between 0.87 and 0.42 from one grid point to the next (fig14_cuts.csv), so \
-         the 0.5 level only marks where the jump falls between grid points.",
+         neighbours. The closed dashed delta = 0.5 tongue near 8.8-9.1 m/s is a band where the \
+         runner-up mode, of delta about 0.4, leads by a narrow margin in Lambda; the jumps of \
+         delta are at its edges, where the two modes change places (fig14_cuts.csv).",
     ),
     (
         "fig15_delta",
         "delta over (U, R_c), heavy damping, with the boundary Lambda = 0 (black); the threshold \
          delta = 0.9 would be dashed green, but in the published run delta stays below it (at \
-         most 0.89 on the cuts, fig14_cuts.csv). The teal wedge near 8.8-9.1 m/s is a change of \
-         the leading mode (delta jumps between 0.87 and 0.42), as in Fig. 15.",
+         most 0.89 on the cuts, fig14_cuts.csv). The teal wedge near 8.8-9.1 m/s is where the \
+         runner-up mode, of delta about 0.4, leads, as in Fig. 15.",
     ),
     (
         "fig17",
@@ -270,7 +272,11 @@ const CAPTIONS: &[(&str, &str)] = &[
         "The share of coefficient sets for which a point is unstable, with the 50 % line (solid) \
          and the 5 % and 95 % lines (dashed): the band between the dashed lines is the 90 % band \
          of the boundary. Grey where no set has a rivulet equilibrium (nothing there can be \
-         unstable, which is not the same as stable).",
+         unstable, which is not the same as stable). The share is of all sets: where only some \
+         have an equilibrium (the lowest speeds; prob_map_rc.csv's P_no_equilibrium), a set \
+         without one counts as not unstable, so a low share there can mean that few sets hold a \
+         rivulet, not that the rivulet is stable; the one-point pieces of the findings' bands at \
+         those speeds come from that.",
     ),
     (
         "prob_map_phi0",

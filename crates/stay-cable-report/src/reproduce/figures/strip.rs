@@ -62,17 +62,18 @@ pub(super) const PLOTS: &[Spec] = &[panels(
 const STAVANGER: &[(&str, &str)] = &[("cable", "Stavanger C1")];
 const HARTMAN: &[(&str, &str)] = &[("cable", "Fred Hartman 20S")];
 const CONTROL: &[(&str, &str)] = &[("cable", "East China Sea CAC20")];
-const STRIPS: &[&str] = &["strip_Lambda"];
-const SECTIONS: &[&str] = &["section_Lambda"];
+const STRIPS: (&[&str], &str) = (&["strip_Lambda"], "Lambda_n, whole cable");
+const SECTIONS: (&[&str], &str) = (&["section_Lambda"], "Lambda, each mode's section");
 
-/// One cable's panel (its rows chosen by `cable`): one model's Lambda (`ys`) per mode over
-/// 5-16 m/s.
+/// One cable's panel (its rows chosen by `cable`): one model's Lambda (`ys`: its column and its
+/// axis title) per mode over 5-16 m/s.
 const fn cable_panel(
     cable: &'static [(&'static str, &'static str)],
-    ys: &'static [&'static str],
+    ys: (&'static [&'static str], &'static str),
     title: &'static str,
 ) -> Spec {
-    lines(s::STRIP_LAMBDA, "U_mps", ys, "strip")
+    lines(s::STRIP_LAMBDA, "U_mps", ys.0, "strip")
+        .with_y_title(ys.1)
         .grouped_by("mode")
         .where_rows(cable)
         .from(5.0)
