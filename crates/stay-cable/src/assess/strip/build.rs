@@ -93,12 +93,7 @@ impl CableStrips {
         let geometry = (0..strip.strips)
             .map(|j| {
                 let station = (j as f64 + 0.5) * width;
-                let inclination = if strip.sag {
-                    cable.inclination + (sag_slope * (0.5 * cable.length - station)).atan()
-                } else {
-                    cable.inclination
-                }
-                .clamp(0.0, 0.5 * std::f64::consts::PI);
+                let inclination = inclination_at(cable, sag_slope, strip.sag, station);
                 let local = Cable {
                     inclination,
                     ..cable.clone()
@@ -199,13 +194,14 @@ impl CableStrips {
         self.geometry.iter().map(|g| g.station).collect()
     }
 
-    /// Each strip's normal speed and rivulet at the free-stream speed `wind_speed`.
-    fn at(&self, wind_speed: f64) -> Result<Vec<StripAt<'_>>> {
+    /// Each strip's normal speed and rivulet at the free-stream speed `wind_speed`, a rivulet only
+    /// on the strips whose station `wet` takes.
+    fn at(&self, wind_speed: f64, wet: &dyn Fn(f64) -> bool) -> Result<Vec<StripAt<'_>>> {
         self.geometry
             .iter()
             .map(|g| {
                 let normal = wind_speed * g.speed_ratio;
-                let rivulet = match (&self.rivulets, g.wet_possible) {
+                let rivulet = match (&self.rivulets, g.wet_possible && wet(g.station)) {
                     (_, false) => None,
                     (Rivulets::Assumed, true) => {
                         equilibrium(&g.scenario, normal)?.map(|phi0| (phi0, g.section))
@@ -242,7 +238,20 @@ impl CableStrips {
     /// # Errors
     /// A strip section or phi0 the linear model refuses.
     pub(super) fn linear(&self, wind_speed: f64) -> Result<Vec<Strip>> {
-        self.at(wind_speed)?
+        self.linear_where(wind_speed, &|_| true)
+    }
+
+    /// The linear model's strips at `wind_speed` with a rivulet only on the strips whose station
+    /// `wet` takes (the rest dry).
+    ///
+    /// # Errors
+    /// As [`Self::linear`].
+    pub(super) fn linear_where(
+        &self,
+        wind_speed: f64,
+        wet: &dyn Fn(f64) -> bool,
+    ) -> Result<Vec<Strip>> {
+        self.at(wind_speed, wet)?
             .into_iter()
             .map(|s| {
                 let g = s.geometry;
@@ -285,7 +294,7 @@ impl CableStrips {
     /// A phi0 rule that fails for another reason than no equilibrium.
     pub(super) fn dynamic(&self, wind_speed: f64) -> Result<Vec<DynamicStrip>> {
         Ok(self
-            .at(wind_speed)?
+            .at(wind_speed, &|_| true)?
             .into_iter()
             .map(|s| {
                 let (out_of_plane_shape, in_plane_shape) = self.shapes_at(s.geometry.station);
@@ -302,6 +311,17 @@ impl CableStrips {
             })
             .collect())
     }
+}
+
+/// The inclination at `station` (m from the upper anchorage): the chord's, plus the slope of the
+/// parabolic sag (`sag_slope` = m g cos(theta) / T) when `sag`.
+fn inclination_at(cable: &Cable, sag_slope: f64, sag: bool, station: f64) -> f64 {
+    let with_sag = if sag {
+        cable.inclination + (sag_slope * (0.5 * cable.length - station)).atan()
+    } else {
+        cable.inclination
+    };
+    with_sag.clamp(0.0, 0.5 * std::f64::consts::PI)
 }
 
 /// The rain's film at each film station: its supply there, the station's inclination (with sag),
@@ -332,12 +352,9 @@ fn rain_films(
     (0..FILM_STATIONS)
         .map(|k| {
             let station = (k as f64 + 0.5) * cable.length / FILM_STATIONS as f64;
-            let inclination = if sag {
-                cable.inclination + (sag_slope * (0.5 * cable.length - station)).atan()
-            } else {
-                cable.inclination
-            }
-            .clamp(1e-6, 0.5 * std::f64::consts::PI - 1e-6);
+            // the rain's film needs an inclination strictly between 0 and 90 degrees
+            let inclination = inclination_at(cable, sag_slope, sag, station)
+                .clamp(1e-6, 0.5 * std::f64::consts::PI - 1e-6);
             let at_station = Cable {
                 inclination,
                 rivulet: RivuletInput::Rain {

@@ -11,9 +11,10 @@ use serde::{Deserialize, Serialize};
 
 use super::super::AssessParams;
 use super::super::cable::Cable;
-use super::{StripParams, assess_cable_strips};
+use super::{CableStrips, StripParams, speed_verdict};
 use crate::Scenario;
 use crate::error::{Result, require};
+use cable_linear::StripModel;
 
 /// Where along the span the wet stretch lies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -63,7 +64,7 @@ pub struct CriticalWetLength {
 /// to the whole span does.
 ///
 /// # Errors
-/// As [`assess_cable_strips`]; a mode index out of range.
+/// As [`super::assess_cable_strips`]; a mode index out of range.
 pub fn critical_wet_length(
     scenario: &Scenario,
     cable: &Cable,
@@ -79,18 +80,19 @@ pub fn critical_wet_length(
         index < cable.modes.len(),
         "below the number of assessed modes",
     )?;
+    // the strips (a rain's films included) are built once; each stretch only wets some of them
     let at_speed = params.clone().with_wind_speeds(vec![wind_speed]);
+    let built = CableStrips::new(scenario, cable, &at_speed, strip)?;
+    let modes = built.modes();
     let width = cable.length / strip.strips as f64;
     let lambda = |strips_wet: usize| -> Result<f64> {
-        let wet = strips_wet as f64 * width;
-        let (from, to) = placement.span(wet, cable.length);
-        // the stretch takes in the stations of its strips (a hair inside their edges)
-        let wetted = strip.with_wet_span(
-            (from + 0.25 * width).max(0.0),
-            (to - 0.25 * width).min(cable.length),
-        );
-        let a = assess_cable_strips(scenario, cable, &at_speed, &wetted)?;
-        Ok(a.speeds[0].mode_indices[index])
+        let (from, to) = placement.span(strips_wet as f64 * width, cable.length);
+        // the stretch takes in the stations of its strips (a hair inside their edges), within
+        // the wet span the strip parameters allow
+        let inside = (from + 0.25 * width)..=(to - 0.25 * width);
+        let strips = built.linear_where(wind_speed, &|s| inside.contains(&s))?;
+        let analysis = StripModel::new(strips, modes.to_vec())?.analyse()?;
+        Ok(speed_verdict(wind_speed, modes, &analysis, f64::NAN).mode_indices[index])
     };
     for count in 1..=strip.strips {
         let value = lambda(count)?;
