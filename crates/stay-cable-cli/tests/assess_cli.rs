@@ -4,16 +4,16 @@
 
 mod common;
 
-use common::stay_cable_command;
+use common::{first_cables, stay_cable_command};
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {
     common::scratch("assess", name)
 }
 
 fn example() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/cables.csv")
+    common::example_inventory()
 }
 
 #[test]
@@ -57,16 +57,6 @@ fn the_example_inventory_is_assessed() {
     assert!(out_dir.join("required_damping_Stavanger_C1.svg").exists());
     let report = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
     assert!(report.contains("Fred Hartman 24S") && report.contains("Sc = m zeta / (rho D^2)"));
-}
-
-/// The first `cables` cables of the example inventory, in a scratch file.
-fn first_cables(dir: &Path, cables: usize) -> PathBuf {
-    let text = std::fs::read_to_string(example()).unwrap();
-    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
-    let kept: Vec<&str> = lines.by_ref().take(cables + 1).collect();
-    let path = dir.join("first.csv");
-    std::fs::write(&path, kept.join("\n")).unwrap();
-    path
 }
 
 #[test]

@@ -4,25 +4,12 @@
 
 mod common;
 
-use common::stay_cable_command;
+use common::{first_cables, stay_cable_command};
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {
     common::scratch("assess_strip", name)
-}
-
-/// The header and the first `cables` cables of the example inventory.
-fn first_cables(dir: &Path, cables: usize) -> PathBuf {
-    let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/cables.csv");
-    let text = std::fs::read_to_string(example).unwrap();
-    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
-    let mut kept: Vec<&str> = vec![lines.next().unwrap()];
-    kept.extend(lines.take(cables));
-    std::fs::create_dir_all(dir).unwrap();
-    let path = dir.join("cables.csv");
-    std::fs::write(&path, kept.join("\n")).unwrap();
-    path
 }
 
 #[test]

@@ -23,6 +23,26 @@ pub fn scratch(command: &str, name: &str) -> PathBuf {
     dir
 }
 
+/// The example inventory of the repository.
+pub fn example_inventory() -> PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/cables.csv")
+}
+
+/// The header and the first `cables` cables of the example inventory, in `dir/first.csv` (the
+/// folder made if need be).
+pub fn first_cables(dir: &std::path::Path, cables: usize) -> PathBuf {
+    let text = std::fs::read_to_string(example_inventory()).unwrap();
+    let kept: Vec<&str> = text
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .take(cables + 1)
+        .collect();
+    std::fs::create_dir_all(dir).unwrap();
+    let path = dir.join("first.csv");
+    std::fs::write(&path, kept.join("\n")).unwrap();
+    path
+}
+
 /// Proptest cases: `FUZZ_CASES` (`cargo xtask long-tests` sets 20,000), else `default`.
 pub fn fuzz_cases(default: u32) -> u32 {
     std::env::var("FUZZ_CASES")
