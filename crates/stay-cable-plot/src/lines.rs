@@ -18,7 +18,9 @@ use super::axes::{
 };
 use super::guides::{self, Guide, GuideKind};
 use super::markers::{Marker, draw_markers, group_dashes};
-use super::style::{COLOURS, DENSE, colour_of, model_dashes, sequential_colour, solid_line};
+use super::style::{
+    COLOURS, DENSE, GROUP_COLOURS, colour_of, model_dashes, sequential_colour, solid_line,
+};
 use super::{YScale, axis_label, drawing};
 
 /// The row indices of each value of the group column, in order of first appearance (one group of
@@ -46,18 +48,27 @@ fn is_one_two_or_five(v: f64) -> bool {
 }
 
 /// The legend label of column `name`'s series: with the group column's value where the rows are
-/// grouped, as a magnitude where the plot draws magnitudes.
+/// grouped (the value alone where the plot's one quantity is named on its y axis), as a
+/// magnitude where the plot draws magnitudes.
 fn series_label(
     name: &str,
     group: Option<&str>,
     (value, note): (Option<&str>, Option<&str>),
-    magnitudes: bool,
+    (magnitudes, quantity_on_axis): (bool, bool),
 ) -> String {
     match (group, value) {
-        (Some(g), Some(v)) => match note {
-            Some(note) => format!("{}, {} ({note})", series_name(name), group_label(g, v)),
-            None => format!("{}, {}", series_name(name), group_label(g, v)),
-        },
+        (Some(g), Some(v)) => {
+            let group = group_label(g, v);
+            let named = if quantity_on_axis {
+                group
+            } else {
+                format!("{}, {group}", series_name(name))
+            };
+            match note {
+                Some(note) => format!("{named} ({note})"),
+                None => named,
+            }
+        }
         _ if magnitudes => magnitude_title(&series_name(name)),
         _ => series_name(name),
     }
@@ -315,12 +326,13 @@ fn legend_contents(plot: &LinePlot<'_>, magnitudes: bool) -> (Vec<(f64, f64)>, V
         points.extend(along(&[(x_lo, g.from), (x_hi, g.from)]));
     }
     let groups = group_members(group.map(|g| g.1), data[0].len());
+    let on_axis = plot.y_title.is_some() && ys.len() == 1;
     let mut labels: Vec<String> = ys
         .iter()
         .flat_map(|y| {
             groups.iter().map(move |(value, members)| {
                 let note = group_notes.map(|n| n[members[0]].as_str());
-                series_label(y, group.map(|g| g.0), (*value, note), magnitudes)
+                series_label(y, group.map(|g| g.0), (*value, note), (magnitudes, on_axis))
             })
         })
         .collect();
@@ -366,6 +378,7 @@ where
             .filter(|g| g.kind == GuideKind::StartUp)
             .map(|g| g.label.clone()),
     );
+    let on_axis = plot.y_title.is_some() && ys.len() == 1;
     for (k, name) in ys.iter().enumerate() {
         let colour = colour_of(ys, k);
         // one line per group value (all one group without a group column), and within it one
@@ -373,14 +386,14 @@ where
         let groups = group_members(group.map(|g| g.1), data[0].len());
         // more groups than colours (film_profiles' speeds): each its own shade of one sequential
         // scale in the groups' order, all solid, so that no two series share a colour
-        let sequential = groups.len() > COLOURS.len();
+        let sequential = groups.len() > GROUP_COLOURS.len();
         let group_count = groups.len();
         for (gi, (value, mut members)) in groups.into_iter().enumerate() {
             // one column in several series: a colour per series, the quantity is on the axis
             let by_group = ys.len() == 1 && group.is_some() && !plot.colour_by_quantity;
             let colour = match (by_group, sequential) {
                 (true, true) => sequential_colour(gi, group_count),
-                (true, false) => COLOURS[gi % COLOURS.len()],
+                (true, false) => GROUP_COLOURS[gi % GROUP_COLOURS.len()],
                 _ => colour,
             };
             if group.is_some() {
@@ -395,7 +408,12 @@ where
                 .map(|y| if drawable(y) { y } else { f64::NAN })
                 .collect();
             let note = group_notes.map(|n| n[members[0]].as_str());
-            let label = series_label(name, group.map(|g| g.0), (value, note), magnitudes);
+            let label = series_label(
+                name,
+                group.map(|g| g.0),
+                (value, note),
+                (magnitudes, on_axis),
+            );
             // a group's points by a marker of its own (a lone point has no line to tell it by)
             let marker = group.map(|_| {
                 if sequential {
@@ -521,59 +539,5 @@ where
 }
 
 #[cfg(test)]
-mod tests {
-    #[test]
-    fn a_group_column_splits_the_rows_by_value_in_order_of_appearance() {
-        let g: Vec<String> = ["3e1", "3e1", "plain cylinder", "3.5e1", "plain cylinder"]
-            .map(String::from)
-            .to_vec();
-        let groups = super::group_members(Some(&g), 5);
-        assert_eq!(
-            groups,
-            vec![
-                (Some("3e1"), vec![0, 1]),
-                (Some("plain cylinder"), vec![2, 4]),
-                (Some("3.5e1"), vec![3])
-            ]
-        );
-        assert_eq!(super::group_members(None, 3), vec![(None, vec![0, 1, 2])]);
-        assert_eq!(super::group_value("3.0000000000e1"), "30");
-        assert_eq!(super::group_value("rivulet at 40 deg"), "rivulet at 40 deg");
-        assert_eq!(
-            super::group_label("phi_star_deg", "3.0000000000e1"),
-            "phi* = 30 deg"
-        );
-        assert_eq!(
-            super::group_label("body", "plain cylinder"),
-            "body = plain cylinder"
-        );
-    }
-
-    #[test]
-    fn a_long_log_axis_labels_one_two_and_five_only() {
-        for v in [1e-3, 0.002, 0.05, 0.1, 1.0, 2.0, 50.0, 0.01 * 5.0] {
-            assert!(super::is_one_two_or_five(v), "{v}");
-        }
-        for v in [0.03, 0.06, 0.07, 0.08, 0.09, 3.0, 400.0] {
-            assert!(!super::is_one_two_or_five(v), "{v}");
-        }
-    }
-
-    #[test]
-    fn separate_series_and_gaps_are_not_joined() {
-        let x = [1.0, 2.0, 3.0, 1.0, 2.0, f64::NAN, 3.0];
-        let y = [0.0; 7];
-        let xs = |increasing| -> Vec<Vec<f64>> {
-            super::runs(&x, &y, increasing)
-                .iter()
-                .map(|r| r.iter().map(|p| p.0).collect())
-                .collect()
-        };
-        assert_eq!(
-            xs(true),
-            vec![vec![1.0, 2.0, 3.0], vec![1.0, 2.0], vec![3.0]]
-        );
-        // a trajectory keeps its recorded order, and ends only at a gap
-        assert_eq!(xs(false), vec![vec![1.0, 2.0, 3.0, 1.0, 2.0], vec![3.0]]);
-    }
-}
+#[path = "lines_tests.rs"]
+mod tests;

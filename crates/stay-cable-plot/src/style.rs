@@ -12,6 +12,18 @@ pub(crate) const COLOURS: [RGBColor; 4] = [
     RGBColor(148, 103, 189),
 ];
 
+/// The colours of a grouped plot's categories (one column in several series): the series
+/// colours, then Tableau 10's brown and cyan, so that up to six groups (a field cable's modes)
+/// are told apart by hue; more groups are shades of one sequential scale.
+pub(crate) const GROUP_COLOURS: [RGBColor; 6] = [
+    COLOURS[0],
+    COLOURS[1],
+    COLOURS[2],
+    COLOURS[3],
+    RGBColor(140, 86, 75),
+    RGBColor(23, 190, 207),
+];
+
 /// Runs with more points than this are drawn one pixel wide (dense records look solid at one
 /// pixel; see [`solid_line`]).
 pub(crate) const DENSE: usize = 500;
