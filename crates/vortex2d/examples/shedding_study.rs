@@ -1,5 +1,6 @@
 //! The shedding model on a fixed body (the nascent vortex's birth offset, [`vortex2d::ShedFlux`],
-//! [`vortex2d::ShearLayer`]): one run per configuration, printing the two routes to each load (impulse and surface pressure,
+//! [`vortex2d::ShearLayer`]): one run per configuration, printing the two routes to each load (the library's contour integrals and the surface pressure,
+//! with the impulse formula's drag beside them,
 //! for the drag and the torque) and every quantity the validation compares with measurements:
 //!
 //! ```text
@@ -51,6 +52,17 @@ fn parse(config: &str, base: VortexParams) -> Option<VortexParams> {
             _ => return None,
         })
     })
+}
+
+/// The mean impulse drag (less the cut force) over the averaging interval.
+fn impulse_drag(run: &vortex2d::driver::FixedBodyRun) -> f64 {
+    let kept: Vec<f64> = run
+        .records
+        .iter()
+        .filter(|r| r.time > run.average_from)
+        .map(|r| r.c_d_impulse)
+        .collect();
+    kept.iter().sum::<f64>() / kept.len().max(1) as f64
 }
 
 fn main() -> Result<(), vortex2d::VortexError> {
@@ -123,10 +135,11 @@ fn main() -> Result<(), vortex2d::VortexError> {
             .unwrap_or_default();
         println!("== {config} ({wall:.0} s)");
         println!(
-            "  C_d library (impulse less cut force) {} | pressure {} | difference {} | vortex force {}",
+            "  C_d library {} | pressure {} | difference {} | impulse less cut force {:.3} | force on the cores {}",
             e(&run.drag),
             e(&pressure.pressure_drag),
             e(&pressure.drag_difference),
+            impulse_drag(run),
             e(&pressure.vortex_drag)
         );
         println!(

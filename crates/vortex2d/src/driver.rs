@@ -26,15 +26,16 @@ pub struct LoadRecord {
     pub c_d: f64,
     /// Lift coefficient.
     pub c_l: f64,
-    /// Moment coefficient (impulse force, contour torque -M_1 + M_2).
+    /// Moment coefficient (the contour torque -M_1 + M_2).
     pub c_m: f64,
     /// M_1, N m/m.
     pub m1: f64,
     /// M_2, N m/m.
     pub m2: f64,
-    /// Drag coefficient from the contour integrals (diagnostic).
-    pub c_d_contour: f64,
-    /// The birth share of the drag coefficient (in `c_d`).
+    /// Drag coefficient of the impulse formula less the cut force (diagnostic; `c_d` plus the
+    /// drag on the desingularised cores).
+    pub c_d_impulse: f64,
+    /// The birth share of the impulse drag coefficient (in `c_d_impulse`).
     pub c_d_birth: f64,
     /// Vortices alive.
     pub vortex_count: usize,
@@ -49,7 +50,7 @@ pub fn record(step: &StepOutput, incident: Complex64, density: f64, diameter: f6
     let along = Complex64::from_polar(1.0, -incident.arg());
     let q = 0.5 * density * incident.norm_sqr();
     let f = step.loads.force * along;
-    let fc = step.loads.contour_force * along;
+    let fi = step.loads.impulse_force * along;
     let fb = step.loads.birth_force * along;
     let speed = incident.norm();
     LoadRecord {
@@ -59,7 +60,7 @@ pub fn record(step: &StepOutput, incident: Complex64, density: f64, diameter: f6
         c_m: step.loads.torque / (q * diameter * diameter),
         m1: step.loads.m1,
         m2: step.loads.m2,
-        c_d_contour: fc.re / (q * diameter),
+        c_d_impulse: fi.re / (q * diameter),
         c_d_birth: fb.re / (q * diameter),
         vortex_count: step.vortex_count,
         zeta: [step.separation.zeta_minus, step.separation.zeta_plus],

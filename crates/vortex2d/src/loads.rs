@@ -1,8 +1,28 @@
-//! Forces and torque on the body: the impulse formula used for the loads, and the contour
-//! integrals printed after eq. (45), evaluated by quadrature on the circle.
+//! Forces and torque on the body: the contour integrals printed after eq. (45), evaluated by
+//! quadrature on the circle, used for the loads; the impulse formula beside them as a check.
 //!
-//! **Force (used).** For a body at rest in a steady stream, the force is minus the rate of change
-//! of the fluid impulse, i.e. of the first moment of all vorticity, free and bound (Wu 1981):
+//! **Contour integrals (eq. 45 ff., with dz in the second force integral, docs/vortex2d.md):
+//! used for the force and the torque.**
+//!
+//!   conj(F) = rho ∮ i V^2 / (2 f') dz - rho d/dT ∮ i conj(f) V_v dz,
+//!   k.M     = -M_1 + M_2,  M_1 = rho Re ∮ (f / 2f') V^2 dz,  M_2 = rho d/dT Re ∮ (f conj(f)/2) V_v dz.
+//!
+//! They integrate the unsteady Bernoulli pressure over the body, so they need nothing of the
+//! vortices but the flow they make on the wall. The derivation behind them assumes constant
+//! circulation. Their d/dT terms are therefore taken over the vortices present during a step,
+//! with their strengths, at its start and its end, and a vortex born in the step counted from its
+//! separation point z_s, where the pressure's potential appears with it: for a vortex and its
+//! image meeting at z_s the integral of g V_v dz tends to -Gamma g(z_s) (Plemelj), so the births
+//! subtract -Gamma i conj(f(z_s)) and -Gamma |f(z_s)|^2 / 2 (tested against a vortex at
+//! (1 + eps) z_s). Then force and torque are those of the surface pressure
+//! (tests/load_consistency.rs), and for h_r = 0, M_1 = 0 and M_2 = 0, as the pressure on a circle
+//! passes through its centre. With no vortices, -M_1 is the Munk moment of the mapped body.
+//! Counting a birth from its birth point z_b instead (as this library did before) leaves out the
+//! torque of its cut, about 7 % of C_m on the rivulet at 40 degrees.
+//!
+//! **The impulse formula (a check, `StepLoads::impulse_force`).** For a body at rest in a steady
+//! stream, the force is minus the rate of change of the fluid impulse, i.e. of the first moment of
+//! all vorticity, free and bound (Wu 1981):
 //!
 //!   F = X + i Y = i rho_a d/dT integral omega z^ dA,
 //!
@@ -16,31 +36,17 @@
 //! plus -i rho Gamma_c U for the circulation Gamma_c kept at the centre when vortices leave through
 //! the far field (they would go on carrying their impulse downstream at the relative wind U),
 //! with the rate taken over a whole step, births included, removals and merges excluded
-//! (docs/vortex2d.md, "Loads"), **less the cut force** i rho sum Gamma' (z_b - z_s). The identity
-//! holds only if every singular element is force-free. A nascent vortex appears at z_b, h R off the
-//! wall, fed from the separation point z_s through a branch cut across which the potential jumps
-//! by its circulation; the pressure jump rho Gamma' across that cut pushes the fluid, not the body,
-//! with i rho Gamma' (z_b - z_s) (the force the Brown-Michael equation cancels by moving the vortex).
-//! The impulse counts it, the wall pressure does not: the body feels the impulse force less the
-//! cut force, which is what the library reports (`StepLoads::force`; the cut force is
-//! `StepLoads::cut_force`). The acceleration (added-mass) part from a changing relative wind is not
-//! included, as in the paper.
-//!
-//! **Contour integrals (eq. 45 ff., with dz in the second force integral, docs/vortex2d.md).**
-//!
-//!   conj(F) = rho ∮ i V^2 / (2 f') dz - rho d/dT ∮ i conj(f) V_v dz,
-//!   k.M     = -M_1 + M_2,  M_1 = rho Re ∮ (f / 2f') V^2 dz,  M_2 = rho d/dT Re ∮ (f conj(f)/2) V_v dz.
-//!
-//! The derivation behind them assumes constant circulation. Their d/dT terms are therefore taken
-//! over the vortices present during a step, with their strengths, at its start and its end, and
-//! a vortex born in the step counted from its separation point z_s, where the pressure's potential
-//! appears with it: for a vortex and its image meeting at z_s the integral of g V_v dz tends to
-//! -Gamma g(z_s) (Plemelj), so the births subtract -Gamma i conj(f(z_s)) and -Gamma |f(z_s)|^2 / 2
-//! (tested against a vortex at (1 + eps) z_s). Then the torque is that of the surface pressure
-//! (tests/load_consistency.rs), and for h_r = 0, M_1 = 0 and M_2 = 0, as the pressure on a circle
-//! passes through its centre. With no vortices, -M_1 is the Munk moment of the mapped body.
-//! Counting a birth from its birth point z_b instead (as this library did before) leaves out the
-//! torque of its cut, about 7 % of C_m on the rivulet at 40 degrees.
+//! (docs/vortex2d.md, "Loads"), less the cut force i rho sum Gamma' (z_b - z_s): a nascent vortex
+//! appears at z_b, h R off the wall, fed from z_s through a branch cut across which the potential
+//! jumps by its circulation, and the pressure jump rho Gamma' across that cut pushes the fluid, not
+//! the body (the force the Brown-Michael equation cancels by moving the vortex). The identity holds
+//! only if every vortex is force-free, and a desingularised one is not: it moves with the
+//! regularised velocity, not with the flow at its centre, and the impulse counts the force
+//! i rho Gamma (dz/dt - w) that would take to hold it there. That is why the library reports the
+//! contour force: with cores of 0.05-0.4 R near the wall the impulse force exceeds the surface
+//! pressure's by exactly that force (up to 0.2 in C_d) while the contour force stays within
+//! O(Delta T) of it (tests/load_consistency.rs). The acceleration (added-mass) part from a changing
+//! relative wind is in neither, as in the paper.
 
 use num_complex::Complex64;
 

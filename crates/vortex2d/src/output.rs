@@ -21,14 +21,19 @@ use crate::separation::Separation;
 /// The loads over one step (SI, per unit length).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct StepLoads {
-    /// F = X + i Y on the body: the impulse formula less `cut_force` ([`crate::loads`]), N/m.
+    /// F = X + i Y on the body, N/m: the contour integrals of the flow on the body (the Blasius
+    /// term and the rate of the force potential, each birth counted from its separation point;
+    /// [`crate::loads`]), the force of the surface pressure.
     pub force: Complex64,
+    /// The impulse formula less `cut_force`, N/m (a diagnostic): `force` plus the force on the
+    /// vortices' desingularised cores, which do not move with the flow at their centres.
+    pub impulse_force: Complex64,
     /// The impulse the nascent vortices bring at their birth points,
     /// i rho sum Gamma_new (z_b - R^2 / conj z_b) / Delta T, N/m (the image part of it,
-    /// i rho sum Gamma_new (z_s - R^2 / conj z_b) / Delta T, is in `force`).
+    /// i rho sum Gamma_new (z_s - R^2 / conj z_b) / Delta T, is in `impulse_force`).
     pub birth_force: Complex64,
     /// The force on the nascent vortices' branch cuts, i rho sum Gamma_new (z_b - z_s) / Delta T,
-    /// N/m: it acts on the fluid, not on the body, and is not in `force`.
+    /// N/m: it acts on the fluid, not on the body, and is not in `impulse_force`.
     pub cut_force: Complex64,
     /// k.M = -M_1 + M_2, N m/m.
     pub torque: f64,
@@ -36,8 +41,6 @@ pub struct StepLoads {
     pub m1: f64,
     /// M_2, N m/m.
     pub m2: f64,
-    /// F from the contour integrals (diagnostic), N/m.
-    pub contour_force: Complex64,
 }
 
 /// The circulation that changed place in one step, m^2/s (signed sums unless named absolute).

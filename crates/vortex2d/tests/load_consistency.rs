@@ -102,13 +102,16 @@ fn the_library_torque_and_drag_are_those_of_the_surface_pressure_on_a_rivulet() 
         torque.mean.abs() < 0.02 * run.moment.mean.abs(),
         "{torque:?}"
     );
+    // the target for the two routes to the drag (0.007 here, at twice the default step)
     let drag = pressure.drag_difference;
-    assert!(drag.mean.abs() < 0.03, "{drag:?}");
+    assert!(drag.mean.abs() < 0.01, "{drag:?}");
 }
 
 /// On the plain cylinder the pressure drag and the library's drag differ by a remainder of first
-/// order in Delta T (0.027 at 0.1 R/U, 0.016 at 0.05, 0.012 at 0.025 in 2-3 s runs); before
-/// births were counted from z_s the gap was -0.148 and did not shrink with the step.
+/// order in Delta T (0.011 at 0.1 R/U, 0.005 at 0.05 here; 0.011, 0.006, 0.002 at 0.1, 0.05,
+/// 0.025 in 2-s averages): the pressure is sampled at the end of a step, the loads are the step's.
+/// With the impulse route the gap was 0.027, 0.016, 0.011 (the force on the cores, about 0.003,
+/// and a larger first-order part); before births were counted from z_s it was -0.148.
 #[test]
 fn the_drag_gap_of_the_plain_cylinder_is_small_and_shrinks_with_the_step() {
     let circle = RivuletMap::new(RADIUS, 0.0, 0.0).unwrap();
@@ -128,10 +131,57 @@ fn the_drag_gap_of_the_plain_cylinder_is_small_and_shrinks_with_the_step() {
     };
     let (coarse, fine) = (gap(0.1), gap(0.05));
     println!("pressure - library drag: {coarse:?} at 0.1 R/U, {fine:?} at 0.05 R/U");
-    assert!(coarse.mean.abs() < 0.04, "{coarse:?}");
-    assert!(fine.mean.abs() < 0.025, "{fine:?}");
+    assert!(coarse.mean.abs() < 0.02, "{coarse:?}");
+    assert!(fine.mean.abs() < 0.01, "{fine:?}");
     assert!(
         fine.mean.abs() < 0.8 * coarse.mean.abs(),
         "{coarse:?} {fine:?}"
     );
+}
+
+/// Free vortices near the wall of a circle and of a rivulet body, with cores of 0.05-0.4 R: the
+/// library's force is the surface pressure's to O(Delta T) whatever the core, while the impulse
+/// force exceeds it by the force on the desingularised cores, i Gamma (dz/dt - w) summed, which
+/// reaches 0.2 in C_d at 0.4 R (so the impulse route would fail the first check).
+#[test]
+fn the_library_force_is_the_pressure_force_whatever_the_core() {
+    for (relative_height, core) in [(0.0, 0.05), (0.0, 0.4), (0.2, 0.05), (0.2, 0.2), (0.2, 0.4)] {
+        let body = RivuletMap::new(RADIUS, relative_height, 1.0).unwrap();
+        let params = VortexParams::plain_cylinder()
+            .with_shedding(false)
+            .with_time_step(0.005)
+            .with_core_radius(core)
+            .with_startup_duration(0.0)
+            .with_surface_points(1024);
+        let mut sim = VortexSimulation::new(params, body, Flow::new(DENSITY, SPEED)).unwrap();
+        sim.add_vortices([
+            (Complex64::new(1.3 * RADIUS, 0.6 * RADIUS), -1.5),
+            (Complex64::new(1.5 * RADIUS, -0.5 * RADIUS), 1.1),
+            (Complex64::new(1.2 * RADIUS, -0.45 * RADIUS), 0.6),
+        ]);
+        let mut sampler = PressureSampler::new(&body, 2048, SPEED).unwrap();
+        let q = 0.5 * DENSITY * SPEED * SPEED * 2.0 * RADIUS;
+        let mut largest_core_force: f64 = 0.0;
+        for _ in 0..20 {
+            let out = sim.step(Complex64::new(SPEED, 0.0)).unwrap();
+            let (_, pressure) = sampler.instantaneous(&sim);
+            let (library, impulse) = (out.loads.force / q, out.loads.impulse_force / q);
+            assert!(
+                (library - pressure).norm() < 3e-3,
+                "h_r {relative_height}, core {core}: library {library}, pressure {pressure}"
+            );
+            if relative_height == 0.0 {
+                // the sampler's force on the cores is the circle plane's, exact on the circle
+                let on_cores = sampler.vortex_force(&sim);
+                assert!(
+                    (impulse - pressure - on_cores).norm() < 3e-3,
+                    "core {core}: impulse {impulse}, pressure {pressure}, on the cores {on_cores}"
+                );
+            }
+            largest_core_force = largest_core_force.max((impulse - library).norm());
+        }
+        if core >= 0.4 {
+            assert!(largest_core_force > 0.1, "{largest_core_force}");
+        }
+    }
 }

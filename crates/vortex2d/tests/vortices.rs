@@ -66,7 +66,7 @@ fn free_vortex_run(h_r: f64, steps: usize) -> (Vec<(Complex64, Complex64)>, Vort
     let mut out = Vec::new();
     for _ in 0..steps {
         let o = sim.step(Complex64::new(10.0, 0.0)).unwrap();
-        out.push((o.loads.force, o.loads.contour_force));
+        out.push((o.loads.impulse_force, o.loads.force));
         assert!(
             o.loads.m1.abs() < 1e-9 || h_r > 0.0,
             "M_1 on a circle: {}",

@@ -473,7 +473,7 @@ impl VortexSimulation {
         // (summed in two parts, survivors then newborns, as it always was: same rounding)
         let impulse_end = impulse_of(&end, 0..old) + impulse_of(&end, old..end.positions().len());
         let cut_force = Complex64::i() * rho * births.cut_moment / dt;
-        let force =
+        let impulse_force =
             Complex64::i() * rho * (impulse_end - impulse_start) / dt + far_wake - cut_force;
         let m1 = 0.5 * rho * (at_start.m1 + at_end.m1);
         let m2 = rho
@@ -486,13 +486,13 @@ impl VortexSimulation {
                     - births.at_separation.force_potential)
                 / dt;
         let loads = StepLoads {
-            force,
+            force: contour_conj.conj(),
+            impulse_force,
             birth_force: Complex64::i() * rho * births.impulse / dt,
             cut_force,
             torque: -m1 + m2,
             m1,
             m2,
-            contour_force: contour_conj.conj(),
         };
         // 5. events
         let far = self.params.far_field * radius;
