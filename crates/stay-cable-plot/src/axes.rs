@@ -79,10 +79,10 @@ pub(super) fn series_name(column: &str) -> String {
     }
 }
 
-/// The range widened by 3 % of its span on each side, so marks at the extremes stay inside the
-/// frame.
+/// The range widened by 5 % of its span on each side, so marks at the extremes (a marker is up
+/// to 5 pixels across) stand clear of the frame.
 pub(super) fn padded((lo, hi): (f64, f64)) -> (f64, f64) {
-    let pad = 0.03 * (hi - lo);
+    let pad = 0.05 * (hi - lo);
     (lo - pad, hi + pad)
 }
 
@@ -103,11 +103,11 @@ pub(super) fn tick_label(v: f64, span: f64) -> String {
 }
 
 /// The line charts' margin round the drawing area, and the x and y label areas, pixels.
-const MARGIN: u32 = 12;
-const X_LABEL_AREA: u32 = 40;
-const Y_LABEL_AREA: u32 = 84;
+pub(super) const MARGIN: u32 = 12;
+pub(super) const X_LABEL_AREA: u32 = 40;
+pub(super) const Y_LABEL_AREA: u32 = 84;
 /// About the height of a 20-pixel caption with its gap, pixels.
-const CAPTION: u32 = 30;
+pub(super) const CAPTION: u32 = 30;
 
 /// A chart with linear x over `xr` and the y axis `y_axis` (a linear or a logarithmic range),
 /// its mesh, axis titles and tick labels drawn.

@@ -340,6 +340,9 @@ fn legend_contents(plot: &LinePlot<'_>, magnitudes: bool) -> (Vec<(f64, f64)>, V
     (points, labels)
 }
 
+/// An ungrouped series of at most this many points has a marker at each.
+const SPARSE: usize = 24;
+
 /// A chart's frame: its x range and its y range.
 type Frame = ((f64, f64), (f64, f64));
 
@@ -414,14 +417,15 @@ where
                 (value, note),
                 (magnitudes, on_axis),
             );
-            // a group's points by a marker of its own (a lone point has no line to tell it by)
-            let marker = group.map(|_| {
-                if sequential {
-                    Marker::Circle
-                } else {
-                    Marker::of(gi)
-                }
-            });
+            // a group's points by a marker of its own (a lone point has no line to tell it by),
+            // and a sparse series' points by its column's, so that a line between two samples
+            // does not read as computed
+            let finite = yv.iter().filter(|y| y.is_finite()).count();
+            let marker = match group {
+                Some(_) if sequential => Some(Marker::Circle),
+                Some(_) => Some(Marker::of(gi)),
+                None => (finite <= SPARSE).then_some(Marker::of(k)),
+            };
             if let Some(marker) = marker {
                 let points: Vec<(f64, f64)> = xs
                     .iter()

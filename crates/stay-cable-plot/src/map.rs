@@ -357,9 +357,26 @@ where
             .map_err(drawing)?;
     }
     if let Some(marks) = plot.marks {
+        // at the frame's top and bottom only, pointed at by a triangle each, so that a mark
+        // among the contour lines is not taken for one of them
         let (lo, hi) = (ys[0] - dy / 2.0, ys[ys.len() - 1] + dy / 2.0);
-        let segments: Vec<Segment> = marks.xs.iter().map(|&m| [(m, lo), (m, hi)]).collect();
+        let stub = 0.12 * (hi - lo);
+        let segments: Vec<Segment> = marks
+            .xs
+            .iter()
+            .flat_map(|&m| [[(m, hi - stub), (m, hi)], [(m, lo), (m, lo + stub)]])
+            .collect();
         draw_segments(&mut chart, MARK, &segments)?;
+        if let Swatch::Line { colour, .. } = MARK {
+            chart
+                .draw_series(marks.xs.iter().flat_map(|&m| {
+                    [
+                        TriangleMarker::new((m, hi - stub), 7, colour.filled()),
+                        TriangleMarker::new((m, lo + stub), 7, colour.filled()),
+                    ]
+                }))
+                .map_err(drawing)?;
+        }
     }
     if let Some(curve) = plot.overlay {
         let line: Vec<(f64, f64)> = curve[0]

@@ -6,7 +6,7 @@ use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use super::axes::linear_chart;
+use super::axes::{CAPTION, MARGIN, X_LABEL_AREA, Y_LABEL_AREA, linear_chart};
 use super::key::{self, Entry, Swatch};
 use super::style::COLOURS;
 use super::{axis_label, drawing};
@@ -30,13 +30,6 @@ fn point_style(name: &str) -> (RGBColor, String) {
         other => (BLACK, other.replace('_', " ")),
     }
 }
-
-/// Estimated pixels the chart of [`linear_chart`] takes outside its plotting area: caption,
-/// margins, label areas.
-const CAPTION: u32 = 34;
-const MARGIN: u32 = 12;
-const X_LABELS: u32 = 40;
-const Y_LABELS: u32 = 70;
 
 /// Draw `plot` titled `title` in `root`.
 pub(super) fn draw_shape<DB: DrawingBackend>(
@@ -95,6 +88,14 @@ where
                 format!("the plain cable, |z| = {radius:.4}{unit}")
             },
         },
+        Entry {
+            swatch: Swatch::Line {
+                colour: BLACK,
+                width: 2,
+                dashed: false,
+            },
+            label: "wind direction (arrow, along +x)".to_owned(),
+        },
     ];
     let mut named: Vec<(RGBColor, (f64, f64))> = Vec::new();
     if let Some((names, xy)) = plot.points {
@@ -112,9 +113,10 @@ where
 
     // equal aspect: the data ranges in the proportion of the plotting area's pixels
     let (width, height) = root.dim_in_pixel();
-    let key_height = key::height(&entries, width - Y_LABELS - MARGIN);
-    let plot_w = f64::from(width - 2 * MARGIN - Y_LABELS);
-    let plot_h = f64::from(height - key_height - CAPTION - 2 * MARGIN - X_LABELS);
+    // (the chart's own margin, label areas and caption, as linear_chart lays them out)
+    let key_height = key::height(&entries, width - Y_LABEL_AREA - MARGIN);
+    let plot_w = f64::from(width - 2 * MARGIN - Y_LABEL_AREA);
+    let plot_h = f64::from(height - key_height - CAPTION - 2 * MARGIN - X_LABEL_AREA);
     let all = outline.iter().chain(named.iter().map(|(_, p)| p));
     let (mut x0, mut x1, mut y0, mut y1) = (
         f64::INFINITY,
@@ -153,5 +155,22 @@ where
                 .map(|(colour, p)| Circle::new(*p, 5, colour.filled())),
         )
         .map_err(drawing)?;
-    key::draw(&key_area, &entries, Y_LABELS as i32)
+    // the wind, along +x, in the space left of the body
+    let (left, gap) = (cx - hx, x0 - (cx - hx));
+    let (tail, head) = ((left + 0.15 * gap, cy), (x0 - 0.15 * gap, cy));
+    let barb = 0.25 * (head.0 - tail.0).min(0.1 * hy);
+    chart
+        .draw_series([
+            PathElement::new(vec![tail, head], BLACK.stroke_width(2)),
+            PathElement::new(
+                vec![
+                    (head.0 - barb, cy + 0.6 * barb),
+                    head,
+                    (head.0 - barb, cy - 0.6 * barb),
+                ],
+                BLACK.stroke_width(2),
+            ),
+        ])
+        .map_err(drawing)?;
+    key::draw(&key_area, &entries, Y_LABEL_AREA as i32)
 }

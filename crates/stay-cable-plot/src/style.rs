@@ -63,6 +63,10 @@ pub(crate) fn colour_of(columns: &[&str], k: usize) -> RGBColor {
         "C_x" => return COLOURS[1],
         _ => {}
     }
+    // a growth envelope is a reference, not a record: black in every panel
+    if column.contains("_envelope") {
+        return BLACK;
+    }
     // a bifurcation diagram's categories keep their colour in every diagram, whichever of them
     // a diagram lists
     const CATEGORIES: [&str; 4] = [
@@ -88,9 +92,12 @@ pub(crate) fn colour_of(columns: &[&str], k: usize) -> RGBColor {
 }
 
 /// The dashes (dash, gap in pixels) of a coupled model's line: the vortex-driven run solid, the
-/// quasi-steady run dashed, the linearised model dotted; other columns solid.
+/// quasi-steady run dashed, the linearised model dotted; a growth envelope long-dashed; other
+/// columns solid.
 pub(crate) fn model_dashes(column: &str) -> Option<(u32, u32)> {
-    if column.starts_with("quasi_") {
+    if column.contains("_envelope") {
+        Some((16, 5))
+    } else if column.starts_with("quasi_") {
         Some((9, 5))
     } else if column.starts_with("linear_") {
         Some((2, 4))

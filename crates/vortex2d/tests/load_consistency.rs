@@ -75,36 +75,42 @@ fn a_vortex_meeting_its_image_at_the_wall_has_the_plemelj_limit() {
     }
 }
 
-/// On the rivulet at 40 degrees, the torque of the surface pressure and the library's C_m agree
-/// per step (before births were counted from z_s they differed by 0.0085, 7 %), and so do the
-/// drags; 1440 pressure points resolve the crest (|f'| = 0.2 there).
+/// On the rivulet at 40 and 60 degrees, the torque of the surface pressure and the library's C_m
+/// agree per step (before births were counted from z_s they differed by 0.0085, 7 %, at 40), well
+/// within the interval of the library's mean, and so do the drags, within the 0.01 asked for, at
+/// the default step (at twice it the drags differ by 0.007 and 0.011: the difference is of first
+/// order in Delta T); 1440 pressure points resolve the crest (|f'| = 0.2 there).
 #[test]
 fn the_library_torque_and_drag_are_those_of_the_surface_pressure_on_a_rivulet() {
-    let body = RivuletMap::new(RADIUS, 0.2, 40f64.to_radians()).unwrap();
-    let (run, pressure) = fixed_body_with_pressure(
-        body,
-        VortexParams::default().with_time_step(0.1),
-        Flow::new(DENSITY, SPEED),
-        Averaging {
-            transient: 0.3,
-            average: 0.7,
-        },
-        1440,
-    )
-    .unwrap();
-    println!(
-        "C_m library {:?}, pressure {:?}, difference {:?}; drag difference {:?}",
-        run.moment, pressure.pressure_torque, pressure.torque_difference, pressure.drag_difference
-    );
-    let torque = pressure.torque_difference;
-    assert!(torque.mean.abs() < 0.002 + torque.ci95, "{torque:?}");
-    assert!(
-        torque.mean.abs() < 0.02 * run.moment.mean.abs(),
-        "{torque:?}"
-    );
-    // the target for the two routes to the drag (0.007 here, at twice the default step)
-    let drag = pressure.drag_difference;
-    assert!(drag.mean.abs() < 0.01, "{drag:?}");
+    for degrees in [40.0_f64, 60.0] {
+        let body = RivuletMap::new(RADIUS, 0.2, degrees.to_radians()).unwrap();
+        let (run, pressure) = fixed_body_with_pressure(
+            body,
+            VortexParams::default(),
+            Flow::new(DENSITY, SPEED),
+            Averaging {
+                transient: 0.3,
+                average: 0.7,
+            },
+            1440,
+        )
+        .unwrap();
+        println!(
+            "{degrees} deg: C_m library {:?}, pressure {:?}, difference {:?}; drag difference {:?}",
+            run.moment,
+            pressure.pressure_torque,
+            pressure.torque_difference,
+            pressure.drag_difference
+        );
+        let torque = pressure.torque_difference;
+        assert!(torque.mean.abs() < run.moment.ci95, "{degrees}: {torque:?}");
+        assert!(
+            torque.mean.abs() < 0.02 * run.moment.mean.abs(),
+            "{degrees}: {torque:?}"
+        );
+        let drag = pressure.drag_difference;
+        assert!(drag.mean.abs() < 0.01, "{degrees}: {drag:?}");
+    }
 }
 
 /// On the plain cylinder the pressure drag and the library's drag differ by a remainder of first

@@ -65,6 +65,8 @@ struct ClaimRow {
     probability: String,
     /// The outcome, when the figure ran.
     outcome: Option<Outcome>,
+    /// Whether a part of the claim cannot be compared (the outcome is the rest's).
+    in_part: bool,
 }
 
 /// The ensemble's tally of `claim`, if the ensemble ran.
@@ -105,6 +107,7 @@ fn claim_row(claim: Claim, outcomes: &[FigureOutcome]) -> ClaimRow {
                 verdict: verdict_text(&verdict),
                 probability,
                 outcome: Some(verdict.outcome),
+                in_part: verdict.not_comparable.is_some(),
             }
         }
         Some(o) => ClaimRow {
@@ -115,12 +118,14 @@ fn claim_row(claim: Claim, outcomes: &[FigureOutcome]) -> ClaimRow {
             ),
             probability,
             outcome: None,
+            in_part: false,
         },
         None => ClaimRow {
             ours: "-".to_owned(),
             verdict: "not run (filtered by --fig)".to_owned(),
             probability,
             outcome: None,
+            in_part: false,
         },
     }
 }
@@ -132,6 +137,8 @@ struct VerdictTally {
     differs: usize,
     cannot_be_compared: usize,
     not_run: usize,
+    /// Claims judged on the part that can be compared (counted above by that part's outcome).
+    in_part: usize,
     /// P(agrees) of each claim judged over the coefficient ensemble.
     probabilities: Vec<f64>,
 }
@@ -140,7 +147,9 @@ fn verdict_tally(outcomes: &[FigureOutcome]) -> VerdictTally {
     let mut tally = VerdictTally::default();
     for claim in Claim::ALL {
         let ran = outcomes.iter().any(|o| o.id == claim.figure());
-        match claim_row(claim, outcomes).outcome {
+        let row = claim_row(claim, outcomes);
+        tally.in_part += usize::from(row.in_part);
+        match row.outcome {
             Some(Outcome::Agrees) => tally.agrees += 1,
             Some(Outcome::Differs) => tally.differs += 1,
             Some(Outcome::CannotBeCompared) => tally.cannot_be_compared += 1,
@@ -163,6 +172,12 @@ fn tally_text(t: &VerdictTally) -> String {
     );
     if t.not_run > 0 {
         text.push_str(&format!(", {} not run (filtered by --fig)", t.not_run));
+    }
+    if t.in_part > 0 {
+        text.push_str(&format!(
+            "; {} of them judged only on the part that can be compared, and counted by its verdict",
+            t.in_part
+        ));
     }
     text.push('.');
     if !t.probabilities.is_empty() {
@@ -487,12 +502,14 @@ mod tests {
             differs: 8,
             cannot_be_compared: 1,
             not_run: 1,
+            in_part: 1,
             probabilities: vec![0.0, 0.5, 1.0],
         };
         assert_eq!(
             tally_text(&tally),
             "Verdicts on the paper's 15 claims: 5 agree, 8 differ, 1 cannot be compared, 1 not \
-             run (filtered by --fig). Over the coefficient ensemble, the 3 claims judged per \
+             run (filtered by --fig); 1 of them judged only on the part that can be compared, and \
+             counted by its verdict. Over the coefficient ensemble, the 3 claims judged per \
              coefficient set agree for 1.5 of them on average (P(agrees) from 0 % to 100 %)."
         );
         let none = VerdictTally {

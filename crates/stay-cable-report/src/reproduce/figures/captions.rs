@@ -19,8 +19,8 @@ const CAPTIONS: &[(&str, &str)] = &[
         "fig5",
         "Lambda over (U, R_c), light damping: red is unstable, blue stable, each sign on a \
          logarithmic scale of its own (the colour bar's ticks say where each saturates). The black line is the stability boundary Lambda = 0, the dashed green \
-         line delta = 0.9, the dashed purple lines the paper's boundaries; grey has no rivulet \
-         equilibrium.",
+         line delta = 0.9, the purple marks at the frame's top and bottom (a triangle and a \
+         short dashed stub each) the paper's boundaries; grey has no rivulet equilibrium.",
     ),
     (
         "fig5_cuts",
@@ -37,7 +37,8 @@ const CAPTIONS: &[(&str, &str)] = &[
          one another and no line is labelled, since a label there would cover its neighbours; \
          the key names every level drawn. There delta = 0.5 and 0.9 coincide with the boundary \
          too (the leading mode changes character across it), so the two delta lines cannot be \
-         told apart at that speed.",
+         told apart at that speed. The paper's boundaries are the purple marks at the frame's \
+         top and bottom.",
     ),
     (
         "fig6_delta",
@@ -213,7 +214,9 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "conv_time_step_C_d",
         "Mean C_d against the time step, for the plain cylinder and the rivulet at 40 and 60 deg, \
-         with 95 % intervals: converged where the last two steps agree within their intervals.",
+         with 95 % intervals: converged where the last two steps agree within their intervals. \
+         The bodies are drawn 0.006 R/U apart about each step computed (the plain cylinder to the \
+         left) so that their error bars stand apart.",
     ),
     (
         "conv_time_step_C_l",
@@ -227,7 +230,8 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "conv_rules_C_d",
         "The plain cylinder's mean C_d against the time step under the two shedding rules, with \
-         95 % intervals: a converged rule settles as the step shrinks.",
+         95 % intervals: a converged rule settles as the step shrinks. The two rules are drawn \
+         0.006 R/U apart about each step computed.",
     ),
     (
         "limit_branch_light_phi",

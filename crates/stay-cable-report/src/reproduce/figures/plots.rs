@@ -81,8 +81,10 @@ pub(super) const fn convergence_study(
     group: &'static str,
     rows_where: &'static [(&'static str, &'static str)],
 ) -> Spec {
+    // the groups 0.006 R/U apart about the step computed, so that their bars stand apart
     lines(s::CONVERGENCE, "time_step_R_over_U", ys, stem)
         .grouped_by(group)
+        .with_group_offset(0.006)
         .where_rows(rows_where)
 }
 
