@@ -194,7 +194,8 @@ where
         ..
     } = *plot;
     // the ranges hold the error bars and the overlaid points too, so nothing is drawn outside
-    // the frame; with points drawn as circles (overlays, grouped series) x is padded like y
+    // the frame; with points drawn as markers (overlays, grouped or sparse series) x is padded
+    // like y, and the groups' spread about their x is inside it
     let marks = overlay.unwrap_or(&[]);
     let xr = range(
         data[0]
@@ -202,7 +203,14 @@ where
             .chain(marks.first().into_iter().flatten())
             .copied(),
     );
-    let xr = if marks.is_empty() && plot.group.is_none() {
+    let groups = group_members(plot.group.map(|g| g.1), data[0].len()).len();
+    let spread = 0.5 * plot.group_offset * groups.saturating_sub(1) as f64;
+    let xr = (xr.0 - spread, xr.1 + spread);
+    let sparse = plot.group.is_none()
+        && data[1..]
+            .iter()
+            .any(|y| y.iter().filter(|v| v.is_finite()).count() <= SPARSE);
+    let xr = if marks.is_empty() && plot.group.is_none() && !sparse {
         xr
     } else {
         padded(xr)
