@@ -85,11 +85,31 @@ pub fn is_upper(rivulet: &Rivulet) -> bool {
 impl FilmAtSpeed {
     /// The rivulet on the upper side holding the most water, if any.
     pub fn upper_rivulet(&self) -> Option<&Rivulet> {
-        self.rivulets
-            .iter()
-            .filter(|r| is_upper(r))
-            .max_by(|a, b| a.mass_per_length.total_cmp(&b.mass_per_length))
+        upper_of(&self.rivulets)
     }
+}
+
+/// Of `rivulets`, the one on the upper side holding the most water, if any.
+pub fn upper_of(rivulets: &[Rivulet]) -> Option<&Rivulet> {
+    rivulets
+        .iter()
+        .filter(|r| is_upper(r))
+        .max_by(|a, b| a.mass_per_length.total_cmp(&b.mass_per_length))
+}
+
+/// The rivulets of `state` on the section of `water` by the rules of `params`: standing
+/// [`SteadyParams::prominence`] times above their base and [`SteadyParams::min_peak_to_film`]
+/// times above the uniform film `h0` (m) the water formed from, in order of angle.
+pub fn film_rivulets(
+    state: &FilmState,
+    water: &FilmParams,
+    params: &SteadyParams,
+    h0: f64,
+) -> Vec<Rivulet> {
+    rivulets(state, water.water_density, water.radius, params.prominence)
+        .into_iter()
+        .filter(|r| r.peak_thickness >= params.min_peak_to_film * h0)
+        .collect()
 }
 
 /// The steady film at `speed` (m/s) on the section of `water` (its radius and in-plane
@@ -118,10 +138,7 @@ pub fn steady_film(
     let h0 = thickness.max(params.numerics.precursor);
     let start = solver.uniform(h0)?;
     let (state, steady) = solver.run_to_steady(start, params.steady_tolerance, params.max_time)?;
-    let found = rivulets(&state, water.water_density, water.radius, params.prominence)
-        .into_iter()
-        .filter(|r| r.peak_thickness >= params.min_peak_to_film * h0)
-        .collect();
+    let found = film_rivulets(&state, water, params, h0);
     Ok(FilmAtSpeed {
         speed,
         froude: air.density * speed * speed / (water.water_density * water.gravity * water.radius),

@@ -80,8 +80,8 @@ pub mod solver;
 pub mod supply;
 
 pub use against_speed::{
-    FilmAtSpeed, RainMap, RivuletAt, SteadyParams, UpperRivuletPoint, UpperRivulets,
-    films_against_speed, is_upper, rain_map, steady_film,
+    FilmAtSpeed, RainMap, RivuletAt, SteadyParams, UpperRivuletPoint, UpperRivulets, film_rivulets,
+    films_against_speed, is_upper, rain_map, steady_film, upper_of,
 };
 pub use error::{FilmError, Result};
 pub use loading::{

@@ -184,7 +184,10 @@ where
                 c.mix(0.45).filled(),
             )))
             .map_err(drawing)?;
-        let line = BLACK.stroke_width(1);
+        // the mean in a dark shade of its series' colour, two pixels wide: each mean its own
+        // colour, and visible over the record it averages
+        let dark = super::style::darker(c);
+        let line = dark.stroke_width(2);
         chart
             .draw_series(DashedLineSeries::new(
                 [(x0, middle), (x_end, middle)],
@@ -198,7 +201,7 @@ where
             .legend(move |(x, y)| {
                 EmptyElement::at((x, y))
                     + Rectangle::new([(0, -5), (24, 5)], c.mix(0.45).filled())
-                    + DashedPathElement::new(vec![(0, 0), (24, 0)], 6, 3, BLACK.stroke_width(1))
+                    + DashedPathElement::new(vec![(0, 0), (24, 0)], 6, 3, dark.stroke_width(2))
             });
         labels.push(g.label.clone());
     }

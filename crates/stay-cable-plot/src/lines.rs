@@ -296,11 +296,15 @@ where
             magnitudes,
         )
     } else {
-        let yr = padded(range(ys_drawn));
+        let (yr, inside): ((f64, f64), (f64, f64)) = match plot.y_scale {
+            YScale::Clipped { lo, hi } => (padded((lo, hi)), (lo, hi)),
+            _ => (padded(range(ys_drawn)), (f64::NEG_INFINITY, f64::INFINITY)),
+        };
         let (points, labels) = legend_contents(plot, magnitudes);
         let yr = with_legend_room(root.dim_in_pixel(), (xr, yr), &points, &labels);
         let mut chart = linear_chart(root, title, (xr, yr), titles)?;
-        draw_series(&mut chart, plot, (&|_| true, (xr, yr)), magnitudes)
+        let drawable = |y: f64| y >= inside.0 && y <= inside.1;
+        draw_series(&mut chart, plot, (&drawable, (xr, yr)), magnitudes)
     }
 }
 

@@ -63,8 +63,10 @@ fn axis(values: &[f64]) -> Vec<f64> {
 fn line_style(column: &str, level: f64) -> Swatch {
     let (colour, width, dashed) = match column {
         "Lambda" if level == 0.0 => (BLACK, 3, false),
-        "Lambda" if level < 0.0 => (RGBColor(33, 102, 172), 1, false),
-        "Lambda" => (RGBColor(178, 24, 43), 1, false),
+        // each signed level its own width: 1, 2 and 5 times a power of ten 1, 2 and 3 pixels,
+        // so that the three levels of a sign tell apart in the key as on the map
+        "Lambda" if level < 0.0 => (RGBColor(33, 102, 172), level_width(level), false),
+        "Lambda" => (RGBColor(178, 24, 43), level_width(level), false),
         // the rivulet-mode threshold bold, other delta levels thin and lighter
         "delta" if level >= 0.9 => (RGBColor(0, 128, 64), 2, true),
         "delta" => (RGBColor(102, 189, 99), 2, true),
@@ -83,6 +85,20 @@ fn line_style(column: &str, level: f64) -> Swatch {
         colour,
         width,
         dashed,
+    }
+}
+
+/// The width of a signed contour level: 1, 2 or 3 pixels for a mantissa of 1, 2 or 5 (any
+/// other 1).
+fn level_width(level: f64) -> u32 {
+    let magnitude = level.abs();
+    let mantissa = magnitude / 10f64.powf(magnitude.log10().floor());
+    match [1.0, 2.0, 5.0]
+        .iter()
+        .position(|m| (mantissa - m).abs() < 1e-6 * m)
+    {
+        Some(k) => k as u32 + 1,
+        None => 1,
     }
 }
 

@@ -219,10 +219,19 @@ pub const fn map(
 }
 
 /// The y axis of a line plot.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum YScale {
-    /// Linear, over the values' range with 3 % margins.
+    /// Linear, over the values' range with 5 % margins.
     Linear,
+    /// Linear over `lo` to `hi` only: values outside are not drawn (a line leaves the frame
+    /// and comes back), so that a narrow spike does not flatten the rest; the caption must say
+    /// what lies outside.
+    Clipped {
+        /// The lowest value drawn.
+        lo: f64,
+        /// The highest value drawn.
+        hi: f64,
+    },
     /// Logarithmic, six decades below the largest value (spectra); smaller values end the line.
     Log,
     /// The magnitudes |y| on a logarithmic axis: a growing or decaying oscillation shows its

@@ -119,6 +119,12 @@ pub(crate) fn lighter(c: RGBColor) -> RGBColor {
     RGBColor(half(c.0), half(c.1), half(c.2))
 }
 
+/// Half way from `c` to black: a mean drawn over its own series stays its colour and shows.
+pub(crate) fn darker(c: RGBColor) -> RGBColor {
+    let half = |v: u8| v / 2;
+    RGBColor(half(c.0), half(c.1), half(c.2))
+}
+
 #[cfg(test)]
 mod tests {
     #[test]

@@ -241,6 +241,30 @@ fn bad_strip_inputs_are_refused_by_name() {
             .to_string()
     };
     assert!(refused(StripParams::default().with_strips(0)).contains("strips"));
+    // no more strips than the highest mode's number: its shape would alias onto a lower mode's
+    // (10 strips gave the control cable's mode 20 Lambda = 8e5)
+    let high = cable(vec![1, 12], Frequencies::Fundamental { frequency: 0.8 });
+    let aliased = assess_cable_strips(
+        &scenario,
+        &high,
+        &params,
+        &StripParams::default().with_strips(12),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        aliased.contains("strips") && aliased.contains("12"),
+        "{aliased}"
+    );
+    assert!(
+        assess_cable_strips(
+            &scenario,
+            &high,
+            &params,
+            &StripParams::default().with_strips(13)
+        )
+        .is_ok()
+    );
     assert!(refused(StripParams::default().with_wet_span(100.0, 50.0)).contains("wet span end"));
     let profile = WindProfile::PowerLaw { exponent: -0.2 };
     assert!(refused(StripParams::default().with_profile(profile, 10.0, 10.0)).contains("exponent"));

@@ -60,6 +60,19 @@ use crate::params::{Flow, VortexParams};
 use crate::simulation::VortexSimulation;
 use crate::statistics::{MeanEstimate, mean_estimate};
 
+/// The polar angle on the body of `map` of each sample angle `angles` (rad, the rivulet-angle
+/// convention of the circle plane: the point R e^{i (pi - phi)}), in the same convention and in
+/// [0, 2 pi): where the sample point f(z) lies on the physical body, seen from its centre.
+pub fn surface_angles(map: &RivuletMap, angles: &[f64]) -> Vec<f64> {
+    angles
+        .iter()
+        .map(|&a| {
+            let z = Complex64::from_polar(map.radius(), std::f64::consts::PI - a);
+            (std::f64::consts::PI - map.f(z).arg()).rem_euclid(TAU)
+        })
+        .collect()
+}
+
 /// The mean surface pressure of a run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SurfacePressure {

@@ -18,9 +18,6 @@ use serde::Serialize;
 use vortex2d::driver::RunDiagnostics;
 use vortex2d::{MeanEstimate, StrouhalEstimate};
 
-use std::f64::consts::{PI, TAU};
-
-use num_complex::Complex64;
 use rayon::prelude::*;
 use vortex2d::pressure::SurfacePressure;
 
@@ -173,14 +170,7 @@ pub fn default_set_runs(
         });
         if let Some(surface) = surface {
             let map = scenario.vortex_body(phi_deg.to_radians())?;
-            let surface_angles = surface
-                .angles
-                .iter()
-                .map(|&a| {
-                    let z = Complex64::from_polar(map.radius(), PI - a);
-                    (PI - map.f(z).arg()).rem_euclid(TAU)
-                })
-                .collect();
+            let surface_angles = vortex2d::pressure::surface_angles(&map, &surface.angles);
             atlas.push(AtlasAngle {
                 phi_deg,
                 surface: surface.clone(),

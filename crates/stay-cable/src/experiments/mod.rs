@@ -12,6 +12,8 @@
 //! * [`mod@film`]: the rain's water film and its rivulets under the vortex method's mean load;
 //! * [`rivulet_fixed_point`]: the self-consistent rivulet, the film under the load of the body
 //!   whose rivulet it forms (the load atlas);
+//! * [`film_in_time`]: the film and the flow both ways in time on a fixed cylinder, the body's
+//!   rivulet moved to where the film holds its water;
 //! * [`validation`]: the vortex method's plain cylinder against the measured sub-critical flow.
 
 pub mod bifurcation;
@@ -19,6 +21,7 @@ pub mod convergence;
 pub mod coupled;
 pub mod default_set;
 pub mod film;
+pub mod film_in_time;
 pub mod film_load;
 pub mod linear;
 pub mod mode_swap;

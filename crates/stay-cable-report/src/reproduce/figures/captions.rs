@@ -7,8 +7,8 @@ const CAPTIONS: &[(&str, &str)] = &[
         "fig3",
         "The fitted curves C_l, C_d (left) and C_m (right, on its own scale: it sets phi0 and with \
          it every linear verdict) that the linear model uses, over the tabulated averages (points, \
-         with their 95 % intervals, which for C_m lie mostly inside the points, beyond them only \
-         near +-80 and +-140 degrees) they were fitted to.",
+         with their 95 % intervals, which for C_m are mostly smaller than the points themselves) \
+         they were fitted to.",
     ),
     (
         "fig4",
@@ -30,7 +30,8 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "fig6",
-        "Contour lines of Lambda (blue below zero, red above, black at zero) and of delta (dashed \
+        "Contour lines of Lambda (blue below zero, red above, each level of a sign its own width, \
+         thicker further from zero; black at zero) and of delta (dashed \
          green: 0.9 dark, 0.5 light) over (U, R_c), light damping: a vertical line is a level that \
          does not depend on R_c. Where the levels crowd into a few pixels (Lambda falls from its \
          peak to below zero within a few grid speeds, near 11.8 m/s: Fig. 5's cuts) they lie on \
@@ -64,9 +65,10 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "fig9",
         "The linear history at 12.605 m/s from phi - phi0 = 0.1 rad, laid out as Fig. 8. The \
-         leading mode is the \
-         along-wind X mode (delta 0.08), so |X - X0| follows the envelope's slope while |Y - Y0| \
-         and the rivulet, led by faster-decaying modes, fall below it. The paper finds growth.",
+         leading mode is the along-wind X mode (delta 0.08), so |X - X0| falls at the envelope's \
+         rate (the envelope starts at Y's first maximum, hence its key names Y; its rate \
+         Lambda omega is every coordinate's slowest), while |Y - Y0| and the rivulet, led by \
+         faster-decaying modes, fall faster and end below it. The paper finds growth.",
     ),
     (
         "fig10",
@@ -150,8 +152,9 @@ const CAPTIONS: &[(&str, &str)] = &[
     ("fig22", "The fixed rivulet at 60 deg, drawn as Fig. 20."),
     (
         "fig23",
-        "The time-averaged coefficients against the rivulet angle, one series per phi* and the \
-         committed default set, with 95 % intervals: the curves the quasi-steady model uses; lift \
+        "The time-averaged coefficients against the rivulet angle, three series (phi* = 30 and \
+         40 degrees from runs, phi* = 35 degrees from the committed default set), with 95 % \
+         intervals: the curves the quasi-steady model uses; lift \
          and drag above, the moment (about a tenth of them, and what sets phi0) on its own scale \
          below. The three series are drawn 1 degree apart in phi (phi* = 30 to the left, 40 to \
          the right of the angle computed) so that their error bars stand apart.",
@@ -193,7 +196,9 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "validation_cp",
         "The plain cylinder's mean pressure on the upper side (from the front, with 95 % intervals) \
-         against the measured distributions (Norberg at Re 3900, digitised twice; Stanton at Re 2.2e4, \
+         against the measured distributions (Norberg's at Re 3900 as two third parties digitised \
+         it, one labelling it Norberg (1994), the other Norberg (1987); they agree within 0.04; \
+         Stanton at Re 2.2e4, \
          his values doubled to 1/2 rho U^2: crates/aero-data/data/measured/). Measured flows have \
          their minimum of about -1.1 to -1.2 near 70-80 degrees and a flat base beyond 90; the \
          table of the findings judges each quantity against its band. The model's C_p drops by \
@@ -369,8 +374,10 @@ const CAPTIONS: &[(&str, &str)] = &[
          (Lambda_n = Re(lambda) / omega_x,n of the largest eigenvalue mode n leads), on the right \
          each mode's section at the cable's inclination (the assess command's model); a colour per \
          mode, the same on both sides; a gap where the section's rivulet has no equilibrium. The \
-         onset spikes are where the rivulet first finds an equilibrium (at the strips' onset only \
-         part of the span is wet: strip_lambda.csv's strip_wet_fraction). The strips carry one \
+         y axes run over +-0.005 so that the bands of a few 1e-3 show: the onset spikes, where the \
+         rivulet first finds an equilibrium (at the strips' onset only part of the span is wet: \
+         strip_lambda.csv's strip_wet_fraction), leave the frame, some of them by far \
+         (strip_lambda.csv has every value). The strips carry one \
          rivulet friction for all modes, the lowest mode's, where each section has its own: the \
          higher modes' second bands (Stavanger's mode 2 near 8 m/s, Fred Hartman's mode 2 near \
          14 m/s) come from that, not from the span. strip_wet_length.csv: for each mode unstable \

@@ -10,7 +10,7 @@ use stay_cable::assess::{
     AssessParams, SpeedOutcome, StripParams, WetPlacement, assess_cable, assess_cable_strips,
     critical_wet_length, speed_grid,
 };
-use stay_cable_plot::{Spec, panels};
+use stay_cable_plot::{Spec, YScale, panels};
 
 use super::plots::lines;
 use super::schema as s;
@@ -59,6 +59,10 @@ pub(super) const PLOTS: &[Spec] = &[panels(
     "Lambda per mode against U: the whole cable from strips (left) and each mode's section (right)",
 )];
 
+/// The strip figure's y axes run over +-this: the onset spikes (up to 0.14) would flatten the
+/// bands of a few 1e-3 the findings list.
+const STRIP_CLIP: f64 = 0.005;
+
 const STAVANGER: &[(&str, &str)] = &[("cable", "Stavanger C1")];
 const HARTMAN: &[(&str, &str)] = &[("cable", "Fred Hartman 20S")];
 const CONTROL: &[(&str, &str)] = &[("cable", "East China Sea CAC20")];
@@ -74,6 +78,10 @@ const fn cable_panel(
 ) -> Spec {
     lines(s::STRIP_LAMBDA, "U_mps", ys.0, "strip")
         .with_y_title(ys.1)
+        .with_y_scale(YScale::Clipped {
+            lo: -STRIP_CLIP,
+            hi: STRIP_CLIP,
+        })
         .grouped_by("mode")
         .where_rows(cable)
         .from(5.0)
@@ -84,7 +92,8 @@ const fn cable_panel(
 /// Compute and write the figure.
 pub fn strip(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
     let entries = read_csv(INVENTORY)?;
-    let (step, strips) = if inputs.quick { (0.5, 10) } else { (0.05, 40) };
+    // 40 strips in the quick run too: the control cable's mode 30 needs more than 30
+    let (step, strips) = (if inputs.quick { 0.5 } else { 0.05 }, 40);
     let params = AssessParams::default().with_wind_speeds(speed_grid(step, 18.0));
     let strip = StripParams::default().with_strips(strips);
     let mut table = Table::of(&s::STRIP_LAMBDA);

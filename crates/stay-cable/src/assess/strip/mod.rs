@@ -183,7 +183,15 @@ impl StripParams {
     }
 
     fn validate(&self, cable: &Cable) -> Result<()> {
-        require("strips", self.strips as f64, self.strips >= 1, "at least 1")?;
+        // the midpoint sums of the modal projection are exact for products of shapes only while
+        // every mode number is below N: mode N or higher aliases onto a lower one
+        let highest = cable.modes.iter().copied().max().unwrap_or(1) as usize;
+        require(
+            "strips",
+            self.strips as f64,
+            self.strips > highest,
+            "more than the highest mode assessed (fewer strips alias its shape onto a lower mode's)",
+        )?;
         for (name, value) in [
             ("reference height (m)", self.reference_height),
             ("deck height (m)", self.deck_height),
