@@ -57,6 +57,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             [k.c_x, k.c_y, k.c_m]
         })
         .collect();
+    // the impulse formula's force at the same steps, beside the library's (the contour
+    // integrals'): whether a spike is the flow's or one route's
+    let impulse: Vec<[f64; 2]> = steps
+        .iter()
+        .map(|s| {
+            let loads = AeroLoads {
+                force_x: s.loads.impulse_force.re,
+                force_y: s.loads.impulse_force.im,
+                moment: s.loads.torque,
+            };
+            let k = load_coefficients(&scenario, setup.wind_speed, &loads);
+            [k.c_x, k.c_y]
+        })
+        .collect();
     let names = ["C_x", "C_y", "C_m"];
     // the start-up's first second is left out of the statistics and of the search
     let first = steps.iter().position(|s| s.time > 1.0).unwrap_or(0);
@@ -117,8 +131,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 )
             })
             .collect();
+        let by_impulse = if *c < 2 {
+            format!(
+                " (impulse route {:.3} -> {:.3})",
+                impulse[k - 1][*c],
+                impulse[*k][*c]
+            )
+        } else {
+            String::new()
+        };
         println!(
-            "t = {:.4} s {}: change {:+.1} deviations ({:.3} -> {:.3}) {}",
+            "t = {:.4} s {}: change {:+.1} deviations ({:.3} -> {:.3}){by_impulse} {}",
             steps[*k].time,
             names[*c],
             size,
