@@ -59,14 +59,15 @@ fn axis(values: &[f64]) -> Vec<f64> {
     u
 }
 
-/// The style of one contour level of `column`.
-fn line_style(column: &str, level: f64) -> Swatch {
+/// The style of one contour level of `column`, `rank` its place by distance from zero among
+/// the levels of its sign.
+fn line_style(column: &str, level: f64, rank: u32) -> Swatch {
     let (colour, width, dashed) = match column {
         "Lambda" if level == 0.0 => (BLACK, 3, false),
-        // each signed level its own width: 1, 2 and 5 times a power of ten 1, 2 and 3 pixels,
-        // so that the three levels of a sign tell apart in the key as on the map
-        "Lambda" if level < 0.0 => (RGBColor(33, 102, 172), level_width(level), false),
-        "Lambda" => (RGBColor(178, 24, 43), level_width(level), false),
+        // each signed level its own width, thicker further from zero (`rank` among the levels
+        // of its sign), so that the levels of a sign tell apart in the key as on the map
+        "Lambda" if level < 0.0 => (RGBColor(33, 102, 172), 1 + 2 * rank.min(3), false),
+        "Lambda" => (RGBColor(178, 24, 43), 1 + 2 * rank.min(3), false),
         // the rivulet-mode threshold bold, other delta levels thin and lighter
         "delta" if level >= 0.9 => (RGBColor(0, 128, 64), 2, true),
         "delta" => (RGBColor(102, 189, 99), 2, true),
@@ -85,20 +86,6 @@ fn line_style(column: &str, level: f64) -> Swatch {
         colour,
         width,
         dashed,
-    }
-}
-
-/// The width of a signed contour level: 1, 2 or 3 pixels for a mantissa of 1, 2 or 5 (any
-/// other 1).
-fn level_width(level: f64) -> u32 {
-    let magnitude = level.abs();
-    let mantissa = magnitude / 10f64.powf(magnitude.log10().floor());
-    match [1.0, 2.0, 5.0]
-        .iter()
-        .position(|m| (mantissa - m).abs() < 1e-6 * m)
-    {
-        Some(k) => k as u32 + 1,
-        None => 1,
     }
 }
 
@@ -198,15 +185,26 @@ where
         let levels = levels_of(contour, values);
         let span = levels_span(&levels);
         let field = gridded(values);
+        // a level the field never crosses draws nothing and gets no key entry
+        let drawn: Vec<(f64, Vec<Segment>)> = levels
+            .iter()
+            .map(|&level| (level, iso_segments(&xs, &ys, &field, level)))
+            .filter(|(_, segments)| !segments.is_empty())
+            .collect();
         let mut shared: Vec<(Swatch, Vec<f64>)> = Vec::new();
-        for level in levels {
-            let swatch = line_style(contour.column, level);
-            let segments = iso_segments(&xs, &ys, &field, level);
-            // a level the field never crosses draws nothing and gets no key entry
-            if segments.is_empty() {
-                continue;
-            }
-            lines.push((swatch, segments, inline_label(contour.column, level, span)));
+        for (level, segments) in &drawn {
+            let level = *level;
+            // its rank by distance from zero among the drawn levels of its sign
+            let rank = drawn
+                .iter()
+                .filter(|(l, _)| l.signum() == level.signum() && l.abs() < level.abs())
+                .count() as u32;
+            let swatch = line_style(contour.column, level, rank);
+            lines.push((
+                swatch,
+                segments.clone(),
+                inline_label(contour.column, level, span),
+            ));
             match shared.iter_mut().find(|(s, _)| *s == swatch) {
                 Some((_, ls)) => ls.push(level),
                 None => shared.push((swatch, vec![level])),

@@ -20,7 +20,9 @@ const CAPTIONS: &[(&str, &str)] = &[
         "Lambda over (U, R_c), light damping: red is unstable, blue stable, each sign on a \
          logarithmic scale of its own (the colour bar's ticks say where each saturates). The black line is the stability boundary Lambda = 0, the dashed green \
          line delta = 0.9, the purple marks at the frame's top and bottom (a triangle and a \
-         short dashed stub each) the paper's boundaries; grey has no rivulet equilibrium.",
+         short dashed stub each) the paper's boundaries; grey has no rivulet equilibrium. Near \
+         11.85 m/s the boundary and delta = 0.9 fall on one another (the leading mode changes \
+         character across the boundary), drawn as one black-and-green line.",
     ),
     (
         "fig5_cuts",
@@ -38,8 +40,9 @@ const CAPTIONS: &[(&str, &str)] = &[
          one another and no line is labelled, since a label there would cover its neighbours; \
          the key names every level drawn. There delta = 0.5 and 0.9 coincide with the boundary \
          too (the leading mode changes character across it), so the two delta lines cannot be \
-         told apart at that speed. The paper's boundaries are the purple marks at the frame's \
-         top and bottom.",
+         told apart at that speed; nor can Lambda = 0.02 be seen at 10.95 m/s, where it lies \
+         under delta = 0.9. The paper's boundaries are the purple marks at the frame's top and \
+         bottom.",
     ),
     (
         "fig6_delta",
@@ -74,7 +77,8 @@ const CAPTIONS: &[(&str, &str)] = &[
         "fig10",
         "The linear history at 12.68 m/s, laid out as Fig. 8, from X - X0 = Y - Y0 = 9 mm and \
          phi - phi0 = 0.1 rad (Fig. 9 starts from the rivulet alone, hence its tenfold smaller \
-         displacements); as in Fig. 9 the leading mode is the X mode, which |X - X0| follows. The paper finds a growth of the rivulet angle \
+         displacements); as in Fig. 9 the leading mode is the X mode, whose rate |X - X0| \
+         follows, and the envelope starts at Y's first maximum (hence its key names Y). The paper finds a growth of the rivulet angle \
          without oscillation.",
     ),
     (
@@ -110,7 +114,7 @@ const CAPTIONS: &[(&str, &str)] = &[
         "Contour lines of Lambda and delta over (U, R_c), heavy damping, drawn as Fig. 6 (each \
          delta level drawn where delta reaches it; the key lists the levels drawn). Where the \
          levels crowd into a few pixels no line is labelled: a label there would cover its \
-         neighbours. The closed dashed delta = 0.5 tongue near 8.8-9.1 m/s is a band where the \
+         neighbours. The closed dashed delta = 0.5 tongue near 8.9-9.1 m/s is a band where the \
          runner-up mode, of delta about 0.4, leads by a narrow margin in Lambda; the jumps of \
          delta are at its edges, where the two modes change places (fig14_cuts.csv).",
     ),
@@ -206,7 +210,7 @@ const CAPTIONS: &[(&str, &str)] = &[
          angle, where the nascent vortices are born 0.1 R off the wall (docs/vortex2d.md, 'The \
          nascent shear layer'; that they make the notch is likely, not shown); that point sets the suction peak, the peak's angle and the base plateau's \
          deviation of the table. The findings also give the pressure drag against the library's \
-         drag, whose difference is above the consistency target of 0.01.",
+         drag and judge their difference against the consistency target of 0.01.",
     ),
     (
         "plain",
@@ -344,7 +348,7 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "rivulet_move",
         "With the rivulet on the body at phi (the load atlas of the default set), where the steady \
-         film puts its upper rivulet, as phi' - phi, one line per wind speed; the dashed black lines \
+         film puts its upper rivulet, as phi' - phi, one line for each of 8, 10, 12 and 16 m/s (of the nine speeds computed); the dashed black lines \
          are one film cell either side. Within them the body's rivulet is held where it is (every \
          angle of a held range is self-consistent); outside, the film moves it by the amount \
          drawn.",
@@ -352,7 +356,7 @@ const CAPTIONS: &[(&str, &str)] = &[
     (
         "rivulet_lambda",
         "Lambda of the linear model with the film's rivulet (its angle and water) at the held \
-         angles, one line per wind speed: whether a self-consistent rivulet makes the light cable \
+         angles, one line for each of 8, 10, 12 and 16 m/s (of the nine speeds computed): whether a self-consistent rivulet makes the light cable \
          unstable. The left panel's scale is set by the held angle at 35 degrees (Lambda 8-12), \
          the default set's slope break, and a lone angle at 120 degrees; the right panel, 40-100 \
          degrees, leaves both out.",
