@@ -90,7 +90,7 @@ fn the_library_torque_and_drag_are_those_of_the_surface_pressure_on_a_rivulet() 
             Flow::new(DENSITY, SPEED),
             Averaging {
                 transient: 0.3,
-                average: 0.7,
+                average: 0.4,
             },
             1440,
         )
