@@ -45,32 +45,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         trajectory.stop,
         started.elapsed().as_secs_f64()
     );
-    let coefficients: Vec<[f64; 3]> = steps
-        .iter()
-        .map(|s| {
-            let loads = AeroLoads {
-                force_x: s.loads.force.re,
-                force_y: s.loads.force.im,
-                moment: s.loads.torque,
-            };
-            let k = load_coefficients(&scenario, setup.wind_speed, &loads);
-            [k.c_x, k.c_y, k.c_m]
-        })
-        .collect();
-    // the impulse formula's force at the same steps, beside the library's (the contour
-    // integrals'): whether a spike is the flow's or one route's
-    let impulse: Vec<[f64; 2]> = steps
-        .iter()
-        .map(|s| {
-            let loads = AeroLoads {
-                force_x: s.loads.impulse_force.re,
-                force_y: s.loads.impulse_force.im,
-                moment: s.loads.torque,
-            };
-            let k = load_coefficients(&scenario, setup.wind_speed, &loads);
-            [k.c_x, k.c_y]
-        })
-        .collect();
+    // the library's coefficients (contour integrals) and, beside them, the impulse formula's
+    // C_x and C_y at the same steps: whether a spike is the flow's or one route's
+    let coefficients_of = |force: fn(&StepOutput) -> (f64, f64)| -> Vec<[f64; 3]> {
+        steps
+            .iter()
+            .map(|s| {
+                let (force_x, force_y) = force(s);
+                let loads = AeroLoads {
+                    force_x,
+                    force_y,
+                    moment: s.loads.torque,
+                };
+                let k = load_coefficients(&scenario, setup.wind_speed, &loads);
+                [k.c_x, k.c_y, k.c_m]
+            })
+            .collect()
+    };
+    let coefficients = coefficients_of(|s| (s.loads.force.re, s.loads.force.im));
+    let impulse = coefficients_of(|s| (s.loads.impulse_force.re, s.loads.impulse_force.im));
     let names = ["C_x", "C_y", "C_m"];
     // the start-up's first second is left out of the statistics and of the search
     let first = steps.iter().position(|s| s.time > 1.0).unwrap_or(0);
