@@ -19,7 +19,8 @@
 //! ```
 //!
 //! a small definite system in the values themselves (well conditioned, unlike a truncated power
-//! basis). The hat matrix is H = (W + lambda K)^-1 W. lambda is fixed or chosen by GCV (Craven and
+//! basis), solved once in its Demmler-Reinsch eigenbasis so that each trial lambda costs O(n)
+//! (`spectral`). The hat matrix is H = (W + lambda K)^-1 W. lambda is fixed or chosen by GCV (Craven and
 //! Wahba 1979):
 //!
 //! ```text
@@ -58,6 +59,8 @@ use serde::{Deserialize, Serialize};
 
 use super::{CubicSpline, Derivatives};
 use crate::error::{AeroError, Result};
+
+mod spectral;
 
 /// How the smoothing weight of a [`PenalizedSpline`] is set.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -139,8 +142,6 @@ struct Segment {
 struct Problem {
     /// Knot abscissae: the data and the kinks, increasing (on a circle without the seam's copy).
     nodes: Vec<f64>,
-    /// The data value at each knot (0 at a kink without data).
-    y: Vec<f64>,
     /// The weight at each knot (0 at a kink without data).
     w: Vec<f64>,
     /// The pieces (consecutive pieces share their end knot, a kink).
@@ -151,6 +152,8 @@ struct Problem {
     points: usize,
     /// The period, on a circle.
     period: Option<f64>,
+    /// The system in its eigenbasis (`None`: singular where the kinks carry no data).
+    spectral: Option<spectral::Spectral>,
 }
 
 /// Q (m x (m-2)) and R ((m-2) x (m-2)) of a natural spline on `x` (Green and Silverman, 2.3).
@@ -253,10 +256,12 @@ impl Problem {
                 }
             }
         }
+        let y: Vec<f64> = nodes.iter().map(|n| n.1).collect();
+        let w: Vec<f64> = nodes.iter().map(|n| n.2).collect();
         Self {
+            spectral: spectral::Spectral::new(&k, &w, &y),
             nodes: values,
-            y: nodes.iter().map(|n| n.1).collect(),
-            w: nodes.iter().map(|n| n.2).collect(),
+            w,
             segments,
             k,
             points,
@@ -307,34 +312,32 @@ impl Problem {
 
     /// The values at the knots, RSS_w and tr H at `lambda`.
     fn solve(&self, lambda: f64) -> Option<(Vec<f64>, f64, f64)> {
-        let n = self.nodes.len();
-        let mut m = &self.k * lambda;
-        for i in 0..n {
-            m[(i, i)] += self.w[i];
-        }
-        let chol = m.cholesky()?;
-        let wy = nalgebra::DVector::from_fn(n, |i, _| self.w[i] * self.y[i]);
-        let g = chol.solve(&wy);
-        let rss = (0..n).map(|i| self.w[i] * (self.y[i] - g[i]).powi(2)).sum();
-        let inverse = chol.inverse();
-        let trace = (0..n).map(|i| inverse[(i, i)] * self.w[i]).sum();
-        Some((g.iter().copied().collect(), rss, trace))
+        let spectral = self.spectral.as_ref()?;
+        let (rss, trace) = spectral.residual_and_trace(lambda);
+        Some((spectral.values(lambda, self.nodes.len()), rss, trace))
+    }
+
+    /// RSS_w and tr H at `lambda` (what the criteria need), in O(n).
+    fn residual_and_trace(&self, lambda: f64) -> Option<(f64, f64)> {
+        Some(self.spectral.as_ref()?.residual_and_trace(lambda))
     }
 
     /// U(lambda) = RSS_w / n - 1 + 2 tr H / n: the expected mean square error of the fit at the
     /// data, in units of the noise, when the weights are the inverse variances.
     fn ubre(&self, lambda: f64) -> f64 {
         let n = self.points as f64;
-        self.solve(lambda).map_or(f64::INFINITY, |(_, rss, trace)| {
-            rss / n - 1.0 + 2.0 * trace / n
-        })
+        self.residual_and_trace(lambda)
+            .map_or(f64::INFINITY, |(rss, trace)| {
+                rss / n - 1.0 + 2.0 * trace / n
+            })
     }
 
     fn gcv(&self, lambda: f64) -> f64 {
         let n = self.points as f64;
-        self.solve(lambda).map_or(f64::INFINITY, |(_, rss, trace)| {
-            n * rss / (n - trace).max(1e-9).powi(2)
-        })
+        self.residual_and_trace(lambda)
+            .map_or(f64::INFINITY, |(rss, trace)| {
+                n * rss / (n - trace).max(1e-9).powi(2)
+            })
     }
 
     /// The cubic pieces through the knot values `g`: natural between kinks, periodic without.
