@@ -110,13 +110,19 @@ impl CyclicPentadiagonal {
             }
         }
         band.factorise()?;
-        let y = band.solve(b);
-        let mut z = Vec::with_capacity(4);
-        for &i in &corner_rows {
-            let mut e = vec![0.0; n];
-            e[i] = 1.0;
-            z.push(band.solve(&e));
+        // b and the four corner columns of U, solved in one sweep
+        let mut columns = vec![[0.0; 5]; n];
+        for (i, row) in columns.iter_mut().enumerate() {
+            row[0] = b[i];
         }
+        for (m, &i) in corner_rows.iter().enumerate() {
+            columns[i][m + 1] = 1.0;
+        }
+        band.solve_in_place(&mut columns);
+        let y: Vec<f64> = columns.iter().map(|c| c[0]).collect();
+        let z: Vec<Vec<f64>> = (1..5)
+            .map(|m| columns.iter().map(|c| c[m]).collect())
+            .collect();
         // capacitance I + C^T Z (C^T acts on the corner components only)
         let restrict =
             |v: &[f64], m: usize| -> f64 { (0..4).map(|s| c_t[m][s] * v[corner_rows[s]]).sum() };
@@ -165,14 +171,6 @@ impl BandLu {
         self.a[i][Self::slot(i, j)] = value;
     }
 
-    fn get(&self, i: usize, j: usize) -> f64 {
-        if j + LOWER < i || j > i + WIDTH - 1 - LOWER {
-            0.0
-        } else {
-            self.a[i][Self::slot(i, j)]
-        }
-    }
-
     /// LU with partial pivoting; `None` on an exactly zero pivot column.
     fn factorise(&mut self) -> Option<()> {
         let n = self.a.len();
@@ -186,8 +184,10 @@ impl BandLu {
         }
         for i in 0..n {
             let last_row = (i + LOWER).min(n - 1);
+            // every (row, column) below lies inside the band's storage: rows i..=i+2 and
+            // columns i..=i+4, so the slots are indexed directly
             let (p, big) = (i..=last_row)
-                .map(|r| (r, self.get(r, i).abs()))
+                .map(|r| (r, self.a[r][Self::slot(r, i)].abs()))
                 .fold((i, -1.0), |best, c| if c.1 > best.1 { c } else { best });
             if big <= scale * f64::EPSILON * 1e-3 {
                 return None;
@@ -196,19 +196,21 @@ impl BandLu {
             let last_col = (i + WIDTH - 1 - LOWER).min(n - 1);
             if p != i {
                 for j in i..=last_col {
-                    let (vi, vp) = (self.get(i, j), self.get(p, j));
-                    self.set(i, j, vp);
-                    self.set(p, j, vi);
+                    let (si, sp) = (Self::slot(i, j), Self::slot(p, j));
+                    let (vi, vp) = (self.a[i][si], self.a[p][sp]);
+                    self.a[i][si] = vp;
+                    self.a[p][sp] = vi;
                 }
             }
-            let d = self.get(i, i);
+            let pivot_row = self.a[i];
+            let d = pivot_row[Self::slot(i, i)];
             for r in i + 1..=last_row {
-                let factor = self.get(r, i) / d;
-                self.set(r, i, factor); // the multiplier, stored where the zero would be
+                let row = &mut self.a[r];
+                let factor = row[Self::slot(r, i)] / d;
+                row[Self::slot(r, i)] = factor; // the multiplier, stored where the zero would be
                 if factor != 0.0 {
                     for j in i + 1..=last_col {
-                        let v = self.get(r, j) - factor * self.get(i, j);
-                        self.set(r, j, v);
+                        row[Self::slot(r, j)] -= factor * pivot_row[Self::slot(i, j)];
                     }
                 }
             }
@@ -216,22 +218,37 @@ impl BandLu {
         Some(())
     }
 
-    /// Solve with the factorisation (forward with the row swaps, then back).
-    fn solve(&self, b: &[f64]) -> Vec<f64> {
+    /// Solve with the factorisation for K right-hand sides at once, stored row by row in `x`
+    /// (forward with the row swaps, then back); the solutions replace them.
+    fn solve_in_place<const K: usize>(&self, x: &mut [[f64; K]]) {
         let n = self.a.len();
-        let mut x = b.to_vec();
         for i in 0..n {
             x.swap(i, self.pivot[i]);
-            for r in i + 1..=(i + LOWER).min(n - 1) {
-                x[r] -= self.get(r, i) * x[i];
+            let xi = x[i];
+            let last_row = (i + LOWER).min(n - 1);
+            for (r, row) in (i + 1..).zip(&mut x[i + 1..=last_row]) {
+                let factor = self.a[r][Self::slot(r, i)];
+                if factor != 0.0 {
+                    for (v, w) in row.iter_mut().zip(&xi) {
+                        *v -= factor * w;
+                    }
+                }
             }
         }
         for i in (0..n).rev() {
             let last_col = (i + WIDTH - 1 - LOWER).min(n - 1);
-            let s: f64 = (i + 1..=last_col).map(|j| self.get(i, j) * x[j]).sum();
-            x[i] = (x[i] - s) / self.get(i, i);
+            let mut sum = [0.0; K];
+            for (j, xj) in (i + 1..).zip(&x[i + 1..=last_col]) {
+                let entry = self.a[i][Self::slot(i, j)];
+                for (s, w) in sum.iter_mut().zip(xj) {
+                    *s += entry * w;
+                }
+            }
+            let diagonal = self.a[i][Self::slot(i, i)];
+            for (v, s) in x[i].iter_mut().zip(&sum) {
+                *v = (*v - s) / diagonal;
+            }
         }
-        x
     }
 }
 

@@ -6,10 +6,12 @@
 //!
 //!   q = M3 / (3 mu) [ (sigma / R^3) (D1 h + D3 h) + (Pi(h_{i+1}) - Pi(h_i)) / (R d) ]
 //!       + h_b^3 / (3 mu) b + h_t^2 / (2 mu) tau_a,
-//!   b = -rho_w g cos(theta) - (1/R) dp_a/dtheta,
+//!   b = -rho_w (g cos(theta) + a_x sin(theta) + a_y cos(theta)) - (1/R) dp_a/dtheta,
 //!   D1 h = (h_{i+1} - h_i) / d,   D3 h = (h_{i+2} - 3 h_{i+1} + 3 h_i - h_{i-1}) / d^3,
 //!
-//! with Pi the disjoining pressure of the precursor film (below), the capillary mobility M3 = (h_i^3 + h_{i+1}^3) / 2 (second order) and the driven fluxes
+//! with a = (a_x, a_y) the section's acceleration (x downwind, y up; zero on a fixed section: in
+//! the section's frame the water feels the gravity g_eff = (-a_x, -g - a_y), whose component
+//! along the surface tangent (sin theta, cos theta) is the bracket), Pi the disjoining pressure of the precursor film (below), the capillary mobility M3 = (h_i^3 + h_{i+1}^3) / 2 (second order) and the driven fluxes
 //! upwinded: h_b is the thickness of the cell the body force b pushes away from (h_i if b > 0,
 //! else h_{i+1}), h_t likewise for the shear. b and tau_a do not depend on h, so each face's
 //! upwind cell is fixed and the flux stays smooth in h. Upwinding is first order but monotone:
@@ -68,17 +70,22 @@ pub(crate) fn cell_centre(i: usize, n: usize) -> f64 {
 }
 
 impl Faces {
+    /// The faces of `n` cells under `loading` on a section accelerating at `acceleration`
+    /// (a_x, a_y), m/s^2.
     pub(crate) fn new(
         params: &FilmParams,
         loading: &dyn AirLoading,
+        acceleration: [f64; 2],
         n: usize,
         precursor: f64,
     ) -> Self {
         let d = std::f64::consts::TAU / n as f64;
+        let [a_x, a_y] = acceleration;
         let (body, shear) = (0..n)
             .map(|i| {
                 let theta = (i as f64 + 1.0) * d;
-                let gravity = -params.water_density * params.gravity * theta.cos();
+                let (sin, cos) = theta.sin_cos();
+                let gravity = -params.water_density * ((params.gravity + a_y) * cos + a_x * sin);
                 (
                     gravity - loading.pressure_gradient(theta) / params.radius,
                     loading.wall_shear(theta),

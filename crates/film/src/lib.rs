@@ -85,7 +85,7 @@ pub use against_speed::{
 };
 pub use error::{FilmError, Result};
 pub use loading::{
-    AirLoading, Combined, FourierLoading, Mirrored, PotentialFlow, SineShear, StillAir,
+    AirLoading, Combined, FourierLoading, Mirrored, PotentialFlow, Rotated, SineShear, StillAir,
 };
 pub use mean_load::{AIR_KINEMATIC_VISCOSITY, Air, MeanLoad};
 pub use params::{FilmParams, NumericsParams, STANDARD_GRAVITY};

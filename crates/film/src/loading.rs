@@ -94,6 +94,28 @@ impl<A: AirLoading> AirLoading for Mirrored<A> {
     }
 }
 
+/// A loading turned round the section by `angle` (rad, in the direction of increasing theta):
+/// the same flow arriving from a wind turned by `angle` clockwise, so that what stood at theta now
+/// stands at theta + angle. On a moving section the relative wind turns by -beta (beta the
+/// angle of attack's correction of eq. (17), positive when the section moves up): the load of the
+/// relative wind is `Rotated { loading, angle: -beta }`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rotated<A> {
+    /// The loading in its own wind.
+    pub loading: A,
+    /// The turn, rad.
+    pub angle: f64,
+}
+
+impl<A: AirLoading> AirLoading for Rotated<A> {
+    fn pressure_gradient(&self, theta: f64) -> f64 {
+        self.loading.pressure_gradient(theta - self.angle)
+    }
+    fn wall_shear(&self, theta: f64) -> f64 {
+        self.loading.wall_shear(theta - self.angle)
+    }
+}
+
 /// A measured or computed pressure distribution as a loading: C_p at angles round the section
 /// (the rivulet-angle convention, radians), fitted by a least-squares Fourier series of
 /// `harmonics` terms, p_a = q C_p with the dynamic pressure q = 1/2 rho_a U^2, and an optional

@@ -69,7 +69,8 @@ impl std::fmt::Debug for FilmSolver {
 }
 
 impl FilmSolver {
-    /// A solver for `params` under `loading`, sampled once at the cell faces.
+    /// A solver for `params` under `loading`, sampled once at the cell faces, on a fixed
+    /// section.
     ///
     /// # Errors
     /// [`FilmError::InvalidParameter`] for a bad parameter, or a loading that is not finite at
@@ -79,9 +80,45 @@ impl FilmSolver {
         numerics: NumericsParams,
         loading: &dyn AirLoading,
     ) -> Result<Self> {
+        Self::in_moving_frame(params, numerics, loading, [0.0; 2])
+    }
+
+    /// A solver on a section accelerating at `acceleration` = (a_x, a_y) m/s^2 (x downwind, y
+    /// up, in the plane of the section): in the section's frame the water feels the gravity
+    /// (-a_x, -g - a_y) (`discrete.rs`). The film has no inertia of its own (the lubrication
+    /// equation), so a section whose acceleration changes is followed by one solver per interval
+    /// over which it is held.
+    ///
+    /// # Errors
+    /// As [`FilmSolver::new`], and [`FilmError::InvalidParameter`] for an acceleration that is
+    /// not finite.
+    pub fn in_moving_frame(
+        params: FilmParams,
+        numerics: NumericsParams,
+        loading: &dyn AirLoading,
+        acceleration: [f64; 2],
+    ) -> Result<Self> {
         params.validate()?;
         numerics.validate()?;
-        let faces = Faces::new(&params, loading, numerics.cells, numerics.precursor);
+        for (name, value) in [
+            ("section acceleration a_x (m/s^2)", acceleration[0]),
+            ("section acceleration a_y (m/s^2)", acceleration[1]),
+        ] {
+            if !value.is_finite() {
+                return Err(FilmError::InvalidParameter {
+                    name,
+                    value,
+                    expected: "finite",
+                });
+            }
+        }
+        let faces = Faces::new(
+            &params,
+            loading,
+            acceleration,
+            numerics.cells,
+            numerics.precursor,
+        );
         require_finite("air pressure gradient at the faces", &faces.body)?;
         require_finite("wall shear at the faces", &faces.shear)?;
         Ok(Self {

@@ -113,15 +113,20 @@ fn by_default_it_uses_the_embedded_vortex_set_and_says_so() {
 fn with_a_table_it_computes_the_linear_figures_deterministically() {
     let out = scratch("table");
     let table = test_table(&out);
+    // the linear figures only (the vortex and film figures do not use the table's fit)
     let args = |dir: &str| {
-        vec![
+        let mut args = vec![
             "reproduce".to_owned(),
             "--quick".into(),
             "--aero".into(),
             table.display().to_string(),
             "--out".into(),
             dir.to_owned(),
-        ]
+        ];
+        for figure in ["3", "4", "5", "7", "13", "14", "map"] {
+            args.extend(["--fig".to_owned(), figure.to_owned()]);
+        }
+        args
     };
     let first = out.join("first");
     let second = out.join("second");

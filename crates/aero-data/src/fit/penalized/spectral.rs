@@ -146,7 +146,11 @@ mod tests {
             let knot_y: Vec<f64> = problem
                 .nodes
                 .iter()
-                .map(|&v| x.iter().position(|&d| (d - v).abs() < 1e-12).map_or(0.0, |i| y[i]))
+                .map(|&v| {
+                    x.iter()
+                        .position(|&d| (d - v).abs() < 1e-12)
+                        .map_or(0.0, |i| y[i])
+                })
                 .collect();
             for lambda in [1e-6, 1e-3, 1.0, 1e3] {
                 let (g, rss, trace) = problem.solve(lambda).unwrap();
