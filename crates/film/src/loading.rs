@@ -96,9 +96,9 @@ impl<A: AirLoading> AirLoading for Mirrored<A> {
 
 /// A loading turned round the section by `angle` (rad, in the direction of increasing theta):
 /// the same flow arriving from a wind turned by `angle` clockwise, so that what stood at theta now
-/// stands at theta + angle. On a moving section the relative wind turns by -beta (beta the
-/// angle of attack's correction of eq. (17), positive when the section moves up): the load of the
-/// relative wind is `Rotated { loading, angle: -beta }`.
+/// stands at theta + angle. On a moving section the relative wind is turned clockwise by beta
+/// (eq. 18: positive when the section moves up, so the stagnation point moves up the windward
+/// face): the load of the relative wind is `Rotated { loading, angle: beta }`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rotated<A> {
     /// The loading in its own wind.

@@ -14,6 +14,8 @@
 //!   whose rivulet it forms (the load atlas);
 //! * [`film_in_time`]: the film and the flow both ways in time on a fixed cylinder, the body's
 //!   rivulet moved to where the film holds its water;
+//! * [`film_on_cable`]: the film on the moving section, under the relative wind and the section's
+//!   acceleration, driving the section through the quasi-steady loads at its rivulet;
 //! * [`validation`]: the vortex method's plain cylinder against the measured sub-critical flow.
 
 pub mod bifurcation;
@@ -23,6 +25,7 @@ pub mod default_set;
 pub mod film;
 pub mod film_in_time;
 pub mod film_load;
+pub mod film_on_cable;
 pub mod linear;
 pub mod mode_swap;
 pub mod overlap;

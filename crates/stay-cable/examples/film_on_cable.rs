@@ -1,0 +1,86 @@
+//! The rain's film on the moving section of the paper's light cable
+//! (`stay_cable::experiments::film_on_cable`): the film under the relative wind's load and the
+//! section's acceleration, the section under the quasi-steady loads at the film's rivulet. Prints
+//! the start (the steady film's rivulet and the linear model's Lambda with it), the growth rate
+//! of the motion across and along the wind, and the rivulet's motion at the cable's frequency,
+//! beside a run with the rivulet held at its start.
+//!
+//! `cargo run --release -p stay-cable --example film_on_cable -- [U_mps] [rain_mm_per_h]
+//! [duration_s] [coupling_interval_ms] [film_cells] [load]` (defaults 10, 10, 60, 5, 512,
+//! `vortex`; the load as `stay-cable assess --mean-load` names it)
+#![allow(clippy::unwrap_used, clippy::print_stdout)]
+
+use stay_cable::Scenario;
+use stay_cable::experiments::film_load::mean_load;
+use stay_cable::experiments::film_on_cable::{
+    MovingCableRun, MovingCableStudy, RivuletMotion, film_on_moving_cable,
+};
+use stay_cable::film::RainSupply;
+
+fn main() {
+    let raw: Vec<String> = std::env::args().skip(1).collect();
+    let at = |k: usize, default: f64| raw.get(k).and_then(|a| a.parse().ok()).unwrap_or(default);
+    let (speed, rain, duration, interval_ms) = (at(0, 10.0), at(1, 10.0), at(2, 60.0), at(3, 5.0));
+    let load_name = raw.get(5).map_or("vortex", String::as_str);
+    let load = mean_load(load_name).unwrap();
+    let scenario = Scenario::paper_light().unwrap();
+    // the film's drainage is that of 100 m of a cable inclined at 30 degrees, as in the film
+    // examples
+    let supply = RainSupply::new(rain, 30f64.to_radians(), 100.0).unwrap();
+    let mut study = MovingCableStudy::new(speed, supply);
+    study.duration = duration;
+    study.coupling_interval = interval_ms / 1000.0;
+    study.film.numerics.cells = at(4, study.film.numerics.cells as f64) as usize;
+    println!(
+        "U = {speed} m/s, {rain} mm/h, load `{load_name}`, {duration} s every {interval_ms} ms, {} film cells, start {:?} m off equilibrium",
+        study.film.numerics.cells, study.initial_offset
+    );
+    for motion in [RivuletMotion::Film, RivuletMotion::Held] {
+        study.rivulet = motion;
+        let clock = std::time::Instant::now();
+        let run = film_on_moving_cable(&scenario, &load, &study).unwrap();
+        report(&run, motion, clock.elapsed().as_secs_f64());
+    }
+}
+
+fn report(run: &MovingCableRun, motion: RivuletMotion, wall: f64) {
+    let Some(start) = run.start_rivulet else {
+        println!("  no upper rivulet in the steady film: nothing run");
+        return;
+    };
+    println!(
+        "{motion:?}: {wall:.1} s wall, ended {:?}, no upper rivulet at {:.1} % of the intervals' ends; start rivulet {:.2} deg, {:.4} kg/m; linear Lambda with it {:.5}; water drift {:.1e}",
+        run.end,
+        100.0 * run.share_without_rivulet(),
+        start.angle.to_degrees(),
+        start.mass_per_length,
+        run.linear_stability_index.unwrap_or(f64::NAN),
+        run.water_drift()
+    );
+    let end = run.records.last().map_or(0.0, |r| r.time);
+    let [f_along, f_across] = run.natural_frequencies;
+    // whole periods across the wind, about a sixth of the record and at most 10 s
+    let window = ((end / 6.0).min(10.0) * f_across).floor().max(1.0) / f_across;
+    let first = run.rms_displacement(0.0, window);
+    let last = run.rms_displacement(end - window, end + 1e-9);
+    println!(
+        "  rms (X, Y) first {window:.0} s: ({:.3}, {:.3}) mm, last: ({:.3}, {:.3}) mm; growth rate (X, Y) {:?} 1/s; natural frequencies along/across {f_along:.3}/{f_across:.3} Hz",
+        1e3 * first[0],
+        1e3 * first[1],
+        1e3 * last[0],
+        1e3 * last[1],
+        run.growth_rate(window)
+    );
+    for (from, to) in [(0.0, window), (end - window, end + 1e-9)] {
+        if let Some(r) = run.rivulet_response(from, to, f_across) {
+            println!(
+                "  rivulet over {from:.0}-{to:.0} s: mean {:.2} deg, rms {:.3} deg; at {f_across:.3} Hz amplitude {:.3} deg against Y {:.3} mm, phase {:.0} deg ahead of Y",
+                r.mean_angle.to_degrees(),
+                r.rms_about_mean.to_degrees(),
+                r.amplitude.to_degrees(),
+                1e3 * r.displacement_amplitude,
+                r.phase_ahead_of_y.to_degrees()
+            );
+        }
+    }
+}
