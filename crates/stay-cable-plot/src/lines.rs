@@ -17,7 +17,7 @@ use super::axes::{
     magnitude_floor, magnitude_title, padded, range, series_name, with_legend_room,
 };
 use super::guides::{self, Guide, GuideKind};
-use super::markers::{Marker, draw_markers, group_dashes};
+use super::markers::{Marker, draw_frame_exits, draw_markers, group_dashes};
 use super::style::{
     COLOURS, DENSE, GROUP_COLOURS, colour_of, model_dashes, sequential_colour, solid_line,
 };
@@ -422,6 +422,17 @@ where
                 .map(|&i| data[k + 1][i])
                 .map(|y| if drawable(y) { y } else { f64::NAN })
                 .collect();
+            if let YScale::Clipped { lo, hi } = plot.y_scale {
+                let exits: Vec<((f64, f64), bool)> = members
+                    .iter()
+                    .zip(&xs)
+                    .map(|(&i, &x)| (x, data[k + 1][i]))
+                    .filter(|(x, y)| x.is_finite() && y.is_finite() && (*y > hi || *y < lo))
+                    .map(|(x, y)| ((x, y.clamp(lo, hi)), y > hi))
+                    .collect();
+                drawn.extend(exits.iter().map(|e| e.0));
+                draw_frame_exits(chart, &exits, colour)?;
+            }
             let note = group_notes.map(|n| n[members[0]].as_str());
             let label = series_label(
                 name,

@@ -98,6 +98,30 @@ where
     .map_err(drawing)
 }
 
+/// Where a series leaves a clipped frame ([`super::YScale::Clipped`]): at each point beyond it an
+/// open chevron in the series' colour on the frame's edge, pointing the way the value went
+/// (`(point on the edge, above)`), so that a spike cut off is seen to be one.
+pub(super) fn draw_frame_exits<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    exits: &[((f64, f64), bool)],
+    colour: RGBColor,
+) -> Result<(), String>
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    CT: CoordTranslate<From = (f64, f64)>,
+{
+    let stroke = colour.stroke_width(2);
+    chart
+        .draw_series(exits.iter().map(|&(p, above)| {
+            // pixel y grows downwards: an upward chevron has its tip at negative y
+            let tip = if above { -7 } else { 7 };
+            EmptyElement::at(p) + PathElement::new(vec![(-5, 0), (0, tip), (5, 0)], stroke)
+        }))
+        .map(|_| ())
+        .map_err(drawing)
+}
+
 /// The dashes (dash, gap in pixels) of group `gi` of a few: the first solid, then dotted,
 /// dashed and long-dashed, patterns that differ in kind and not only in length.
 pub(super) fn group_dashes(gi: usize) -> Option<(u32, u32)> {

@@ -224,8 +224,9 @@ pub enum YScale {
     /// Linear, over the values' range with 5 % margins.
     Linear,
     /// Linear over `lo` to `hi` only: values outside are not drawn (a line leaves the frame
-    /// and comes back), so that a narrow spike does not flatten the rest; the caption must say
-    /// what lies outside.
+    /// and comes back), so that a narrow spike does not flatten the rest; each point beyond is
+    /// marked by an open chevron on the edge it left by, and the caption must say what lies
+    /// outside.
     Clipped {
         /// The lowest value drawn.
         lo: f64,

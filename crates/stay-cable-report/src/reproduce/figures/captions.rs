@@ -380,8 +380,9 @@ const CAPTIONS: &[(&str, &str)] = &[
          mode, the same on both sides; a gap where the section's rivulet has no equilibrium. The \
          y axes run over +-0.005 so that the bands of a few 1e-3 show: the onset spikes, where the \
          rivulet first finds an equilibrium (at the strips' onset only part of the span is wet: \
-         strip_lambda.csv's strip_wet_fraction), leave the frame, some of them by far \
-         (strip_lambda.csv has every value). The strips carry one \
+         strip_lambda.csv's strip_wet_fraction), leave the frame, each point beyond it marked by an \
+         open chevron on the edge it left by, some of them by far (strip_lambda.csv has every \
+         value). The strips carry one \
          rivulet friction for all modes, the lowest mode's, where each section has its own: the \
          higher modes' second bands (Stavanger's mode 2 near 8 m/s, Fred Hartman's mode 2 near \
          14 m/s) come from that, not from the span. strip_wet_length.csv: for each mode unstable \
