@@ -6,16 +6,20 @@
 //! beside a run with the rivulet held at its start.
 //!
 //! `cargo run --release -p stay-cable --example film_on_cable -- [U_mps] [rain_mm_per_h]
-//! [duration_s] [coupling_interval_ms] [film_cells] [load]` (defaults 10, 10, 60, 5, 512,
-//! `vortex`; the load as `stay-cable assess --mean-load` names it)
+//! [duration_s] [coupling_interval_ms] [film_cells] [load] [cable] [mode]` (defaults 10, 10, 60,
+//! 5, 512, `vortex`, the paper's light cable; the load as `stay-cable assess --mean-load` names
+//! it; a cable by its name in `examples/cables.csv`, then the section of its `mode` (default 1)
+//! as `stay-cable assess` builds it, U the wind's component normal to the cable, the rain's
+//! drainage film at mid-length)
 #![allow(clippy::unwrap_used, clippy::print_stdout)]
 
 use stay_cable::Scenario;
+use stay_cable::assess::inventory::read_csv;
 use stay_cable::experiments::film_load::mean_load;
 use stay_cable::experiments::film_on_cable::{
     MovingCableRun, MovingCableStudy, RivuletMotion, film_on_moving_cable,
 };
-use stay_cable::film::RainSupply;
+use stay_cable::film::{RainSupply, STANDARD_GRAVITY};
 
 fn main() {
     let raw: Vec<String> = std::env::args().skip(1).collect();
@@ -23,10 +27,15 @@ fn main() {
     let (speed, rain, duration, interval_ms) = (at(0, 10.0), at(1, 10.0), at(2, 60.0), at(3, 5.0));
     let load_name = raw.get(5).map_or("vortex", String::as_str);
     let load = mean_load(load_name).unwrap();
-    let scenario = Scenario::paper_light().unwrap();
-    // the film's drainage is that of 100 m of a cable inclined at 30 degrees, as in the film
-    // examples
-    let supply = RainSupply::new(rain, 30f64.to_radians(), 100.0).unwrap();
+    let (scenario, supply) = match raw.get(6) {
+        // the film's drainage is that of 100 m of a cable inclined at 30 degrees, as in the film
+        // examples
+        None => (
+            Scenario::paper_light().unwrap(),
+            RainSupply::new(rain, 30f64.to_radians(), 100.0).unwrap(),
+        ),
+        Some(name) => field_cable(name, raw.get(7).map_or(1, |m| m.parse().unwrap()), rain),
+    };
     let mut study = MovingCableStudy::new(speed, supply);
     study.duration = duration;
     study.coupling_interval = interval_ms / 1000.0;
@@ -41,6 +50,37 @@ fn main() {
         let run = film_on_moving_cable(&scenario, &load, &study).unwrap();
         report(&run, motion, clock.elapsed().as_secs_f64());
     }
+}
+
+/// The section of `mode` of the inventory's cable `name` and the rain at its mid-length.
+fn field_cable(name: &str, mode: u32, rain: f64) -> (Scenario, RainSupply) {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/cables.csv");
+    let entries = read_csv(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let cable = entries
+        .into_iter()
+        .map(|e| e.cable)
+        .find(|c| c.name == name)
+        .unwrap_or_else(|| panic!("no cable `{name}` in {path}"));
+    let section = cable
+        .mode_sections(1.25, STANDARD_GRAVITY)
+        .unwrap()
+        .into_iter()
+        .find(|s| s.mode == mode)
+        .unwrap_or_else(|| panic!("{name} has no assessed mode {mode}"));
+    println!(
+        "{name}, mode {mode}: section of {:.1} kg/m, D = {} m, frequencies {:.3} Hz out of plane and {:.3} Hz in plane, inclination {:.1} deg",
+        section.section.mass,
+        section.section.diameter,
+        section.frequency_out_of_plane,
+        section.frequency_in_plane,
+        cable.inclination.to_degrees()
+    );
+    let scenario = Scenario::paper_light()
+        .unwrap()
+        .with_cable(section.section)
+        .unwrap();
+    let supply = RainSupply::new(rain, cable.inclination, 0.5 * cable.length).unwrap();
+    (scenario, supply)
 }
 
 fn report(run: &MovingCableRun, motion: RivuletMotion, wall: f64) {
