@@ -11,7 +11,7 @@
 //! it; a cable by its name in `examples/cables.csv`, then the section of its `mode` (default 1)
 //! as `stay-cable assess` builds it, U the wind's component normal to the cable, the rain's
 //! drainage film at mid-length)
-#![allow(clippy::unwrap_used, clippy::print_stdout)]
+#![allow(clippy::unwrap_used, clippy::panic, clippy::print_stdout)] // an example stops at a bad argument
 
 use stay_cable::Scenario;
 use stay_cable::assess::inventory::read_csv;

@@ -293,6 +293,19 @@ pub(crate) fn require(
     }
 }
 
+/// `Ok(())` if every value is finite and > 0, else [`StayCableError::InvalidParameter`] naming
+/// the first that is not.
+pub(crate) fn require_finite_positive(values: &[(&'static str, f64)]) -> Result<()> {
+    values.iter().try_for_each(|&(name, value)| {
+        require(
+            name,
+            value,
+            value.is_finite() && value > 0.0,
+            "finite and > 0",
+        )
+    })
+}
+
 /// What kind of failure an error is, for callers that react by kind rather than by layer (the
 /// Python package maps each kind to one exception class).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

@@ -35,7 +35,7 @@ use vortex2d::statistics::{MeanEstimate, StrouhalEstimate, mean_estimate, rms_es
 use vortex2d::{Flow, RivuletMap, VortexSimulation};
 
 use super::rivulet_fixed_point::LOAD_HARMONICS;
-use crate::error::{Result, StayCableError};
+use crate::error::{Result, require_finite_positive};
 use crate::scenario::Scenario;
 
 /// The sampler reads the surface load every this many flow steps (as the load atlas does).
@@ -87,21 +87,12 @@ impl TwoWayStudy {
     }
 
     fn validate(&self) -> Result<()> {
-        for (name, value) in [
+        require_finite_positive(&[
             ("wind speed (m/s)", self.speed),
             ("start-up (s)", self.startup),
             ("coupled duration (s)", self.duration),
             ("coupling interval (s)", self.coupling_interval),
-        ] {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(StayCableError::InvalidParameter {
-                    name,
-                    value,
-                    requirement: "finite and > 0",
-                });
-            }
-        }
-        Ok(())
+        ])
     }
 }
 
@@ -243,7 +234,7 @@ impl LoadSums {
 /// height is the scenario's).
 ///
 /// # Errors
-/// [`StayCableError::InvalidParameter`] for a speed or duration that is not finite and > 0; the
+/// [`InvalidParameter`](crate::StayCableError::InvalidParameter) for a speed or duration that is not finite and > 0; the
 /// vortex method's, the film's and the map's errors.
 pub fn two_way_fixed_cylinder(scenario: &Scenario, study: &TwoWayStudy) -> Result<TwoWayRun> {
     study.validate()?;

@@ -40,7 +40,7 @@ use film::{
 };
 
 use super::film::stability_with_film_rivulet;
-use crate::error::{Result, StayCableError};
+use crate::error::{Result, StayCableError, require_finite_positive};
 use crate::scenario::Scenario;
 
 /// How the rivulet moves in a run.
@@ -92,19 +92,11 @@ impl MovingCableStudy {
     }
 
     fn validate(&self) -> Result<()> {
-        for (name, value) in [
+        require_finite_positive(&[
             ("wind speed (m/s)", self.speed),
             ("duration (s)", self.duration),
             ("coupling interval (s)", self.coupling_interval),
-        ] {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(StayCableError::InvalidParameter {
-                    name,
-                    value,
-                    requirement: "finite and > 0",
-                });
-            }
-        }
+        ])?;
         for value in self.initial_offset {
             if !value.is_finite() {
                 return Err(StayCableError::InvalidParameter {
