@@ -10,6 +10,9 @@ use pyo3::types::{PyDict, PyTuple};
 use stay_cable::aero_data::{Derivatives, FitMethod};
 use stay_cable::experiments::coupled::{coupled_setup, quasi_steady_run, vortex_coupled_run};
 use stay_cable::experiments::film::{FilmRuleAt, film_rule};
+use stay_cable::experiments::film_on_cable::{
+    CableFilmRecord, MovingCableStudy, RivuletMotion, RunEnd, film_on_moving_cable,
+};
 use stay_cable::experiments::vortex::{Averaging, FixedBody, fixed_body_run};
 use stay_cable::scenario::{CoefficientSet, Phi0Source};
 use stay_cable::sweep::analyse_batch;
@@ -20,6 +23,25 @@ use crate::cable::PyCableParams;
 use crate::errors::{IntoPy, invalid, raise};
 use crate::runs::{fixed_run_dict, trajectory_dict};
 use crate::tables::{PyCoefficientTable, PyPhi0Table};
+
+/// The rain of `rain_mm_per_h` on a cable at `inclination_deg`, `station_m` below its upper
+/// anchorage, and the film's air load named `mean_load`; refused in the units given (mm/h and
+/// degrees).
+fn rain_and_load(
+    rain_mm_per_h: f64,
+    inclination_deg: f64,
+    station_m: f64,
+    mean_load: &str,
+) -> PyResult<(stay_cable::film::RainSupply, stay_cable::film::MeanLoad)> {
+    let rain = stay_cable::film::RainSupply::with_inclination_deg(
+        rain_mm_per_h,
+        inclination_deg,
+        station_m,
+    )
+    .py_err()?;
+    let load = stay_cable::experiments::film_load::mean_load(mean_load).py_err()?;
+    Ok((rain, load))
+}
 
 /// A cable with a coefficient set, a phi0(U) rule and a vortex configuration.
 #[pyclass(frozen, module = "stay_cable._stay_cable", name = "Scenario")]
@@ -311,14 +333,7 @@ impl PyScenario {
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let speeds = finite_values("U_mps", &U_mps, false)?;
-        // refusals in the units given: mm/h and degrees
-        let rain = stay_cable::film::RainSupply::with_inclination_deg(
-            rain_mm_per_h,
-            inclination_deg,
-            station_m,
-        )
-        .py_err()?;
-        let load = stay_cable::experiments::film_load::mean_load(mean_load).py_err()?;
+        let (rain, load) = rain_and_load(rain_mm_per_h, inclination_deg, station_m, mean_load)?;
         let (supply, points) = compute(py, threads, || {
             film_rule(
                 &self.inner,
@@ -353,6 +368,94 @@ impl PyScenario {
         )?;
         d.set_item("film_thickness_m", supply.mean_thickness)?;
         d.set_item("water_kg_per_m", supply.water_per_length)?;
+        Ok(d)
+    }
+
+    /// The rain's film on the moving section, both ways (`experiments::film_on_cable`): the
+    /// section under the quasi-steady loads at the film's rivulet, the film under the relative
+    /// wind's `mean_load` (named as for `film_rule`) and the section's acceleration, coupled
+    /// every `coupling_interval_s`; `rivulet` = "film" (the coupled run) or "held" (the rivulet
+    /// fixed at the steady film's angle). Started `initial` (X - X0, Y - Y0 in m) off the static
+    /// equilibrium. Returns every interval's end as NumPy columns, the start's rivulet, the
+    /// linear model's Lambda with it, the natural frequencies and how the run ended.
+    #[pyo3(signature = (U_mps, rain_mm_per_h, *, duration_s = 60.0, coupling_interval_s = 0.005, rivulet = "film", inclination_deg = 30.0, station_m = 100.0, mean_load = "vortex", film_cells = 512, initial = (0.0, 0.01), threads = None))]
+    #[allow(non_snake_case, clippy::too_many_arguments)]
+    fn film_on_moving_cable<'py>(
+        &self,
+        py: Python<'py>,
+        U_mps: f64,
+        rain_mm_per_h: f64,
+        duration_s: f64,
+        coupling_interval_s: f64,
+        rivulet: &str,
+        inclination_deg: f64,
+        station_m: f64,
+        mean_load: &str,
+        film_cells: usize,
+        initial: (f64, f64),
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let motion = match rivulet {
+            "film" => RivuletMotion::Film,
+            "held" => RivuletMotion::Held,
+            _ => {
+                return Err(invalid(
+                    "rivulet",
+                    format!("{rivulet:?}"),
+                    "\"film\" or \"held\"",
+                ));
+            }
+        };
+        let (rain, load) = rain_and_load(rain_mm_per_h, inclination_deg, station_m, mean_load)?;
+        let mut study = MovingCableStudy::new(U_mps, rain);
+        study.duration = duration_s;
+        study.coupling_interval = coupling_interval_s;
+        study.rivulet = motion;
+        study.initial_offset = [initial.0, initial.1];
+        study.film.numerics.cells = film_cells;
+        let run = compute(py, threads, || {
+            film_on_moving_cable(&self.inner, &load, &study)
+        })?
+        .py_err()?;
+        let column = |f: &dyn Fn(&CableFilmRecord) -> f64| {
+            PyArray1::from_vec(py, run.records.iter().map(f).collect())
+        };
+        let d = PyDict::new(py);
+        d.set_item("mean_load", load.provenance())?;
+        d.set_item("time_s", column(&|r| r.time))?;
+        d.set_item("X_minus_X0_m", column(&|r| r.displacement[0]))?;
+        d.set_item("Y_minus_Y0_m", column(&|r| r.displacement[1]))?;
+        d.set_item("rivulet_phi_deg", column(&|r| r.rivulet_angle.to_degrees()))?;
+        d.set_item("rivulet_mass_kg_per_m", column(&|r| r.rivulet_mass))?;
+        d.set_item("beta_deg", column(&|r| r.beta.to_degrees()))?;
+        d.set_item("water_kg_per_m", column(&|r| r.water_per_length))?;
+        d.set_item(
+            "upper_rivulet_found",
+            PyArray1::from_vec(py, run.records.iter().map(|r| r.rivulet_found).collect()),
+        )?;
+        let start = run.start_rivulet;
+        d.set_item(
+            "start_phi_deg",
+            start.map_or(f64::NAN, |r| r.angle.to_degrees()),
+        )?;
+        d.set_item(
+            "start_mass_kg_per_m",
+            start.map_or(0.0, |r| r.mass_per_length),
+        )?;
+        d.set_item(
+            "stability_index",
+            run.linear_stability_index.unwrap_or(f64::NAN),
+        )?;
+        d.set_item("frequency_along_hz", run.natural_frequencies[0])?;
+        d.set_item("frequency_across_hz", run.natural_frequencies[1])?;
+        d.set_item("initial_water_kg_per_m", run.initial_water)?;
+        let (end, end_time) = match run.end {
+            RunEnd::Completed => ("completed", f64::NAN),
+            RunEnd::NoRivuletAtStart => ("no_rivulet_at_start", f64::NAN),
+            RunEnd::RivuletLost { time } => ("rivulet_lost", time),
+        };
+        d.set_item("run_end", end)?;
+        d.set_item("rivulet_lost_at_s", end_time)?;
         Ok(d)
     }
 

@@ -96,3 +96,24 @@ def test_assess_strips_gives_each_cable_as_a_whole_from_strips(light, tmp_path):
         sc.assess_strips(light, str(inventory), speeds, wind_profile="power:-1")
     with pytest.raises(sc.errors.DataFileError, match="missing.csv"):
         sc.assess_strips(light, str(tmp_path / "missing.csv"), speeds)
+
+
+def test_the_film_on_the_moving_cable_keeps_its_water_and_moves_its_rivulet(light):
+    film = light.film_on_moving_cable(10.0, 10.0, duration_s=1.0)
+    held = light.film_on_moving_cable(10.0, 10.0, duration_s=1.0, rivulet="held")
+    assert film["run_end"] == "completed" and held["run_end"] == "completed"
+    # 200 coupling intervals of 5 ms
+    assert len(film["time_s"]) == 200 and film["time_s"][-1] == pytest.approx(1.0)
+    # the vortex method's load: the steady film's upper rivulet on its suction peak (docs/film.md)
+    assert 85.0 < film["start_phi_deg"] < 89.0 and film["start_mass_kg_per_m"] > 0.0
+    water = film["water_kg_per_m"]
+    assert np.max(np.abs(water / film["initial_water_kg_per_m"] - 1.0)) < 1e-12
+    # the film's rivulet rocks with the section; the held one stays where it started
+    assert np.ptp(film["rivulet_phi_deg"]) > 0.5
+    assert np.ptp(held["rivulet_phi_deg"]) == 0.0
+    assert held["rivulet_phi_deg"][0] == pytest.approx(film["start_phi_deg"])
+    assert film["Y_minus_Y0_m"][0] != 0.0 and film["upper_rivulet_found"].dtype == bool
+    with pytest.raises(sc.errors.InvalidParameterError, match="rivulet"):
+        light.film_on_moving_cable(10.0, 10.0, rivulet="free")
+    with pytest.raises(sc.errors.InvalidParameterError, match="duration"):
+        light.film_on_moving_cable(10.0, 10.0, duration_s=-1.0)

@@ -354,6 +354,10 @@ fn legend_contents(plot: &LinePlot<'_>, magnitudes: bool) -> (Vec<(f64, f64)>, V
 
 /// An ungrouped series of at most this many points has a marker at each.
 const SPARSE: usize = 24;
+/// A grouped series of more than this many points has markers along it, not at each point.
+const HISTORY_POINTS: usize = 200;
+/// About this many markers along a dense grouped series.
+const HISTORY_MARKERS: usize = 40;
 
 /// A chart's frame: its x range and its y range.
 type Frame = ((f64, f64), (f64, f64));
@@ -450,11 +454,16 @@ where
                 None => (finite <= SPARSE).then_some(Marker::of(k)),
             };
             if let Some(marker) = marker {
+                // a dense series (a history) is told by its markers, not read from them: about
+                // HISTORY_MARKERS along it, so that the line stays visible under them
+                let stride = finite.div_ceil(HISTORY_MARKERS).max(1);
+                let stride = if finite > HISTORY_POINTS { stride } else { 1 };
                 let points: Vec<(f64, f64)> = xs
                     .iter()
                     .zip(&yv)
                     .filter(|(a, b)| a.is_finite() && b.is_finite())
                     .map(|(a, b)| (*a, *b))
+                    .step_by(stride)
                     .collect();
                 draw_markers(chart, &points, marker, colour)?;
             }

@@ -99,8 +99,7 @@ fn report(run: &MovingCableRun, motion: RivuletMotion, wall: f64) {
     );
     let end = run.records.last().map_or(0.0, |r| r.time);
     let [f_along, f_across] = run.natural_frequencies;
-    // whole periods across the wind, about a sixth of the record and at most 10 s
-    let window = ((end / 6.0).min(10.0) * f_across).floor().max(1.0) / f_across;
+    let window = run.standard_window();
     let first = run.rms_displacement(0.0, window);
     let last = run.rms_displacement(end - window, end + 1e-9);
     println!(

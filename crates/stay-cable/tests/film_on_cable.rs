@@ -2,13 +2,14 @@
 //! rivulet follows the section's motion; with the rivulet held, the section's motion grows or
 //! decays at the rate of the eigenvalue of the linearised quasi-steady section (an independent
 //! route: the loads' derivatives by finite differences, the 4 x 4 system by nalgebra); bad
-//! studies are refused by name.
+//! studies are refused by name; a run's readings (amplitude, growth rate, the rivulet's response)
+//! on a record constructed with known values.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use stay_cable::cable_linear::quasi_steady::quasi_steady_loads;
 use stay_cable::experiments::film_load::mean_load;
 use stay_cable::experiments::film_on_cable::{
-    MovingCableStudy, RivuletMotion, RunEnd, film_on_moving_cable,
+    CableFilmRecord, MovingCableRun, MovingCableStudy, RivuletMotion, RunEnd, film_on_moving_cable,
 };
 use stay_cable::film::{FilmParams, RainSupply};
 use stay_cable::nalgebra::Matrix4;
@@ -145,4 +146,60 @@ fn bad_studies_are_refused_by_name() {
         film_on_moving_cable(&scenario, &load, &bad),
         Err(StayCableError::InvalidParameter { .. })
     ));
+}
+
+/// A record of Y = A e^(rate t) sin(2 pi f t) and a rivulet angle phi = a sin(2 pi f t + lead),
+/// every 5 ms for 20 s, f = 1.5 Hz across the wind.
+fn constructed_run(amplitude: f64, rate: f64, rivulet: f64, lead: f64) -> MovingCableRun {
+    let f = 1.5;
+    let records = (1..=4000)
+        .map(|k| {
+            let t = 0.005 * f64::from(k);
+            let w = std::f64::consts::TAU * f * t;
+            CableFilmRecord {
+                time: t,
+                displacement: [0.0, amplitude * (rate * t).exp() * w.sin()],
+                velocity: [0.0; 2],
+                acceleration: [0.0; 2],
+                beta: 0.0,
+                rivulet_angle: 1.0 + rivulet * (w + lead).sin(),
+                rivulet_mass: 0.03,
+                rivulet_found: true,
+                water_per_length: 0.2,
+            }
+        })
+        .collect();
+    MovingCableRun {
+        start_rivulet: None,
+        linear_stability_index: Some(-0.01),
+        natural_frequencies: [0.75, f],
+        records,
+        initial_water: 0.2,
+        end: RunEnd::Completed,
+    }
+}
+
+#[test]
+fn a_runs_readings_recover_a_constructed_record() {
+    let run = constructed_run(0.01, 0.0, 0.002, 0.7);
+    // the amplitude over one period, away from the ends; none within half a period of them
+    for t in [1.0, 7.3, 19.0] {
+        let a = run.amplitude_across(t).unwrap();
+        assert!((a - 0.01).abs() < 1e-4, "amplitude {a} at {t} s");
+    }
+    assert!(run.amplitude_across(0.2).is_none() && run.amplitude_across(19.9).is_none());
+    // the rivulet's response: amplitude per metre of Y and its lead
+    let response = run.rivulet_response(10.0, 20.0, 1.5).unwrap();
+    assert!((response.per_displacement() - 0.2).abs() < 2e-3);
+    assert!((response.phase_ahead_of_y - 0.7).abs() < 1e-2);
+    // Lambda omega_x with omega_x = 2 pi 0.75 Hz
+    let expected = -0.01 * std::f64::consts::TAU * 0.75;
+    assert!((run.linear_rate().unwrap() - expected).abs() < 1e-15);
+    assert!(run.water_drift() < 1e-15);
+    // a decaying record's growth rate over whole periods
+    let decaying = constructed_run(0.01, -0.03, 0.0, 0.0);
+    let window = decaying.standard_window();
+    assert!((window * 1.5 - (window * 1.5).round()).abs() < 1e-9 && window <= 10.0);
+    let rate = decaying.growth_rate(window).unwrap()[1];
+    assert!((rate + 0.03).abs() < 1e-3, "growth rate {rate}");
 }

@@ -8,6 +8,8 @@ water on its surface, in a steady wind) as implemented by the ``stay-cable`` Rus
 * :func:`equilibrium`: the equilibrium rivulet angle phi0(U);
 * :func:`stability_map` and :class:`SweepGrid`: sweeps as an ``xarray.Dataset``;
 * :meth:`Scenario.fixed_rivulet_run`, :meth:`Scenario.coupled_run`: vortex and coupled runs;
+* :meth:`Scenario.film_rule`, :meth:`Scenario.film_on_moving_cable`: the rain's film, steady and
+  on the moving section;
 * :func:`assess_strips`: the cables of an inventory as whole cables from strips along the span;
 * :mod:`stay_cable.distributed`: the same on a Dask cluster.
 

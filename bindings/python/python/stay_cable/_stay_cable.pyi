@@ -158,6 +158,22 @@ class Scenario:
         *,
         inclination_deg: float = 30.0,
         station_m: float = 100.0,
+        mean_load: str = "vortex",
+        threads: Optional[int] = None,
+    ) -> Dict[str, Any]: ...
+    def film_on_moving_cable(
+        self,
+        U_mps: float,
+        rain_mm_per_h: float,
+        *,
+        duration_s: float = 60.0,
+        coupling_interval_s: float = 0.005,
+        rivulet: str = "film",
+        inclination_deg: float = 30.0,
+        station_m: float = 100.0,
+        mean_load: str = "vortex",
+        film_cells: int = 512,
+        initial: Tuple[float, float] = (0.0, 0.01),
         threads: Optional[int] = None,
     ) -> Dict[str, Any]: ...
     def coupled_run(

@@ -162,7 +162,7 @@ pub struct MovingCableRun {
     pub start_rivulet: Option<Rivulet>,
     /// Lambda of the linear model (eqs. 29-40) with that rivulet held by friction, R_c = 0.
     pub linear_stability_index: Option<f64>,
-    /// The section's natural frequencies across and along the wind, Hz.
+    /// The section's natural frequencies along (X) and across (Y) the wind, Hz.
     pub natural_frequencies: [f64; 2],
     /// Every coupling interval's end.
     pub records: Vec<CableFilmRecord>,
@@ -205,7 +205,31 @@ impl MovingCableRun {
         [(sum[0] / n).sqrt(), (sum[1] / n).sqrt()]
     }
 
-    /// The growth rate of the rms displacement across and along the wind between the first and
+    /// The rate the linear model predicts with the start's rivulet held by friction, 1/s:
+    /// Lambda times the section's angular frequency along the wind (Lambda's time unit).
+    pub fn linear_rate(&self) -> Option<f64> {
+        self.linear_stability_index
+            .map(|lambda| lambda * std::f64::consts::TAU * self.natural_frequencies[0])
+    }
+
+    /// The amplitude of Y - Y_0 at `time`, m: sqrt(2) times its rms over the period across the
+    /// wind centred there (`None` within half a period of either end of the record).
+    pub fn amplitude_across(&self, time: f64) -> Option<f64> {
+        let half = 0.5 / self.natural_frequencies[1];
+        let (first, last) = (self.records.first()?.time, self.records.last()?.time);
+        (time - half >= first && time + half <= last)
+            .then(|| std::f64::consts::SQRT_2 * self.rms_displacement(time - half, time + half)[1])
+    }
+
+    /// The window the run's growth rate and rivulet response are read over, s: whole periods
+    /// across the wind, about a sixth of the record and at most 10 s (at least one period).
+    pub fn standard_window(&self) -> f64 {
+        let end = self.records.last().map_or(0.0, |r| r.time);
+        let f_across = self.natural_frequencies[1];
+        ((end / 6.0).min(10.0) * f_across).floor().max(1.0) / f_across
+    }
+
+    /// The growth rate of the rms displacement along (X) and across (Y) the wind between the first and
     /// the last `window` seconds of the record, 1/s: ln(rms_last / rms_first) over the time
     /// between the windows' middles (negative: decaying).
     pub fn growth_rate(&self, window: f64) -> Option<[f64; 2]> {
@@ -275,6 +299,13 @@ pub struct RivuletResponse {
     pub displacement_amplitude: f64,
     /// The phase of the angle's component ahead of Y's, rad, in (-pi, pi].
     pub phase_ahead_of_y: f64,
+}
+
+impl RivuletResponse {
+    /// The rivulet's amplitude per unit amplitude of Y, rad/m.
+    pub fn per_displacement(&self) -> f64 {
+        self.amplitude / self.displacement_amplitude
+    }
 }
 
 /// The section's state, [X, Y, X', Y'].

@@ -371,6 +371,19 @@ const CAPTIONS: &[(&str, &str)] = &[
          apart) and the frictionless phi0 of the scenario's rule.",
     ),
     (
+        "film_cable",
+        "The paper's light cable at 10 m/s in 10 mm/h of rain (100 m of a cable at 30 degrees), \
+         started 10 mm above its equilibrium: above, the amplitude of Y - Y0 (sqrt 2 times its rms over a period) with the rivulet where the rain's film \
+         on the moving section puts it (film) and with it held at the steady film's angle (held); \
+         below, the film's rivulet angle; on the left under the vortex method's plain-cylinder \
+         load, on the right under Norberg's measured C_p (with the vortex method's wall shear). \
+         The section takes the quasi-steady loads at the film's rivulet (no vortex flow); the \
+         film takes the relative wind's load and the section's acceleration every 5 ms. \
+         film_cable_summary.csv has every run's growth rates, the linear model's rate, the \
+         rivulet's rocking per millimetre of Y and its phase, also at 12 m/s and on Stavanger \
+         C1's mode 3 at 8 m/s normal.",
+    ),
+    (
         "strip",
         "Three cables of the example inventory (its assumed rivulet masses, damping and, for Fred \
          Hartman, geometry) in a uniform wind: on the left the whole cable from 40 strips with the \

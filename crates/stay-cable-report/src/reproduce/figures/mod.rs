@@ -6,6 +6,7 @@ pub mod captions;
 mod convergence;
 mod coupled;
 mod film;
+mod film_cable;
 mod linear;
 mod linear_history;
 mod plots;

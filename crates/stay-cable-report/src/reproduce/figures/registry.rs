@@ -9,8 +9,8 @@ use std::path::Path;
 use super::plots::*;
 use super::schema::{self as s, CsvSchema};
 use super::{
-    branch, convergence, coupled, film, linear, linear_history, probability, rivulet, strip,
-    validation, vortex,
+    branch, convergence, coupled, film, film_cable, linear, linear_history, probability, rivulet,
+    strip, validation, vortex,
 };
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
@@ -573,25 +573,9 @@ pub const FIGURES: &[Figure] = &[
         ],
         plots: film::PLOTS,
     },
-    Figure {
-        id: "rivulet",
-        title: "The self-consistent rivulet: the film under the load of the body whose rivulet it forms",
-        compute: rivulet::rivulet,
-        csv: &[
-            s::RIVULET_MAP,
-            s::RIVULET_HELD,
-            s::RIVULET_FIXED_POINTS,
-            s::RIVULET_GUIDES,
-        ],
-        plots: rivulet::PLOTS,
-    },
-    Figure {
-        id: "strip",
-        title: "The whole cable from strips beside the section model: Lambda per mode against U for three field cables",
-        compute: strip::strip,
-        csv: &[s::STRIP_LAMBDA, s::STRIP_WET_LENGTH],
-        plots: strip::PLOTS,
-    },
+    rivulet::FIGURE,
+    film_cable::FIGURE,
+    strip::FIGURE,
 ];
 
 #[cfg(test)]

@@ -15,7 +15,7 @@ use stay_cable_plot::{GuideKind, Spec, panels};
 use super::film::RAIN;
 use super::plots::lines;
 use super::schema as s;
-use super::{Table, sidecar};
+use super::{Figure, Table, sidecar};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
@@ -24,7 +24,21 @@ use crate::reproduce::inputs::Inputs;
 /// them): four keep a colour each, and the lines of nine lie on one another.
 const SPEEDS_DRAWN: &[f64] = &[8.0, 10.0, 12.0, 16.0];
 
-/// The figure's plots (the registry lists them under `rivulet`).
+/// The figure (in the registry).
+pub(super) const FIGURE: Figure = Figure {
+    id: "rivulet",
+    title: "The self-consistent rivulet: the film under the load of the body whose rivulet it forms",
+    compute: rivulet,
+    csv: &[
+        s::RIVULET_MAP,
+        s::RIVULET_HELD,
+        s::RIVULET_FIXED_POINTS,
+        s::RIVULET_GUIDES,
+    ],
+    plots: PLOTS,
+};
+
+/// The figure's plots.
 pub(super) const PLOTS: &[Spec] = &[
     lines(
         s::RIVULET_MAP,

@@ -14,7 +14,7 @@ use stay_cable_plot::{Spec, YScale, panels};
 
 use super::plots::lines;
 use super::schema as s;
-use super::{Table, sidecar, speed_ranges_text};
+use super::{Figure, Table, sidecar, speed_ranges_text};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
@@ -25,7 +25,16 @@ const INVENTORY: &str = include_str!("../../../../../examples/cables.csv");
 /// The cables drawn: the observed mode 3 of Stavanger, a long Fred Hartman stay, the control.
 const CABLES: [&str; 3] = ["Stavanger C1", "Fred Hartman 20S", "East China Sea CAC20"];
 
-/// The figure's plots (the registry lists them under `strip`): one row per cable, the strips on
+/// The figure (in the registry).
+pub(super) const FIGURE: Figure = Figure {
+    id: "strip",
+    title: "The whole cable from strips beside the section model: Lambda per mode against U for three field cables",
+    compute: strip,
+    csv: &[s::STRIP_LAMBDA, s::STRIP_WET_LENGTH],
+    plots: PLOTS,
+};
+
+/// The figure's plots: one row per cable, the strips on
 /// the left and the sections on the right, a colour per mode in both.
 pub(super) const PLOTS: &[Spec] = &[panels(
     "strip",

@@ -1,5 +1,6 @@
 //! The CSV files of the rain figures: the film under the plain section's mean load (`film`) and
-//! the self-consistent rivulet under the load of its own body (`rivulet`).
+//! the self-consistent rivulet under the load of its own body (`rivulet`), and the film on the
+//! moving cable (`film_cable`).
 
 use stay_cable_plot::{CsvSchema, GUIDE_COLUMNS};
 
@@ -119,4 +120,53 @@ pub const RIVULET_GUIDES: CsvSchema = CsvSchema {
 pub const FILM_GUIDES: CsvSchema = CsvSchema {
     file: "film_guides.csv",
     columns: GUIDE_COLUMNS,
+};
+/// The film_cable figure: the paper's light cable at the drawn speed, every recorded coupling
+/// interval's end (every fourth, 20 ms apart), per load and rivulet motion (`film`: the film on
+/// the moving section places it; `held`: fixed at the steady film's angle); `upper_rivulet`
+/// says whether the film showed its upper rivulet then (`found`) or the section kept the last
+/// one (`kept`); the amplitude of Y is sqrt(2) times its rms over the period across the wind
+/// centred at the row (empty within half a period of either end).
+pub const FILM_CABLE_HISTORY: CsvSchema = CsvSchema {
+    file: "film_cable_history.csv",
+    columns: &[
+        "load",
+        "rivulet_motion",
+        "upper_rivulet",
+        "time_s",
+        "X_minus_X0_mm",
+        "Y_minus_Y0_mm",
+        "Y_amplitude_mm",
+        "rivulet_phi_deg",
+        "rivulet_mass_kg_per_m",
+        "beta_deg",
+    ],
+};
+/// The film_cable figure: one row per run (cable, load, rivulet motion, normal wind speed): the
+/// steady film's rivulet at the start, the linear model's rate Lambda omega_x with it, the
+/// growth rates of the rms displacement between the first and last windows (whole periods
+/// across the wind), the rms at the end, the rivulet's motion at the frequency across the wind
+/// over the last window (per millimetre of Y, and its phase ahead of Y), the share of interval
+/// ends without an upper rivulet and the film's largest relative water drift.
+pub const FILM_CABLE_SUMMARY: CsvSchema = CsvSchema {
+    file: "film_cable_summary.csv",
+    columns: &[
+        "cable",
+        "load",
+        "rivulet_motion",
+        "run_end",
+        "U_normal_mps",
+        "duration_s",
+        "start_phi_deg",
+        "start_mass_kg_per_m",
+        "linear_rate_per_s",
+        "growth_rate_X_per_s",
+        "growth_rate_Y_per_s",
+        "rms_X_end_mm",
+        "rms_Y_end_mm",
+        "rivulet_amplitude_deg_per_mm",
+        "rivulet_phase_ahead_of_Y_deg",
+        "share_without_upper_rivulet",
+        "water_drift",
+    ],
 };
