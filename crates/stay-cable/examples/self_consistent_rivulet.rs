@@ -8,21 +8,16 @@
 
 #![allow(clippy::print_stdout)] // an example prints its results
 
+mod common;
+
 use stay_cable::Scenario;
 use stay_cable::experiments::rivulet_fixed_point::{FixedPointStudy, self_consistent_rivulets};
 use stay_cable::film::RainSupply;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Vec<f64> = std::env::args()
-        .skip(1)
-        .map(|a| a.parse::<f64>())
-        .collect::<Result<_, _>>()?;
+    let args = common::numbers()?;
     let rain_mm_per_h = args.first().copied().unwrap_or(10.0);
-    let speeds = if args.len() > 1 {
-        args[1..].to_vec()
-    } else {
-        vec![8.0, 10.0, 12.0, 14.0, 16.0]
-    };
+    let speeds = common::rest_or(&args, 1, &[8.0, 10.0, 12.0, 14.0, 16.0]);
     let scenario = Scenario::paper_light()?;
     let rain = RainSupply::new(rain_mm_per_h, 30f64.to_radians(), 100.0)?;
     let started = std::time::Instant::now();

@@ -1,5 +1,5 @@
 //! `cargo xtask bench`: run the criterion benchmarks and print analyses per second, the time and
-//! size of a 1e6-point sweep table as Parquet and as CSV, the strip model's times, vortex
+//! size of a 1e6-point sweep table as Parquet and as CSV, the strip model's and the rain's both-ways runs' times, vortex
 //! interactions per second by instruction set and path, the speed-ups over the scalar loop and
 //! the crossover of the direct sum and the FMM, all from this one run; with `--fmm2d`, also our FMM against Flatiron's fmm2d
 //! ([`fmm2d`]).
@@ -107,6 +107,7 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
             run_criterion(&root, "cable-linear", "analysis")?;
             run_criterion(&root, "stay-cable", "assess")?;
             run_criterion(&root, "stay-cable", "strip")?;
+            run_criterion(&root, "stay-cable", "rain")?;
             run_criterion(&root, "stay-cable-report", "sweep_write")?;
             run_criterion(&root, "film", "steady")?;
         }
@@ -127,6 +128,12 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
             1e3 * strip_speed,
             std::thread::available_parallelism().map_or(1, |n| n.get()),
             10.0 * strip_tenth
+        ));
+        let fixed_point = mean_seconds(&target, "rain", "self_consistent_one_speed")?;
+        let fixed_cylinder = mean_seconds(&target, "rain", "fixed_cylinder_1s")?;
+        let moving = mean_seconds(&target, "rain", "moving_cable_6s")?;
+        print_line(&format!(
+            "rain both ways: the self-consistent rivulet at one speed {fixed_point:.2} s (target < 2 s); the film and the flow on a fixed cylinder, 1 s after 0.5 s of start-up {fixed_cylinder:.1} s (the 10-s run's target < 300 s); the film on the moving cable, 6 s {moving:.1} s (the 60-s run's target < 600 s)"
         ));
         print_sweep_write(&target)?;
         let film = mean_seconds(&target, "film", "steady_256")?;

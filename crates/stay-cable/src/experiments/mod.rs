@@ -12,6 +12,8 @@
 //! * [`mod@film`]: the rain's water film and its rivulets under the vortex method's mean load;
 //! * [`rivulet_fixed_point`]: the self-consistent rivulet, the film under the load of the body
 //!   whose rivulet it forms (the load atlas);
+//! * [`rivulet_height`]: the film's rivulet height fed back into the body of the load it forms
+//!   under;
 //! * [`film_in_time`]: the film and the flow both ways in time on a fixed cylinder, the body's
 //!   rivulet moved to where the film holds its water;
 //! * [`film_on_cable`]: the film on the moving section, under the relative wind and the section's
@@ -31,5 +33,6 @@ pub mod mode_swap;
 pub mod overlap;
 pub mod probability;
 pub mod rivulet_fixed_point;
+pub mod rivulet_height;
 pub mod validation;
 pub mod vortex;
