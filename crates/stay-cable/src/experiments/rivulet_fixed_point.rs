@@ -37,6 +37,7 @@
 //! phi*.
 
 use film::{Air, FilmParams, Rivulet, SteadyParams, films_against_speed};
+use rayon::prelude::*;
 
 use super::film::stability_with_film_rivulet;
 use super::film_load::{atlas_angles_deg, atlas_load};
@@ -208,20 +209,23 @@ pub fn self_consistent_rivulets(
     let water = FilmParams::on_cable(cable.radius(), study.rain.inclination);
     let supply = study.rain.film(&water)?;
     let air = Air::with_density(cable.air_density);
-    // one film per (angle, speed): the speeds of an angle in parallel
-    let mut by_angle = Vec::with_capacity(study.body_angles_deg.len());
-    for &phi_deg in &study.body_angles_deg {
-        let load = atlas_load(phi_deg)?;
-        let films = films_against_speed(
-            &load,
-            air,
-            &water,
-            supply.mean_thickness,
-            &study.speeds,
-            &study.steady,
-        )?;
-        by_angle.push((phi_deg.to_radians(), films));
-    }
+    // one film per (angle, speed): the angles in parallel, and the speeds of an angle
+    let by_angle: Vec<(f64, Vec<film::FilmAtSpeed>)> = study
+        .body_angles_deg
+        .par_iter()
+        .map(|&phi_deg| {
+            let load = atlas_load(phi_deg)?;
+            let films = films_against_speed(
+                &load,
+                air,
+                &water,
+                supply.mean_thickness,
+                &study.speeds,
+                &study.steady,
+            )?;
+            Ok((phi_deg.to_radians(), films))
+        })
+        .collect::<Result<_>>()?;
     let resolution = std::f64::consts::TAU / study.steady.numerics.cells as f64;
     let lambda = |speed: f64, rivulet: &Rivulet| {
         stability_with_film_rivulet(scenario, &water, speed, rivulet)
