@@ -118,6 +118,8 @@ pub struct HeldRange {
     pub to: f64,
     /// The smallest and largest Lambda with the film's rivulet over it.
     pub stability_index: (f64, f64),
+    /// The least and most water of the film's rivulet over it, kg/m.
+    pub water: (f64, f64),
 }
 
 /// A rivulet that sits where it forms.
@@ -281,6 +283,7 @@ fn held_ranges(points: &[MapPoint], resolution: f64) -> Vec<HeldRange> {
             continue;
         }
         let lambda = p.stability_index.unwrap_or(f64::NAN);
+        let water = p.film.map_or(f64::NAN, |f| f.mass_per_length);
         match ranges.last_mut() {
             Some(r) if open => {
                 r.to = p.body_angle;
@@ -288,11 +291,13 @@ fn held_ranges(points: &[MapPoint], resolution: f64) -> Vec<HeldRange> {
                     r.stability_index.0.min(lambda),
                     r.stability_index.1.max(lambda),
                 );
+                r.water = (r.water.0.min(water), r.water.1.max(water));
             }
             _ => ranges.push(HeldRange {
                 from: p.body_angle,
                 to: p.body_angle,
                 stability_index: (lambda, lambda),
+                water: (water, water),
             }),
         }
         open = true;

@@ -384,6 +384,17 @@ const CAPTIONS: &[(&str, &str)] = &[
          C1's mode 3 at 8 m/s normal.",
     ),
     (
+        "rivulet_state",
+        "Against U, on the left Lambda of the linear model with the film's rivulet at the widest \
+         held range's angles from 40 to 100 degrees (its least and greatest; the range's first \
+         angle, 35 degrees, where the film's rivulet sits at the coefficient set's slope break, \
+         gives 8 to 12 at 8-12 m/s and is in rivulet_held.csv), with the one-way film's rivulet \
+         (under the plain section's load), and at the frictionless phi0 of the scenario's rule \
+         with its assumed water (the paper's model, R_c = 0; a gap where there is no \
+         equilibrium); on the right the film's rivulet water over the held range and one way. \
+         The paper's assumed water is 0.254 kg/m, five to ten times the film's.",
+    ),
+    (
         "strip",
         "Three cables of the example inventory (its assumed rivulet masses, damping and, for Fred \
          Hartman, geometry) in a uniform wind: on the left the whole cable from 40 strips with the \

@@ -6,6 +6,7 @@ use std::path::Path;
 
 use serde_json::json;
 use stay_cable::experiments::film::{FilmRuleAt, film_rule};
+use stay_cable::experiments::linear::analyse;
 use stay_cable::experiments::rivulet_fixed_point::{
     FixedPointStudy, LOAD_HARMONICS, RivuletMap, self_consistent_rivulets,
 };
@@ -37,6 +38,11 @@ pub(super) const FIGURE: Figure = Figure {
     ],
     plots: PLOTS,
 };
+
+/// The body angles over which the state plot gives Lambda at the held angles, degrees (the
+/// right panel of `rivulet_lambda`).
+const HELD_LAMBDA_FROM_DEG: f64 = 40.0;
+const HELD_LAMBDA_TO_DEG: f64 = 100.0;
 
 /// The figure's plots.
 pub(super) const PLOTS: &[Spec] = &[
@@ -76,6 +82,40 @@ pub(super) const PLOTS: &[Spec] = &[
     .where_rows(&[("range", "widest")])
     .with_y_title("rivulet angle (deg)")
     .titled("the held range of rivulet angles against U, beside the one-way film and phi0"),
+    panels(
+        "rivulet_state",
+        &[
+            lines(
+                s::RIVULET_HELD,
+                "U_mps",
+                &[
+                    "stability_index_40_100_deg_min",
+                    "stability_index_40_100_deg_max",
+                    "one_way_film_stability_index",
+                    "frictionless_stability_index",
+                ],
+                "rivulet_state",
+            )
+            .where_rows(&[("range", "widest")])
+            .with_y_title("Lambda")
+            .titled("Lambda: over the held range, with the one-way film's rivulet, at phi0"),
+            lines(
+                s::RIVULET_HELD,
+                "U_mps",
+                &[
+                    "water_min_kg_per_m",
+                    "water_max_kg_per_m",
+                    "one_way_film_water_kg_per_m",
+                ],
+                "rivulet_state",
+            )
+            .where_rows(&[("range", "widest")])
+            .with_y_title("the film's rivulet water m_r (kg/m)")
+            .titled("the film's rivulet water: over the held range and one way"),
+        ],
+        2,
+    )
+    .titled("The self-consistent rivulet against U: Lambda and the rivulet's water"),
 ];
 
 /// Lambda with the film's rivulet at the held angles against the body's angle, one line per
@@ -129,6 +169,21 @@ pub fn rivulet(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError
             .phi0_rule()
             .phi0(map.speed)
             .map_or(f64::NAN, f64::to_degrees);
+        // the paper's model at the frictionless phi0 with the assumed water; none without an
+        // equilibrium
+        let frictionless_lambda =
+            analyse(&inputs.scenario, map.speed, 0.0).map_or(f64::NAN, |a| a.stability_index());
+        let one_way_water = one_way.film.rivulet.map_or(f64::NAN, |r| r.mass_per_length);
+        let one_way_lambda = one_way.stability_index.unwrap_or(f64::NAN);
+        // Lambda at the held angles of 40-100 degrees: the first held angle (35 degrees) sits at
+        // the coefficient set's slope break, where Lambda is 8-12 at 8-12 m/s
+        let held_lambdas = map.points.iter().filter(|p| {
+            p.is_held(map.resolution)
+                && (HELD_LAMBDA_FROM_DEG..=HELD_LAMBDA_TO_DEG).contains(&p.body_angle.to_degrees())
+        });
+        let (lambda_lo, lambda_hi) = held_lambdas
+            .filter_map(|p| p.stability_index)
+            .fold((f64::NAN, f64::NAN), |(lo, hi), l| (lo.min(l), hi.max(l)));
         let widest = map
             .held
             .iter()
@@ -145,8 +200,15 @@ pub fn rivulet(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError
                     h.to.to_degrees(),
                     h.stability_index.0,
                     h.stability_index.1,
+                    lambda_lo,
+                    lambda_hi,
+                    h.water.0,
+                    h.water.1,
                     one_way_phi,
+                    one_way_water,
+                    one_way_lambda,
                     phi0,
+                    frictionless_lambda,
                 ],
             );
         }

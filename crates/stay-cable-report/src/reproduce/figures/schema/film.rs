@@ -82,8 +82,12 @@ pub const RIVULET_MAP: CsvSchema = CsvSchema {
     ],
 };
 /// The rivulet figure: per speed, each held range of body angles (`widest`, or `other` where a
-/// speed has several) with the range of Lambda over it, beside the one-way film's upper rivulet
-/// (under the plain section's load) and the frictionless phi0 of the scenario's rule.
+/// speed has several) with the range of Lambda over it (and over its angles from 40 to 100
+/// degrees, the same for every held range of the figure's speeds) and of the film's rivulet
+/// water, beside
+/// the one-way film's upper rivulet (under the plain section's load: its angle, water and
+/// Lambda) and the frictionless phi0 of the scenario's rule with the linear model's Lambda there
+/// (its assumed rivulet water, R_c = 0; empty where there is no equilibrium).
 pub const RIVULET_HELD: CsvSchema = CsvSchema {
     file: "rivulet_held.csv",
     columns: &[
@@ -93,8 +97,15 @@ pub const RIVULET_HELD: CsvSchema = CsvSchema {
         "held_to_deg",
         "stability_index_min",
         "stability_index_max",
+        "stability_index_40_100_deg_min",
+        "stability_index_40_100_deg_max",
+        "water_min_kg_per_m",
+        "water_max_kg_per_m",
         "one_way_film_phi_deg",
+        "one_way_film_water_kg_per_m",
+        "one_way_film_stability_index",
         "frictionless_phi0_deg",
+        "frictionless_stability_index",
     ],
 };
 /// The rivulet figure: the map's resolved fixed points (outside the held ranges), with their
