@@ -385,14 +385,18 @@ const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "rivulet_state",
-        "Against U, on the left Lambda of the linear model with the film's rivulet at the widest \
+        "Against U: on the left Lambda of the linear model with the film's rivulet at the widest \
          held range's angles from 40 to 100 degrees (its least and greatest; the range's first \
          angle, 35 degrees, where the film's rivulet sits at the coefficient set's slope break, \
-         gives 8 to 12 at 8-12 m/s and is in rivulet_held.csv), with the one-way film's rivulet \
-         (under the plain section's load), and at the frictionless phi0 of the scenario's rule \
-         with its assumed water (the paper's model, R_c = 0; a gap where there is no \
-         equilibrium); on the right the film's rivulet water over the held range and one way. \
-         The paper's assumed water is 0.254 kg/m, five to ten times the film's.",
+         gives 8 to 12 at 8-12 m/s and is in rivulet_held.csv) and with the one-way film's \
+         rivulet (under the plain section's load, from 10 m/s), which lies inside the held band; \
+         in the middle Lambda of the paper's model at the frictionless phi0 of the scenario's rule \
+         with its assumed water (R_c = 0; none at 8 m/s, where there is no equilibrium), with \
+         the stability boundary dashed; on the right the film's rivulet water over the whole \
+         widest held range (35-100 degrees) and one way. The one-way film at 10 m/s, near its \
+         onset, holds less than any held angle: its load is the plain section's, not the body's \
+         with the rivulet on it. The paper's assumed water, 0.254 kg/m, is 4 to 12 times the \
+         film's.",
     ),
     (
         "strip",

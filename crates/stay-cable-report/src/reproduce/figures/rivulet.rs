@@ -35,6 +35,7 @@ pub(super) const FIGURE: Figure = Figure {
         s::RIVULET_HELD,
         s::RIVULET_FIXED_POINTS,
         s::RIVULET_GUIDES,
+        s::RIVULET_STATE_GUIDES,
     ],
     plots: PLOTS,
 };
@@ -92,13 +93,22 @@ pub(super) const PLOTS: &[Spec] = &[
                     "stability_index_40_100_deg_min",
                     "stability_index_40_100_deg_max",
                     "one_way_film_stability_index",
-                    "frictionless_stability_index",
                 ],
                 "rivulet_state",
             )
             .where_rows(&[("range", "widest")])
             .with_y_title("Lambda")
-            .titled("Lambda: over the held range, with the one-way film's rivulet, at phi0"),
+            .titled("Lambda with the film's rivulet: held, and one way"),
+            lines(
+                s::RIVULET_HELD,
+                "U_mps",
+                &["frictionless_stability_index"],
+                "rivulet_state",
+            )
+            .where_rows(&[("range", "widest")])
+            .with_guides(s::RIVULET_STATE_GUIDES)
+            .with_y_title("Lambda")
+            .titled("Lambda of the paper's model at phi0, assumed water"),
             lines(
                 s::RIVULET_HELD,
                 "U_mps",
@@ -111,9 +121,9 @@ pub(super) const PLOTS: &[Spec] = &[
             )
             .where_rows(&[("range", "widest")])
             .with_y_title("the film's rivulet water m_r (kg/m)")
-            .titled("the film's rivulet water: over the held range and one way"),
+            .titled("the film's rivulet water: held, and one way"),
         ],
-        2,
+        3,
     )
     .titled("The self-consistent rivulet against U: Lambda and the rivulet's water"),
 ];
@@ -237,11 +247,21 @@ pub fn rivulet(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError
             &[level, level],
         );
     }
+    let mut state_guides = Table::of(&s::RIVULET_STATE_GUIDES);
+    state_guides.labelled_row(
+        &[
+            GuideKind::Threshold.name(),
+            "",
+            "Lambda = 0: stability boundary",
+        ],
+        &[0.0, 0.0],
+    );
     let mut files = vec![
         map_table.write(out)?,
         held_table.write(out)?,
         fixed_table.write(out)?,
         guides.write(out)?,
+        state_guides.write(out)?,
     ];
     files.push(sidecar(
         inputs,

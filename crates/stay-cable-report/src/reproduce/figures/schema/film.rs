@@ -127,6 +127,12 @@ pub const RIVULET_GUIDES: CsvSchema = CsvSchema {
     file: "rivulet_guides.csv",
     columns: GUIDE_COLUMNS,
 };
+/// The rivulet figure's guides of its state plot: the stability boundary Lambda = 0 of the
+/// paper's model's panel.
+pub const RIVULET_STATE_GUIDES: CsvSchema = CsvSchema {
+    file: "rivulet_state_guides.csv",
+    columns: GUIDE_COLUMNS,
+};
 /// The film figure's guides: the stability boundary Lambda = 0 of the stability-index plot.
 pub const FILM_GUIDES: CsvSchema = CsvSchema {
     file: "film_guides.csv",
