@@ -14,11 +14,11 @@ use stay_cable::grid::linspace;
 
 use super::plots::lines;
 use super::schema as s;
-use super::{Table, sidecar};
+use super::{Table, sidecar, stability_boundary_guides};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-use stay_cable_plot::{GuideKind, Spec, map};
+use stay_cable_plot::{Spec, map};
 
 /// The figure's plots (the registry lists them under `film`).
 pub(super) const PLOTS: &[Spec] = &[
@@ -264,15 +264,7 @@ pub fn film(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError> {
         )
     };
     // the stability-index plot's boundary, always on its axis
-    let mut guides = Table::of(&s::FILM_GUIDES);
-    guides.labelled_row(
-        &[
-            GuideKind::Threshold.name(),
-            "",
-            "Lambda = 0: stability boundary",
-        ],
-        &[0.0, 0.0],
-    );
+    let guides = stability_boundary_guides(&s::FILM_GUIDES);
     let mut files = vec![
         load.write(out)?,
         profiles.write(out)?,

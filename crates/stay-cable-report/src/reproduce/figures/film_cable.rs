@@ -23,7 +23,7 @@ use stay_cable_plot::{Spec, panels};
 use super::film::RAIN;
 use super::plots::lines;
 use super::schema as s;
-use super::{Figure, Table, sidecar};
+use super::{Figure, INVENTORY, Table, sidecar};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
@@ -39,9 +39,6 @@ const DRAWN_SPEED: f64 = 10.0;
 /// The field cable: its name in the example inventory, the mode reported to vibrate, and the
 /// normal wind speed of its run (inside the observed 8-12 m/s of wind).
 const FIELD: (&str, u32, f64) = ("Stavanger C1", 3, 8.0);
-
-/// The example inventory of the repository (examples/cables.csv).
-const INVENTORY: &str = include_str!("../../../../../examples/cables.csv");
 
 /// Every this many coupling intervals' ends a history row is written (20 ms at the default 5 ms).
 const HISTORY_STRIDE: usize = 4;
@@ -198,6 +195,8 @@ pub fn film_cable(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportEr
          whole periods across the wind (at most 10 s)"
             .to_owned(),
     );
+    // the runs' study but for speed, duration and rivulet motion
+    let defaults = MovingCableStudy::new(DRAWN_SPEED, light_rain);
     let mut files = vec![history.write(out)?, summary.write(out)?];
     files.push(sidecar(
         inputs,
@@ -207,8 +206,8 @@ pub fn film_cable(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportEr
         &json!({
             "speeds_mps": speeds,
             "duration_s": duration,
-            "coupling_interval_s": MovingCableStudy::new(DRAWN_SPEED, light_rain).coupling_interval,
-            "film_cells": MovingCableStudy::new(DRAWN_SPEED, light_rain).film.numerics.cells,
+            "coupling_interval_s": defaults.coupling_interval,
+            "film_cells": defaults.film.numerics.cells,
             "rain_mm_per_h": intensity,
             "light_cable_rain": {"inclination_deg": inclination_deg, "station_m": station},
             "field_cable": if field { json!({"name": FIELD.0, "mode": FIELD.1, "U_normal_mps": FIELD.2}) } else { json!(null) },

@@ -78,6 +78,25 @@ impl Table {
     }
 }
 
+/// The example inventory of the repository (examples/cables.csv), with its provenance column: the
+/// field cables of the figures beyond the paper.
+pub(super) const INVENTORY: &str = include_str!("../../../../../examples/cables.csv");
+
+/// A guide table of `schema` holding the stability boundary Lambda = 0 (a Lambda plot's
+/// threshold, always on its axis).
+pub(super) fn stability_boundary_guides(schema: &schema::CsvSchema) -> Table {
+    let mut guides = Table::of(schema);
+    guides.labelled_row(
+        &[
+            stay_cable_plot::GuideKind::Threshold.name(),
+            "",
+            "Lambda = 0: stability boundary",
+        ],
+        &[0.0, 0.0],
+    );
+    guides
+}
+
 /// Speed ranges as "a-b m/s, c-d m/s", or `empty` when there are none.
 pub fn speed_ranges_text(ranges: &[(f64, f64)], empty: &str) -> String {
     if ranges.is_empty() {

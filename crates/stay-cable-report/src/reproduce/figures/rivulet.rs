@@ -16,7 +16,7 @@ use stay_cable_plot::{GuideKind, Spec, panels};
 use super::film::RAIN;
 use super::plots::lines;
 use super::schema as s;
-use super::{Figure, Table, sidecar};
+use super::{Figure, Table, sidecar, stability_boundary_guides};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
@@ -247,15 +247,7 @@ pub fn rivulet(inputs: &Inputs, out: &Path) -> Result<FigureOutcome, ReportError
             &[level, level],
         );
     }
-    let mut state_guides = Table::of(&s::RIVULET_STATE_GUIDES);
-    state_guides.labelled_row(
-        &[
-            GuideKind::Threshold.name(),
-            "",
-            "Lambda = 0: stability boundary",
-        ],
-        &[0.0, 0.0],
-    );
+    let state_guides = stability_boundary_guides(&s::RIVULET_STATE_GUIDES);
     let mut files = vec![
         map_table.write(out)?,
         held_table.write(out)?,

@@ -14,13 +14,10 @@ use stay_cable_plot::{Spec, YScale, panels};
 
 use super::plots::lines;
 use super::schema as s;
-use super::{Figure, Table, sidecar, speed_ranges_text};
+use super::{Figure, INVENTORY, Table, sidecar, speed_ranges_text};
 use crate::ReportError;
 use crate::reproduce::FigureOutcome;
 use crate::reproduce::inputs::Inputs;
-
-/// The example inventory of the repository (examples/cables.csv), with its provenance column.
-const INVENTORY: &str = include_str!("../../../../../examples/cables.csv");
 
 /// The cables drawn: the observed mode 3 of Stavanger, a long Fred Hartman stay, the control.
 const CABLES: [&str; 3] = ["Stavanger C1", "Fred Hartman 20S", "East China Sea CAC20"];
