@@ -14,12 +14,13 @@
 #![allow(clippy::unwrap_used, clippy::panic, clippy::print_stdout)] // an example stops at a bad argument
 
 use stay_cable::Scenario;
+use stay_cable::assess::AssessParams;
 use stay_cable::assess::inventory::read_csv;
 use stay_cable::experiments::film_load::mean_load;
 use stay_cable::experiments::film_on_cable::{
     MovingCableRun, MovingCableStudy, RivuletMotion, film_on_moving_cable,
 };
-use stay_cable::film::{RainSupply, STANDARD_GRAVITY};
+use stay_cable::film::RainSupply;
 
 fn main() {
     let raw: Vec<String> = std::env::args().skip(1).collect();
@@ -61,11 +62,11 @@ fn field_cable(name: &str, mode: u32, rain: f64) -> (Scenario, RainSupply) {
         .map(|e| e.cable)
         .find(|c| c.name == name)
         .unwrap_or_else(|| panic!("no cable `{name}` in {path}"));
+    // the section as `stay-cable assess` builds it (its default air and gravity)
+    let params = AssessParams::default();
     let section = cable
-        .mode_sections(1.25, STANDARD_GRAVITY)
+        .mode_section(mode, params.air_density, params.gravity)
         .unwrap()
-        .into_iter()
-        .find(|s| s.mode == mode)
         .unwrap_or_else(|| panic!("{name} has no assessed mode {mode}"));
     println!(
         "{name}, mode {mode}: section of {:.1} kg/m, D = {} m, frequencies {:.3} Hz out of plane and {:.3} Hz in plane, inclination {:.1} deg",

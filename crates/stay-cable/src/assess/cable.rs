@@ -382,6 +382,23 @@ impl Cable {
         }
     }
 
+    /// The section of the assessed mode `mode` as [`Cable::mode_sections`] builds it; `None` if
+    /// the cable does not assess that mode.
+    ///
+    /// # Errors
+    /// As [`Cable::mode_sections`].
+    pub fn mode_section(
+        &self,
+        mode: u32,
+        air_density: f64,
+        gravity: f64,
+    ) -> Result<Option<ModeSection>, StayCableError> {
+        Ok(self
+            .mode_sections(air_density, gravity)?
+            .into_iter()
+            .find(|s| s.mode == mode))
+    }
+
     /// The section of every assessed mode, for air density `air_density` (kg/m^3) and gravity
     /// `gravity` (m/s^2; the section gets its normal component g cos theta), with the cable's
     /// own damping.

@@ -231,11 +231,7 @@ fn field_cable(scenario: &Scenario, intensity: f64) -> Result<Option<FigureCable
     else {
         return Ok(None);
     };
-    let Some(section) = cable
-        .mode_sections(params.air_density, params.gravity)?
-        .into_iter()
-        .find(|s| s.mode == mode)
-    else {
+    let Some(section) = cable.mode_section(mode, params.air_density, params.gravity)? else {
         return Ok(None);
     };
     let rain = RainSupply::new(intensity, cable.inclination, 0.5 * cable.length)
