@@ -10,7 +10,9 @@
 //! CONFIG is `offset:H` (the paper's nascent vortex, H R off the wall, flux from the wall slip),
 //! `edge:H` (the same fed by the boundary layer's edge speed) or `survival:S` (the default birth
 //! offset with the surviving fraction S of the flux, [`vortex2d::ShearLayer::Survival`]), followed by
-//! any of `core:D` (core radius, R), `rankine` (a Rankine core), `circle` (the flow evolved in the
+//! any of `decay:T` (the detached vortices decay with the e-folding time T R/U,
+//! [`vortex2d::ShearLayer::Decay`]), `cancel:T` (their two signs cancel in equal amounts with
+//! the e-folding time T R/U, [`vortex2d::ShearLayer::Cancellation`]), `core:D` (core radius, R), `rankine` (a Rankine core), `circle` (the flow evolved in the
 //! circle plane as the paper does, [`vortex2d::MapTreatment::CirclePlane`]), `dt:F` (this run's Delta T, R/U)
 //! and `points:N` (surface points), comma-separated (`offset:0.05,core:0.05,dt:0.0125,points:1440`
 //! refines the birth offset with everything it is resolved by). SECONDS includes 1 s of
@@ -49,6 +51,12 @@ fn parse(config: &str, base: VortexParams) -> Option<VortexParams> {
             "points" => params.with_surface_points(value as usize),
             "survival" if value >= 1.0 => params.with_shear_layer(ShearLayer::Lossless),
             "survival" => params.with_shear_layer(ShearLayer::Survival { survival: value }),
+            "decay" => params.with_shear_layer(ShearLayer::Decay {
+                e_folding_time: value,
+            }),
+            "cancel" => params.with_shear_layer(ShearLayer::Cancellation {
+                e_folding_time: value,
+            }),
             _ => return None,
         })
     })

@@ -2,12 +2,13 @@
 //! model against Delta T (the circulation budget, the impulse jumps at cuts, the birth term of
 //! the force, the slip speeds).
 //!
-//! **Circulation budget.** Every circulation shed is, at any time, in one of four places: in the
+//! **Circulation budget.** Every circulation shed is, at any time, in one of five places: in the
 //! wake (the free vortices), absorbed by the body (vortices that stepped inside |z| < R), gone
 //! through the far field (kept as the central circulation, see [`crate::kernel`]), or lost at a
-//! cut (a detached locus with no net circulation, or whose centroid is inside the body):
+//! cut (a detached locus with no net circulation, or whose centroid is inside the body), or lost
+//! by the detached vortices' decay ([`crate::params::ShearLayer::Decay`]):
 //!
-//!   shed = in wake + absorbed + far field + lost at cuts,
+//!   shed = in wake + absorbed + far field + lost at cuts + decayed,
 //!
 //! which [`CirculationBudget::residual`] checks to rounding. What the boundary layers discharged
 //! is what was shed and what the shear-layer model cancelled before shedding
@@ -62,6 +63,8 @@ pub struct StepBudget {
     pub lost_at_cuts: f64,
     /// Sum of |Gamma| of the vortices merged at cuts.
     pub merged_absolute: f64,
+    /// Lost by the detached vortices' decay ([`crate::params::ShearLayer::Decay`]).
+    pub decayed: f64,
 }
 
 /// What the cuts of one step did.
@@ -124,11 +127,14 @@ pub struct CirculationBudget {
     pub far_field: f64,
     /// Lost at cuts.
     pub lost_at_cuts: f64,
+    /// Lost by the detached vortices' decay ([`crate::params::ShearLayer::Decay`]).
+    pub decayed: f64,
 }
 
 impl CirculationBudget {
-    /// shed - (in wake + absorbed + far field + lost at cuts): zero to rounding.
+    /// shed - (in wake + absorbed + far field + lost at cuts + decayed): zero to rounding.
     pub fn residual(&self) -> f64 {
-        self.shed - (self.in_wake + self.absorbed + self.far_field + self.lost_at_cuts)
+        self.shed
+            - (self.in_wake + self.absorbed + self.far_field + self.lost_at_cuts + self.decayed)
     }
 }

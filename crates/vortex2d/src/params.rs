@@ -114,6 +114,29 @@ pub enum ShearLayer {
         /// The surviving fraction of the flux.
         survival: f64,
     },
+    /// All of the flux is shed, and the detached vortices (the cut sheets' loci and the
+    /// coalesced vortices; never an attached sheet, never at birth) lose circulation at the
+    /// rate 1 / `e_folding_time`, dGamma/dT = -Gamma / T_d: the cancellation of the near wake's
+    /// vorticity by the opposite-sign vorticity the rear surface raises, where it happens. The
+    /// circulation a vortex loses in a step leaves it through a branch cut to the wall point
+    /// beneath it (radially in the circle plane, the cut its potential's principal branch
+    /// already has), and every route to the loads counts it there (docs/vortex2d.md, "The
+    /// shear-layer model").
+    Decay {
+        /// T_d, R/U.
+        e_folding_time: f64,
+    },
+    /// All of the flux is shed, and the detached vortices' positive and negative circulation
+    /// cancel each other in the fluid: each step removes the same amount,
+    /// (1 - exp(-Delta T / T_c)) min(P, N), from the positive total P and from the negative
+    /// total N (each vortex its share of its sign's total), so the wake's net circulation and
+    /// the body's bound circulation do not change. The cancelled circulation leaves every
+    /// vortex through a branch cut in the fluid to one point far downstream, where the cuts
+    /// close, so the wall sees no cut (docs/vortex2d.md, "The shear-layer model").
+    Cancellation {
+        /// T_c, R/U.
+        e_folding_time: f64,
+    },
 }
 
 impl ShearLayer {
@@ -122,6 +145,18 @@ impl ShearLayer {
         match *self {
             Self::Lossless => 1.0,
             Self::Survival { survival } => survival,
+            Self::Decay { .. } | Self::Cancellation { .. } => 1.0,
+        }
+    }
+
+    /// The factor exp(-Delta T / T) over a step of `time_step_factor` R/U of the detached
+    /// vortices' decay or cancellation, if there is one.
+    pub fn decay_factor(&self, time_step_factor: f64) -> Option<f64> {
+        match *self {
+            Self::Decay { e_folding_time } | Self::Cancellation { e_folding_time } => {
+                Some((-time_step_factor / e_folding_time).exp())
+            }
+            _ => None,
         }
     }
 }
@@ -320,6 +355,16 @@ impl VortexParams {
                 name: "shear_layer survival",
                 value: survival,
                 requirement: "finite, > 0 and <= 1",
+            });
+        }
+        if let ShearLayer::Decay { e_folding_time } | ShearLayer::Cancellation { e_folding_time } =
+            self.shear_layer
+            && !(e_folding_time.is_finite() && e_folding_time > 0.0)
+        {
+            return Err(VortexError::InvalidParameter {
+                name: "shear_layer e_folding_time",
+                value: e_folding_time,
+                requirement: "finite and > 0",
             });
         }
         if let Summation::Fmm(fmm) = self.summation {

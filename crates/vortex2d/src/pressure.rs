@@ -260,10 +260,24 @@ impl PressureSampler {
             .collect();
         // the vortices shed in the last step: their potential appeared in it, at their birth
         // points (their move since is in the motion term)
+        // (and the detached vortices' decay, a birth of the change at their end positions)
         let newborns: Vec<(Complex64, Complex64, f64)> = simulation
             .last_births()
             .iter()
+            .chain(simulation.last_decays())
+            .filter(|b| b.cut_ends_on_wall(simulation.map().radius()))
             .map(|b| (b.point, r2 / b.point.conj(), b.circulation / TAU))
+            .collect();
+        // a cancellation's cuts run in the fluid from each vortex to one point far downstream
+        // (and inside the body between their images), so they close there and miss the wall
+        let cancelled: Vec<(Complex64, Complex64, Complex64, Complex64, f64)> = simulation
+            .last_decays()
+            .iter()
+            .filter(|b| !b.cut_ends_on_wall(simulation.map().radius()))
+            .map(|b| {
+                let (p, s) = (b.point, b.separation_point);
+                (p, r2 / p.conj(), s, r2 / s.conj(), b.circulation / TAU)
+            })
             .collect();
         let dt = simulation.time_step();
         self.circle_angles
@@ -279,7 +293,13 @@ impl PressureSampler {
                 let births: f64 = newborns
                     .iter()
                     .map(|(zj, zi, g)| g * ((z - zj) / (z - zi)).arg())
-                    .sum();
+                    .sum::<f64>()
+                    + cancelled
+                        .iter()
+                        .map(|(zj, zi, s, si, g)| {
+                            g * (((z - zj) / (z - s)).arg() - ((z - zi) / (z - si)).arg())
+                        })
+                        .sum::<f64>();
                 motion + births / dt
             })
             .collect()

@@ -17,16 +17,28 @@ use crate::loads::ContourIntegrals;
 use crate::map::RivuletMap;
 
 /// A vortex born in the last step: where it was born, the separation point it was fed from, and
-/// its circulation.
+/// its circulation. The detached vortices' decay and cancellation ([`crate::ShearLayer`]) are
+/// recorded in the same form ([`crate::VortexSimulation::last_decays`]): the change of a
+/// vortex's circulation at its position, fed through a cut from the wall point beneath it or
+/// from a point in the fluid far downstream.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Birth {
     /// The birth point z_b (circle plane), m: `birth_offset` R off the wall along the normal at
     /// z_s (of the physical body with `MapTreatment::Exact`).
     pub point: Complex64,
-    /// The separation point z_s = R e^{i theta_s} (circle plane), m.
+    /// The separation point z_s = R e^{i theta_s} (circle plane), m: the cut's other end (for
+    /// a cancellation, a point in the fluid far downstream).
     pub separation_point: Complex64,
     /// Its circulation, m^2/s.
     pub circulation: f64,
+}
+
+impl Birth {
+    /// Whether the cut feeding it ends on the wall (|z_s| = R to 1e-9), as a nascent vortex's
+    /// does, rather than in the fluid.
+    pub fn cut_ends_on_wall(&self, radius: f64) -> bool {
+        self.separation_point.norm() <= radius * (1.0 + 1e-9)
+    }
 }
 
 /// What the loads of a step count of its births.
@@ -52,12 +64,15 @@ pub(super) fn birth_loads(map: &RivuletMap, births: &[Birth]) -> BirthLoads {
         loads.impulse += (b.point - r2 / b.point.conj()) * b.circulation;
         let f = map.f(b.separation_point);
         loads.cut_moment += (map.f(b.point) - f) * b.circulation;
-        add_wall_limit(
-            &mut loads.at_separation,
-            map,
-            b.separation_point,
-            b.circulation,
-        );
+        // a cut that ends in the fluid (the wake's cancellation) is not counted at the wall
+        if b.cut_ends_on_wall(map.radius()) {
+            add_wall_limit(
+                &mut loads.at_separation,
+                map,
+                b.separation_point,
+                b.circulation,
+            );
+        }
     }
     loads
 }

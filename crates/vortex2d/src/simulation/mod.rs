@@ -16,6 +16,8 @@
 //!    pole taken out in the physical plane ([`crate::MapTreatment`], `motion.rs`), with Heun's method (explicit
 //!    trapezoidal rule, second order), a nascent vortex for Delta T / 2 with
 //!    [`crate::params::NewbornStep::Half`] (both stages use every vortex's predicted position);
+//!    then the detached vortices' decay or cancellation over the step, if
+//!    [`crate::params::ShearLayer`] has one (`sheets.rs`);
 //! 4. the loads of [`crate::loads`] over the step, each birth counted from its separation point
 //!    (the impulse force less the cut force of the nascent vortices, the torque's births from
 //!    z_s), so that they are the loads of the surface pressure;
@@ -117,6 +119,8 @@ pub struct VortexSimulation {
     end_integrals: Option<(Complex64, ContourIntegrals)>,
     /// The vortices born in the last step.
     births: Vec<Birth>,
+    /// The circulation the detached vortices lost in the last step (`ShearLayer::Decay`).
+    decays: Vec<Birth>,
 }
 
 /// The durations of [`VortexParams`] as step and vortex counts at this Delta T.
@@ -161,6 +165,7 @@ impl VortexSimulation {
             velocity_scratch: Vec::new(),
             end_integrals: None,
             births: Vec::new(),
+            decays: Vec::new(),
         })
     }
 
@@ -187,6 +192,13 @@ impl VortexSimulation {
     /// The vortices born in the last step, where they were born (they have moved since).
     pub fn last_births(&self) -> &[Birth] {
         &self.births
+    }
+    /// The circulation the detached vortices lost in the last step
+    /// ([`crate::ShearLayer::Decay`]), each as a birth of the (negative) change at the vortex's
+    /// end-of-step position fed from the wall point beneath it: the potential that appeared in
+    /// the step, which the surface pressure and the loads count like a birth's.
+    pub fn last_decays(&self) -> &[Birth] {
+        &self.decays
     }
 
     /// The vortices alive as a [`VortexSet`] with their images and the centre's circulation.
@@ -441,6 +453,10 @@ impl VortexSimulation {
         {
             return Err(VortexError::NonFinite { step: self.step });
         }
+        // the detached vortices' decay over the step (ShearLayer::Decay), at their end positions
+        let sink = wind * (self.params.far_field * radius / wind.norm().max(f64::MIN_POSITIVE));
+        let decayed = self.decay_detached(sink);
+        let decays = births::birth_loads(&self.map, &self.decays);
         // 4. loads over the step; the d/dT terms over the vortices present during it, the
         //    newborns from their separation points and a vortex that ends the step inside the
         //    body at the wall point it crossed (births and removals themselves excluded: a pole
@@ -472,18 +488,22 @@ impl VortexSimulation {
         let far_wake = -Complex64::i() * rho * self.central * wind;
         // (summed in two parts, survivors then newborns, as it always was: same rounding)
         let impulse_end = impulse_of(&end, 0..old) + impulse_of(&end, old..end.positions().len());
-        let cut_force = Complex64::i() * rho * births.cut_moment / dt;
+        let cut_force = Complex64::i() * rho * (births.cut_moment + decays.cut_moment) / dt;
         let impulse_force =
             Complex64::i() * rho * (impulse_end - impulse_start) / dt + far_wake - cut_force;
         let m1 = 0.5 * rho * (at_start.m1 + at_end.m1);
         let m2 = rho
-            * (at_end.m2_potential - at_start.m2_potential - births.at_separation.m2_potential)
+            * (at_end.m2_potential
+                - at_start.m2_potential
+                - births.at_separation.m2_potential
+                - decays.at_separation.m2_potential)
             / dt;
         let contour_conj = 0.5 * rho * (at_start.blasius + at_end.blasius)
             - rho
                 * (at_end.force_potential
                     - at_start.force_potential
-                    - births.at_separation.force_potential)
+                    - births.at_separation.force_potential
+                    - decays.at_separation.force_potential)
                 / dt;
         let loads = StepLoads {
             force: contour_conj.conj(),
@@ -500,8 +520,10 @@ impl VortexSimulation {
         let mut budget = StepBudget {
             shed,
             cancelled,
+            decayed,
             ..StepBudget::default()
         };
+        self.budget.decayed += decayed;
         self.vortices.retain(|v| {
             let r = v.position.norm();
             if r < radius {

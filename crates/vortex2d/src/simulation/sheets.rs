@@ -10,13 +10,82 @@
 //! circulation (conserving circulation and its first moment, not the image term of the impulse:
 //! the jump it makes in sum Gamma (z - R^2/conj z) is recorded), and the cut sheet becomes the
 //! detached locus.
+//!
+//! With [`crate::ShearLayer::Decay`] the detached vortices (the locus and the coalesced
+//! vortices) lose circulation at a constant rate, Gamma -> Gamma exp(-Delta T / T_d) each step;
+//! what a vortex loses leaves it through the radial branch cut to the wall point beneath it in
+//! the circle plane, R z / |z|. With [`crate::ShearLayer::Cancellation`] their positive and
+//! negative circulation cancel in equal amounts, through cuts in the fluid to one point far
+//! downstream. Either is recorded as a birth of the change at the vortex, fed from the cut's
+//! other end ([`VortexSimulation::last_decays`]), for the loads and the surface pressure.
 
 use num_complex::Complex64;
 
-use super::{Side, Vortex, VortexKind, VortexSimulation};
+use super::{Birth, Side, Vortex, VortexKind, VortexSimulation};
+use crate::ShearLayer;
 use crate::output::CutEvents;
 
 impl VortexSimulation {
+    /// The detached vortices' decay or cancellation over one step ([`crate::ShearLayer`]),
+    /// recorded in `decays` (each cut to the wall point beneath its vortex, or for cancellation
+    /// to `sink`, a point far downstream in the fluid); returns the circulation lost (signed:
+    /// the net loss of the detached vortices, zero for cancellation).
+    pub(super) fn decay_detached(&mut self, sink: Complex64) -> f64 {
+        self.decays.clear();
+        let layer = self.params.shear_layer;
+        let Some(factor) = layer.decay_factor(self.params.time_step_factor) else {
+            return 0.0;
+        };
+        let detached = |v: &Vortex| matches!(v.kind, VortexKind::Detached | VortexKind::Coalesced);
+        // the fraction of each vortex's circulation it loses, by sign
+        let keep = if let ShearLayer::Cancellation { .. } = layer {
+            let (mut positive, mut negative) = (0.0, 0.0);
+            for v in self.vortices.iter().filter(|v| detached(v)) {
+                if v.circulation > 0.0 {
+                    positive += v.circulation;
+                } else {
+                    negative -= v.circulation;
+                }
+            }
+            let cancelled = (1.0 - factor) * f64::min(positive, negative);
+            let share = |total: f64| {
+                if total > 0.0 {
+                    1.0 - cancelled / total
+                } else {
+                    1.0
+                }
+            };
+            [share(positive), share(negative)]
+        } else {
+            [factor; 2]
+        };
+        let radius = self.map.radius();
+        let mut lost = 0.0;
+        for v in self.vortices.iter_mut().filter(|v| detached(v)) {
+            let kept = if v.circulation > 0.0 {
+                keep[0]
+            } else {
+                keep[1]
+            };
+            let change = v.circulation * (kept - 1.0);
+            if change == 0.0 {
+                continue;
+            }
+            v.circulation += change;
+            lost -= change;
+            let cut_to = match layer {
+                ShearLayer::Cancellation { .. } => sink,
+                _ => v.position * (radius / v.position.norm().max(f64::MIN_POSITIVE)),
+            };
+            self.decays.push(Birth {
+                point: v.position,
+                separation_point: cut_to,
+                circulation: change,
+            });
+        }
+        lost
+    }
+
     /// Apply the cut criterion to both sides.
     pub(super) fn cut_sheets(&mut self, wind: Complex64) -> CutEvents {
         let rotate = Complex64::from_polar(1.0, -wind.arg());
