@@ -81,36 +81,42 @@ fn a_vortex_meeting_its_image_at_the_wall_has_the_plemelj_limit() {
 /// the default step (at twice it the drags differ by 0.007 and 0.011: the difference is of first
 /// order in Delta T); 1440 pressure points resolve the crest (|f'| = 0.2 there).
 #[test]
-fn the_library_torque_and_drag_are_those_of_the_surface_pressure_on_a_rivulet() {
-    for degrees in [40.0_f64, 60.0] {
-        let body = RivuletMap::new(RADIUS, 0.2, degrees.to_radians()).unwrap();
-        let (run, pressure) = fixed_body_with_pressure(
-            body,
-            VortexParams::default(),
-            Flow::new(DENSITY, SPEED),
-            Averaging {
-                transient: 0.3,
-                average: 0.4,
-            },
-            1440,
-        )
-        .unwrap();
-        println!(
-            "{degrees} deg: C_m library {:?}, pressure {:?}, difference {:?}; drag difference {:?}",
-            run.moment,
-            pressure.pressure_torque,
-            pressure.torque_difference,
-            pressure.drag_difference
-        );
-        let torque = pressure.torque_difference;
-        assert!(torque.mean.abs() < run.moment.ci95, "{degrees}: {torque:?}");
-        assert!(
-            torque.mean.abs() < 0.02 * run.moment.mean.abs(),
-            "{degrees}: {torque:?}"
-        );
-        let drag = pressure.drag_difference;
-        assert!(drag.mean.abs() < 0.01, "{degrees}: {drag:?}");
-    }
+fn the_library_torque_and_drag_are_those_of_the_surface_pressure_on_a_rivulet_at_40_degrees() {
+    the_library_torque_and_drag_are_those_of_the_surface_pressure_on_a_rivulet(40.0);
+}
+
+#[test]
+fn the_library_torque_and_drag_are_those_of_the_surface_pressure_on_a_rivulet_at_60_degrees() {
+    the_library_torque_and_drag_are_those_of_the_surface_pressure_on_a_rivulet(60.0);
+}
+
+/// (one test per angle, so that the harness runs the angles side by side)
+#[allow(clippy::print_stdout)]
+fn the_library_torque_and_drag_are_those_of_the_surface_pressure_on_a_rivulet(degrees: f64) {
+    let body = RivuletMap::new(RADIUS, 0.2, degrees.to_radians()).unwrap();
+    let (run, pressure) = fixed_body_with_pressure(
+        body,
+        VortexParams::default(),
+        Flow::new(DENSITY, SPEED),
+        Averaging {
+            transient: 0.3,
+            average: 0.4,
+        },
+        1440,
+    )
+    .unwrap();
+    println!(
+        "{degrees} deg: C_m library {:?}, pressure {:?}, difference {:?}; drag difference {:?}",
+        run.moment, pressure.pressure_torque, pressure.torque_difference, pressure.drag_difference
+    );
+    let torque = pressure.torque_difference;
+    assert!(torque.mean.abs() < run.moment.ci95, "{degrees}: {torque:?}");
+    assert!(
+        torque.mean.abs() < 0.02 * run.moment.mean.abs(),
+        "{degrees}: {torque:?}"
+    );
+    let drag = pressure.drag_difference;
+    assert!(drag.mean.abs() < 0.01, "{degrees}: {drag:?}");
 }
 
 /// On the plain cylinder the pressure drag and the library's drag differ by a remainder of first

@@ -88,32 +88,40 @@ fn shedding_from_a_circle_gives_no_torque() {
 const AVERAGE_S: f64 = 3.0;
 
 #[test]
-fn the_rivulet_torque_converges_in_the_time_step() {
-    for rivulet_angle_deg in [40.0_f64, 60.0] {
-        let map = RivuletMap::new(RADIUS, 0.2, rivulet_angle_deg.to_radians()).unwrap();
-        let run = |factor: f64| {
-            driver::fixed_body(
-                map,
-                VortexParams::default().with_time_step(factor),
-                Flow::new(DENSITY, SPEED),
-                Averaging {
-                    transient: 0.5,
-                    average: AVERAGE_S,
-                },
-            )
-            .unwrap()
-        };
-        let (coarse, fine) = std::thread::scope(|scope| {
-            let coarse = scope.spawn(|| run(0.2));
-            let fine = run(0.1);
-            (coarse.join().unwrap(), fine)
-        });
-        agree(
-            &format!("C_m at {rivulet_angle_deg} degrees, Delta T = 0.2 against 0.1 R/U"),
-            &coarse.moment,
-            &fine.moment,
-        );
-    }
+fn the_rivulet_torque_converges_in_the_time_step_at_40_degrees() {
+    the_rivulet_torque_converges_in_the_time_step(40.0);
+}
+
+#[test]
+fn the_rivulet_torque_converges_in_the_time_step_at_60_degrees() {
+    the_rivulet_torque_converges_in_the_time_step(60.0);
+}
+
+/// (one test per angle, so that the harness runs the angles side by side)
+fn the_rivulet_torque_converges_in_the_time_step(rivulet_angle_deg: f64) {
+    let map = RivuletMap::new(RADIUS, 0.2, rivulet_angle_deg.to_radians()).unwrap();
+    let run = |factor: f64| {
+        driver::fixed_body(
+            map,
+            VortexParams::default().with_time_step(factor),
+            Flow::new(DENSITY, SPEED),
+            Averaging {
+                transient: 0.5,
+                average: AVERAGE_S,
+            },
+        )
+        .unwrap()
+    };
+    let (coarse, fine) = std::thread::scope(|scope| {
+        let coarse = scope.spawn(|| run(0.2));
+        let fine = run(0.1);
+        (coarse.join().unwrap(), fine)
+    });
+    agree(
+        &format!("C_m at {rivulet_angle_deg} degrees, Delta T = 0.2 against 0.1 R/U"),
+        &coarse.moment,
+        &fine.moment,
+    );
 }
 
 /// The robust spread of `values`: 1.4826 times the median absolute deviation from the median.
