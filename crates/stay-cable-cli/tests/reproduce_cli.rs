@@ -355,6 +355,8 @@ fn bad_flags_of_aero_from_vortex_exit_with_code_2_before_any_run() {
         ("--average", "-1"),
         ("--to", "-10"),
         ("--phi-star", "400"),
+        ("--birth-offset", "0"),
+        ("--birth-offset", "0.7"),
     ] {
         // `--flag=value`: clap reads a lone `-1` as an option
         let given = format!("{flag}={value}");

@@ -58,6 +58,10 @@ pub struct Args {
     /// Averaging interval, s (7 s: about 100 shedding periods).
     #[arg(long, default_value_t = 7.0)]
     pub average: f64,
+    /// The nascent vortex's distance off the wall, in R (default: the vortex method's 0.1); a
+    /// set at another offset measures how much the results depend on it (docs/vortex2d.md).
+    #[arg(long)]
+    pub birth_offset: Option<f64>,
 }
 
 /// Check the flags before anything runs (bad input: exit code 2).
@@ -109,6 +113,13 @@ fn validate(args: &Args) -> Result<(), CaseError> {
         args.average,
         args.average.is_finite() && args.average > 0.0,
         "finite and > 0 s",
+    )?;
+    let offset = args.birth_offset.unwrap_or(0.1);
+    check(
+        "birth-offset",
+        offset,
+        offset.is_finite() && offset > 0.0 && offset <= 0.5,
+        "in (0, 0.5] (units of R)",
     )
 }
 
@@ -211,7 +222,11 @@ pub fn run(args: &Args) -> Result<(), ReportError> {
     }
     let started = std::time::Instant::now();
     let base = Scenario::paper_light()?;
-    let scenario = base.with_vortex(base.vortex().with_phi_star(args.phi_star))?;
+    let mut vortex = base.vortex().with_phi_star(args.phi_star);
+    if let Some(offset) = args.birth_offset {
+        vortex = vortex.with_birth_offset(offset);
+    }
+    let scenario = base.with_vortex(vortex)?;
     let averaging = Averaging {
         transient: args.transient,
         average: args.average,

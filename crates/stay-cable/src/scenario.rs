@@ -186,6 +186,16 @@ impl VortexConfig {
         })
     }
 
+    /// The same configuration with the nascent vortex born `birth_offset` R off the wall
+    /// (`VortexParams::birth_offset`, 0.1 by default; docs/vortex2d.md, "The nascent shear
+    /// layer", says what it sets).
+    pub fn with_birth_offset(self, birth_offset: f64) -> Self {
+        Self {
+            params: self.params.with_birth_offset(birth_offset),
+            ..self
+        }
+    }
+
     /// The same configuration with phi* = `phi_star_deg` degrees.
     pub fn with_phi_star(self, phi_star_deg: f64) -> Self {
         Self {
