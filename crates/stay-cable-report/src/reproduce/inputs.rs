@@ -115,7 +115,11 @@ fn origin(aero: Option<&Path>, set: &CoefficientSet) -> String {
             table.provenance.method
         ),
         None => format!(
-            "the project's default set {} (source: {}; code revision {}), fitted by {fit}",
+            "the project's default set {} (source: {}; code revision {}), fitted by {fit}. \
+             Its vortex method's birth offset (0.1 R) is a length the results depend on without \
+             a limit, and it is not in the verdicts' probabilities: sets computed at 0.07 R and \
+             0.2 R ship beside it (vortex-hr0.2-phistar35-offset0.07.csv and -offset0.2.csv, for \
+             --aero), and docs/vortex2d.md gives the verdicts they change",
             stay_cable::aero_data::defaults::VORTEX_DEFAULT_NAME,
             table.provenance.source,
             table
